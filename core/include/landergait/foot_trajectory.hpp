@@ -1,0 +1,34 @@
+#pragma once
+// A sampled foot trajectory in a leg's base frame O0: what the dynamics
+// consume. Built from a FootPath in the step frame, read from CSV, or
+// differentiated numerically (only to reproduce the seed's method).
+#include <string>
+#include <vector>
+
+#include "landergait/foot_path.hpp"
+#include "landergait/leg_kinematics.hpp"
+#include "landergait/step_frame.hpp"
+
+namespace landergait {
+
+using FootTrajectory = std::vector<FootSample<double>>;
+
+/// Sample a step-frame path at `count` uniform times and map it into O0.
+FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& frame, int count);
+
+/// Read a CSV with header t,px,py,pz,vx,vy,vz,ax,ay,az (s, m, m/s, m/s^2,
+/// in O0). Throws InputError naming the file, line, column and sample time.
+FootTrajectory read_foot_trajectory_csv(const std::string& path);
+
+/// Write the same format.
+void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& trajectory);
+
+/// Replace velocities and accelerations by second-order finite differences
+/// of the sampled positions (one-sided at the ends), as the seed did. For
+/// reproducing the seed only: the exact derivatives are the default.
+void differentiate_numerically(FootTrajectory& trajectory);
+
+/// Checks: at least 2 samples, strictly increasing finite times, finite values.
+void validate_trajectory(const FootTrajectory& trajectory, const std::string& source);
+
+}  // namespace landergait

@@ -1,0 +1,230 @@
+#pragma once
+// Newton-Euler dynamics of one hybrid leg (seed section 3, derived in full
+// in docs/dynamics.md). Every rigid body (three Hooke crosses, six links)
+// gets its inertial-minus-gravity wrench; the two ball-joint forces follow
+// from the four Hooke revolute conditions (no moment about a frictionless
+// revolute axis) as a 6x6 linear system, and every other joint wrench
+// follows from one body's balance. Works for a moving base (stance phase):
+// the base motion enters as the absolute motion of frame O0.
+#include <Eigen/LU>
+#include <array>
+
+#include "landergait/leg_kinematics.hpp"
+
+namespace landergait {
+
+/// Bodies of one leg, ordered strut by strut: cross, fixed part, sliding part.
+enum BodyIndex : int {
+  kCross1 = 0, kLink1 = 1, kLink2 = 2,
+  kCross2 = 3, kLink3 = 4, kLink4 = 5,
+  kCross3 = 6, kLink5 = 7, kLink6 = 8,
+  kBodyCount = 9
+};
+
+/// Absolute motion of the leg base frame O0 and gravity, all in O0
+/// coordinates. Zero motion is the swing phase (body at rest).
+template <class S> struct BaseMotion {
+  Vec3T<S> angular_velocity = Vec3T<S>::Zero();      ///< rad/s
+  Vec3T<S> angular_acceleration = Vec3T<S>::Zero();  ///< rad/s^2
+  Vec3T<S> velocity = Vec3T<S>::Zero();              ///< m/s, of the origin U1
+  Vec3T<S> acceleration = Vec3T<S>::Zero();          ///< m/s^2, of the origin U1
+  Vec3T<S> gravity = Vec3T<S>::Zero();               ///< m/s^2
+};
+
+/// A force and a moment about a stated point.
+template <class S> struct Wrench {
+  Vec3T<S> force = Vec3T<S>::Zero();
+  Vec3T<S> moment = Vec3T<S>::Zero();
+};
+
+/// Absolute motion of one body, in O0 coordinates.
+template <class S> struct BodyMotion {
+  Mat3T<S> rotation = Mat3T<S>::Identity();  ///< body frame in O0
+  Vec3T<S> com = Vec3T<S>::Zero();           ///< centre of mass in O0
+  Vec3T<S> com_velocity = Vec3T<S>::Zero();  ///< absolute
+  Vec3T<S> com_acceleration = Vec3T<S>::Zero();
+  Vec3T<S> angular_velocity = Vec3T<S>::Zero();
+  Vec3T<S> angular_acceleration = Vec3T<S>::Zero();
+};
+
+/// Every joint force of one leg at one sample. Vectors are in O0; use
+/// LegKinematics::struts[j].rotation to express them in link frames.
+template <class S> struct LegDynamics {
+  std::array<BodyMotion<S>, kBodyCount> bodies;
+  std::array<Wrench<S>, kBodyCount> inertial;    ///< m(a-g), dH/dt about O0
+  std::array<S, 3> drive_force{{S(0), S(0), S(0)}};  ///< N, f1, f2, f3: on the sliding part along +x
+  std::array<Vec3T<S>, 3> prismatic_force;       ///< F_12, F_34, F_56: fixed part on sliding part
+  std::array<Vec3T<S>, 3> prismatic_moment;      ///< M_12, M_34, M_56 about the fixed part's end
+  std::array<Vec3T<S>, 2> ball_force;            ///< F_14, F_16: link 1 on link 4 / link 6, at S2 / S3
+  std::array<Vec3T<S>, 3> hooke_force;           ///< F_J1..3: cross on fixed part
+  std::array<Vec3T<S>, 3> hooke_moment;          ///< M_J1..3 about the bearing point U + c*z_b
+  std::array<Vec3T<S>, 3> base_force;            ///< body on cross j
+  std::array<Vec3T<S>, 3> base_moment;           ///< about the Hooke centre U_j
+  Vec3T<S> foot_force = Vec3T<S>::Zero();        ///< F_e, external force on the foot (not gravity)
+  S solve_pivot{1};                              ///< smallest |pivot| of the 6x6 solve (singularity)
+};
+
+namespace detail {
+
+/// Absolute motion of a point given its motion relative to O0.
+template <class S>
+void absolute_point(const BaseMotion<S>& base, const Vec3T<S>& r, const Vec3T<S>& v_rel,
+                    const Vec3T<S>& a_rel, Vec3T<S>& v_abs, Vec3T<S>& a_abs) {
+  const Vec3T<S>& w0 = base.angular_velocity;
+  v_abs = base.velocity + w0.cross(r) + v_rel;
+  a_abs = base.acceleration + base.angular_acceleration.cross(r) + w0.cross(w0.cross(r)) +
+          S(2) * w0.cross(v_rel) + a_rel;
+}
+
+/// Motion of a body whose frame origin o moves with (vo, ao) relative to O0
+/// and which rotates with (w, al) relative to O0.
+template <class S>
+void body_motion(const BaseMotion<S>& base, const RigidBodyInertia& m, const Mat3T<S>& R,
+                 const Vec3T<S>& o, const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w,
+                 const Vec3T<S>& al, BodyMotion<S>& out) {
+  const Vec3T<S> c = R * m.com.template cast<S>();
+  const Vec3T<S> wc = w.cross(c);
+  out.rotation = R;
+  out.com = o + c;
+  const Vec3T<S> v_rel = vo + wc;
+  const Vec3T<S> a_rel = ao + al.cross(c) + w.cross(wc);
+  absolute_point(base, out.com, v_rel, a_rel, out.com_velocity, out.com_acceleration);
+  out.angular_velocity = base.angular_velocity + w;
+  out.angular_acceleration = base.angular_acceleration + al + base.angular_velocity.cross(w);
+}
+
+/// Inertial minus gravity wrench about O0: what the joints must supply.
+template <class S>
+Wrench<S> inertial_wrench(const RigidBodyInertia& m, const BodyMotion<S>& b, const Vec3T<S>& g) {
+  const Mat3T<S> I = b.rotation * m.inertia.template cast<S>() * b.rotation.transpose();
+  Wrench<S> d;
+  d.force = S(m.mass) * (b.com_acceleration - g);
+  d.moment = I * b.angular_acceleration + b.angular_velocity.cross(I * b.angular_velocity) +
+             b.com.cross(d.force);
+  return d;
+}
+
+/// Moment of wrench w (about O0) taken about point p.
+template <class S> Vec3T<S> moment_about(const Wrench<S>& w, const Vec3T<S>& p) {
+  return w.moment - p.cross(w.force);
+}
+
+}  // namespace detail
+
+/// Absolute motion of every body of the leg.
+template <class S>
+void leg_body_motions(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
+                      std::array<BodyMotion<S>, kBodyCount>& out) {
+  const Vec3T<S> zero = Vec3T<S>::Zero();
+  for (std::size_t j = 0; j < 3; ++j) {
+    const StrutState<S>& s = k.struts[j];
+    const HookeJointModel& h = leg.hooke[j];
+    const StrutModel& st = leg.struts[j];
+    const Vec3T<S> U = h.position.template cast<S>();
+    const Mat3T<S> Rc = h.rotation.template cast<S>() * rot_z(s.angle_a);
+    detail::body_motion(base, h.cross, Rc, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
+                        Vec3T<S>(s.acc_a * s.axis_a), out[3 * j]);
+    detail::body_motion(base, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[3 * j + 1]);
+    detail::body_motion(base, st.sliding_part, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
+                        s.omega, s.alpha, out[3 * j + 2]);
+  }
+}
+
+/// Newton-Euler: all joint forces of the leg for the given kinematics,
+/// base motion and external foot force (O0). Allocation-free.
+template <class S>
+void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
+                        const Vec3T<S>& foot_force, LegDynamics<S>& out) {
+  leg_body_motions(leg, k, base, out.bodies);
+  for (std::size_t b = 0; b < kBodyCount; ++b) {
+    const std::size_t j = b / 3;
+    const RigidBodyInertia& m = (b % 3 == 0)   ? leg.hooke[j].cross
+                                : (b % 3 == 1) ? leg.struts[j].fixed_part
+                                               : leg.struts[j].sliding_part;
+    out.inertial[b] = detail::inertial_wrench(m, out.bodies[b], base.gravity);
+  }
+  out.foot_force = foot_force;
+  const auto& D = out.inertial;
+  const Vec3T<S> foot = k.struts[kMain].tip;
+
+  // Unknowns x = [F_14; F_16]: forces of link 1 on links 4 and 6.
+  Eigen::Matrix<S, 6, 6> A = Eigen::Matrix<S, 6, 6>::Zero();
+  Eigen::Matrix<S, 6, 1> rhs;
+  for (int a = 0; a < 2; ++a) {
+    const std::size_t j = static_cast<std::size_t>(a + 1);
+    const StrutState<S>& s = k.struts[j];
+    const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
+    const Vec3T<S> r = s.tip - U;
+    // Moment about U of the strut's links (fixed + sliding) and of its cross.
+    Wrench<S> strut;
+    strut.force = D[3 * j + 1].force + D[3 * j + 2].force;
+    strut.moment = D[3 * j + 1].moment + D[3 * j + 2].moment;
+    const Vec3T<S> m_strut = detail::moment_about(strut, U);
+    const Vec3T<S> m_cross = detail::moment_about(D[3 * j], U);
+    // Second axis (cross -> fixed part) and first axis (body -> cross) carry no moment.
+    A.template block<1, 3>(2 * a, 3 * a) = s.axis_b.cross(r).transpose();
+    rhs(2 * a) = s.axis_b.dot(m_strut);
+    A.template block<1, 3>(2 * a + 1, 3 * a) = s.axis_a.cross(r).transpose();
+    rhs(2 * a + 1) = s.axis_a.dot(m_strut + m_cross);
+  }
+  {
+    const StrutState<S>& s = k.struts[kMain];
+    const Vec3T<S> m_links = D[kLink1].moment + D[kLink2].moment - foot.cross(foot_force);
+    const Vec3T<S>& zb = s.axis_b;
+    const Vec3T<S>& za = s.axis_a;
+    A.template block<1, 3>(4, 0) = zb.cross(k.ball[0]).transpose();
+    A.template block<1, 3>(4, 3) = zb.cross(k.ball[1]).transpose();
+    rhs(4) = -zb.dot(m_links);
+    A.template block<1, 3>(5, 0) = za.cross(k.ball[0]).transpose();
+    A.template block<1, 3>(5, 3) = za.cross(k.ball[1]).transpose();
+    rhs(5) = -za.dot(m_links + D[kCross1].moment);
+  }
+  const Eigen::PartialPivLU<Eigen::Matrix<S, 6, 6>> lu(A);
+  const Eigen::Matrix<S, 6, 1> x = lu.solve(rhs);
+  {
+    using std::abs;
+    S pivot = abs(lu.matrixLU()(0, 0));
+    for (int i = 1; i < 6; ++i) {
+      const S p = abs(lu.matrixLU()(i, i));
+      if (p < pivot) pivot = p;
+    }
+    out.solve_pivot = pivot;
+  }
+  out.ball_force[0] = x.template head<3>();
+  out.ball_force[1] = x.template tail<3>();
+
+  for (std::size_t j = 0; j < 3; ++j) {
+    const StrutState<S>& s = k.struts[j];
+    const HookeJointModel& h = leg.hooke[j];
+    const Vec3T<S> U = h.position.template cast<S>();
+    // Sliding part: W_fixed->sliding = D_sliding - (external load at the tip).
+    Wrench<S> w_slide = D[3 * j + 2];
+    const Vec3T<S> tip_load = (j == 0) ? foot_force : out.ball_force[j - 1];
+    w_slide.force -= tip_load;
+    w_slide.moment -= s.tip.cross(tip_load);
+    const Vec3T<S> fixed_end = U + S(leg.struts[j].fixed_length) * s.rotation.col(0);
+    out.prismatic_force[j] = w_slide.force;
+    out.prismatic_moment[j] = detail::moment_about(w_slide, fixed_end);
+    out.drive_force[j] = s.rotation.col(0).dot(w_slide.force);
+    // Fixed part: W_cross->fixed = D_fixed + W_fixed->sliding (+ ball reactions on link 1).
+    Wrench<S> w_hooke = D[3 * j + 1];
+    w_hooke.force += w_slide.force;
+    w_hooke.moment += w_slide.moment;
+    if (j == 0) {
+      for (std::size_t b = 0; b < 2; ++b) {
+        w_hooke.force += out.ball_force[b];
+        w_hooke.moment += k.ball[b].cross(out.ball_force[b]);
+      }
+    }
+    out.hooke_force[j] = w_hooke.force;
+    out.hooke_moment[j] = detail::moment_about(w_hooke, Vec3T<S>(U + S(h.force_offset) * s.axis_b));
+    // Cross: W_body->cross = D_cross + W_cross->fixed.
+    Wrench<S> w_base = D[3 * j];
+    w_base.force += w_hooke.force;
+    w_base.moment += w_hooke.moment;
+    out.base_force[j] = w_base.force;
+    out.base_moment[j] = detail::moment_about(w_base, U);
+  }
+}
+
+}  // namespace landergait

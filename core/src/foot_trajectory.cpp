@@ -1,0 +1,137 @@
+#include "landergait/foot_trajectory.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+
+namespace landergait {
+
+namespace {
+const char* const kColumns[10] = {"t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az"};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+}  // namespace
+
+FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& frame, int count) {
+  const FootSamples<double> s = path.sample(count);
+  FootTrajectory out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    out[static_cast<std::size_t>(i)] = frame.to_leg<double>(s.t(i), s.position.col(i), s.velocity.col(i), s.acceleration.col(i));
+  }
+  return out;
+}
+
+void validate_trajectory(const FootTrajectory& tr, const std::string& source) {
+  if (tr.size() < 2) throw InputError(source + ": a trajectory needs at least 2 samples, got " + std::to_string(tr.size()));
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const FootSample<double>& f = tr[i];
+    std::ostringstream where;
+    where << source << ": sample " << i << " (t = " << f.time << " s): ";
+    if (!std::isfinite(f.time)) throw InputError(where.str() + "time is not finite");
+    if (!f.position.allFinite() || !f.velocity.allFinite() || !f.acceleration.allFinite())
+      throw InputError(where.str() + "position, velocity or acceleration is not finite");
+    if (i > 0 && !(f.time > tr[i - 1].time)) throw InputError(where.str() + "times must increase strictly");
+  }
+}
+
+FootTrajectory read_foot_trajectory_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ": empty file (expected a header t,px,py,pz,vx,vy,vz,ax,ay,az)");
+  {
+    std::stringstream h(line);
+    std::string cell;
+    for (int c = 0; c < 10; ++c) {
+      if (!std::getline(h, cell, ',')) throw InputError(path + ":1: header has " + std::to_string(c) + " columns, expected 10: t,px,py,pz,vx,vy,vz,ax,ay,az");
+      cell = trim(cell);
+      const std::size_t bracket = cell.find('[');  // allow units: t[s]
+      const std::string name = trim(cell.substr(0, bracket));
+      if (name != kColumns[c]) throw InputError(path + ":1: column " + std::to_string(c + 1) + " is '" + name + "', expected '" + kColumns[c] + "'");
+    }
+    if (std::getline(h, cell, ',')) throw InputError(path + ":1: header has more than 10 columns");
+  }
+  FootTrajectory out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::stringstream row(line);
+    std::string cell;
+    double v[10];
+    for (int c = 0; c < 10; ++c) {
+      std::string where = path + ":" + std::to_string(line_no) + ": column '" + kColumns[c] + "'";
+      if (c > 0) {
+        std::ostringstream t;
+        t << " (t = " << v[0] << " s)";
+        where += t.str();
+      }
+      if (!std::getline(row, cell, ',')) throw InputError(where + ": missing value (expected 10 columns)");
+      cell = trim(cell);
+      try {
+        std::size_t pos = 0;
+        v[c] = std::stod(cell, &pos);
+        if (pos != cell.size()) throw std::invalid_argument("trailing");
+      } catch (const std::logic_error&) {
+        throw InputError(where + ": not a number: '" + cell + "'");
+      }
+      if (!std::isfinite(v[c])) throw InputError(where + ": not finite: '" + cell + "'");
+    }
+    if (std::getline(row, cell, ',')) throw InputError(path + ":" + std::to_string(line_no) + ": more than 10 columns");
+    FootSample<double> f;
+    f.time = v[0];
+    f.position = Vec3(v[1], v[2], v[3]);
+    f.velocity = Vec3(v[4], v[5], v[6]);
+    f.acceleration = Vec3(v[7], v[8], v[9]);
+    out.push_back(f);
+  }
+  validate_trajectory(out, path);
+  return out;
+}
+
+void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& tr) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "t[s],px[m],py[m],pz[m],vx[m/s],vy[m/s],vz[m/s],ax[m/s^2],ay[m/s^2],az[m/s^2]\n";
+  out.precision(17);
+  for (const auto& f : tr) {
+    out << f.time;
+    for (const Vec3* v : {&f.position, &f.velocity, &f.acceleration})
+      for (int c = 0; c < 3; ++c) out << ',' << (*v)(c);
+    out << '\n';
+  }
+}
+
+void differentiate_numerically(FootTrajectory& tr) {
+  validate_trajectory(tr, "numerical differentiation");
+  const std::size_t n = tr.size();
+  // Second-order differences on a possibly non-uniform grid.
+  auto derivative = [&](auto get, auto set) {
+    std::vector<Vec3> d(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (n == 2) {
+        d[i] = (get(1) - get(0)) / (tr[1].time - tr[0].time);
+        continue;
+      }
+      const std::size_t a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
+      const double t0 = tr[a].time, t1 = tr[a + 1].time, t2 = tr[a + 2].time, t = tr[i].time;
+      // Derivative of the quadratic through three points, at t.
+      const double w0 = (2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2));
+      const double w1 = (2 * t - t0 - t2) / ((t1 - t0) * (t1 - t2));
+      const double w2 = (2 * t - t0 - t1) / ((t2 - t0) * (t2 - t1));
+      d[i] = w0 * get(a) + w1 * get(a + 1) + w2 * get(a + 2);
+    }
+    for (std::size_t i = 0; i < n; ++i) set(i, d[i]);
+  };
+  derivative([&](std::size_t i) { return tr[i].position; }, [&](std::size_t i, const Vec3& v) { tr[i].velocity = v; });
+  derivative([&](std::size_t i) { return tr[i].velocity; }, [&](std::size_t i, const Vec3& v) { tr[i].acceleration = v; });
+}
+
+}  // namespace landergait

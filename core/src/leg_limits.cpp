@@ -1,0 +1,97 @@
+#include "landergait/leg_limits.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+
+namespace landergait {
+
+std::string LimitViolation::describe() const {
+  std::ostringstream s;
+  s << "leg " << leg + 1 << " at t = " << time << " s: " << limit << " = " << value << " beyond limit " << bound;
+  return s.str();
+}
+
+Mat3 actuator_jacobian(const LegModel& leg, const LegKinematics<double>& k) {
+  (void)leg;
+  const StrutState<double>& m = k.struts[kMain];
+  // omega_1 = W v for a foot velocity v (see strut_kinematics.hpp).
+  const Mat3 W = m.axis_a * m.axis_b.transpose() / (m.length * m.cos_b) +
+                 m.axis_b * m.rotation.col(1).transpose() / m.length;
+  Mat3 J;
+  J.row(0) = m.rotation.col(0).transpose();
+  for (int a = 0; a < 2; ++a) {
+    const Vec3 u = k.struts[static_cast<std::size_t>(a + 1)].rotation.col(0);
+    J.row(a + 1) = k.ball[static_cast<std::size_t>(a)].cross(u).transpose() * W;
+  }
+  return J;
+}
+
+LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k) {
+  LegMargins m;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const auto& s = k.struts[j];
+    const auto& lim = leg.struts[j].stroke_limits;
+    m.stroke_lower[j] = s.extension - lim[0];
+    m.stroke_upper[j] = lim[1] - s.extension;
+    const auto& la = leg.hooke[j].first_angle_limits;
+    const auto& lb = leg.hooke[j].second_angle_limits;
+    m.hooke[2 * j] = std::min(s.angle_a - la[0], la[1] - s.angle_a);
+    m.hooke[2 * j + 1] = std::min(s.angle_b - lb[0], lb[1] - s.angle_b);
+  }
+  const Eigen::JacobiSVD<Mat3> svd(actuator_jacobian(leg, k));
+  const Vec3 sv = svd.singularValues();
+  m.condition_number = sv(2) > 0.0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
+  return m;
+}
+
+void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
+                      int leg_index, double time, std::vector<LimitViolation>& out) {
+  static const char* const kStrut[3] = {"b1", "b2", "b3"};
+  static const char* const kAngle[6] = {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6"};
+  for (std::size_t j = 0; j < 3; ++j) {
+    const auto& s = k.struts[j];
+    const auto& lim = leg.struts[j].stroke_limits;
+    if (s.extension < lim[0]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (min)", s.extension, lim[0]});
+    if (s.extension > lim[1]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (max)", s.extension, lim[1]});
+    const std::array<double, 2>* ang[2] = {&leg.hooke[j].first_angle_limits, &leg.hooke[j].second_angle_limits};
+    const double val[2] = {s.angle_a, s.angle_b};
+    for (int q = 0; q < 2; ++q) {
+      const std::string name = std::string("Hooke U") + std::to_string(j + 1) + " " + kAngle[2 * j + static_cast<std::size_t>(q)];
+      if (val[q] < (*ang[q])[0]) out.push_back({leg_index, time, name + " (min)", val[q], (*ang[q])[0]});
+      if (val[q] > (*ang[q])[1]) out.push_back({leg_index, time, name + " (max)", val[q], (*ang[q])[1]});
+    }
+    if (s.cos_b < limits.min_hooke_cos) {
+      out.push_back({leg_index, time, std::string("Hooke U") + std::to_string(j + 1) + " gimbal lock cos(theta_b)",
+                     s.cos_b, limits.min_hooke_cos});
+    }
+  }
+  const LegMargins m = leg_margins(leg, k);
+  if (!(m.condition_number <= limits.max_condition_number)) {
+    out.push_back({leg_index, time, "actuator Jacobian condition number", m.condition_number, limits.max_condition_number});
+  }
+}
+
+Vec3 foot_from_extensions(const LegModel& leg, const Vec3& extensions, const Vec3& guess, double tolerance,
+                          int max_iterations) {
+  Vec3 p = guess;
+  FootSample<double> f;
+  LegKinematics<double> k;
+  for (int it = 0; it < max_iterations; ++it) {
+    f.position = p;
+    solve_leg_kinematics(leg, f, k);
+    const Vec3 b(k.struts[0].extension, k.struts[1].extension, k.struts[2].extension);
+    const Vec3 r = b - extensions;
+    if (!r.allFinite()) break;
+    if (r.lpNorm<Eigen::Infinity>() < tolerance) return p;
+    p -= actuator_jacobian(leg, k).partialPivLu().solve(r);
+  }
+  std::ostringstream s;
+  s << "leg '" << leg.name << "': forward kinematics did not converge for extensions (" << extensions.transpose()
+    << ") m: outside the assembly range or singular";
+  throw InputError(s.str());
+}
+
+}  // namespace landergait

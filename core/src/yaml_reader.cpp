@@ -1,0 +1,179 @@
+#include "landergait/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace landergait {
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+YamlReader YamlReader::from_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path + ": cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(path + ": the top level must be a map of keys");
+  return YamlReader(root, path, "");
+}
+
+YamlReader YamlReader::from_string(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw InputError(source + ": the top level must be a map of keys");
+  return YamlReader(root, source, "");
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+      used_(std::make_shared<std::set<std::string>>()) {}
+
+std::string YamlReader::key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+std::string YamlReader::location(const YAML::Node& n) const {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return file_;
+  return file_ + ":" + std::to_string(m.line + 1);
+}
+
+void YamlReader::fail(const std::string& what) const {
+  throw InputError(location(node_) + ": " + (path_.empty() ? std::string("top level") : "'" + path_ + "'") + ": " +
+                   what);
+}
+
+void YamlReader::fail_at(const std::string& key, const std::string& what) const {
+  const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
+  throw InputError(location(n.IsDefined() ? n : node_) + ": '" + key_path(key) + "': " + what);
+}
+
+bool YamlReader::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+YAML::Node YamlReader::require(const std::string& key) {
+  if (!node_.IsMap()) fail("expected a map of keys");
+  const YAML::Node n = node_[key];
+  if (!n.IsDefined() || n.IsNull()) {
+    // A near miss is most likely a typo of this key: say so.
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_->count(k) && edit_distance(k, key) <= 2) fail_at(key, "missing key (found '" + k + "': a typo?)");
+    }
+    fail_at(key, "missing key");
+  }
+  used_->insert(key);
+  return n;
+}
+
+YamlReader YamlReader::child(const std::string& key) {
+  const YAML::Node n = require(key);
+  return YamlReader(n, file_, key_path(key));
+}
+
+YamlReader YamlReader::at(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) fail("expected a list with an element " + std::to_string(index));
+  return YamlReader(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double YamlReader::as_number() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  double v = 0.0;
+  const std::string s = node_.Scalar();
+  static const char* const kNonFinite[] = {".nan", ".NaN", ".NAN", "nan", "NaN", ".inf", ".Inf", ".INF", "-.inf",
+                                           "-.Inf", "-.INF", "+.inf", "inf", "-inf"};
+  for (const char* n : kNonFinite)
+    if (s == n) fail("must be a finite number, got '" + s + "'");
+  try {
+    std::size_t pos = 0;
+    v = std::stod(s, &pos);
+    if (pos != s.size()) fail("expected a number, got '" + s + "'");
+  } catch (const std::logic_error&) {
+    fail("expected a number, got '" + s + "'");
+  }
+  if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+  return v;
+}
+
+std::string YamlReader::as_text() const {
+  if (!node_.IsScalar()) fail("expected a text value");
+  return node_.Scalar();
+}
+
+Vec3 YamlReader::as_vec3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected a list of 3 numbers");
+  return Vec3(at(0).as_number(), at(1).as_number(), at(2).as_number());
+}
+
+Mat3 YamlReader::as_mat3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected 3 rows of 3 numbers");
+  Mat3 m;
+  for (std::size_t r = 0; r < 3; ++r) m.row(static_cast<int>(r)) = at(r).as_vec3().transpose();
+  return m;
+}
+
+double YamlReader::number(const std::string& key) { return child(key).as_number(); }
+double YamlReader::number_or(const std::string& key, double fallback) {
+  return has(key) ? number(key) : fallback;
+}
+std::string YamlReader::text(const std::string& key) { return child(key).as_text(); }
+std::string YamlReader::text_or(const std::string& key, const std::string& fallback) {
+  return has(key) ? text(key) : fallback;
+}
+bool YamlReader::flag_or(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const std::string s = text(key);
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  fail_at(key, "expected true or false, got '" + s + "'");
+}
+int YamlReader::integer(const std::string& key) {
+  const YamlReader c = child(key);
+  const double v = c.as_number();
+  if (v != std::floor(v) || std::abs(v) > 2e9) c.fail("expected a whole number");
+  return static_cast<int>(v);
+}
+int YamlReader::integer_or(const std::string& key, int fallback) { return has(key) ? integer(key) : fallback; }
+Vec3 YamlReader::vec3(const std::string& key) { return child(key).as_vec3(); }
+Mat3 YamlReader::mat3(const std::string& key) { return child(key).as_mat3(); }
+std::vector<double> YamlReader::numbers(const std::string& key) {
+  const YamlReader c = child(key);
+  if (!c.is_sequence()) c.fail("expected a list of numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < c.size(); ++i) v.push_back(c.at(i).as_number());
+  return v;
+}
+
+void YamlReader::reject_unknown_keys() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (!used_->count(k)) {
+      throw InputError(location(kv.first) + ": '" + key_path(k) + "': unknown key");
+    }
+  }
+}
+
+}  // namespace landergait

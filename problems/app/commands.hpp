@@ -1,0 +1,7 @@
+#pragma once
+// Subcommands of the lander-gait executable; each file adds one.
+#include <CLI/CLI.hpp>
+
+namespace landergait::app {
+void add_forces_command(CLI::App& app);
+}  // namespace landergait::app

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs what LanderGait needs from Debian 12's archive; does nothing for
+# packages already present (idempotent). Run as root.
+set -euo pipefail
+packages=(build-essential cmake pkg-config git
+  libeigen3-dev coinor-libipopt-dev libnlopt-dev libnlopt-cxx-dev libceres-dev libsimbody-dev
+  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev gnuplot-nox)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

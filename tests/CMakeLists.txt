@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per folder; a new *_test.cpp in a folder joins it.
+function(landergait_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    LANDERGAIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  landergait_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+landergait_test_suite(test_core core landergait_core)
+if(TARGET landergait_optim)
+  landergait_test_suite(test_optim optim landergait_optim landergait_core)
+endif()
+if(TARGET landergait_problems)
+  landergait_test_suite(test_problems problems landergait_problems)
+endif()
+add_subdirectory(virtual_prototype)
+add_subdirectory(install)
+add_subdirectory(cli)

@@ -1,0 +1,195 @@
+// The lander file: the reference lander loads, symmetric placement is a
+// 4-fold rotation, and every kind of bad input gets a clear error naming
+// the file, the key path and what is wrong.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/leg_limits.hpp"
+
+using namespace landergait;
+
+namespace {
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "fixture text not found: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+/// Parse `text` and return the error message (empty if it parsed).
+std::string error_of(const std::string& text) {
+  try {
+    parse_lander(text, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const std::string& text, const std::vector<std::string>& parts) {
+  const std::string msg = error_of(text);
+  ASSERT_FALSE(msg.empty()) << "expected an error";
+  EXPECT_EQ(msg.rfind("bad.yaml", 0), 0u) << msg;  // names the file first
+  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
+}
+
+const std::string& ref() { return default_lander_text(); }
+
+}  // namespace
+
+TEST(LanderFile, ReferenceLanderLoadsFromDataAndEmbedded) {
+  const LanderModel a = load_lander(std::string(LANDERGAIT_DATA_DIR) + "/reference_lander.yaml");
+  const LanderModel b = default_lander();
+  EXPECT_EQ(a.name, "reference-lunar-lander");
+  EXPECT_NEAR(a.gravity_world.z(), -1.62, 1e-15);
+  EXPECT_NEAR(a.frame_tilt, 21.0 * M_PI / 180.0, 1e-15);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_LT((a.legs[i].mount_position - b.legs[i].mount_position).norm(), 1e-15);
+  double mass = a.body.inertia.mass;
+  for (const auto& leg : a.legs) {
+    for (std::size_t j = 0; j < 3; ++j) mass += leg.struts[j].fixed_part.mass + leg.struts[j].sliding_part.mass + leg.hooke[j].cross.mass;
+  }
+  EXPECT_GT(mass, 300.0);  // a few hundred kilograms
+  EXPECT_LT(mass, 500.0);
+}
+
+TEST(LanderFile, GravityInLegFrameIsSeedEquation14) {
+  const LanderModel m = default_lander();
+  const double g = 1.62, t0 = 21.0 * M_PI / 180.0;
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_LT((m.gravity_in_leg(i) - Vec3(g * std::sin(t0), -g * std::cos(t0), 0.0)).norm(), 1e-14) << i;
+  }
+}
+
+TEST(LanderFile, SymmetricPlacementIsAQuarterTurn) {
+  const LanderModel m = default_lander();
+  const Mat3 quarter = rot_z(M_PI / 2);
+  for (std::size_t i = 1; i < 4; ++i) {
+    EXPECT_LT((m.legs[i].mount_position - quarter * m.legs[i - 1].mount_position).norm(), 1e-14);
+    EXPECT_LT((m.legs[i].mount_rotation - quarter * m.legs[i - 1].mount_rotation).norm(), 1e-14);
+  }
+  EXPECT_EQ(m.legs[0].name, "front_left");
+  EXPECT_EQ(m.legs[3].name, "front_right");
+}
+
+TEST(LanderFile, GravityPresetsAndVector) {
+  EXPECT_NEAR(parse_lander(replace_once(ref(), "gravity: moon", "gravity: mars"), "x").gravity_world.z(), -3.71, 1e-15);
+  EXPECT_NEAR(parse_lander(replace_once(ref(), "gravity: moon", "gravity: earth"), "x").gravity_world.z(), -9.81, 1e-15);
+  EXPECT_NEAR(parse_lander(replace_once(ref(), "gravity: moon", "gravity: [0, 0, -2.5]"), "x").gravity_world.z(), -2.5, 1e-15);
+  expect_error(replace_once(ref(), "gravity: moon", "gravity: pluto"), {"'gravity'", "unknown gravity preset 'pluto'"});
+}
+
+TEST(LanderFile, IndividualPlacementMatchesSymmetric) {
+  const LanderModel sym = default_lander();
+  // Build the same lander leg by leg.
+  const std::string text = ref();
+  const std::size_t legs_at = text.find("legs:");
+  const std::size_t leg_at = text.find("  leg:\n", legs_at);
+  std::string leg_block = text.substr(leg_at + 7);  // the template's body, indented by 4
+  std::string indented;
+  for (std::size_t pos = 0; pos < leg_block.size();) {
+    const std::size_t nl = leg_block.find('\n', pos);
+    const std::string line = leg_block.substr(pos, nl - pos);
+    if (!line.empty()) indented += "    " + line + "\n";
+    pos = nl == std::string::npos ? leg_block.size() : nl + 1;
+  }
+  std::string individual = text.substr(0, legs_at) + "legs:\n  placement: individual\n  list:\n";
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Vec3 p = sym.legs[i].mount_position;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "    - name: leg%zu\n      mount: {position: [%.17g, %.17g, %.17g], azimuth: %.17g}\n      leg:\n",
+                  i + 1, p.x(), p.y(), p.z(), M_PI / 4 + M_PI / 2 * static_cast<double>(i));
+    individual += buf + indented;
+  }
+  const LanderModel ind = parse_lander(individual, "individual.yaml");
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_LT((ind.legs[i].mount_rotation - sym.legs[i].mount_rotation).norm(), 1e-14);
+    EXPECT_LT((ind.legs[i].hooke[1].rotation - sym.legs[i].hooke[1].rotation).norm(), 1e-15);
+  }
+}
+
+TEST(LanderFileErrors, MalformedYaml) {
+  expect_error("name: [unclosed\n", {"malformed YAML"});
+}
+
+TEST(LanderFileErrors, FileThatDoesNotExist) {
+  try {
+    load_lander("/nonexistent/lander.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/lander.yaml: cannot open file"), std::string::npos);
+  }
+}
+
+TEST(LanderFileErrors, MissingKey) {
+  expect_error(replace_once(ref(), "      fixed_length: 1.0       # B1\n", ""), {"'legs.leg.main.fixed_length'", "missing key"});
+}
+
+TEST(LanderFileErrors, UnknownKey) {
+  expect_error(replace_once(ref(), "      fixed_length: 1.0", "      fixed_lenght: 1.0"), {"'legs.leg.main.fixed_length'", "missing key", "'fixed_lenght'"});
+  expect_error(replace_once(ref(), "name: reference-lunar-lander", "name: x\ncolour: red"), {"'colour'", "unknown key"});
+  expect_error(replace_once(ref(), "      force_limit: 2000.0", "      force_limit: 2000.0\n      damping: 3"), {"'legs.leg.main.damping'", "unknown key"});
+}
+
+TEST(LanderFileErrors, WrongType) {
+  expect_error(replace_once(ref(), "      fixed_length: 1.0", "      fixed_length: long"), {"'legs.leg.main.fixed_length'", "expected a number, got 'long'"});
+  expect_error(replace_once(ref(), "    home_foot: [", "    home_foot: [0, "), {"'legs.leg.home_foot'", "expected a list of 3 numbers"});
+}
+
+TEST(LanderFileErrors, NotANumber) {
+  expect_error(replace_once(ref(), "    mass: 320.0", "    mass: .nan"), {"'body.mass_properties.mass'", "finite"});
+}
+
+TEST(LanderFileErrors, NegativeMass) {
+  expect_error(replace_once(ref(), "        mass: 6.0", "        mass: -6.0"), {"'legs.leg.main.fixed_part.mass'", "negative mass -6 kg"});
+}
+
+TEST(LanderFileErrors, InertiaNotSymmetricPositiveDefiniteOrTriangle) {
+  expect_error(replace_once(ref(), "inertia: [0.012, 0.51, 0.51]", "inertia: [[0.012, 0.1, 0], [0, 0.51, 0], [0, 0, 0.51]]"),
+               {"'legs.leg.main.fixed_part.inertia'", "not symmetric"});
+  expect_error(replace_once(ref(), "inertia: [0.012, 0.51, 0.51]", "inertia: [-0.012, 0.51, 0.51]"),
+               {"'legs.leg.main.fixed_part.inertia'", "not positive definite"});
+  expect_error(replace_once(ref(), "inertia: [0.012, 0.51, 0.51]", "inertia: [0.012, 0.2, 0.51]"),
+               {"'legs.leg.main.fixed_part.inertia'", "triangle inequality"});
+}
+
+TEST(LanderFileErrors, StrokeMinNotBelowMax) {
+  expect_error(replace_once(ref(), "stroke: [0.25, 0.85]", "stroke: [0.85, 0.25]"), {"'legs.leg.main.stroke'", "stroke min 0.85 must be below max 0.25"});
+}
+
+TEST(LanderFileErrors, RotationNotOrthonormal) {
+  const std::string key = "        rotation: [[0.933657080504595";
+  expect_error(replace_once(ref(), key, "        rotation: [[0.95"), {"'legs.leg.aux_left.hooke.rotation'", "not orthonormal"});
+}
+
+TEST(LanderFileErrors, UnreachableHomePose) {
+  expect_error(replace_once(ref(), "stroke: [0.25, 0.85]", "stroke: [0.65, 0.85]"), {"unreachable home pose", "stroke b1 (min)", "front_left"});
+}
+
+TEST(ReferenceLander, SeedSwingStepIsReachableWithStrokeMargin) {
+  // The seed's step (0.1 m forward, 0.05 m up) from the standing pose,
+  // checked on a grid over the step's box in the step frame for every leg.
+  const LanderModel m = default_lander();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const LegModel& leg = m.legs[i];
+    const Mat3 Rt = leg.mount_rotation.transpose();
+    double worst = 1e9;
+    for (double x = 0.0; x <= 0.1 + 1e-12; x += 0.01) {
+      for (double z = 0.0; z <= 0.05 + 1e-12; z += 0.005) {
+        FootSample<double> f;
+        f.position = leg.home_foot + Rt * Vec3(x, 0.0, z);
+        LegKinematics<double> k;
+        solve_leg_kinematics(leg, f, k);
+        std::vector<LimitViolation> v;
+        check_leg_limits(leg, m.limits, k, static_cast<int>(i), 0.0, v);
+        EXPECT_TRUE(v.empty()) << v.front().describe();
+        const LegMargins mg = leg_margins(leg, k);
+        for (std::size_t j = 0; j < 3; ++j) worst = std::min({worst, mg.stroke_lower[j], mg.stroke_upper[j]});
+      }
+    }
+    EXPECT_GT(worst, 0.05) << "stroke margin of leg " << i + 1 << " (m)";
+  }
+}

@@ -1,0 +1,2 @@
+name: [unclosed
+gravity: moon

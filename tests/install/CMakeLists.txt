@@ -1,0 +1,10 @@
+# Install the build into a scratch prefix, then configure, build and run a
+# tiny outside project against it with find_package(LanderGait).
+add_test(NAME install_and_use_from_outside_project
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/outside_project
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
+set_tests_properties(install_and_use_from_outside_project PROPERTIES TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "peak actuator force along the seed step: [-0-9.]+ N")
