@@ -5,7 +5,7 @@ set_target_properties(landergait_core PROPERTIES EXPORT_NAME core)
 target_include_directories(landergait_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp Ceres::ceres)
 target_compile_definitions(landergait_core PRIVATE
   LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 landergait_warnings(landergait_core)

@@ -13,7 +13,7 @@ function(landergait_test_suite name dir)
     LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LANDERGAIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   landergait_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 landergait_test_suite(test_core core landergait_core)

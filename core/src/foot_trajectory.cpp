@@ -28,6 +28,25 @@ FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& fram
   return out;
 }
 
+ParametrizedTrajectory parametrize_in_leg(const FootPath<double>& path, const StepFrame& frame, int count) {
+  ParametrizedTrajectory p;
+  p.samples = sample_in_leg(path, frame, count);
+  p.parameter_names = path.parameter_names();
+  const FootSampleJacobian<double> J = path.sample_jacobian(count);
+  const auto P = static_cast<Eigen::Index>(p.parameter_names.size());
+  const auto N = static_cast<Eigen::Index>(count);
+  p.d_position.resize(3 * N, P);
+  p.d_velocity.resize(3 * N, P);
+  p.d_acceleration.resize(3 * N, P);
+  p.d_time = Eigen::MatrixXd::Zero(N, P);  // uniform samples on a fixed duration
+  for (Eigen::Index i = 0; i < N; ++i) {
+    p.d_position.middleRows<3>(3 * i) = frame.rotation * J.position.middleRows<3>(3 * i);
+    p.d_velocity.middleRows<3>(3 * i) = frame.rotation * J.velocity.middleRows<3>(3 * i);
+    p.d_acceleration.middleRows<3>(3 * i) = frame.rotation * J.acceleration.middleRows<3>(3 * i);
+  }
+  return p;
+}
+
 void validate_trajectory(const FootTrajectory& tr, const std::string& source) {
   if (tr.size() < 2) throw InputError(source + ": a trajectory needs at least 2 samples, got " + std::to_string(tr.size()));
   for (std::size_t i = 0; i < tr.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "landergait/leg_kinematics.hpp"
@@ -88,16 +89,73 @@ void read_hooke(YamlReader r, HookeJointModel& h, bool is_main) {
   r.reject_unknown_keys();
 }
 
+void check_range(YamlReader& r, const std::string& key, double v, double lo, double hi, bool lo_open, const std::string& unit) {
+  const bool below = lo_open ? !(v > lo) : !(v >= lo);
+  if (below || !(v <= hi)) {
+    r.fail_at(key, fmt(v) + (unit.empty() ? "" : " " + unit) + " is out of range: must lie in " + (lo_open ? "(" : "[") + fmt(lo) +
+                       ", " + (std::isinf(hi) ? std::string("inf)") : fmt(hi) + "]"));
+  }
+}
+
+ActuatorModel read_actuator(YamlReader r) {
+  const double inf = std::numeric_limits<double>::infinity();
+  ActuatorModel a;
+  {
+    YamlReader f = r.child("friction");
+    FrictionModel& m = a.friction;
+    m.coulomb = f.number("coulomb");
+    check_range(f, "coulomb", m.coulomb, 0.0, inf, false, "N");
+    m.static_force = f.number("static_force");
+    check_range(f, "static_force", m.static_force, m.coulomb, inf, false, "N (at least the Coulomb force)");
+    m.stribeck_velocity = f.number("stribeck_velocity");
+    check_range(f, "stribeck_velocity", m.stribeck_velocity, 0.0, inf, true, "m/s");
+    m.stribeck_exponent = f.number("stribeck_exponent");
+    check_range(f, "stribeck_exponent", m.stribeck_exponent, 0.0, 10.0, true, "");
+    m.viscous = f.number("viscous");
+    check_range(f, "viscous", m.viscous, 0.0, inf, false, "N s/m");
+    m.load_coefficient = f.number("load_coefficient");
+    check_range(f, "load_coefficient", m.load_coefficient, 0.0, 1.0, false, "");
+    f.reject_unknown_keys();
+  }
+  {
+    YamlReader d = r.child("drive");
+    DriveModel& m = a.drive;
+    m.lead = d.number("lead");
+    check_range(d, "lead", m.lead, 0.0, inf, true, "m");
+    m.gear_ratio = d.number("gear_ratio");
+    check_range(d, "gear_ratio", m.gear_ratio, 0.0, inf, true, "");
+    m.efficiency_forward = d.number("efficiency_forward");
+    check_range(d, "efficiency_forward", m.efficiency_forward, 0.0, 1.0, true, "");
+    m.efficiency_backward = d.number("efficiency_backward");
+    check_range(d, "efficiency_backward", m.efficiency_backward, 0.0, 1.0, false, "");
+    m.torque_constant = d.number("torque_constant");
+    check_range(d, "torque_constant", m.torque_constant, 0.0, inf, true, "N m/A");
+    m.resistance = d.number("resistance");
+    check_range(d, "resistance", m.resistance, 0.0, inf, false, "ohm");
+    m.no_load_current = d.number("no_load_current");
+    check_range(d, "no_load_current", m.no_load_current, 0.0, inf, false, "A");
+    m.holding_brake = d.flag_or("holding_brake", false);
+    m.brake_speed = d.number_or("brake_speed", m.brake_speed);
+    check_range(d, "brake_speed", m.brake_speed, 0.0, inf, true, "m/s");
+    m.regeneration_efficiency = d.number("regeneration_efficiency");
+    check_range(d, "regeneration_efficiency", m.regeneration_efficiency, 0.0, 1.0, false, "");
+    d.reject_unknown_keys();
+  }
+  r.reject_unknown_keys();
+  return a;
+}
+
 void read_strut(YamlReader r, LegModel& leg, std::size_t j) {
   StrutModel& s = leg.struts[j];
   s.fixed_length = r.number("fixed_length");
   if (!(s.fixed_length > 0.0)) r.fail_at("fixed_length", "must be positive, got " + fmt(s.fixed_length) + " m");
   s.stroke_limits = read_interval(r, "stroke", "stroke");
   if (s.fixed_length + s.stroke_limits[0] <= 0.0) r.fail_at("stroke", "minimum strut length B + b_min must be positive");
-  s.force_limit = r.number_or("force_limit", 0.0);
-  if (s.force_limit < 0.0) r.fail_at("force_limit", "must not be negative");
+  s.force_limit = r.number("force_limit");
+  if (!(s.force_limit > 0.0)) r.fail_at("force_limit", "must be positive, got " + fmt(s.force_limit) + " N");
   s.fixed_part = read_inertia(r.child("fixed_part"));
   s.sliding_part = read_inertia(r.child("sliding_part"));
+  s.actuator = read_actuator(r.child("actuator"));
   read_hooke(r.child("hooke"), leg.hooke[j], j == 0);
   if (j > 0) leg.ball_in_o3[j - 1] = r.vec3("ball");
   r.reject_unknown_keys();

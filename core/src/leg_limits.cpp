@@ -1,6 +1,6 @@
 #include "landergait/leg_limits.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
@@ -41,14 +41,26 @@ LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k) {
     m.hooke[2 * j] = std::min(s.angle_a - la[0], la[1] - s.angle_a);
     m.hooke[2 * j + 1] = std::min(s.angle_b - lb[0], lb[1] - s.angle_b);
   }
-  const Eigen::JacobiSVD<Mat3> svd(actuator_jacobian(leg, k));
-  const Vec3 sv = svd.singularValues();
-  m.condition_number = sv(2) > 0.0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
+  m.condition_number = actuator_condition_number(leg, k);
   return m;
+}
+
+double actuator_condition_number(const LegModel& leg, const LegKinematics<double>& k) {
+  const Mat3 J = actuator_jacobian(leg, k);
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
+  const Vec3 ev = es.eigenvalues();  // ascending
+  if (!(ev(0) > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(ev(2) / ev(0));
 }
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
                       int leg_index, double time, std::vector<LimitViolation>& out) {
+  check_leg_limits(leg, limits, k, actuator_condition_number(leg, k), leg_index, time, out);
+}
+
+void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
+                      double condition_number, int leg_index, double time, std::vector<LimitViolation>& out) {
   static const char* const kStrut[3] = {"b1", "b2", "b3"};
   static const char* const kAngle[6] = {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6"};
   for (std::size_t j = 0; j < 3; ++j) {
@@ -59,18 +71,18 @@ void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const 
     const std::array<double, 2>* ang[2] = {&leg.hooke[j].first_angle_limits, &leg.hooke[j].second_angle_limits};
     const double val[2] = {s.angle_a, s.angle_b};
     for (int q = 0; q < 2; ++q) {
-      const std::string name = std::string("Hooke U") + std::to_string(j + 1) + " " + kAngle[2 * j + static_cast<std::size_t>(q)];
-      if (val[q] < (*ang[q])[0]) out.push_back({leg_index, time, name + " (min)", val[q], (*ang[q])[0]});
-      if (val[q] > (*ang[q])[1]) out.push_back({leg_index, time, name + " (max)", val[q], (*ang[q])[1]});
+      // Names are built only for a violation: the common path allocates nothing.
+      auto name = [&] { return std::string("Hooke U") + std::to_string(j + 1) + " " + kAngle[2 * j + static_cast<std::size_t>(q)]; };
+      if (val[q] < (*ang[q])[0]) out.push_back({leg_index, time, name() + " (min)", val[q], (*ang[q])[0]});
+      if (val[q] > (*ang[q])[1]) out.push_back({leg_index, time, name() + " (max)", val[q], (*ang[q])[1]});
     }
     if (s.cos_b < limits.min_hooke_cos) {
       out.push_back({leg_index, time, std::string("Hooke U") + std::to_string(j + 1) + " gimbal lock cos(theta_b)",
                      s.cos_b, limits.min_hooke_cos});
     }
   }
-  const LegMargins m = leg_margins(leg, k);
-  if (!(m.condition_number <= limits.max_condition_number)) {
-    out.push_back({leg_index, time, "actuator Jacobian condition number", m.condition_number, limits.max_condition_number});
+  if (!(condition_number <= limits.max_condition_number)) {
+    out.push_back({leg_index, time, "actuator Jacobian condition number", condition_number, limits.max_condition_number});
   }
 }
 

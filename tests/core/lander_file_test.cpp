@@ -193,3 +193,13 @@ TEST(ReferenceLander, SeedSwingStepIsReachableWithStrokeMargin) {
     EXPECT_GT(worst, 0.05) << "stroke margin of leg " << i + 1 << " (m)";
   }
 }
+
+TEST(LanderFileErrors, ActuatorParameterOutOfRange) {
+  expect_error(replace_once(ref(), "efficiency_forward: 0.9, efficiency_backward: 0.8, torque_constant: 0.05",
+                            "efficiency_forward: 1.3, efficiency_backward: 0.8, torque_constant: 0.05"),
+               {"'legs.leg.main.actuator.drive.efficiency_forward'", "out of range"});
+  expect_error(replace_once(ref(), "friction: {coulomb: 15.0, static_force: 22.0", "friction: {coulomb: 15.0, static_force: 12.0"),
+               {"'legs.leg.main.actuator.friction.static_force'", "at least the Coulomb force"});
+  expect_error(replace_once(ref(), "stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 150.0", "stribeck_velocity: 0.0, stribeck_exponent: 2.0, viscous: 150.0"),
+               {"'legs.leg.main.actuator.friction.stribeck_velocity'", "out of range"});
+}

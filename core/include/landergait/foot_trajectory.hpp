@@ -2,6 +2,7 @@
 // A sampled foot trajectory in a leg's base frame O0: what the dynamics
 // consume. Built from a FootPath in the step frame, read from CSV, or
 // differentiated numerically (only to reproduce the seed's method).
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,23 @@
 namespace landergait {
 
 using FootTrajectory = std::vector<FootSample<double>>;
+
+/// Samples in O0 and their derivatives with respect to P trajectory
+/// parameters (via-point times and values, durations): row 3i + axis of the
+/// position/velocity/acceleration blocks, row i of the time block.
+struct ParametrizedTrajectory {
+  FootTrajectory samples;
+  std::vector<std::string> parameter_names;
+  Eigen::MatrixXd d_position;      ///< 3N x P
+  Eigen::MatrixXd d_velocity;      ///< 3N x P
+  Eigen::MatrixXd d_acceleration;  ///< 3N x P
+  Eigen::MatrixXd d_time;          ///< N x P (zero when times do not move)
+  int parameter_count() const { return static_cast<int>(parameter_names.size()); }
+};
+
+/// Sample a step-frame path and its derivatives with respect to the path's
+/// parameters (FootPath::parameter_names(): via times and values), in O0.
+ParametrizedTrajectory parametrize_in_leg(const FootPath<double>& path, const StepFrame& frame, int count);
 
 /// Sample a step-frame path at `count` uniform times and map it into O0.
 FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& frame, int count);

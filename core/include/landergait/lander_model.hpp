@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 
+#include "landergait/actuator_model.hpp"
 #include "landergait/math_types.hpp"
 
 namespace landergait {
@@ -34,6 +35,7 @@ struct StrutModel {
   double force_limit = 0.0;               ///< N, |drive force| limit (0 = none)
   RigidBodyInertia fixed_part;            ///< link 1/3/5, frame origin at the Hooke centre
   RigidBodyInertia sliding_part;          ///< link 2/4/6, frame origin at the strut's end
+  ActuatorModel actuator;                 ///< friction and drive of its prismatic joint
 };
 
 /// Which strut of a leg: the main strut and the two auxiliary struts.

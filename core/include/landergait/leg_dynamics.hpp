@@ -3,10 +3,9 @@
 // in docs/dynamics.md). Every rigid body (three Hooke crosses, six links)
 // gets its inertial-minus-gravity wrench; the two ball-joint forces follow
 // from the four Hooke revolute conditions (no moment about a frictionless
-// revolute axis) as a 6x6 linear system, and every other joint wrench
+// revolute axis), three 2x2 solves, and every other joint wrench
 // follows from one body's balance. Works for a moving base (stance phase):
 // the base motion enters as the absolute motion of frame O0.
-#include <Eigen/LU>
 #include <array>
 
 #include "landergait/leg_kinematics.hpp"
@@ -61,7 +60,7 @@ template <class S> struct LegDynamics {
   std::array<Vec3T<S>, 3> base_force;            ///< body on cross j
   std::array<Vec3T<S>, 3> base_moment;           ///< about the Hooke centre U_j
   Vec3T<S> foot_force = Vec3T<S>::Zero();        ///< F_e, external force on the foot (not gravity)
-  S solve_pivot{1};                              ///< smallest |pivot| of the 6x6 solve (singularity)
+  S solve_conditioning{1};                       ///< in [0, 1]: 0 = the joint forces are indeterminate (singular)
 };
 
 namespace detail {
@@ -96,11 +95,14 @@ void body_motion(const BaseMotion<S>& base, const RigidBodyInertia& m, const Mat
 /// Inertial minus gravity wrench about O0: what the joints must supply.
 template <class S>
 Wrench<S> inertial_wrench(const RigidBodyInertia& m, const BodyMotion<S>& b, const Vec3T<S>& g) {
-  const Mat3T<S> I = b.rotation * m.inertia.template cast<S>() * b.rotation.transpose();
+  // Euler's equation in the body frame, rotated back: two mat-vec products
+  // instead of forming R I R^T.
+  const Mat3T<S> I = m.inertia.template cast<S>();
+  const Vec3T<S> w = b.rotation.transpose() * b.angular_velocity;
+  const Vec3T<S> al = b.rotation.transpose() * b.angular_acceleration;
   Wrench<S> d;
   d.force = S(m.mass) * (b.com_acceleration - g);
-  d.moment = I * b.angular_acceleration + b.angular_velocity.cross(I * b.angular_velocity) +
-             b.com.cross(d.force);
+  d.moment = b.rotation * Vec3T<S>(I * al + w.cross(I * w)) + b.com.cross(d.force);
   return d;
 }
 
@@ -121,8 +123,7 @@ void leg_body_motions(const LegModel& leg, const LegKinematics<S>& k, const Base
     const HookeJointModel& h = leg.hooke[j];
     const StrutModel& st = leg.struts[j];
     const Vec3T<S> U = h.position.template cast<S>();
-    const Mat3T<S> Rc = h.rotation.template cast<S>() * rot_z(s.angle_a);
-    detail::body_motion(base, h.cross, Rc, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
+    detail::body_motion(base, h.cross, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
                         Vec3T<S>(s.acc_a * s.axis_a), out[3 * j]);
     detail::body_motion(base, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[3 * j + 1]);
     detail::body_motion(base, st.sliding_part, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
@@ -147,9 +148,13 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
   const auto& D = out.inertial;
   const Vec3T<S> foot = k.struts[kMain].tip;
 
-  // Unknowns x = [F_14; F_16]: forces of link 1 on links 4 and 6.
-  Eigen::Matrix<S, 6, 6> A = Eigen::Matrix<S, 6, 6>::Zero();
-  Eigen::Matrix<S, 6, 1> rhs;
+  // Unknowns: the ball forces F_14, F_16 (link 1 on links 4 and 6). Each
+  // auxiliary strut's two revolute conditions fix the part of its ball force
+  // across the strut (rows c1, c2 are both normal to it); the main strut's
+  // two conditions then fix the parts along the struts. Three 2x2 solves
+  // (docs/dynamics.md, section 3).
+  std::array<Vec3T<S>, 2> across, along;
+  S conditioning{1};
   for (int a = 0; a < 2; ++a) {
     const std::size_t j = static_cast<std::size_t>(a + 1);
     const StrutState<S>& s = k.struts[j];
@@ -161,37 +166,39 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     strut.moment = D[3 * j + 1].moment + D[3 * j + 2].moment;
     const Vec3T<S> m_strut = detail::moment_about(strut, U);
     const Vec3T<S> m_cross = detail::moment_about(D[3 * j], U);
-    // Second axis (cross -> fixed part) and first axis (body -> cross) carry no moment.
-    A.template block<1, 3>(2 * a, 3 * a) = s.axis_b.cross(r).transpose();
-    rhs(2 * a) = s.axis_b.dot(m_strut);
-    A.template block<1, 3>(2 * a + 1, 3 * a) = s.axis_a.cross(r).transpose();
-    rhs(2 * a + 1) = s.axis_a.dot(m_strut + m_cross);
+    // Second axis (cross -> fixed part) and first axis (body -> cross) carry no moment:
+    // c1 . F = z_b . M_strut, c2 . F = z_a . (M_strut + M_cross).
+    const Vec3T<S> c1 = s.axis_b.cross(r), c2 = s.axis_a.cross(r);
+    const S r1 = s.axis_b.dot(m_strut), r2 = s.axis_a.dot(m_strut + m_cross);
+    // F_across = g1 c1 + g2 c2 with the Gram matrix of (c1, c2).
+    const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
+    const S det = g11 * g22 - g12 * g12;
+    across[static_cast<std::size_t>(a)] = ((g22 * r1 - g12 * r2) / det) * c1 + ((g11 * r2 - g12 * r1) / det) * c2;
+    along[static_cast<std::size_t>(a)] = s.rotation.col(0);
+    const S q = det / (g11 * g22);  // 1 = orthogonal rows, 0 = Hooke singularity
+    if (q < conditioning) conditioning = q;
   }
   {
     const StrutState<S>& s = k.struts[kMain];
     const Vec3T<S> m_links = D[kLink1].moment + D[kLink2].moment - foot.cross(foot_force);
     const Vec3T<S>& zb = s.axis_b;
     const Vec3T<S>& za = s.axis_a;
-    A.template block<1, 3>(4, 0) = zb.cross(k.ball[0]).transpose();
-    A.template block<1, 3>(4, 3) = zb.cross(k.ball[1]).transpose();
-    rhs(4) = -zb.dot(m_links);
-    A.template block<1, 3>(5, 0) = za.cross(k.ball[0]).transpose();
-    A.template block<1, 3>(5, 3) = za.cross(k.ball[1]).transpose();
-    rhs(5) = -za.dot(m_links + D[kCross1].moment);
-  }
-  const Eigen::PartialPivLU<Eigen::Matrix<S, 6, 6>> lu(A);
-  const Eigen::Matrix<S, 6, 1> x = lu.solve(rhs);
-  {
+    // Rows of the main Hooke conditions acting on F_14 = across_0 + l0 u_2, F_16 = across_1 + l1 u_3.
+    const Vec3T<S> b0 = zb.cross(k.ball[0]), b1 = zb.cross(k.ball[1]);
+    const Vec3T<S> a0 = za.cross(k.ball[0]), a1 = za.cross(k.ball[1]);
+    const S rb = -zb.dot(m_links) - b0.dot(across[0]) - b1.dot(across[1]);
+    const S ra = -za.dot(m_links + D[kCross1].moment) - a0.dot(across[0]) - a1.dot(across[1]);
+    const S m11 = b0.dot(along[0]), m12 = b1.dot(along[1]), m21 = a0.dot(along[0]), m22 = a1.dot(along[1]);
+    const S det = m11 * m22 - m12 * m21;
+    const S l0 = (m22 * rb - m12 * ra) / det, l1 = (m11 * ra - m21 * rb) / det;
+    out.ball_force[0] = across[0] + l0 * along[0];
+    out.ball_force[1] = across[1] + l1 * along[1];
     using std::abs;
-    S pivot = abs(lu.matrixLU()(0, 0));
-    for (int i = 1; i < 6; ++i) {
-      const S p = abs(lu.matrixLU()(i, i));
-      if (p < pivot) pivot = p;
-    }
-    out.solve_pivot = pivot;
+    using std::sqrt;
+    const S q = abs(det) / sqrt((m11 * m11 + m21 * m21) * (m12 * m12 + m22 * m22));
+    if (q < conditioning) conditioning = q;
   }
-  out.ball_force[0] = x.template head<3>();
-  out.ball_force[1] = x.template tail<3>();
+  out.solve_conditioning = conditioning;
 
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = k.struts[j];

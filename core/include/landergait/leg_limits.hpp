@@ -29,12 +29,18 @@ struct LegMargins {
 /// The actuator Jacobian db/dp (dimensionless) at a pose: rows b1, b2, b3.
 Mat3 actuator_jacobian(const LegModel& leg, const LegKinematics<double>& k);
 
+/// Condition number of the actuator Jacobian (from the eigenvalues of J^T J).
+double actuator_condition_number(const LegModel& leg, const LegKinematics<double>& k);
+
 /// Margins at a pose.
 LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k);
 
 /// Violations at a pose (appends to `out`).
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
                       int leg_index, double time, std::vector<LimitViolation>& out);
+/// The same with the condition number already computed.
+void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
+                      double condition_number, int leg_index, double time, std::vector<LimitViolation>& out);
 
 /// Forward kinematics in actuator space: the foot position for extensions
 /// (b1, b2, b3), by Newton's method from `guess`. Throws InputError if it

@@ -17,6 +17,7 @@ template <class S> struct StrutState {
   S length{0};                                   ///< m, L = B + b
   S cos_b{1};                                    ///< cos(theta_b): Hooke gimbal lock at 0
   Mat3T<S> rotation = Mat3T<S>::Identity();      ///< strut frame in O0 (x along the strut)
+  Mat3T<S> cross_rotation = Mat3T<S>::Identity(); ///< Hooke cross frame R_base Rz(theta_a) in O0
   Vec3T<S> axis_a = Vec3T<S>::UnitZ();           ///< first Hooke axis, O0
   Vec3T<S> axis_b = Vec3T<S>::UnitZ();           ///< second Hooke axis (strut z), O0
   Vec3T<S> omega = Vec3T<S>::Zero();             ///< strut angular velocity relative to O0
@@ -44,7 +45,16 @@ void solve_strut(const Mat3& base, const Vec3& origin, double fixed_length, cons
   out.length = L;
   out.extension = L - S(fixed_length);
   out.cos_b = rho / L;
-  out.rotation = Rb * rot_z(out.angle_a) * rot_x(S(-M_PI / 2)) * rot_z(out.angle_b);
+  // Rz(theta_a) Rx(-pi/2) Rz(theta_b) from the direction cosines, without trigonometry.
+  const bool on_axis = !(rho > S(0));  // gimbal lock: theta_a is arbitrary, take 0
+  const S ca = on_axis ? S(1) : dl.x() / rho, sa = on_axis ? S(0) : dl.y() / rho;
+  const S cb = out.cos_b, sb = -dl.z() / L;
+  Mat3T<S> local;
+  local << ca * cb, -ca * sb, -sa, sa * cb, -sa * sb, ca, -sb, -cb, S(0);
+  out.rotation = Rb * local;
+  Mat3T<S> cross;
+  cross << ca, -sa, S(0), sa, ca, S(0), S(0), S(0), S(1);
+  out.cross_rotation = Rb * cross;
   const Vec3T<S> u = out.rotation.col(0);
   const Vec3T<S> y = out.rotation.col(1);
   out.axis_a = Rb.col(2);

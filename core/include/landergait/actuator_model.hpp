@@ -1,0 +1,38 @@
+#pragma once
+// Parameters of one prismatic actuator: joint friction and a ball-screw
+// drive with a DC motor. Equations: docs/energy.md. SI units.
+
+namespace landergait {
+
+/// Friction in a prismatic joint, added to the Newton-Euler drive force
+/// along the joint's motion:
+///   F = [Fc + (Fs - Fc) exp(-|v/vs|^delta) + mu |F_perp|] sgn(v) + c v.
+struct FrictionModel {
+  double coulomb = 0.0;             ///< N, Fc
+  double static_force = 0.0;        ///< N, Fs (Stribeck peak at rest, >= Fc)
+  double stribeck_velocity = 1e-3;  ///< m/s, vs
+  double stribeck_exponent = 2.0;   ///< delta
+  double viscous = 0.0;             ///< N s/m, c
+  double load_coefficient = 0.0;    ///< mu, on the joint's transverse force |F_perp|
+};
+
+/// A ball screw driven by a DC motor through a gear.
+struct DriveModel {
+  double lead = 0.004;                  ///< m per screw revolution
+  double gear_ratio = 1.0;              ///< motor revolutions per screw revolution
+  double efficiency_forward = 0.9;      ///< motor drives the load, (0, 1]
+  double efficiency_backward = 0.8;     ///< load back-drives the motor, [0, 1]
+  double torque_constant = 0.05;        ///< N m/A (= back-EMF constant, V s/rad)
+  double resistance = 0.5;              ///< ohm, winding
+  double no_load_current = 0.0;         ///< A, while the motor turns
+  bool holding_brake = false;           ///< self-locking screw or brake: holds at rest with zero current
+  double brake_speed = 1e-5;            ///< m/s, below this the brake holds
+  double regeneration_efficiency = 0.0; ///< fraction of generated power returned, [0, 1]
+};
+
+struct ActuatorModel {
+  FrictionModel friction;
+  DriveModel drive;
+};
+
+}  // namespace landergait

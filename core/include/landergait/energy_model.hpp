@@ -1,0 +1,115 @@
+#pragma once
+// Per-sample actuator energy: friction, mechanical power, and the
+// electrical power of a ball-screw drive with a DC motor. Templated on the
+// scalar so gradients come from automatic differentiation. Every
+// non-smooth term has an exact form (for reporting) and a smooth form (for
+// gradient-based solvers); docs/energy.md gives the equations.
+#include <cmath>
+
+#include "landergait/actuator_model.hpp"
+
+namespace landergait {
+
+/// What "energy" means for the cost.
+enum class EnergyMetric {
+  PositiveWork,   ///< integral of max(P, 0): no regeneration, mechanical
+  AbsoluteWork,   ///< integral of |P|
+  NetWork,        ///< integral of P
+  Electrical,     ///< battery energy of the motors: copper, no-load and screw losses, regeneration
+};
+
+/// Smoothing of the non-smooth terms.
+struct Smoothing {
+  bool enabled = true;          ///< false: exact max, |.|, sign (for reporting)
+  double velocity = 1e-4;       ///< m/s: sgn(v) ~ tanh(v / velocity)
+  double power = 1e-3;          ///< W: max(P,0) ~ (P + sqrt(P^2 + power^2)) / 2
+  double force = 1e-6;          ///< N: |F_perp| ~ sqrt(Fy^2 + Fz^2 + force^2) - force
+};
+
+namespace smooth {
+template <class S> S sign(const S& x, double eps, bool on) {
+  using std::tanh;
+  if (on) return tanh(x / eps);
+  return x > S(0) ? S(1) : (x < S(0) ? S(-1) : S(0));
+}
+template <class S> S positive_part(const S& x, double eps, bool on) {
+  using std::sqrt;
+  if (on) return S(0.5) * (x + sqrt(x * x + S(eps * eps)));
+  return x > S(0) ? x : S(0);
+}
+template <class S> S abs(const S& x, double eps, bool on) {
+  using std::sqrt;
+  using std::abs;
+  if (on) return sqrt(x * x + S(eps * eps));
+  return abs(x);
+}
+/// Step from 0 (x << 0) to 1 (x >> 0).
+template <class S> S step(const S& x, double eps, bool on) {
+  using std::tanh;
+  if (on) return S(0.5) * (S(1) + tanh(x / eps));
+  return x > S(0) ? S(1) : S(0);
+}
+}  // namespace smooth
+
+/// Everything about one actuator at one sample.
+template <class S> struct ActuatorSample {
+  S friction{0};     ///< N, added to the drive force along +x
+  S force{0};        ///< N, actuator force = Newton-Euler drive force + friction
+  S power{0};        ///< W, mechanical power F v
+  S current{0};      ///< A, motor current
+  S electrical{0};   ///< W, motor terminal power V I
+  S integrand{0};    ///< W, the metric's integrand
+};
+
+/// Friction force in the direction of motion (docs/energy.md, eq. F1).
+template <class S>
+S friction_force(const FrictionModel& m, const S& v, const S& f_perp, const Smoothing& sm) {
+  using std::exp;
+  using std::pow;
+  const S sgn = smooth::sign(v, sm.velocity, sm.enabled);
+  // |v/vs|^delta as (v^2/vs^2)^(delta/2); the tiny offset keeps the derivative finite at v = 0.
+  const S x2 = v * v / S(m.stribeck_velocity * m.stribeck_velocity) + S(1e-300);
+  const S stribeck = S(m.static_force - m.coulomb) * exp(-pow(x2, S(0.5 * m.stribeck_exponent)));
+  return (S(m.coulomb) + stribeck + S(m.load_coefficient) * f_perp) * sgn + S(m.viscous) * v;
+}
+
+/// One actuator at one sample: drive force f (Newton-Euler), rate v = db/dt,
+/// transverse joint force components (link frame y, z).
+template <class S>
+ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, const Smoothing& sm, const S& f,
+                                  const S& v, const S& fy, const S& fz) {
+  using std::sqrt;
+  ActuatorSample<S> out;
+  const S f_perp = sm.enabled ? sqrt(fy * fy + fz * fz + S(sm.force * sm.force)) - S(sm.force) : sqrt(fy * fy + fz * fz);
+  out.friction = friction_force(a.friction, v, f_perp, sm);
+  out.force = f + out.friction;
+  out.power = out.force * v;
+  const DriveModel& d = a.drive;
+  const double k = d.lead / (2.0 * M_PI * d.gear_ratio);  // m per motor radian
+  const S omega = v / S(k);                                // motor speed, rad/s
+  // Motor torque: 1/eta_f when the motor drives the load, eta_b when the load back-drives it.
+  const S motoring = smooth::step(out.power, sm.power, sm.enabled);
+  S torque = out.force * S(k) * (motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward));
+  if (d.holding_brake) {
+    // The brake (or a self-locking screw) carries the load at rest, at zero current.
+    using std::exp;
+    const S engaged = sm.enabled ? exp(-(v * v) / S(d.brake_speed * d.brake_speed))
+                                 : (v * v < S(d.brake_speed * d.brake_speed) ? S(1) : S(0));
+    torque = torque * (S(1) - engaged);
+  }
+  out.current = torque / S(d.torque_constant) + S(d.no_load_current) * smooth::sign(omega, sm.velocity / k, sm.enabled);
+  out.electrical = S(d.torque_constant) * omega * out.current + S(d.resistance) * out.current * out.current;
+  switch (metric) {
+    case EnergyMetric::PositiveWork: out.integrand = smooth::positive_part(out.power, sm.power, sm.enabled); break;
+    case EnergyMetric::AbsoluteWork: out.integrand = smooth::abs(out.power, sm.power, sm.enabled); break;
+    case EnergyMetric::NetWork: out.integrand = out.power; break;
+    case EnergyMetric::Electrical: {
+      const S drawn = smooth::positive_part(out.electrical, sm.power, sm.enabled);
+      out.integrand = drawn + S(d.regeneration_efficiency) * (out.electrical - drawn);
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace landergait

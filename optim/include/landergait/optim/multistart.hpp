@@ -1,0 +1,58 @@
+#pragma once
+// Independent runs from N starting points, optionally in parallel. Results are
+// a function of (base_seed, run index) only: never of `jobs` or scheduling.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "landergait/optim/problem.hpp"
+#include "landergait/optim/run_record.hpp"
+#include "landergait/optim/solver.hpp"
+
+namespace landergait::optim {
+
+struct StartPointOptions {
+  // A component with an infinite bound is drawn from
+  // [start_i - w, start_i + w] clipped to its finite bound (if any), where
+  // w = infinite_bound_spread * max(|start_i|, 1).
+  double infinite_bound_spread = 1.0;
+};
+
+// How parallel Ipopt runs are isolated (Ipopt 3.11.9 + MUMPS is not thread-safe).
+enum class IpoptParallelism {
+  Processes,  // fork one worker process per run, result back as JSON through a pipe
+  Threads,    // threads; each solve still takes Ipopt's process-wide lock unless IpoptOptions::serialize=false
+};
+
+struct MultiStartOptions {
+  int runs = 8;
+  int jobs = 1;                 // worker threads/processes; results do not depend on it
+  std::uint64_t base_seed = 0;  // run k uses derive_run_seed(base_seed, k)
+  StartPointOptions start_points;
+  IpoptParallelism ipopt_parallelism = IpoptParallelism::Processes;
+};
+
+struct MultiStartResult {
+  std::vector<RunRecord> runs;  // ordered by run index
+  int best_run = -1;            // feasible first, then lowest objective, then lowest index
+  const RunRecord* best() const { return best_run < 0 ? nullptr : &runs[static_cast<std::size_t>(best_run)]; }
+};
+
+// splitmix64(splitmix64(base_seed) + run_index): a function of these two only.
+std::uint64_t derive_run_seed(std::uint64_t base_seed, int run_index);
+
+// Uniform in the finite bounds (see StartPointOptions for infinite ones),
+// drawn from std::mt19937_64 seeded with `seed`.
+Eigen::VectorXd draw_start_point(const Problem& problem, std::uint64_t seed,
+                                 const StartPointOptions& options = {});
+
+// Run 0 starts from the problem's own start; run k >= 1 from
+// draw_start_point(problem, derive_run_seed(base_seed, k)). options.run.seed,
+// run_index and start are set per run; options.run.stop is shared by all runs.
+MultiStartResult run_multistart(const ProblemFactory& factory, const std::string& solver,
+                                const SolverOptions& options, const MultiStartOptions& multistart);
+
+}  // namespace landergait::optim

@@ -1,0 +1,40 @@
+#pragma once
+// One entry point for every backend, chosen by name:
+//   "ipopt"
+//   "nlopt:slsqp" "nlopt:mma" "nlopt:ccsaq" "nlopt:lbfgs"            gradient-based local
+//   "nlopt:cobyla" "nlopt:bobyqa" "nlopt:neldermead" "nlopt:sbplx"   derivative-free local
+//   "nlopt:direct_l" "nlopt:crs2_lm" "nlopt:isres" "nlopt:esch"      global (finite bounds, budget)
+//   "nlopt:mlsl(LOCAL)"                                              G_MLSL_LDS with a local solver
+//   "nlopt:auglag(SUB)" "nlopt:auglag_eq(SUB)"                       explicit augmented Lagrangian
+// Constraints an algorithm cannot take natively are routed through AUGLAG
+// (or AUGLAG_EQ for equality rows only); RunRecord::constraint_handling says which.
+
+#include <string>
+#include <vector>
+
+#include "landergait/optim/ipopt_solver.hpp"
+#include "landergait/optim/nlopt_solver.hpp"
+#include "landergait/optim/problem.hpp"
+#include "landergait/optim/run_options.hpp"
+#include "landergait/optim/run_record.hpp"
+
+namespace landergait::optim {
+
+struct SolverOptions {
+  RunOptions run;
+  IpoptOptions ipopt;
+  NloptOptions nlopt;
+};
+
+enum class Backend { Ipopt, Nlopt };
+
+// Throws std::invalid_argument for an unknown or malformed name.
+Backend backend_of(const std::string& solver);
+// Checks a name without running anything (same exceptions as backend_of + algorithm check).
+void validate_solver_name(const std::string& solver);
+// The names listed above (MLSL/AUGLAG shown with an example subsidiary).
+std::vector<std::string> available_solvers();
+
+RunRecord solve(const std::string& solver, const Problem& problem, const SolverOptions& options);
+
+}  // namespace landergait::optim

@@ -1,0 +1,101 @@
+#include "landergait/optim/multistart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "worker_processes.hpp"
+
+namespace landergait::optim {
+
+namespace {
+
+RunRecord not_run(const std::string& solver, int k, std::uint64_t seed, Status status, const std::string& message) {
+  RunRecord r;
+  r.solver = solver;
+  r.run_index = k;
+  r.seed = seed;
+  r.status = status;
+  r.message = message;
+  return r;
+}
+
+// feasible beats infeasible; then lower objective (or violation); ties keep the lower index
+int pick_best(const std::vector<RunRecord>& runs) {
+  int best = -1;
+  for (int k = 0; k < static_cast<int>(runs.size()); ++k) {
+    const RunRecord& r = runs[static_cast<std::size_t>(k)];
+    if (r.best_x.empty() || std::isnan(r.best_objective) || !std::isfinite(r.max_violation)) continue;
+    if (best < 0) {
+      best = k;
+      continue;
+    }
+    const RunRecord& b = runs[static_cast<std::size_t>(best)];
+    if (r.feasible != b.feasible) {
+      if (r.feasible) best = k;
+    } else if (r.feasible ? r.best_objective < b.best_objective : r.max_violation < b.max_violation) {
+      best = k;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+MultiStartResult run_multistart(const ProblemFactory& factory, const std::string& solver,
+                                const SolverOptions& options, const MultiStartOptions& ms) {
+  validate_solver_name(solver);  // a typo should fail before any run starts
+  if (!factory) throw std::invalid_argument("run_multistart needs a problem factory");
+  if (ms.runs < 0) throw std::invalid_argument("run_multistart: runs must be >= 0");
+  const int jobs = std::max(1, std::min(ms.jobs, ms.runs));
+
+  std::mutex factory_mutex;  // so user factories need not be thread-safe
+  const detail::RunTask task = [&](int k, const std::atomic<bool>* stop) -> RunRecord {
+    const std::uint64_t seed = derive_run_seed(ms.base_seed, k);
+    if (stop && stop->load()) return not_run(solver, k, seed, Status::Stopped, "not started: stop flag was set");
+    try {
+      std::unique_ptr<Problem> problem;
+      {
+        const std::lock_guard<std::mutex> lock(factory_mutex);
+        problem = factory();
+      }
+      if (!problem) return not_run(solver, k, seed, Status::InvalidInput, "problem factory returned null");
+      SolverOptions o = options;
+      o.run.seed = seed;
+      o.run.run_index = k;
+      o.run.stop = stop;
+      o.run.start.reset();
+      if (k > 0) o.run.start = draw_start_point(*problem, seed, ms.start_points);
+      return solve(solver, *problem, o);
+    } catch (const std::exception& e) {
+      return not_run(solver, k, seed, Status::Failed, e.what());
+    }
+  };
+
+  MultiStartResult result;
+  const bool ipopt = backend_of(solver) == Backend::Ipopt;
+  if (ipopt && jobs > 1 && ms.ipopt_parallelism == IpoptParallelism::Processes) {
+    result.runs = detail::run_in_worker_processes(ms.runs, jobs, task, options.run.stop);
+    for (int k = 0; k < ms.runs; ++k)  // a crashed worker's record lacks these
+      if (result.runs[static_cast<std::size_t>(k)].solver.empty()) {
+        result.runs[static_cast<std::size_t>(k)].solver = solver;
+        result.runs[static_cast<std::size_t>(k)].seed = derive_run_seed(ms.base_seed, k);
+      }
+  } else {
+    result.runs.resize(static_cast<std::size_t>(ms.runs));
+    std::atomic<int> next{0};
+    const auto worker = [&] {
+      for (int k = next++; k < ms.runs; k = next++) result.runs[static_cast<std::size_t>(k)] = task(k, options.run.stop);
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+  }
+  result.best_run = pick_best(result.runs);
+  return result;
+}
+
+}  // namespace landergait::optim

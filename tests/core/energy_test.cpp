@@ -1,0 +1,237 @@
+// The actuator-energy evaluator: physics cross-checks, the integration
+// rule's order, exact gradients against finite differences, thread safety
+// and bad input.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/input_error.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using landergait::test::reference_lander;
+
+namespace {
+
+LanderModel frictionless(LanderModel m) {
+  for (auto& leg : m.legs)
+    for (auto& s : leg.struts) s.actuator.friction = FrictionModel{0.0, 0.0, 1e-3, 2.0, 0.0, 0.0};
+  return m;
+}
+
+FootTrajectory fast_step(const LanderModel& m, int n) { return sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), n); }
+
+}  // namespace
+
+TEST(Energy, FrictionlessNetWorkIsTheChangeOfMechanicalEnergy) {
+  const LanderModel m = frictionless(reference_lander());
+  EnergyOptions o;
+  o.metric = EnergyMetric::NetWork;
+  const LegEnergyEvaluator ev(m, 0, o);
+  const FootTrajectory tr = fast_step(m, 4001);
+  const EnergyReport r = ev.evaluate(tr);
+  LegSample<double> a, b;
+  ev.leg().evaluate(tr.front(), a);
+  ev.leg().evaluate(tr.back(), b);
+  const double dE = leg_mechanical_energy(m.legs[0], b.dynamics, ev.leg().gravity()).total() -
+                    leg_mechanical_energy(m.legs[0], a.dynamics, ev.leg().gravity()).total();
+  // Trapezoid on 4001 samples of a smooth rest-to-rest integrand.
+  EXPECT_NEAR(r.total_exact, dE, 1e-7 * std::abs(dE) + 1e-9);
+  EXPECT_NEAR(r.actuators[0].positive_work + r.actuators[0].negative_work + r.actuators[1].positive_work +
+                  r.actuators[1].negative_work + r.actuators[2].positive_work + r.actuators[2].negative_work,
+              r.total_exact, 1e-12);
+}
+
+TEST(Energy, FrictionAlwaysCostsWork) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.metric = EnergyMetric::NetWork;
+  const FootTrajectory tr = fast_step(m, 801);
+  const double with = LegEnergyEvaluator(m, 0, o).evaluate(tr).total_exact;
+  const double without = LegEnergyEvaluator(frictionless(m), 0, o).evaluate(tr).total_exact;
+  EXPECT_GT(with - without, 0.0);
+  // The dissipated work is the integral of F_friction * v, each term >= 0.
+  o.time_series = true;
+  const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  double dissipated = 0;
+  for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double vi = r.series.power[i][j] / r.series.force[i][j], vj = r.series.power[i + 1][j] / r.series.force[i + 1][j];
+      const double pi = r.series.friction[i][j] * vi, pj = r.series.friction[i + 1][j] * vj;
+      EXPECT_GE(pi, -1e-12);
+      dissipated += 0.5 * (pi + pj) * (tr[i + 1].time - tr[i].time);
+    }
+  }
+  EXPECT_NEAR(with - without, dissipated, 1e-9 * dissipated);
+}
+
+TEST(Energy, HoldingAtRestCostsCopperLossesUnlessBraked) {
+  LanderModel m = reference_lander();
+  FootTrajectory still(3);
+  for (int i = 0; i < 3; ++i) {
+    still[static_cast<std::size_t>(i)].time = 10.0 * i;
+    still[static_cast<std::size_t>(i)].position = m.legs[0].home_foot;
+  }
+  EnergyOptions o;
+  o.metric = EnergyMetric::Electrical;
+  o.smoothing.enabled = false;
+  const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(still);
+  LegSample<double> s;
+  Leg(m, 0).evaluate(still[0], s);
+  double expected = 0;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const DriveModel& d = m.legs[0].struts[j].actuator.drive;
+    // At rest: static friction is indeterminate (sgn 0 = 0), the load back-drives the screw.
+    const double torque = s.dynamics.drive_force[j] * d.lead / (2 * M_PI * d.gear_ratio) * d.efficiency_backward;
+    const double current = torque / d.torque_constant;
+    expected += d.resistance * current * current * 20.0;
+    EXPECT_NEAR(r.actuators[j].rms_current, std::abs(current), 1e-12);
+  }
+  EXPECT_GT(expected, 0.0);
+  EXPECT_NEAR(r.total_exact, expected, 1e-12 * expected);
+  for (auto& leg : m.legs)
+    for (auto& st : leg.struts) st.actuator.drive.holding_brake = true;
+  EXPECT_EQ(LegEnergyEvaluator(m, 0, o).evaluate(still).total_exact, 0.0);
+}
+
+TEST(Energy, TrapezoidalRuleConvergesAtSecondOrder) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.metric = EnergyMetric::Electrical;
+  // Smoothing wide enough that the integrand is smooth on these grids; with
+  // sharper smoothing the order shows only once h resolves the transitions.
+  o.smoothing.power = 1.0;
+  o.smoothing.velocity = 1e-2;
+  const LegEnergyEvaluator ev(m, 0, o);
+  // A segment of the step that does not start or end at rest, so the
+  // integrand's end slopes do not vanish and the h^2 term shows.
+  auto energy = [&](int intervals) {
+    const FootPath<double> path = fast_seed_swing_step(2.0);
+    const StepFrame frame = step_frame(m, 0);
+    FootTrajectory tr;
+    for (int i = 0; i <= intervals; ++i) {
+      const double t = 0.3 + 1.2 * i / intervals;
+      const FootState<double> s = path.evaluate(t);
+      tr.push_back(frame.to_leg<double>(t, s.position, s.velocity, s.acceleration));
+    }
+    return ev.evaluate(tr).total;
+  };
+  const double e1 = energy(50), e2 = energy(100), e3 = energy(200), e4 = energy(400);
+  const double order1 = std::log2((e1 - e2) / (e2 - e3)), order2 = std::log2((e2 - e3) / (e3 - e4));
+  EXPECT_NEAR(order1, 2.0, 0.1);
+  EXPECT_NEAR(order2, 2.0, 0.05);
+  std::cout << "observed orders " << order1 << ", " << order2 << "\n";
+}
+
+TEST(Energy, SmoothCostApproachesExactAsSmoothingShrinks) {
+  const LanderModel m = reference_lander();
+  const FootTrajectory tr = fast_step(m, 401);
+  EnergyOptions o;
+  o.metric = EnergyMetric::PositiveWork;
+  double previous = 1e9;
+  for (double eps : {1e-2, 1e-3, 1e-4}) {
+    o.smoothing.power = eps;
+    o.smoothing.velocity = eps * 0.1;
+    const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+    const double gap = std::abs(r.total - r.total_exact);
+    EXPECT_LT(gap, previous);
+    previous = gap;
+  }
+  EXPECT_LT(previous, 1e-3);
+}
+
+class EnergyGradient : public ::testing::TestWithParam<EnergyMetric> {};
+
+TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.metric = GetParam();
+  o.gradient = true;
+  // Smoothing scaled to the fast step's power levels keeps the cost smooth
+  // enough for finite differences to be accurate.
+  o.smoothing.power = 1e-2;
+  o.smoothing.velocity = 1e-3;
+  const LegEnergyEvaluator ev(m, 0, o);
+  const StepFrame frame = step_frame(m, 0);
+  const std::vector<FootViaPoint<double>> base = seed_swing_via_points<double>(2.0);
+  auto at = [&](const Eigen::VectorXd& theta) {
+    FootPath<double> path = fast_seed_swing_step(2.0);
+    path.set_parameters(theta);
+    return ev.evaluate(parametrize_in_leg(path, frame, 201));
+  };
+  FootPath<double> path = fast_seed_swing_step(2.0);
+  const Eigen::VectorXd theta = path.parameters();
+  const EnergyReport r = at(theta);
+  ASSERT_EQ(r.gradient.size(), theta.size());
+  for (Eigen::Index k = 0; k < theta.size(); ++k) {
+    // Steps small enough that the truncation error of the sharp (smoothed)
+    // integrand is below 1e-6 relative: times in s, lengths in m.
+    const double h = (k < 3 ? 1e-6 : 1e-7);
+    Eigen::VectorXd tp = theta, tm = theta;
+    tp(k) += h;
+    tm(k) -= h;
+    const EnergyReport rp = at(tp), rm = at(tm);
+    const double fd = (rp.total - rm.total) / (2 * h);
+    EXPECT_NEAR(r.gradient(k), fd, 1e-6 * std::abs(fd) + 1e-9 * r.gradient.norm()) << path.parameter_names()[static_cast<std::size_t>(k)];
+    const Eigen::VectorXd mfd = (rp.margins - rm.margins) / (2 * h);
+    const double scale = r.margin_jacobian.col(k).cwiseAbs().maxCoeff();
+    EXPECT_LT((r.margin_jacobian.col(k) - mfd).cwiseAbs().maxCoeff(), 1e-6 * scale + 1e-10) << "margins, " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Metrics, EnergyGradient,
+                         ::testing::Values(EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork,
+                                           EnergyMetric::Electrical),
+                         [](const auto& info) { return metric_name(info.param); });
+
+TEST(Energy, ConcurrentEvaluationsAgreeWithSerial) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.time_series = true;
+  const LegEnergyEvaluator ev(m, 0, o);
+  const FootTrajectory tr = fast_step(m, 400);
+  const EnergyReport serial = ev.evaluate(tr);
+  std::vector<EnergyReport> out(4);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < out.size(); ++k) threads.emplace_back([&, k] { out[k] = ev.evaluate(tr); });
+  for (auto& t : threads) t.join();
+  for (const auto& r : out) {
+    EXPECT_EQ(r.total, serial.total);
+    EXPECT_EQ(r.series.current.back(), serial.series.current.back());
+  }
+}
+
+TEST(EnergyErrors, NaNSampleNamesTheTime) {
+  const LanderModel m = reference_lander();
+  FootTrajectory tr = fast_step(m, 50);
+  tr[17].velocity.y() = std::nan("");
+  try {
+    LegEnergyEvaluator(m, 0).evaluate(tr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 17 (t = "), std::string::npos) << e.what();
+  }
+}
+
+TEST(EnergyErrors, LeavingTheWorkspaceIsFlaggedWithLegAndTime) {
+  const LanderModel m = reference_lander();
+  FootTrajectory tr = fast_step(m, 50);
+  for (auto& f : tr) f.position += 0.4 * f.position.normalized() * (f.time > 1.0 ? 1.0 : 0.0);
+  const EnergyReport r = LegEnergyEvaluator(m, 0).evaluate(tr);
+  ASSERT_FALSE(r.feasible());
+  EXPECT_EQ(r.violations.front().limit, "stroke b1 (max)");
+  EXPECT_GT(r.violations.front().time, 1.0);
+  EXPECT_LT(r.min_stroke_margin, 0.0);
+  EXPECT_TRUE(std::isfinite(r.total));
+}
+
+TEST(EnergyErrors, BadSmoothingAndTooFewSamples) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.smoothing.power = -1.0;
+  EXPECT_THROW(LegEnergyEvaluator(m, 0, o), InputError);
+  FootTrajectory one(1);
+  EXPECT_THROW(LegEnergyEvaluator(m, 0).evaluate(one), InputError);
+  EXPECT_THROW(metric_from_name("joules"), InputError);
+}

@@ -1,0 +1,154 @@
+// Multi-start: seeded start points, run 0 at the problem's start, and
+// results independent of the number of jobs for every backend.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "test_problems.hpp"
+
+namespace lo = landergait::optim;
+
+namespace {
+void expect_same_runs(const lo::MultiStartResult& a, const lo::MultiStartResult& b) {
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  EXPECT_EQ(a.best_run, b.best_run);
+  for (std::size_t k = 0; k < a.runs.size(); ++k) {
+    const lo::RunRecord& x = a.runs[k];
+    const lo::RunRecord& y = b.runs[k];
+    EXPECT_EQ(x.run_index, static_cast<int>(k));
+    EXPECT_EQ(y.run_index, static_cast<int>(k));
+    EXPECT_EQ(x.seed, y.seed);
+    EXPECT_EQ(x.status, y.status) << x.message << " | " << y.message;
+    EXPECT_EQ(x.best_x, y.best_x) << "run " << k;
+    EXPECT_EQ(x.best_objective, y.best_objective);
+    EXPECT_EQ(x.objective_evaluations, y.objective_evaluations);
+    EXPECT_EQ(x.constraint_evaluations, y.constraint_evaluations);
+    EXPECT_EQ(x.history.size(), y.history.size());
+    EXPECT_EQ(x.options, y.options);
+  }
+}
+}  // namespace
+
+TEST(StartPoints, SeededUniformWithinFiniteBounds) {
+  auto p = lo::testing::make_camel(lo::Bounds::between(-3, 3), lo::Bounds::at_least(-2));
+  const Eigen::VectorXd a = lo::draw_start_point(*p, 5), b = lo::draw_start_point(*p, 5);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, lo::draw_start_point(*p, 6));
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const Eigen::VectorXd x = lo::draw_start_point(*p, seed);
+    EXPECT_GE(x[0], -3);
+    EXPECT_LE(x[0], 3);
+    // y: lower bound -2, upper infinite, start 1 -> [max(-2, 1 - 1), 1 + 1] = [0, 2]
+    EXPECT_GE(x[1], 0.0);
+    EXPECT_LE(x[1], 2.0);
+  }
+  EXPECT_NE(lo::derive_run_seed(0, 1), lo::derive_run_seed(1, 0));
+  EXPECT_NE(lo::derive_run_seed(0, 1), lo::derive_run_seed(0, 2));
+}
+
+TEST(MultiStart, RunZeroUsesProblemStart) {
+  const lo::ProblemFactory factory = [] { return lo::testing::make_hs071(); };
+  lo::SolverOptions o;
+  o.run.max_evaluations = 1;  // one evaluation: best_x is where each run started
+  lo::MultiStartOptions ms;
+  ms.runs = 3;
+  ms.base_seed = 11;
+  const lo::MultiStartResult r = lo::run_multistart(factory, "nlopt:cobyla", o, ms);
+  EXPECT_EQ(r.runs[0].best_x, (std::vector<double>{1, 5, 5, 1}));
+  const Eigen::VectorXd s1 = lo::draw_start_point(*factory(), lo::derive_run_seed(11, 1));
+  EXPECT_EQ(r.runs[1].best_x, std::vector<double>(s1.data(), s1.data() + 4));
+  EXPECT_EQ(r.runs[1].seed, lo::derive_run_seed(11, 1));
+}
+
+class JobsIndependence : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(JobsIndependence, SameResultsForOneAndTwoJobs) {
+  const lo::ProblemFactory factory = [] { return lo::testing::make_hs071(); };
+  lo::SolverOptions o;
+  o.run.max_evaluations = 400;
+  lo::MultiStartOptions ms;
+  ms.runs = 6;
+  ms.base_seed = 2024;
+  ms.jobs = 1;
+  const lo::MultiStartResult serial = lo::run_multistart(factory, GetParam(), o, ms);
+  ms.jobs = 2;
+  const lo::MultiStartResult parallel = lo::run_multistart(factory, GetParam(), o, ms);
+  expect_same_runs(serial, parallel);
+  ASSERT_NE(serial.best(), nullptr);
+  if (GetParam() != "nlopt:isres") {  // 400 evaluations are far too few for ISRES to meet the equality
+    EXPECT_TRUE(serial.best()->feasible);
+    EXPECT_NEAR(serial.best()->best_objective, lo::testing::kHs071Optimum, 1e-4);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, JobsIndependence,
+                         ::testing::Values("ipopt", "nlopt:slsqp", "nlopt:cobyla", "nlopt:isres"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& ch : name)
+                             if (ch == ':') ch = '_';
+                           return name;
+                         });
+
+TEST(MultiStart, IpoptThreadsModeIsSerialisedAndStillIdentical) {
+  const lo::ProblemFactory factory = [] { return lo::testing::make_hs071(); };
+  lo::MultiStartOptions ms;
+  ms.runs = 4;
+  ms.jobs = 1;
+  const lo::MultiStartResult serial = lo::run_multistart(factory, "ipopt", {}, ms);
+  ms.jobs = 3;
+  ms.ipopt_parallelism = lo::IpoptParallelism::Threads;
+  const lo::MultiStartResult threads = lo::run_multistart(factory, "ipopt", {}, ms);
+  expect_same_runs(serial, threads);
+}
+
+TEST(MultiStart, StopFlagReachesWorkerProcesses) {
+  std::atomic<bool> stop{false};
+  const lo::ProblemFactory factory = [] {
+    auto p = lo::testing::make_bracken(lo::Bounds::between(-3, 3));
+    p->add_cost_term(lo::testing::make_hook_cost([](long) { std::this_thread::sleep_for(std::chrono::milliseconds(50)); }));
+    return p;
+  };
+  lo::SolverOptions o;
+  o.run.stop = &stop;
+  lo::MultiStartOptions ms;
+  ms.runs = 4;
+  ms.jobs = 2;
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+    stop = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const lo::MultiStartResult r = lo::run_multistart(factory, "ipopt", o, ms);
+  stopper.join();
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
+  EXPECT_LT(elapsed.count(), 2.0);
+  ASSERT_EQ(r.runs.size(), 4u);
+  for (const auto& run : r.runs) EXPECT_EQ(run.status, lo::Status::Stopped) << run.message;
+  // The first two were running: they come back with the feasible start or better.
+  EXPECT_TRUE(r.runs[0].feasible);
+  EXPECT_GT(r.runs[0].objective_evaluations, 0);
+  EXPECT_EQ(r.runs[3].objective_evaluations, 0) << "never started";
+}
+
+TEST(MultiStart, CrashedWorkerBecomesFailedRecord) {
+  const lo::ProblemFactory factory = [] {
+    auto p = lo::testing::make_hs071();
+    p->add_cost_term(lo::testing::make_hook_cost([](long n) {
+      if (n == 3) std::abort();  // simulates a segfault inside the solver
+    }));
+    return p;
+  };
+  lo::MultiStartOptions ms;
+  ms.runs = 2;
+  ms.jobs = 2;
+  const lo::MultiStartResult r = lo::run_multistart(factory, "ipopt", {}, ms);
+  for (const auto& run : r.runs) {
+    EXPECT_EQ(run.status, lo::Status::Failed);
+    EXPECT_NE(run.message.find("signal"), std::string::npos) << run.message;
+    EXPECT_EQ(run.solver, "ipopt");
+  }
+  EXPECT_EQ(r.best(), nullptr);
+}
