@@ -1,0 +1,12 @@
+# Example programs.
+
+# seed_section4: the seed's section-4 comparison (model vs the Simbody virtual
+# prototype, Figs. 7-9). The prototype library is defined with the tests
+# (tests/virtual_prototype), so this example needs LANDERGAIT_BUILD_TESTS=ON.
+if(TARGET landergait_virtual_prototype)
+  add_executable(seed_section4 seed_section4/main.cpp)
+  target_link_libraries(seed_section4 PRIVATE landergait_virtual_prototype landergait_core CLI11::CLI11)
+  landergait_warnings(seed_section4)
+else()
+  message(STATUS "examples: seed_section4 skipped (needs the virtual prototype: LANDERGAIT_BUILD_TESTS=ON)")
+endif()
