@@ -26,6 +26,7 @@ legs:
       fixed_length: 1.0       # B1
       stroke: [0.25, 0.85]    # b1
       force_limit: 2000.0
+      power_limit: 400.0
       actuator:               # ball screw + DC motor (docs/energy.md)
         friction: {coulomb: 15.0, static_force: 22.0, stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 150.0, load_coefficient: 0.05}
         drive: {lead: 0.004, gear_ratio: 5.0, efficiency_forward: 0.9, efficiency_backward: 0.8, torque_constant: 0.05,
@@ -50,6 +51,7 @@ legs:
       fixed_length: 0.60      # B2
       stroke: [0.10, 0.55]    # b2
       force_limit: 1500.0
+      power_limit: 300.0
       actuator:
         friction: {coulomb: 10.0, static_force: 15.0, stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 100.0, load_coefficient: 0.05}
         drive: {lead: 0.003, gear_ratio: 5.0, efficiency_forward: 0.9, efficiency_backward: 0.8, torque_constant: 0.04,
@@ -77,6 +79,7 @@ legs:
       fixed_length: 0.60      # B3
       stroke: [0.10, 0.55]    # b3
       force_limit: 1500.0
+      power_limit: 300.0
       actuator:
         friction: {coulomb: 10.0, static_force: 15.0, stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 100.0, load_coefficient: 0.05}
         drive: {lead: 0.003, gear_ratio: 5.0, efficiency_forward: 0.9, efficiency_backward: 0.8, torque_constant: 0.04,

@@ -33,13 +33,14 @@ void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, cons
     const auto& stroke = m.struts[j].stroke_limits;
     out.margins[j] = s.extension - S(stroke[0]);
     out.margins[3 + j] = S(stroke[1]) - s.extension;
-    out.margins[6 + j] = S(m.struts[j].force_limit) - smooth::abs(out.actuators[j].force, sm.force, sm.enabled);
+    out.margins[kForceMargin + j] = S(m.struts[j].force_limit) - smooth::abs(out.actuators[j].force, sm.force, sm.enabled);
+    out.margins[kPowerMargin + j] = S(m.struts[j].power_limit) - smooth::abs(out.actuators[j].power, sm.power, sm.enabled);
     const auto& la = m.hooke[j].first_angle_limits;
     const auto& lb = m.hooke[j].second_angle_limits;
-    out.margins[9 + 4 * j] = s.angle_a - S(la[0]);
-    out.margins[10 + 4 * j] = S(la[1]) - s.angle_a;
-    out.margins[11 + 4 * j] = s.angle_b - S(lb[0]);
-    out.margins[12 + 4 * j] = S(lb[1]) - s.angle_b;
+    out.margins[kHookeMargin + 4 * j] = s.angle_a - S(la[0]);
+    out.margins[kHookeMargin + 1 + 4 * j] = S(la[1]) - s.angle_a;
+    out.margins[kHookeMargin + 2 + 4 * j] = s.angle_b - S(lb[0]);
+    out.margins[kHookeMargin + 3 + 4 * j] = S(lb[1]) - s.angle_b;
   }
 }
 
@@ -56,6 +57,7 @@ std::vector<std::string> margin_names() {
   for (int j = 1; j <= 3; ++j) n.push_back("stroke_lower_b" + std::to_string(j));
   for (int j = 1; j <= 3; ++j) n.push_back("stroke_upper_b" + std::to_string(j));
   for (int j = 1; j <= 3; ++j) n.push_back("force_f" + std::to_string(j));
+  for (int j = 1; j <= 3; ++j) n.push_back("power_f" + std::to_string(j));
   for (int a = 1; a <= 6; ++a) {
     n.push_back("hooke_lower_theta" + std::to_string(a));
     n.push_back("hooke_upper_theta" + std::to_string(a));
@@ -118,7 +120,7 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
   EnergyReport r;
   r.leg = leg_.index();
   r.metric = metric;
-  r.min_stroke_margin = r.min_force_margin = r.min_hooke_margin = std::numeric_limits<double>::infinity();
+  r.min_stroke_margin = r.min_force_margin = r.min_power_margin = r.min_hooke_margin = std::numeric_limits<double>::infinity();
   if (want_grad) r.gradient = Eigen::VectorXd::Zero(P);
   if (want_margins) r.margins.resize(static_cast<Eigen::Index>(kMarginsPerSample * n));
   if (want_grad) r.margin_jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(kMarginsPerSample * n), P);
@@ -167,11 +169,14 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
       ar.peak_power = std::max(ar.peak_power, std::abs(a.power));
       current_sq[j] += w * a.current * a.current;
       r.min_stroke_margin = std::min({r.min_stroke_margin, rep.margins[j], rep.margins[3 + j]});
-      r.min_force_margin = std::min(r.min_force_margin, rep.margins[6 + j]);
-      if (rep.margins[6 + j] < 0.0)
+      r.min_force_margin = std::min(r.min_force_margin, rep.margins[kForceMargin + j]);
+      r.min_power_margin = std::min(r.min_power_margin, rep.margins[kPowerMargin + j]);
+      if (rep.margins[kForceMargin + j] < 0.0)
         r.violations.push_back({leg_.index(), t, "force limit f" + std::to_string(j + 1), a.force, leg_.model().struts[j].force_limit});
+      if (rep.margins[kPowerMargin + j] < 0.0)
+        r.violations.push_back({leg_.index(), t, "power limit f" + std::to_string(j + 1), a.power, leg_.model().struts[j].power_limit});
     }
-    for (int k = 9; k < kMarginsPerSample; ++k) r.min_hooke_margin = std::min(r.min_hooke_margin, rep.margins[static_cast<std::size_t>(k)]);
+    for (int k = kHookeMargin; k < kMarginsPerSample; ++k) r.min_hooke_margin = std::min(r.min_hooke_margin, rep.margins[static_cast<std::size_t>(k)]);
     const double cond = actuator_condition_number(leg_.model(), ws.kinematics);
     check_leg_limits(leg_.model(), limits_, ws.kinematics, cond, leg_.index(), t, r.violations);
     r.max_condition_number = std::max(r.max_condition_number, cond);
@@ -219,10 +224,11 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
       };
       const Eigen::Matrix<double, 9, 1> ge = w * e.v;
       chain(ge, r.gradient.transpose());
-      // Weights move with the sample times: dw_i = (dt_{i+1} - dt_{i-1}) / 2.
+      // Weights move with the sample times: w_i = (t_{i+1} - t_{i-1}) / 2
+      // inside, (t_1 - t_0) / 2 and (t_{n-1} - t_{n-2}) / 2 at the ends.
       const auto ii = static_cast<Eigen::Index>(i);
-      if (i + 1 < n) r.gradient += 0.5 * e.a * param->d_time.row(ii + 1).transpose();
-      if (i > 0) r.gradient -= 0.5 * e.a * param->d_time.row(ii - 1).transpose();
+      r.gradient += 0.5 * e.a * param->d_time.row(i + 1 < n ? ii + 1 : ii).transpose();
+      r.gradient -= 0.5 * e.a * param->d_time.row(i > 0 ? ii - 1 : ii).transpose();
       for (int k = 0; k < kMarginsPerSample; ++k) {
         chain(cj.margins[static_cast<std::size_t>(k)].v, r.margin_jacobian.row(static_cast<Eigen::Index>(kMarginsPerSample * i) + k));
       }

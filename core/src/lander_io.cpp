@@ -153,6 +153,8 @@ void read_strut(YamlReader r, LegModel& leg, std::size_t j) {
   if (s.fixed_length + s.stroke_limits[0] <= 0.0) r.fail_at("stroke", "minimum strut length B + b_min must be positive");
   s.force_limit = r.number("force_limit");
   if (!(s.force_limit > 0.0)) r.fail_at("force_limit", "must be positive, got " + fmt(s.force_limit) + " N");
+  s.power_limit = r.number("power_limit");
+  if (!(s.power_limit > 0.0)) r.fail_at("power_limit", "must be positive, got " + fmt(s.power_limit) + " W");
   s.fixed_part = read_inertia(r.child("fixed_part"));
   s.sliding_part = read_inertia(r.child("sliding_part"));
   s.actuator = read_actuator(r.child("actuator"));

@@ -48,9 +48,11 @@ struct EnergySeries {
 };
 
 /// Per-sample margins (positive = inside the limit), in this order per sample:
-/// stroke lower b1..b3, stroke upper b1..b3, force f1..f3, Hooke angle
-/// (theta1 lower, theta1 upper, theta2 lower, ..., theta6 upper).
-inline constexpr int kMarginsPerSample = 21;
+/// stroke lower b1..b3 (m), stroke upper b1..b3 (m), force f1..f3 (N),
+/// power f1..f3 (W), Hooke angle (theta1 lower, theta1 upper, theta2 lower,
+/// ..., theta6 upper) (rad).
+inline constexpr int kMarginsPerSample = 24;
+enum MarginOffset : int { kStrokeLowerMargin = 0, kStrokeUpperMargin = 3, kForceMargin = 6, kPowerMargin = 9, kHookeMargin = 12 };
 std::vector<std::string> margin_names();
 
 struct EnergyReport {
@@ -62,6 +64,7 @@ struct EnergyReport {
   std::vector<PhaseEnergy> phases;
   double min_stroke_margin = 0.0;   ///< m
   double min_force_margin = 0.0;    ///< N
+  double min_power_margin = 0.0;    ///< W
   double min_hooke_margin = 0.0;    ///< rad
   double max_condition_number = 0.0;
   std::vector<LimitViolation> violations;  ///< strokes, Hooke angles, singularities, force limits

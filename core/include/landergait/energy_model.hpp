@@ -27,10 +27,13 @@ struct Smoothing {
 };
 
 namespace smooth {
+/// Exact sign with a dead band of 1e-8 eps (1e-12 m/s by default): a rate that is zero up to
+/// round-off (a path at rest) counts as zero, not as +-1.
 template <class S> S sign(const S& x, double eps, bool on) {
   using std::tanh;
   if (on) return tanh(x / eps);
-  return x > S(0) ? S(1) : (x < S(0) ? S(-1) : S(0));
+  const S band(1e-8 * eps);
+  return x > band ? S(1) : (x < -band ? S(-1) : S(0));
 }
 template <class S> S positive_part(const S& x, double eps, bool on) {
   using std::sqrt;

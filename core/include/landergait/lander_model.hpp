@@ -32,7 +32,8 @@ struct HookeJointModel {
 struct StrutModel {
   double fixed_length = 0.0;              ///< m, B_i: Hooke centre to the fixed part's end
   std::array<double, 2> stroke_limits{{0.0, 0.0}};  ///< m, bounds on the extension b_i
-  double force_limit = 0.0;               ///< N, |drive force| limit (0 = none)
+  double force_limit = 1e4;              ///< N, |actuator force| limit
+  double power_limit = 1e3;              ///< W, |actuator mechanical power| limit
   RigidBodyInertia fixed_part;            ///< link 1/3/5, frame origin at the Hooke centre
   RigidBodyInertia sliding_part;          ///< link 2/4/6, frame origin at the strut's end
   ActuatorModel actuator;                 ///< friction and drive of its prismatic joint

@@ -1,0 +1,408 @@
+#include "landergait/problems/swing_problem.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+#include "landergait/optim/constraint_set.hpp"
+#include "landergait/optim/cost_term.hpp"
+
+namespace landergait::problems {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+double min_jerk_slope(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
+
+/// The seed's via points scaled to `duration`, or K points sampled from it.
+std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
+  if (o.via_points == 3) return seed_swing_via_points<double>(o.duration);
+  const FootPath<double> seed(o.duration, Vec3(o.step_length, 0.0, 0.0), seed_swing_via_points<double>(o.duration));
+  std::vector<FootViaPoint<double>> v;
+  for (int k = 1; k <= o.via_points; ++k) {
+    FootViaPoint<double> p;
+    p.time = o.duration * k / (o.via_points + 1);
+    p.forward = o.step_length * minimum_jerk_progress(p.time / o.duration);
+    p.height = seed.evaluate(p.time).position.z();
+    v.push_back(p);
+  }
+  return v;
+}
+
+}  // namespace
+
+SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
+    : lander_(lander), options_(std::move(options)),
+      evaluator_(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0,
+                 [&] {
+                   EnergyOptions e = options_.energy;
+                   e.gradient = true;
+                   return e;
+                 }()),
+      frame_(step_frame(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0)) {
+  const SwingProblemOptions& o = options_;
+  auto bad = [](const std::string& key, const std::string& what) { throw InputError("swing problem: '" + key + "': " + what); };
+  if (o.leg < 0 || o.leg > 3) bad("leg", "must be 0..3 (legs 1..4), got " + std::to_string(o.leg));
+  if (o.via_points < 1 || o.via_points > 20) bad("via_points", "must be 1..20, got " + std::to_string(o.via_points));
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) bad("duration", "must be positive, got " + num(o.duration) + " s");
+  if (o.optimise_duration && !(o.duration_min > 0.0 && o.duration_min <= o.duration && o.duration <= o.duration_max))
+    bad("duration_bounds", "need 0 < min <= duration <= max, got [" + num(o.duration_min) + ", " + num(o.duration_max) + "] s");
+  if (!(o.step_length > 0.0) || !std::isfinite(o.step_length)) bad("step_length", "must be positive, got " + num(o.step_length) + " m");
+  if (o.samples < 3) bad("samples", "must be at least 3, got " + std::to_string(o.samples));
+  if (!(o.min_time_gap > 0.0 && o.min_time_gap * (o.via_points + 1) < 1.0))
+    bad("min_time_gap", "must lie in (0, 1/(K+1)) of the duration, got " + num(o.min_time_gap));
+  if (!(o.max_height > 0.0)) bad("max_height", "must be positive, got " + num(o.max_height) + " m");
+  if (!(o.clearance >= 0.0)) bad("clearance", "must not be negative, got " + num(o.clearance) + " m");
+  if (!(o.stroke_margin >= 0.0) || !(o.angle_margin >= 0.0)) bad("margins", "stroke and angle margins must not be negative");
+  if (o.limit_samples == 1 || o.limit_samples < 0) bad("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
+  for (std::size_t i = 0; i < o.ground.obstacles().size(); ++i) {
+    const Obstacle& ob = o.ground.obstacles()[i];
+    if (!(ob.x.front() > 0.0 && ob.x.back() < o.step_length))
+      bad("ground[" + std::to_string(i) + "]", "an obstacle must lie strictly between the start (0 m) and the end (" +
+                                                    num(o.step_length) + " m) of the step, got [" + num(ob.x.front()) + ", " +
+                                                    num(ob.x.back()) + "] m");
+  }
+  start_points_ = o.start.empty() ? default_start(o) : o.start;
+  if (static_cast<int>(start_points_.size()) != o.via_points)
+    bad("start", "has " + std::to_string(start_points_.size()) + " via points, expected " + std::to_string(o.via_points));
+  // The start must be a valid path (throws naming the via point).
+  try {
+    FootPath<double>(o.duration, Vec3(o.step_length, 0.0, 0.0), start_points_);
+  } catch (const std::invalid_argument& e) {
+    bad("start", e.what());
+  }
+}
+
+int SwingSetup::variable_count() const {
+  const int K = options_.via_points;
+  return (K + 1) + K + (options_.optimise_forward ? K : 0);
+}
+
+std::vector<optim::VariableSet> SwingSetup::variable_sets() const {
+  const SwingProblemOptions& o = options_;
+  const int K = o.via_points;
+  const double t_min = o.optimise_duration ? o.duration_min : o.duration;
+  const double t_max = o.optimise_duration ? o.duration_max : o.duration;
+  const double gap = o.min_time_gap * t_min;
+  std::vector<optim::VariableSet> sets;
+  {
+    std::vector<std::string> names;
+    std::vector<optim::Bounds> bounds;
+    Eigen::VectorXd start(K + 1);
+    double previous = 0.0;
+    for (int k = 0; k <= K; ++k) {
+      names.push_back("dt" + std::to_string(k));
+      bounds.push_back(optim::Bounds::between(gap, t_max - K * gap));
+      const double t = k < K ? start_points_[static_cast<std::size_t>(k)].time : o.duration;
+      start(k) = t - previous;
+      previous = t;
+    }
+    sets.emplace_back("via_time_gaps", names, bounds, start);
+  }
+  {
+    std::vector<std::string> names;
+    std::vector<optim::Bounds> bounds;
+    Eigen::VectorXd start(K);
+    for (int k = 0; k < K; ++k) {
+      names.push_back("z" + std::to_string(k + 1));
+      bounds.push_back(optim::Bounds::between(0.0, o.max_height));
+      start(k) = start_points_[static_cast<std::size_t>(k)].height;
+    }
+    sets.emplace_back("via_heights", names, bounds, start);
+  }
+  if (o.optimise_forward) {
+    std::vector<std::string> names;
+    std::vector<optim::Bounds> bounds;
+    Eigen::VectorXd start(K);
+    for (int k = 0; k < K; ++k) {
+      names.push_back("x" + std::to_string(k + 1));
+      bounds.push_back(optim::Bounds::between(0.0, o.step_length));
+      start(k) = start_points_[static_cast<std::size_t>(k)].forward;
+    }
+    sets.emplace_back("via_forward", names, bounds, start);
+  }
+  return sets;
+}
+
+Eigen::VectorXd SwingSetup::start() const {
+  Eigen::VectorXd x(variable_count());
+  int i = 0;
+  for (const auto& s : variable_sets())
+    for (int k = 0; k < s.size(); ++k) x(i++) = s.start()(k);
+  return x;
+}
+
+SwingCandidate SwingSetup::decode(const Eigen::VectorXd& x) const {
+  const SwingProblemOptions& o = options_;
+  const int K = o.via_points;
+  if (x.size() != variable_count()) throw InputError("swing problem: expected " + std::to_string(variable_count()) + " variables, got " + std::to_string(x.size()));
+  double T = 0.0;
+  for (int k = 0; k <= K; ++k) T += x(k);
+  std::vector<FootViaPoint<double>> via(static_cast<std::size_t>(K));
+  SwingCandidate c{FootPath<double>(1.0, Vec3(o.step_length, 0, 0), {}), T, {}, {}, {}};
+  double t = 0.0;
+  for (int k = 0; k < K; ++k) {
+    t += x(k);
+    FootViaPoint<double>& p = via[static_cast<std::size_t>(k)];
+    p.time = t;
+    p.height = x(K + 1 + k);
+    p.forward = o.optimise_forward ? x(2 * K + 1 + k) : o.step_length * minimum_jerk_progress(t / T);
+    c.times.push_back(p.time);
+    c.forward.push_back(p.forward);
+    c.heights.push_back(p.height);
+  }
+  c.path = FootPath<double>(T, Vec3(o.step_length, 0.0, 0.0), via);
+  return c;
+}
+
+ParametrizedTrajectory SwingSetup::trajectory(const Eigen::VectorXd& x, Eigen::MatrixXd* step_position,
+                                              Eigen::MatrixXd* d_step_position) const {
+  const SwingProblemOptions& o = options_;
+  const int K = o.via_points, N = o.samples, V = variable_count();
+  const SwingCandidate c = decode(x);
+  const double T = c.duration;
+  // Path parameters q = [t1..tK, x1..xK, z1..zK, T] as functions of the variables: C = dq/dv.
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(3 * K + 1, V);
+  for (int k = 0; k < K; ++k) {
+    for (int j = 0; j < k + 1; ++j) C(k, j) = 1.0;  // t_k = dt0 + ... + dt(k-1) (1-based k)
+    C(2 * K + k, K + 1 + k) = 1.0;                  // z_k
+    if (o.optimise_forward) {
+      C(K + k, 2 * K + 1 + k) = 1.0;
+    } else {
+      // x_k = L s(t_k / T): d x_k = L s'(u) (d t_k / T - t_k d T / T^2).
+      const double tk = c.times[static_cast<std::size_t>(k)], u = tk / T, ds = o.step_length * min_jerk_slope(u);
+      for (int j = 0; j <= K; ++j) C(K + k, j) = ds * (C(k, j) / T - tk / (T * T));
+    }
+  }
+  for (int j = 0; j <= K; ++j) C(3 * K, j) = 1.0;  // T = sum of gaps
+
+  const FootSampleJacobian<double> J = c.path.sample_jacobian(N);
+  Eigen::MatrixXd Jp(3 * N, 3 * K + 1), Jv(3 * N, 3 * K + 1), Ja(3 * N, 3 * K + 1);
+  Jp.leftCols(3 * K) = J.position;
+  Jv.leftCols(3 * K) = J.velocity;
+  Ja.leftCols(3 * K) = J.acceleration;
+  for (int a = 0; a < 3; ++a) {
+    // The duration is the last knot time; moving it moves the samples too.
+    const auto all = c.path.axis(a).sample_jacobian_wrt_knots(N);
+    const int tn = c.path.axis(a).segment_count();
+    for (int i = 0; i < N; ++i) {
+      Jp(3 * i + a, 3 * K) = all.dy(i, tn);
+      Jv(3 * i + a, 3 * K) = all.dydot(i, tn);
+      Ja(3 * i + a, 3 * K) = all.dyddot(i, tn);
+    }
+  }
+  const Eigen::MatrixXd Pp = Jp * C, Pv = Jv * C, Pa = Ja * C;
+
+  ParametrizedTrajectory tr;
+  tr.samples = sample_in_leg(c.path, frame_, N);
+  for (const auto& s : variable_sets())
+    for (const auto& n : s.component_names()) tr.parameter_names.push_back(s.name() + "." + n);
+  tr.d_position.resize(3 * N, V);
+  tr.d_velocity.resize(3 * N, V);
+  tr.d_acceleration.resize(3 * N, V);
+  tr.d_time.resize(N, V);
+  for (int i = 0; i < N; ++i) {
+    tr.d_position.middleRows<3>(3 * i) = frame_.rotation * Pp.middleRows<3>(3 * i);
+    tr.d_velocity.middleRows<3>(3 * i) = frame_.rotation * Pv.middleRows<3>(3 * i);
+    tr.d_acceleration.middleRows<3>(3 * i) = frame_.rotation * Pa.middleRows<3>(3 * i);
+    tr.d_time.row(i) = (static_cast<double>(i) / (N - 1)) * C.row(3 * K);
+  }
+  if (step_position) {
+    const FootSamples<double> s = c.path.sample(N);
+    *step_position = s.position;
+  }
+  if (d_step_position) *d_step_position = Pp;
+  return tr;
+}
+
+namespace {
+
+/// One evaluation per point, shared by the cost and the constraints of one
+/// problem instance (not shared between instances: each thread or worker
+/// builds its own problem). Values are computed first; the gradient (about
+/// twenty times dearer) only when a solver asks for a derivative at that
+/// point, so line-search trials cost a plain evaluation.
+struct SwingCache {
+  SwingCache(std::shared_ptr<const SwingSetup> s)
+      : setup(std::move(s)),
+        values_only(setup->lander(), setup->options().leg, [&] {
+          EnergyOptions o = setup->evaluator().options();
+          o.gradient = false;
+          o.margins = true;
+          return o;
+        }()) {}
+  std::shared_ptr<const SwingSetup> setup;
+  LegEnergyEvaluator values_only;
+  Eigen::VectorXd x;
+  bool has_gradient = false;
+  EnergyReport report;
+  Eigen::MatrixXd step_position;    ///< 3 x N, step frame
+  Eigen::MatrixXd d_step_position;  ///< 3N x V
+  void at(const Eigen::VectorXd& point) {
+    if (x.size() == point.size() && x == point) return;
+    const SwingCandidate c = setup->decode(point);
+    step_position = c.path.sample(setup->options().samples).position;
+    report = values_only.evaluate(sample_in_leg(c.path, step_frame(setup->lander(), setup->options().leg), setup->options().samples));
+    x = point;
+    has_gradient = false;
+  }
+  void with_gradient(const Eigen::VectorXd& point) {
+    at(point);
+    if (has_gradient) return;
+    report = setup->evaluator().evaluate(setup->trajectory(point, nullptr, &d_step_position));
+    has_gradient = true;
+  }
+};
+
+/// Split a flat-variable gradient row into one variable set's block.
+void copy_block(const optim::VariableValues& x, const std::string& set, const Eigen::Ref<const Eigen::RowVectorXd>& row,
+                Eigen::Ref<Eigen::VectorXd> out) {
+  const optim::VariableSlice s = x.layout().slice(set);
+  out = row.segment(s.offset, s.size).transpose();
+}
+
+class EnergyCost : public optim::CostTerm {
+ public:
+  explicit EnergyCost(std::shared_ptr<SwingCache> c) : CostTerm("energy"), cache_(std::move(c)) {}
+  double value(const optim::VariableValues& x) const override {
+    cache_->at(x.flat());
+    return cache_->report.total;
+  }
+  bool fill_gradient_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    cache_->with_gradient(x.flat());
+    copy_block(x, set, cache_->report.gradient.transpose(), g);
+    return true;
+  }
+
+ private:
+  std::shared_ptr<SwingCache> cache_;
+};
+
+/// Sum of the gaps: the duration, pinned or within its bounds.
+class DurationConstraint : public optim::ConstraintSet {
+ public:
+  DurationConstraint(int gaps, optim::Bounds b) : ConstraintSet("duration", {b}, {"T"}), gaps_(gaps) {}
+  void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override { g(0) = x.at("via_time_gaps").sum(); }
+  bool fill_jacobian_block(const std::string& set, const optim::VariableValues&, Eigen::Ref<Eigen::MatrixXd> b) const override {
+    if (set == "via_time_gaps") b.setOnes();
+    return true;
+  }
+  bool depends_on(const std::string& set) const override { return set == "via_time_gaps"; }
+
+ private:
+  int gaps_;
+};
+
+/// Foot above the ground profile at every interior sample.
+class GroundClearance : public optim::ConstraintSet {
+ public:
+  GroundClearance(std::shared_ptr<SwingCache> c, int samples, const SwingProblemOptions& o)
+      : ConstraintSet("ground_clearance", std::vector<optim::Bounds>(static_cast<std::size_t>(samples - 2), optim::Bounds::at_least(0.0)),
+                      names(samples)),
+        cache_(std::move(c)), ground_(o.ground), clearance_(o.clearance) {}
+  static std::vector<std::string> names(int n) {
+    std::vector<std::string> v;
+    for (int i = 1; i < n - 1; ++i) v.push_back("sample" + std::to_string(i));
+    return v;
+  }
+  void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    cache_->at(x.flat());
+    const Eigen::MatrixXd& p = cache_->step_position;
+    for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
+      const double h = ground_.height(p(0, i));
+      g(i - 1) = p(2, i) - h - (h > 0.0 ? clearance_ : 0.0);
+    }
+  }
+  bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
+    cache_->with_gradient(x.flat());
+    const Eigen::MatrixXd& p = cache_->step_position;
+    const optim::VariableSlice s = x.layout().slice(set);
+    const Eigen::MatrixXd& D = cache_->d_step_position;
+    for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
+      const double slope = ground_.slope(p(0, i));
+      b.row(i - 1) = D.block(3 * i + 2, s.offset, 1, s.size) - slope * D.block(3 * i, s.offset, 1, s.size);
+    }
+    return true;
+  }
+
+ private:
+  std::shared_ptr<SwingCache> cache_;
+  GroundProfile ground_;
+  double clearance_;
+};
+
+/// Stroke, force, power and Hooke angle margins at every sample.
+class LegLimits : public optim::ConstraintSet {
+ public:
+  struct Row {
+    int sample, margin;
+  };
+  LegLimits(std::shared_ptr<SwingCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n)
+      : ConstraintSet("leg_limits", std::move(b), std::move(n)), cache_(std::move(c)), rows_(std::move(rows)) {}
+  void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
+    cache_->at(x.flat());
+    for (std::size_t r = 0; r < rows_.size(); ++r)
+      g(static_cast<Eigen::Index>(r)) = cache_->report.margins(kMarginsPerSample * rows_[r].sample + rows_[r].margin);
+  }
+  bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
+    cache_->with_gradient(x.flat());
+    const optim::VariableSlice s = x.layout().slice(set);
+    for (std::size_t r = 0; r < rows_.size(); ++r)
+      b.row(static_cast<Eigen::Index>(r)) =
+          cache_->report.margin_jacobian.block(kMarginsPerSample * rows_[r].sample + rows_[r].margin, s.offset, 1, s.size);
+    return true;
+  }
+
+ private:
+  std::shared_ptr<SwingCache> cache_;
+  std::vector<Row> rows_;
+};
+
+}  // namespace
+
+std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSetup> setup) {
+  const SwingProblemOptions& o = setup->options();
+  auto problem = std::make_unique<optim::Problem>("swing_via_points");
+  for (auto& s : setup->variable_sets()) problem->add_variable_set(std::move(s));
+  auto cache = std::make_shared<SwingCache>(setup);
+  problem->add_cost_term(std::make_unique<EnergyCost>(cache));
+  const optim::Bounds duration = o.optimise_duration ? optim::Bounds::between(o.duration_min, o.duration_max)
+                                                     : optim::Bounds::equal_to(o.duration);
+  problem->add_constraint_set(std::make_unique<DurationConstraint>(o.via_points + 1, duration));
+  problem->add_constraint_set(std::make_unique<GroundClearance>(cache, o.samples, o));
+  std::vector<LegLimits::Row> rows;
+  std::vector<optim::Bounds> bounds;
+  std::vector<std::string> names;
+  const std::vector<std::string> margin = margin_names();
+  const int every = o.limit_samples <= 0 || o.limit_samples >= o.samples ? o.samples : o.limit_samples;
+  for (int k = 0; k < every; ++k) {
+    const int i = every == o.samples ? k : static_cast<int>(std::lround(static_cast<double>(k) * (o.samples - 1) / (every - 1)));
+    for (int m = 0; m < kMarginsPerSample; ++m) {
+      double lower;
+      if (m < kForceMargin) lower = o.stroke_margin;
+      else if (m < kPowerMargin) { if (!o.force_limits) continue; lower = 0.0; }
+      else if (m < kHookeMargin) { if (!o.power_limits) continue; lower = 0.0; }
+      else lower = o.angle_margin;
+      rows.push_back({i, m});
+      bounds.push_back(optim::Bounds::at_least(lower));
+      names.push_back(margin[static_cast<std::size_t>(m)] + "@" + std::to_string(i));
+    }
+  }
+  problem->add_constraint_set(std::make_unique<LegLimits>(cache, std::move(rows), std::move(bounds), std::move(names)));
+  return problem;
+}
+
+EnergyReport evaluate_swing(const SwingSetup& setup, const Eigen::VectorXd& x, bool time_series) {
+  EnergyOptions o = setup.evaluator().options();
+  o.gradient = false;
+  o.time_series = time_series;
+  const LegEnergyEvaluator ev(setup.lander(), setup.options().leg, o);
+  return ev.evaluate(sample_in_leg(setup.decode(x).path, step_frame(setup.lander(), setup.options().leg), setup.options().samples));
+}
+
+}  // namespace landergait::problems

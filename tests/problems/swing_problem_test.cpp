@@ -1,0 +1,181 @@
+// The swing via-point problem: exact derivatives of the cost and of every
+// constraint against finite differences, and the optimum it reaches on the
+// seed's step from Ipopt and SLSQP.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/optim/multistart.hpp"
+#include "landergait/optim/solver.hpp"
+#include "landergait/problems/swing_problem.hpp"
+
+using namespace landergait;
+using namespace landergait::problems;
+
+namespace {
+
+SwingProblemOptions seed_step_over_obstacle(int samples) {
+  SwingProblemOptions o;
+  o.samples = samples;
+  o.ground = GroundProfile({Obstacle::profile({0.01, 0.05, 0.09}, {0.0, 0.03, 0.0})});
+  o.clearance = 0.005;
+  o.energy.metric = EnergyMetric::PositiveWork;
+  return o;
+}
+
+const LanderModel& lander() {
+  static const LanderModel m = default_lander();
+  return m;
+}
+
+/// Central differences of the problem's objective and constraints.
+void check_derivatives(const optim::Problem& p, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd g = p.gradient(x);
+  const Eigen::MatrixXd J = p.jacobian(x);
+  for (Eigen::Index k = 0; k < x.size(); ++k) {
+    // Steps in each variable's unit (s for gaps, m for heights) small enough
+    // for the truncation error of the smoothed integrand.
+    const double h = std::abs(x(k)) > 1.0 ? 1e-6 * std::abs(x(k)) : 1e-7;
+    Eigen::VectorXd a = x, b = x;
+    a(k) += h;
+    b(k) -= h;
+    const double fd = (p.objective(a) - p.objective(b)) / (2 * h);
+    EXPECT_NEAR(g(k), fd, 1e-6 * std::abs(fd) + 1e-8 * g.norm()) << p.variable_name(static_cast<int>(k));
+    const Eigen::VectorXd c0 = p.constraints(x);
+    // Magnitude of each constraint set's values: the round-off of a value
+    // scales with its set's magnitude, not with the (possibly tiny) value.
+    std::map<std::string, double> magnitude;
+    auto set_of = [&](Eigen::Index r) {
+      const std::string n = p.constraint_name(static_cast<int>(r));
+      return n.substr(0, n.find('.'));
+    };
+    for (Eigen::Index r = 0; r < c0.size(); ++r) magnitude[set_of(r)] = std::max(magnitude[set_of(r)], std::abs(c0(r)));
+    const Eigen::VectorXd cfd = (p.constraints(a) - p.constraints(b)) / (2 * h);
+    for (Eigen::Index r = 0; r < J.rows(); ++r) {
+      const double scale = J.row(r).cwiseAbs().maxCoeff();
+      // Round-off of the difference quotient: a few ulps of the set's magnitude over h.
+      const double roundoff = 8 * std::numeric_limits<double>::epsilon() * magnitude[set_of(r)] / h;
+      ASSERT_NEAR(J(r, k), cfd(r), 1e-6 * std::abs(cfd(r)) + 1e-8 * scale + roundoff + 1e-12)
+          << p.constraint_name(static_cast<int>(r)) << " / " << p.variable_name(static_cast<int>(k));
+    }
+  }
+}
+
+}  // namespace
+
+TEST(SwingProblem, StartIsTheSeedsOwnViaPoints) {
+  const SwingSetup setup(lander(), seed_step_over_obstacle(400));
+  const SwingCandidate c = setup.decode(setup.start());
+  ASSERT_EQ(c.times.size(), 3u);
+  EXPECT_NEAR(c.duration, 100.0, 1e-12);
+  EXPECT_NEAR(c.times[0], 20.0, 1e-12);
+  EXPECT_NEAR(c.times[1], 40.0, 1e-12);
+  EXPECT_NEAR(c.times[2], 80.0, 1e-12);
+  EXPECT_NEAR(c.heights[1], 0.050, 1e-15);
+}
+
+TEST(SwingProblem, ExactDerivativesOfCostAndConstraints) {
+  for (int variant = 0; variant < 3; ++variant) {
+    SwingProblemOptions o = seed_step_over_obstacle(120);
+    o.limit_samples = 20;
+    // Smoothing wide enough that round-off in the rates at rest (1e-16 m/s,
+    // amplified by the friction slope F_c / eps) stays below the differences.
+    o.energy.smoothing.power = 1e-2;
+    o.energy.smoothing.velocity = 1e-2;
+    if (variant == 1) {
+      o.energy.metric = EnergyMetric::Electrical;
+      o.optimise_forward = true;
+    }
+    if (variant == 2) {
+      o.optimise_duration = true;
+      o.duration = 3.0;
+      o.duration_min = 2.0;
+      o.duration_max = 4.0;
+      o.energy.metric = EnergyMetric::AbsoluteWork;
+    }
+    auto setup = std::make_shared<const SwingSetup>(lander(), o);
+    const auto p = make_swing_problem(setup);
+    Eigen::VectorXd x = p->start();
+    x(1) *= 1.1;  // off the seed's symmetric timing
+    x(0) *= 0.93;
+    check_derivatives(*p, x);
+  }
+}
+
+TEST(SwingProblem, IpoptAndSlsqpAgreeAndBeatTheSeedsViaPoints) {
+  // Nonconvex: several local minima. Each solver starts from the seed's own
+  // via points and from seeded random points; their best results agree.
+  auto setup = std::make_shared<const SwingSetup>(lander(), seed_step_over_obstacle(200));
+  const optim::ProblemFactory factory = [setup] { return make_swing_problem(setup); };
+  const auto p = factory();
+  const double seed_energy = p->objective(p->start());
+  optim::SolverOptions so;
+  so.run.max_wall_time = 60.0;
+  optim::MultiStartOptions ms;
+  ms.runs = 3;
+  ms.jobs = 2;
+  ms.base_seed = 1;
+  double best[2];
+  Eigen::VectorXd xbest[2];
+  const char* solvers[2] = {"ipopt", "nlopt:slsqp"};
+  for (int s = 0; s < 2; ++s) {
+    const optim::MultiStartResult r = optim::run_multistart(factory, solvers[s], so, ms);
+    ASSERT_NE(r.best(), nullptr);
+    EXPECT_TRUE(r.best()->feasible);
+    best[s] = r.best()->best_objective;
+    xbest[s] = Eigen::Map<const Eigen::VectorXd>(r.best()->best_x.data(), static_cast<Eigen::Index>(r.best()->best_x.size()));
+    std::cout << solvers[s] << ": best " << best[s] << " J (seed's via points " << seed_energy << " J), x = "
+              << xbest[s].transpose() << "\n";
+  }
+  EXPECT_LT(best[0], 0.75 * seed_energy);
+  EXPECT_NEAR(best[0], best[1], 1e-4 * best[0]);
+  // The same point: gaps to 0.1 s of 100 s, heights to 0.1 mm (the optimum is
+  // flat along its active constraints; the objectives agree far closer).
+  EXPECT_LT((xbest[0].head(4) - xbest[1].head(4)).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT((xbest[0].tail(3) - xbest[1].tail(3)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(SwingProblemErrors, BadOptionsNameTheKey) {
+  auto expect = [](SwingProblemOptions o, const std::string& part) {
+    try {
+      SwingSetup(lander(), o);
+      ADD_FAILURE() << "expected an error containing " << part;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  SwingProblemOptions o;
+  o.leg = 5;
+  expect(o, "'leg'");
+  o = {};
+  o.via_points = 0;
+  expect(o, "'via_points'");
+  o = {};
+  o.samples = 2;
+  expect(o, "'samples'");
+  o = {};
+  o.min_time_gap = 0.3;
+  expect(o, "'min_time_gap'");
+  o = {};
+  o.optimise_duration = true;
+  o.duration_min = 120;
+  expect(o, "'duration_bounds'");
+  o = {};
+  o.start = {{50.0, 0.05, 0.03, 0.0}, {40.0, 0.06, 0.03, 0.0}, {80.0, 0.09, 0.02, 0.0}};
+  expect(o, "'start'");
+  EXPECT_THROW(Obstacle::box(0.05, 0.02, 0.01), InputError);
+  EXPECT_THROW(Obstacle::profile({0.0, 0.0}, {0.0, 0.01}), InputError);
+}
+
+TEST(GroundProfile, HeightAndSlope) {
+  const GroundProfile g({Obstacle::box(0.02, 0.04, 0.01), Obstacle::profile({0.05, 0.07, 0.09}, {0.0, 0.03, 0.0})});
+  EXPECT_EQ(g.height(0.0), 0.0);
+  EXPECT_EQ(g.height(0.03), 0.01);
+  EXPECT_EQ(g.height(0.02), 0.01);  // a box's side counts as the box
+  EXPECT_NEAR(g.height(0.06), 0.015, 1e-15);
+  EXPECT_NEAR(g.slope(0.06), 1.5, 1e-12);
+  EXPECT_NEAR(g.slope(0.08), -1.5, 1e-12);
+  EXPECT_EQ(g.height(0.1), 0.0);
+}
