@@ -16,7 +16,7 @@ option(LANDERGAIT_BUILD_EXAMPLES "Build the examples" ON)
 option(LANDERGAIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 include(GNUInstallDirs)
-include(cmake/LanderGaitWarnings.cmake)
+include(cmake/LanderGaitTargets.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

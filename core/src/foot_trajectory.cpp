@@ -51,12 +51,16 @@ void validate_trajectory(const FootTrajectory& tr, const std::string& source) {
   if (tr.size() < 2) throw InputError(source + ": a trajectory needs at least 2 samples, got " + std::to_string(tr.size()));
   for (std::size_t i = 0; i < tr.size(); ++i) {
     const FootSample<double>& f = tr[i];
-    std::ostringstream where;
-    where << source << ": sample " << i << " (t = " << f.time << " s): ";
-    if (!std::isfinite(f.time)) throw InputError(where.str() + "time is not finite");
+    // The message is built only on an error: the common path allocates nothing.
+    auto fail = [&](const char* what) {
+      std::ostringstream where;
+      where << source << ": sample " << i << " (t = " << f.time << " s): " << what;
+      throw InputError(where.str());
+    };
+    if (!std::isfinite(f.time)) fail("time is not finite");
     if (!f.position.allFinite() || !f.velocity.allFinite() || !f.acceleration.allFinite())
-      throw InputError(where.str() + "position, velocity or acceleration is not finite");
-    if (i > 0 && !(f.time > tr[i - 1].time)) throw InputError(where.str() + "times must increase strictly");
+      fail("position, velocity or acceleration is not finite");
+    if (i > 0 && !(f.time > tr[i - 1].time)) fail("times must increase strictly");
   }
 }
 

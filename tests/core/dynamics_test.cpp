@@ -7,10 +7,12 @@
 #include <random>
 
 #include "landergait/leg_limits.hpp"
+#include "asymmetric_leg.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
 using landergait::test::AnalyticStep;
+using landergait::test::asymmetric_leg;
 using landergait::test::reference_lander;
 
 namespace {
@@ -26,24 +28,6 @@ double potential_at_extensions(const Leg& leg, const Vec3& b) {
   LegSample<double> s;
   leg.evaluate(at_rest(p), s);
   return leg_mechanical_energy(leg.model(), s.dynamics, leg.gravity()).potential;
-}
-
-/// A deliberately asymmetric leg: off-axis centres of mass, full inertia
-/// tensors, moved auxiliary attachments.
-LegModel asymmetric_leg(const LegModel& base) {
-  LegModel leg = base;
-  Mat3 I;
-  I << 0.50, 0.02, -0.01, 0.02, 0.45, 0.015, -0.01, 0.015, 0.06;
-  leg.struts[0].fixed_part.com = Vec3(0.45, 0.02, -0.015);
-  leg.struts[0].fixed_part.inertia = I;
-  leg.struts[0].sliding_part.com = Vec3(-0.2, -0.01, 0.02);
-  leg.struts[1].fixed_part.com = Vec3(0.3, 0.01, 0.0);
-  leg.struts[2].sliding_part.inertia = 0.1 * I;
-  leg.hooke[0].cross.com = Vec3(0.0, 0.004, -0.003);
-  leg.hooke[0].cross.inertia = 1e-3 * I;
-  leg.hooke[1].position += Vec3(0.02, -0.05, 0.03);
-  leg.ball_in_o3[1] = Vec3(0.02, 0.07, -0.02);
-  return leg;
 }
 
 /// Reflection of a leg through the X0-Y0 plane (z -> -z in O0). Joint

@@ -112,7 +112,9 @@ TEST(SwingProblem, IpoptAndSlsqpAgreeAndBeatTheSeedsViaPoints) {
   const auto p = factory();
   const double seed_energy = p->objective(p->start());
   optim::SolverOptions so;
-  so.run.max_wall_time = 60.0;
+  // A budget in evaluations, not seconds: the result must not depend on the
+  // machine's speed (or a sanitizer build's).
+  so.run.max_evaluations = 4000;
   optim::MultiStartOptions ms;
   ms.runs = 3;
   ms.jobs = 2;

@@ -18,6 +18,7 @@ if(VP_SOURCES)
   if(VP_TESTS)
     add_executable(test_virtual_prototype ${VP_TESTS})
     target_link_libraries(test_virtual_prototype PRIVATE landergait_virtual_prototype GTest::gtest_main)
+    target_include_directories(test_virtual_prototype PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
     target_compile_options(test_virtual_prototype PRIVATE -UNDEBUG)  # includes Simbody.h, see above
     target_compile_definitions(test_virtual_prototype PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     landergait_warnings(test_virtual_prototype)

@@ -4,6 +4,8 @@
 // ball-joint reactions) on systems whose answers are known in closed form.
 #include <gtest/gtest.h>
 
+#include "asymmetric_leg.hpp"
+
 #include <Simbody.h>
 
 #include <algorithm>
@@ -324,27 +326,7 @@ TEST(PrototypeVsModelAllForces, FastSeedStepLeg0) {
   expect_all_joint_forces_agree(r, 1e-6, "reference leg 0, T = 2 s");
 }
 
-/// The reference lander is symmetric (centres of mass on the strut axes,
-/// diagonal inertias): a leg with off-axis centres of mass and full inertia
-/// tensors exercises terms the symmetric one hides.
-LegModel asymmetric_leg(const LegModel& base) {
-  LegModel leg = base;
-  Mat3 I;
-  I << 0.50, 0.02, -0.01, 0.02, 0.45, 0.015, -0.01, 0.015, 0.06;
-  leg.struts[0].fixed_part.com = Vec3(0.45, 0.02, -0.015);
-  leg.struts[0].fixed_part.inertia = I;
-  leg.struts[0].sliding_part.com = Vec3(-0.2, -0.01, 0.02);
-  leg.struts[0].sliding_part.inertia = 0.3 * I;
-  leg.struts[1].fixed_part.com = Vec3(0.3, 0.01, -0.005);
-  leg.struts[1].sliding_part.com = Vec3(-0.15, 0.004, 0.01);
-  leg.struts[2].fixed_part.inertia = 0.15 * I;
-  leg.struts[2].sliding_part.inertia = 0.1 * I;
-  leg.hooke[0].cross.com = Vec3(0.003, 0.004, -0.003);
-  leg.hooke[0].cross.inertia = 1e-3 * I;
-  leg.hooke[1].cross.com = Vec3(-0.002, 0.001, 0.003);
-  leg.hooke[2].cross.inertia = 5e-4 * I;
-  return leg;
-}
+using landergait::test::asymmetric_leg;
 
 TEST(PrototypeVsModelAllForces, AsymmetricLegFastStep) {
   const LanderModel& lander = reference_lander();
