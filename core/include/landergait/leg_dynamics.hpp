@@ -6,6 +6,8 @@
 // revolute axis), three 2x2 solves, and every other joint wrench
 // follows from one body's balance. Works for a moving base (stance phase):
 // the base motion enters as the absolute motion of frame O0.
+#include <ceres/jet.h>
+
 #include <array>
 
 #include "landergait/leg_kinematics.hpp"
@@ -29,6 +31,19 @@ template <class S> struct BaseMotion {
   Vec3T<S> acceleration = Vec3T<S>::Zero();          ///< m/s^2, of the origin U1
   Vec3T<S> gravity = Vec3T<S>::Zero();               ///< m/s^2
 };
+
+/// Zero including every derivative (a Jet whose value is zero may still
+/// carry derivatives, e.g. of a base motion that depends on parameters).
+inline bool exactly_zero(double x) { return x == 0.0; }
+template <class T, int N> bool exactly_zero(const ceres::Jet<T, N>& x) { return x.a == T(0) && x.v.isZero(T(0)); }
+template <class S> bool exactly_zero(const Vec3T<S>& v) {
+  return exactly_zero(v.x()) && exactly_zero(v.y()) && exactly_zero(v.z());
+}
+/// True when the base frame is inertial (swing phase): the transport terms vanish.
+template <class S> bool base_at_rest(const BaseMotion<S>& b) {
+  return exactly_zero(b.angular_velocity) && exactly_zero(b.angular_acceleration) && exactly_zero(b.velocity) &&
+         exactly_zero(b.acceleration);
+}
 
 /// A force and a moment about a stated point.
 template <class S> struct Wrench {
@@ -67,8 +82,13 @@ namespace detail {
 
 /// Absolute motion of a point given its motion relative to O0.
 template <class S>
-void absolute_point(const BaseMotion<S>& base, const Vec3T<S>& r, const Vec3T<S>& v_rel,
+void absolute_point(const BaseMotion<S>& base, bool at_rest, const Vec3T<S>& r, const Vec3T<S>& v_rel,
                     const Vec3T<S>& a_rel, Vec3T<S>& v_abs, Vec3T<S>& a_abs) {
+  if (at_rest) {
+    v_abs = v_rel;
+    a_abs = a_rel;
+    return;
+  }
   const Vec3T<S>& w0 = base.angular_velocity;
   v_abs = base.velocity + w0.cross(r) + v_rel;
   a_abs = base.acceleration + base.angular_acceleration.cross(r) + w0.cross(w0.cross(r)) +
@@ -78,7 +98,7 @@ void absolute_point(const BaseMotion<S>& base, const Vec3T<S>& r, const Vec3T<S>
 /// Motion of a body whose frame origin o moves with (vo, ao) relative to O0
 /// and which rotates with (w, al) relative to O0.
 template <class S>
-void body_motion(const BaseMotion<S>& base, const RigidBodyInertia& m, const Mat3T<S>& R,
+void body_motion(const BaseMotion<S>& base, bool at_rest, const RigidBodyInertia& m, const Mat3T<S>& R,
                  const Vec3T<S>& o, const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w,
                  const Vec3T<S>& al, BodyMotion<S>& out) {
   const Vec3T<S> c = R * m.com.template cast<S>();
@@ -87,9 +107,14 @@ void body_motion(const BaseMotion<S>& base, const RigidBodyInertia& m, const Mat
   out.com = o + c;
   const Vec3T<S> v_rel = vo + wc;
   const Vec3T<S> a_rel = ao + al.cross(c) + w.cross(wc);
-  absolute_point(base, out.com, v_rel, a_rel, out.com_velocity, out.com_acceleration);
-  out.angular_velocity = base.angular_velocity + w;
-  out.angular_acceleration = base.angular_acceleration + al + base.angular_velocity.cross(w);
+  absolute_point(base, at_rest, out.com, v_rel, a_rel, out.com_velocity, out.com_acceleration);
+  if (at_rest) {
+    out.angular_velocity = w;
+    out.angular_acceleration = al;
+  } else {
+    out.angular_velocity = base.angular_velocity + w;
+    out.angular_acceleration = base.angular_acceleration + al + base.angular_velocity.cross(w);
+  }
 }
 
 /// Inertial minus gravity wrench about O0: what the joints must supply.
@@ -118,15 +143,16 @@ template <class S>
 void leg_body_motions(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
                       std::array<BodyMotion<S>, kBodyCount>& out) {
   const Vec3T<S> zero = Vec3T<S>::Zero();
+  const bool at_rest = base_at_rest(base);
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = k.struts[j];
     const HookeJointModel& h = leg.hooke[j];
     const StrutModel& st = leg.struts[j];
     const Vec3T<S> U = h.position.template cast<S>();
-    detail::body_motion(base, h.cross, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
+    detail::body_motion(base, at_rest, h.cross, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
                         Vec3T<S>(s.acc_a * s.axis_a), out[3 * j]);
-    detail::body_motion(base, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[3 * j + 1]);
-    detail::body_motion(base, st.sliding_part, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
+    detail::body_motion(base, at_rest, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[3 * j + 1]);
+    detail::body_motion(base, at_rest, st.sliding_part, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
                         s.omega, s.alpha, out[3 * j + 2]);
   }
 }
