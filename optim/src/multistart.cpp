@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -74,26 +75,78 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
     }
   };
 
+  std::mutex hook_mutex;  // serialises on_run_finished
+  std::exception_ptr hook_error;
+  const auto finished = [&](const RunRecord& r) {
+    if (!ms.on_run_finished) return;
+    const std::lock_guard<std::mutex> lock(hook_mutex);
+    if (hook_error) return;
+    try {
+      ms.on_run_finished(r);
+    } catch (...) {
+      hook_error = std::current_exception();
+    }
+  };
+  const auto fill_crashed = [&](RunRecord& r, int k) {  // a crashed worker's record lacks these
+    if (!r.solver.empty()) return;
+    r.solver = solver;
+    r.seed = derive_run_seed(ms.base_seed, k);
+  };
+
   MultiStartResult result;
   const bool ipopt = backend_of(solver) == Backend::Ipopt;
-  if (ipopt && jobs > 1 && ms.ipopt_parallelism == IpoptParallelism::Processes) {
+  if (ipopt && jobs > 1 && ms.ipopt_parallelism == IpoptParallelism::Processes && !ms.on_run_finished) {
     result.runs = detail::run_in_worker_processes(ms.runs, jobs, task, options.run.stop);
-    for (int k = 0; k < ms.runs; ++k)  // a crashed worker's record lacks these
-      if (result.runs[static_cast<std::size_t>(k)].solver.empty()) {
-        result.runs[static_cast<std::size_t>(k)].solver = solver;
-        result.runs[static_cast<std::size_t>(k)].seed = derive_run_seed(ms.base_seed, k);
+    for (int k = 0; k < ms.runs; ++k) fill_crashed(result.runs[static_cast<std::size_t>(k)], k);
+  } else if (ipopt && jobs > 1 && ms.ipopt_parallelism == IpoptParallelism::Processes) {
+    // With a progress hook: `jobs` threads here, each forking one worker
+    // process per run, so every record is seen as soon as its run ends. The
+    // child runs exactly the task above; the parent threads take no lock the
+    // child needs (the factory and the solver only run in the child). A
+    // child forked by one thread while another thread is between pipe() and
+    // fork() inherits that pipe's write end, which can only delay the other
+    // run's end-of-file until this child exits, never change a record.
+    result.runs.resize(static_cast<std::size_t>(ms.runs));
+    std::atomic<int> next{0};
+    const auto worker = [&] {
+      for (int k = next++; k < ms.runs; k = next++) {
+        RunRecord r;
+        const std::atomic<bool>* stop = options.run.stop;
+        if (stop && stop->load()) {
+          r = not_run(solver, k, derive_run_seed(ms.base_seed, k), Status::Stopped, "not started: stop flag was set");
+        } else {
+          const detail::RunTask one = [&task, k](int, const std::atomic<bool>* s) { return task(k, s); };
+          try {
+            r = std::move(detail::run_in_worker_processes(1, 1, one, stop).front());
+          } catch (const std::exception& e) {  // mmap or poll failed in this process
+            r = not_run(solver, k, derive_run_seed(ms.base_seed, k), Status::Failed, e.what());
+          }
+          r.run_index = k;  // a crashed worker's record counts from 0
+          fill_crashed(r, k);
+        }
+        result.runs[static_cast<std::size_t>(k)] = r;
+        finished(r);
       }
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
   } else {
     result.runs.resize(static_cast<std::size_t>(ms.runs));
     std::atomic<int> next{0};
     const auto worker = [&] {
-      for (int k = next++; k < ms.runs; k = next++) result.runs[static_cast<std::size_t>(k)] = task(k, options.run.stop);
+      for (int k = next++; k < ms.runs; k = next++) {
+        result.runs[static_cast<std::size_t>(k)] = task(k, options.run.stop);
+        finished(result.runs[static_cast<std::size_t>(k)]);
+      }
     };
     std::vector<std::thread> threads;
     for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
     worker();
     for (auto& t : threads) t.join();
   }
+  if (hook_error) std::rethrow_exception(hook_error);
   result.best_run = pick_best(result.runs);
   return result;
 }

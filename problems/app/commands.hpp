@@ -4,4 +4,5 @@
 
 namespace landergait::app {
 void add_forces_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 }  // namespace landergait::app

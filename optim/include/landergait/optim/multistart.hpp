@@ -3,6 +3,7 @@
 // a function of (base_seed, run index) only: never of `jobs` or scheduling.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,14 @@ struct MultiStartOptions {
   std::uint64_t base_seed = 0;  // run k uses derive_run_seed(base_seed, k)
   StartPointOptions start_points;
   IpoptParallelism ipopt_parallelism = IpoptParallelism::Processes;
+  // Progress hook: called once per run as it finishes, with its final record
+  // (the one that ends up in MultiStartResult::runs). Calls never overlap; they
+  // come from the calling thread or a runner thread (for Ipopt worker
+  // processes: a thread of this process, never the child). Their order is
+  // completion order, which may depend on jobs and timing; the records do not.
+  // An exception thrown by the hook is rethrown by run_multistart once every
+  // run has finished (the hook is not called again after it threw).
+  std::function<void(const RunRecord&)> on_run_finished;
 };
 
 struct MultiStartResult {

@@ -110,6 +110,7 @@ struct StudyProgress {
   double elapsed_s = 0.0;
   double remaining_s = -1.0;        ///< estimate; < 0: unknown
   bool interrupted = false;
+  std::string last_run;             ///< RunFinished: "ipopt run 2: converged, 1.84068 J, 47 evaluations, 5.1 s"
 };
 
 /// "runs 3/6 | point 1/1 base | nlopt:slsqp | best 1.84068 J | elapsed 0:12 | left ~0:09".
@@ -123,8 +124,16 @@ struct StudyRunOptions {
   int plots = -1;                           ///< -1: as the study says, 0: no, 1: yes
 };
 
+/// The best run of one (sweep point, solver) pair that ran.
+struct StudyBatch {
+  int point = 0, solver = 0;
+  int best = -1;             ///< index into StudyResult::runs; -1: no run with a point
+  double best_exact = 0.0;   ///< J, exact energy at the best point
+};
+
 struct StudyResult {
   std::vector<SweepPoint> points;
+  std::vector<StudyBatch> batches;
   std::vector<SeedReference> seeds;  ///< one per evaluated sweep point
   std::vector<StudyRun> runs;        ///< finished runs, ordered by (point, solver, run index)
   int runs_total = 0;

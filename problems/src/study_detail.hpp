@@ -1,0 +1,69 @@
+#pragma once
+// Internal to the study implementation (study_*.cpp): the state of a run
+// and the writers of the results folder.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "landergait/problems/study.hpp"
+
+namespace landergait::problems::detail {
+
+/// One (sweep point, solver) pair.
+struct Batch {
+  bool started = false;
+  int best = -1;                 ///< index into StudyState::runs, -1: no usable run
+  double best_exact = 0.0;       ///< J, exact energy at the best point
+  std::string trajectory;        ///< file of the best run's trajectory, relative to the folder
+};
+
+struct StudyState {
+  const Study* study = nullptr;
+  std::filesystem::path out;
+  std::vector<SweepPoint> points;
+  std::vector<std::shared_ptr<const SwingSetup>> setups;
+  std::vector<std::string> solver_files;   ///< file-safe, unique per solver
+  std::vector<SeedReference> seeds;        ///< in point order, as evaluated
+  std::vector<std::string> seed_files;     ///< seed trajectory per point
+  std::vector<StudyRun> runs;              ///< finished runs, completion order until sorted
+  std::map<std::pair<int, int>, Batch> batches;
+  int jobs = 1;
+  int runs_total = 0;
+  bool interrupted = false;
+  bool complete = false;
+  double wall_time_s = 0.0;
+  std::vector<std::string> files;
+  std::vector<std::string> warnings;
+
+  Batch& batch(int point, int solver) { return batches[{point, solver}]; }
+  const Batch* find_batch(int point, int solver) const {
+    const auto it = batches.find({point, solver});
+    return it == batches.end() ? nullptr : &it->second;
+  }
+};
+
+/// Feasible first, then the lowest objective (or violation), ties to the lower run index
+/// (optim's rule for MultiStartResult::best_run). -1 when no run has a point.
+int best_run(const std::vector<StudyRun>& runs, int point, int solver);
+
+/// Sort runs by (point, solver, run index).
+void sort_runs(std::vector<StudyRun>& runs);
+
+/// runs.csv and runs.json, each written to a temporary file and renamed.
+void write_runs(const StudyState& s);
+
+/// t, foot (step frame), ground, actuator forces, power, current along x; returns the exact energy.
+double write_trajectory(const std::filesystem::path& file, const SwingSetup& setup, const Eigen::VectorXd& x);
+
+void write_summary(const StudyState& s);
+
+/// gnuplot scripts and PNGs; adds written files and warnings to s.
+void write_plots(StudyState& s);
+
+std::string format_number(double v, int precision = 6);
+std::string format_duration(double seconds);
+
+}  // namespace landergait::problems::detail

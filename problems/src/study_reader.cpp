@@ -1,0 +1,442 @@
+// Reading study files: every key through YamlReader, so errors look like
+// lander-file errors ("file:line: 'key.path': what") and unknown keys are
+// rejected. The format: docs/studies.md.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/problems/study.hpp"
+#include "landergait/yaml_reader.hpp"
+
+namespace landergait::problems {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
+  return out;
+}
+
+std::string where(const YamlReader& r) {
+  const YAML::Mark m = r.node().Mark();
+  return r.file() + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) + ": '" + r.path() + "'";
+}
+
+double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
+  const double v = r.number_or(key, fallback);
+  if (!(v > 0.0)) r.fail_at(key, "must be positive, got " + fmt(v) + (unit.empty() ? "" : " " + unit));
+  return v;
+}
+
+double non_negative(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
+  const double v = r.number_or(key, fallback);
+  if (!(v >= 0.0)) r.fail_at(key, "must not be negative, got " + fmt(v) + (unit.empty() ? "" : " " + unit));
+  return v;
+}
+
+int int_at_least(YamlReader& r, const std::string& key, int fallback, int lowest) {
+  const int v = r.integer_or(key, fallback);
+  if (v < lowest) r.fail_at(key, "must be at least " + std::to_string(lowest) + ", got " + std::to_string(v));
+  return v;
+}
+
+/// A key that must hold a list: null, a scalar or an empty list are errors.
+/// `what` names one element, e.g. "value (m)".
+YamlReader list(YamlReader& r, const std::string& key, const std::string& what) {
+  if (r.has(key) && r.node()[key].IsNull()) r.fail_at(key, "empty: give a list with at least one " + what);
+  YamlReader c = r.child(key);
+  if (!c.is_sequence()) c.fail("expected a list, each element a " + what);
+  if (c.size() == 0) c.fail("empty list: give at least one " + what);
+  return c;
+}
+
+// ---- lander -----------------------------------------------------------------
+
+void read_lander_entry(YamlReader& r, const std::string& base_dir, Study& s) {
+  if (!r.has("lander")) {
+    s.lander = default_lander();
+    s.lander_source = "embedded";
+    return;
+  }
+  YamlReader l = r.child("lander");
+  if (l.is_map()) {
+    s.lander = read_lander(l);  // errors name 'lander.<key>' in the study file
+    s.lander_source = "inline";
+    return;
+  }
+  if (!l.is_scalar()) l.fail("expected 'embedded', a lander file path (relative to the study file) or a lander map");
+  const std::string name = l.as_text();
+  if (name == "embedded") {
+    s.lander = default_lander();
+    s.lander_source = "embedded";
+    return;
+  }
+  fs::path p(name);
+  if (p.is_relative()) p = fs::path(base_dir) / p;
+  p = p.lexically_normal();
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) l.fail("lander file '" + name + "' not found (looked for " + p.string() + ")");
+  s.lander = load_lander(p.string());  // errors name the lander file, line and key
+  s.lander_source = p.string();
+}
+
+// ---- problem ----------------------------------------------------------------
+
+Obstacle read_obstacle(YamlReader o) {
+  if (!o.is_map() || o.size() != 1) o.fail("expected one of {box: [x_start, x_end, height]} or {profile: {x: [...], h: [...]}}");
+  try {
+    if (o.has("box")) {
+      const std::vector<double> b = o.numbers("box");
+      if (b.size() != 3) o.fail_at("box", "expected [x_start, x_end, height] (m), got " + std::to_string(b.size()) + " numbers");
+      if (!(b[1] > b[0])) o.fail_at("box", "x_end " + fmt(b[1]) + " m must exceed x_start " + fmt(b[0]) + " m");
+      if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + fmt(b[2]) + " m");
+      o.reject_unknown_keys();
+      return Obstacle::box(b[0], b[1], b[2]);
+    }
+    if (o.has("profile")) {
+      YamlReader p = o.child("profile");
+      if (!p.is_map()) p.fail("expected {x: [...], h: [...]} (m)");
+      const std::vector<double> x = p.numbers("x"), h = p.numbers("h");
+      if (x.size() < 2) p.fail_at("x", "need at least 2 points, got " + std::to_string(x.size()));
+      if (h.size() != x.size())
+        p.fail_at("h", "has " + std::to_string(h.size()) + " heights for " + std::to_string(x.size()) + " x values");
+      for (std::size_t i = 1; i < x.size(); ++i)
+        if (!(x[i] > x[i - 1]))
+          p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + fmt(x[i]) + " m after " + fmt(x[i - 1]) + " m");
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + fmt(h[i]) + " m is below the ground (0)");
+      p.reject_unknown_keys();
+      o.reject_unknown_keys();
+      return Obstacle::profile(x, h);
+    }
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(o.file(), 0) == 0) throw;  // already located
+    o.fail(what);
+  }
+  const std::string key = o.node().begin()->first.as<std::string>();
+  o.fail("unknown obstacle kind '" + key + "' (box or profile)");
+}
+
+std::vector<FootViaPoint<double>> read_start(YamlReader& p) {
+  YamlReader l = list(p, "start", "via point {time: s, forward: m, height: m}");
+  std::vector<FootViaPoint<double>> v;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    YamlReader e = l.at(i);
+    if (!e.is_map()) e.fail("expected {time: s, forward: m, height: m[, lateral: m]}");
+    FootViaPoint<double> q;
+    q.time = e.number("time");
+    q.forward = e.number("forward");
+    q.height = e.number("height");
+    q.lateral = e.number_or("lateral", 0.0);
+    e.reject_unknown_keys();
+    v.push_back(q);
+  }
+  return v;
+}
+
+void read_problem(YamlReader& r, Study& s) {
+  SwingProblemOptions& o = s.problem;
+  if (!r.has("problem")) return;
+  YamlReader p = r.child("problem");
+  if (p.is_scalar()) {
+    if (p.as_text() != "swing_via_points") p.fail("unknown problem '" + p.as_text() + "' (known: swing_via_points)");
+    return;
+  }
+  if (!p.is_map()) p.fail("expected a map with 'type: swing_via_points' and the problem's options");
+  const std::string type = p.text("type");
+  if (type != "swing_via_points") p.fail_at("type", "unknown problem '" + type + "' (known: swing_via_points)");
+
+  const int leg = p.integer_or("leg", o.leg + 1);
+  if (leg < 1 || leg > 4) p.fail_at("leg", "must be 1..4, got " + std::to_string(leg));
+  o.leg = leg - 1;
+  o.via_points = p.integer_or("via_points", o.via_points);
+  if (o.via_points < 1 || o.via_points > 20) p.fail_at("via_points", "must be 1..20, got " + std::to_string(o.via_points));
+  o.duration = positive(p, "duration", o.duration, "s");
+  o.optimise_duration = p.flag_or("optimise_duration", o.optimise_duration);
+  if (p.has("duration_bounds")) {
+    const std::vector<double> b = p.numbers("duration_bounds");
+    if (b.size() != 2) p.fail_at("duration_bounds", "expected [min, max] (s)");
+    if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + fmt(b[0]) + ", " + fmt(b[1]) + "] s");
+    o.duration_min = b[0];
+    o.duration_max = b[1];
+  }
+  o.optimise_forward = p.flag_or("optimise_forward", o.optimise_forward);
+  o.step_length = positive(p, "step_length", o.step_length, "m");
+  o.samples = int_at_least(p, "samples", o.samples, 3);
+  o.min_time_gap = positive(p, "min_time_gap", o.min_time_gap, "");
+  if (!(o.min_time_gap * (o.via_points + 1) < 1.0))
+    p.fail_at("min_time_gap", "must be below 1/(K+1) = " + fmt(1.0 / (o.via_points + 1)) + " of the duration, got " + fmt(o.min_time_gap));
+  o.max_height = positive(p, "max_height", o.max_height, "m");
+  if (p.has("obstacles")) {
+    YamlReader l = p.child("obstacles");
+    if (!l.is_sequence()) l.fail("expected a list of {box: [...]} or {profile: {...}}");
+    std::vector<Obstacle> obstacles;
+    for (std::size_t i = 0; i < l.size(); ++i) obstacles.push_back(read_obstacle(l.at(i)));
+    o.ground = GroundProfile(std::move(obstacles));
+  }
+  o.clearance = non_negative(p, "clearance", o.clearance, "m");
+  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m");
+  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad");
+  o.force_limits = p.flag_or("force_limits", o.force_limits);
+  o.power_limits = p.flag_or("power_limits", o.power_limits);
+  o.limit_samples = p.integer_or("limit_samples", o.limit_samples);
+  if (o.limit_samples < 0 || o.limit_samples == 1)
+    p.fail_at("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
+  if (p.has("start")) {
+    o.start = read_start(p);
+    if (static_cast<int>(o.start.size()) != o.via_points)
+      p.fail_at("start", "has " + std::to_string(o.start.size()) + " via points, but via_points is " + std::to_string(o.via_points));
+  }
+  p.reject_unknown_keys();
+  // Whatever is left (the start path itself, limits that need the lander):
+  try {
+    SwingSetup check(s.lander, o);
+  } catch (const InputError& e) {
+    p.fail(e.what());
+  }
+}
+
+void read_energy(YamlReader& r, EnergyOptions& e) {
+  if (!r.has("energy")) return;
+  YamlReader en = r.child("energy");
+  if (!en.is_map()) en.fail("expected a map with 'metric' and optionally 'smoothing'");
+  if (en.has("metric")) {
+    const std::string m = en.text("metric");
+    try {
+      e.metric = metric_from_name(m);
+    } catch (const InputError& x) {
+      en.fail_at("metric", x.what());
+    }
+  }
+  if (en.has("smoothing")) {
+    YamlReader sm = en.child("smoothing");
+    if (!sm.is_map()) sm.fail("expected a map {enabled, power, velocity, force}");
+    e.smoothing.enabled = sm.flag_or("enabled", e.smoothing.enabled);
+    e.smoothing.power = positive(sm, "power", e.smoothing.power, "W");
+    e.smoothing.velocity = positive(sm, "velocity", e.smoothing.velocity, "m/s");
+    e.smoothing.force = positive(sm, "force", e.smoothing.force, "N");
+    sm.reject_unknown_keys();
+  }
+  en.reject_unknown_keys();
+}
+
+// ---- solvers ----------------------------------------------------------------
+
+void read_ipopt(YamlReader i, optim::IpoptOptions& o) {
+  if (!i.is_map()) i.fail("expected a map of Ipopt settings");
+  o.tol = positive(i, "tol", o.tol, "");
+  o.acceptable_tol = positive(i, "acceptable_tol", o.acceptable_tol, "");
+  o.acceptable_iter = int_at_least(i, "acceptable_iter", o.acceptable_iter, 0);
+  o.constr_viol_tol = positive(i, "constr_viol_tol", o.constr_viol_tol, "");
+  o.max_iter = int_at_least(i, "max_iter", o.max_iter, 0);
+  o.print_level = int_at_least(i, "print_level", o.print_level, 0);
+  o.linear_solver = i.text_or("linear_solver", o.linear_solver);
+  o.hessian_approximation = i.text_or("hessian_approximation", o.hessian_approximation);
+  if (o.hessian_approximation != "limited-memory")
+    i.fail_at("hessian_approximation", "only 'limited-memory' is supported (the problem has no Hessian)");
+  o.limited_memory_max_history = int_at_least(i, "limited_memory_max_history", o.limited_memory_max_history, 1);
+  if (i.has("string_options")) {
+    YamlReader m = i.child("string_options");
+    if (!m.is_map()) m.fail("expected a map of option: text");
+    for (const auto& kv : m.node()) {
+      const std::string k = kv.first.as<std::string>();
+      o.string_options[k] = m.text(k);
+    }
+  }
+  if (i.has("numeric_options")) {
+    YamlReader m = i.child("numeric_options");
+    if (!m.is_map()) m.fail("expected a map of option: number");
+    for (const auto& kv : m.node()) {
+      const std::string k = kv.first.as<std::string>();
+      o.numeric_options[k] = m.number(k);
+    }
+  }
+  if (i.has("integer_options")) {
+    YamlReader m = i.child("integer_options");
+    if (!m.is_map()) m.fail("expected a map of option: whole number");
+    for (const auto& kv : m.node()) {
+      const std::string k = kv.first.as<std::string>();
+      o.integer_options[k] = m.integer(k);
+    }
+  }
+  i.reject_unknown_keys();
+}
+
+void read_nlopt(YamlReader n, optim::NloptOptions& o) {
+  if (!n.is_map()) n.fail("expected a map of NLopt settings");
+  o.ftol_rel = non_negative(n, "ftol_rel", o.ftol_rel, "");
+  o.ftol_abs = non_negative(n, "ftol_abs", o.ftol_abs, "J");
+  o.xtol_rel = non_negative(n, "xtol_rel", o.xtol_rel, "");
+  o.xtol_abs = non_negative(n, "xtol_abs", o.xtol_abs, "");
+  o.constraint_tolerance = non_negative(n, "constraint_tolerance", o.constraint_tolerance, "");
+  o.population = static_cast<unsigned>(int_at_least(n, "population", static_cast<int>(o.population), 0));
+  o.initial_step = non_negative(n, "initial_step", o.initial_step, "");
+  o.subsidiary_ftol_rel = non_negative(n, "subsidiary_ftol_rel", o.subsidiary_ftol_rel, "");
+  o.subsidiary_xtol_rel = non_negative(n, "subsidiary_xtol_rel", o.subsidiary_xtol_rel, "");
+  o.subsidiary_max_evaluations = int_at_least(n, "subsidiary_max_evaluations", static_cast<int>(o.subsidiary_max_evaluations), 0);
+  n.reject_unknown_keys();
+}
+
+void check_solver_name(const YamlReader& at, const std::string& key, const std::string& name) {
+  try {
+    optim::validate_solver_name(name);
+  } catch (const std::invalid_argument& e) {
+    const std::string what = std::string(e.what()) + "; known solvers: " + join(optim::available_solvers(), ", ") +
+                             " (nlopt:mlsl(LOCAL), nlopt:auglag(SUB), nlopt:auglag_eq(SUB) take any local algorithm)";
+    if (key.empty()) at.fail(what);
+    at.fail_at(key, what);
+  }
+}
+
+void read_solvers(YamlReader& r, Study& s, int default_seed) {
+  YamlReader l = list(r, "solvers", "solver (a name such as ipopt or nlopt:slsqp, or a map with 'name')");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    YamlReader e = l.at(i);
+    StudySolver v;
+    v.seed = static_cast<std::uint64_t>(default_seed);
+    v.location = where(e);
+    if (e.is_scalar()) {
+      v.name = e.as_text();
+      check_solver_name(e, "", v.name);
+    } else if (e.is_map()) {
+      v.name = e.text("name");
+      check_solver_name(e, "name", v.name);
+      v.label = e.text_or("label", v.name);
+      v.starts = int_at_least(e, "starts", v.starts, 1);
+      v.seed = static_cast<std::uint64_t>(int_at_least(e, "seed", default_seed, 0));
+      optim::RunOptions& run = v.options.run;
+      run.max_evaluations = int_at_least(e, "max_evaluations", 0, 0);
+      run.max_wall_time = non_negative(e, "max_wall_time", 0.0, "s");
+      run.feasibility_tolerance = positive(e, "feasibility_tolerance", run.feasibility_tolerance, "");
+      const bool ipopt = optim::backend_of(v.name) == optim::Backend::Ipopt;
+      if (e.has("ipopt")) {
+        if (!ipopt) e.fail_at("ipopt", "Ipopt settings for the NLopt solver '" + v.name + "' (use 'nlopt:')");
+        read_ipopt(e.child("ipopt"), v.options.ipopt);
+      }
+      if (e.has("nlopt")) {
+        if (ipopt) e.fail_at("nlopt", "NLopt settings for the Ipopt solver (use 'ipopt:')");
+        read_nlopt(e.child("nlopt"), v.options.nlopt);
+      }
+      e.reject_unknown_keys();
+    } else {
+      e.fail("expected a solver name (e.g. ipopt, nlopt:slsqp) or a map with 'name'");
+    }
+    if (v.label.empty()) v.label = v.name;
+    if (!labels.insert(v.label).second)
+      e.fail("solver label '" + v.label + "' is used twice: give each entry a distinct 'label'");
+    s.solvers.push_back(std::move(v));
+  }
+}
+
+// ---- sweeps -----------------------------------------------------------------
+
+std::vector<double> positive_list(YamlReader& w, const std::string& key, const std::string& unit) {
+  YamlReader l = list(w, key, "value (" + unit + ")");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    const YamlReader e = l.at(i);
+    const double x = e.as_number();
+    if (!(x > 0.0)) e.fail("must be positive, got " + fmt(x) + " " + unit);
+    v.push_back(x);
+  }
+  return v;
+}
+
+void read_sweeps(YamlReader& r, Study& s) {
+  if (!r.has("sweeps")) return;
+  YamlReader w = r.child("sweeps");
+  if (!w.is_map()) w.fail("expected a map of sweep axes (gravity, step_length, obstacle_height, duration)");
+  if (w.size() == 0) w.fail("no sweep axes: give gravity, step_length, obstacle_height or duration (or drop 'sweeps')");
+  if (w.has("gravity")) {
+    YamlReader l = list(w, "gravity", "value (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const YamlReader e = l.at(i);
+      GravityValue g;
+      if (e.is_sequence()) {
+        g.vector = e.as_vec3();
+        g.label = fmt(g.vector.norm());
+      } else if (e.is_scalar() && gravity_preset(e.as_text(), g.vector)) {
+        g.label = e.as_text();
+      } else if (e.is_scalar()) {
+        double m = 0.0;
+        try {
+          m = e.as_number();
+        } catch (const InputError&) {
+          e.fail("unknown gravity '" + e.as_text() + "' (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
+        }
+        if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + fmt(m) + " m/s^2");
+        g.vector = Vec3(0.0, 0.0, -m);
+        g.label = fmt(m);
+      } else {
+        e.fail("expected moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz]");
+      }
+      s.sweeps.gravity.push_back(g);
+    }
+  }
+  if (w.has("step_length")) s.sweeps.step_length = positive_list(w, "step_length", "m");
+  if (w.has("obstacle_height")) {
+    s.sweeps.obstacle_height = positive_list(w, "obstacle_height", "m");
+    double tallest = 0.0;
+    for (const Obstacle& o : s.problem.ground.obstacles())
+      for (double h : o.h) tallest = std::max(tallest, h);
+    if (!(tallest > 0.0)) w.fail_at("obstacle_height", "sweeps the obstacles' height, but the problem has no obstacle above the ground");
+  }
+  if (w.has("duration")) s.sweeps.duration = positive_list(w, "duration", "s");
+  w.reject_unknown_keys();
+}
+
+}  // namespace
+
+Study parse_study(const std::string& text, const std::string& source, const std::string& base_dir) {
+  YamlReader r = YamlReader::from_string(text, source);
+  Study s;
+  s.source = source;
+  s.name = r.text_or("name", fs::path(source).stem().string());
+  if (s.name.empty()) r.fail_at("name", "must not be empty");
+  for (char c : s.name)
+    if (c == '/' || c == '\\') r.fail_at("name", "names the results folder: no '/' or '\\' in it");
+  s.description = r.text_or("description", "");
+  read_lander_entry(r, base_dir, s);
+  // The energy model first: the problem check below builds an evaluator with it.
+  read_energy(r, s.problem.energy);
+  read_problem(r, s);
+  const int seed = int_at_least(r, "seed", 0, 0);
+  read_solvers(r, s, seed);
+  s.jobs = int_at_least(r, "jobs", 1, 1);
+  s.agreement_tolerance = positive(r, "agreement_tolerance", s.agreement_tolerance, "");
+  s.plots = r.flag_or("plots", true);
+  read_sweeps(r, s);
+  r.reject_unknown_keys();
+  return s;
+}
+
+Study load_study(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": cannot open file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const fs::path dir = fs::path(path).parent_path();
+  return parse_study(text.str(), path, dir.empty() ? "." : dir.string());
+}
+
+}  // namespace landergait::problems

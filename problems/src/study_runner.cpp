@@ -1,0 +1,270 @@
+// Running a study: validate everything first, then for every sweep point
+// evaluate the seed's via points and run each solver's multi-start, writing
+// runs.csv/runs.json as runs finish; at the end (or on interruption) the
+// trajectories, summary and plots.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+#include "landergait/optim/multistart.hpp"
+#include "study_detail.hpp"
+
+namespace landergait::problems {
+
+namespace fs = std::filesystem;
+using detail::StudyState;
+
+namespace {
+
+std::string point_context(const Study& study, const SweepPoint& p) {
+  return study.source + ": sweep point " + std::to_string(p.index + 1) + " (" + p.label + ")";
+}
+
+std::shared_ptr<const SwingSetup> make_setup(const Study& study, const SweepPoint& p) {
+  try {
+    return std::make_shared<const SwingSetup>(lander_at(study, p), problem_at(study, p));
+  } catch (const InputError& e) {
+    throw InputError(point_context(study, p) + ": " + e.what());
+  }
+}
+
+bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
+
+SeedReference evaluate_seed(const std::shared_ptr<const SwingSetup>& setup, int point) {
+  SeedReference s;
+  s.point = point;
+  const Eigen::VectorXd x = setup->start();
+  s.x.assign(x.data(), x.data() + x.size());
+  const std::unique_ptr<optim::Problem> problem = make_swing_problem(setup);
+  s.objective = problem->objective(x);
+  s.max_violation = problem->max_violation(x, problem->constraints(x));
+  s.feasible = s.max_violation <= optim::RunOptions{}.feasibility_tolerance;
+  s.exact_energy = evaluate_swing(*setup, x, false).total_exact;
+  return s;
+}
+
+/// Remaining time from the mean wall time of each solver's finished runs:
+/// elapsed * (work left) / (work done), so parallel jobs are accounted for.
+class Estimator {
+ public:
+  void add(int solver, double wall) {
+    sum_[solver] += wall;
+    count_[solver] += 1;
+    total_ += wall;
+    n_ += 1;
+  }
+  double remaining(const std::map<int, int>& runs_left, double elapsed) const {
+    if (n_ == 0 || total_ <= 0.0) return -1.0;
+    double left = 0.0;
+    for (const auto& [solver, count] : runs_left) {
+      const auto it = count_.find(solver);
+      const double mean = it != count_.end() ? sum_.at(solver) / it->second : total_ / n_;
+      left += mean * count;
+    }
+    return elapsed * left / total_;
+  }
+
+ private:
+  std::map<int, double> sum_;
+  std::map<int, int> count_;
+  double total_ = 0.0;
+  int n_ = 0;
+};
+
+}  // namespace
+
+void validate_study(const Study& study) {
+  if (study.solvers.empty()) throw InputError(study.source + ": 'solvers': empty list: give at least one solver");
+  const std::vector<SweepPoint> points = expand_sweeps(study);
+  std::vector<std::shared_ptr<const SwingSetup>> setups;
+  for (const SweepPoint& p : points) setups.push_back(make_setup(study, p));
+  // Each solver once, with the stop flag already raised: configuration
+  // errors (a bad Ipopt option, a global algorithm without a budget) come
+  // back as InvalidInput before any evaluation; anything else stops at once.
+  const std::atomic<bool> raised{true};
+  for (const StudySolver& s : study.solvers) {
+    try {
+      optim::validate_solver_name(s.name);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(s.location + ": " + e.what());
+    }
+    optim::SolverOptions o = s.options;
+    o.run.stop = &raised;
+    const std::unique_ptr<optim::Problem> problem = make_swing_problem(setups.front());
+    const optim::RunRecord r = optim::solve(s.name, *problem, o);
+    if (r.status == optim::Status::InvalidInput) {
+      std::string what = r.message;  // in study-file terms
+      for (const std::string key : {"max_evaluations", "max_wall_time"})
+        for (std::size_t at; (at = what.find("RunOptions::" + key)) != std::string::npos;) what.replace(at, 12 + key.size(), key);
+      if (what.rfind(s.name, 0) != 0) what = s.name + ": " + what;
+      throw InputError(s.location + ": " + what);
+    }
+  }
+}
+
+std::string format_progress(const StudyProgress& p) {
+  std::ostringstream out;
+  const int width = 20;
+  const int filled = p.runs_total > 0 ? width * p.runs_done / p.runs_total : 0;
+  out << '[' << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), '.')
+      << "] " << p.runs_done << '/' << p.runs_total << " runs";
+  if (p.points > 1) out << " | point " << p.point + 1 << '/' << p.points << ' ' << p.point_label;
+  if (!p.solver.empty() && p.event != StudyProgress::Event::Finished) out << " | " << p.solver;
+  out << " | best " << (std::isnan(p.best_energy) ? std::string("-") : detail::format_number(p.best_energy) + " J");
+  out << " | elapsed " << detail::format_duration(p.elapsed_s);
+  if (p.event == StudyProgress::Event::Finished)
+    out << (p.interrupted ? " | interrupted" : " | done");
+  else
+    out << " | left " << (p.remaining_s < 0.0 ? std::string("?") : "~" + detail::format_duration(p.remaining_s));
+  return out.str();
+}
+
+StudyResult run_study(const Study& study, const StudyRunOptions& options) {
+  validate_study(study);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const std::atomic<bool>* stop = options.stop;
+  const auto stopped = [stop] { return stop != nullptr && stop->load(); };
+
+  StudyState s;
+  s.study = &study;
+  s.out = options.output_dir.empty() ? fs::path("results") / study.name : fs::path(options.output_dir);
+  s.points = expand_sweeps(study);
+  for (const SweepPoint& p : s.points) s.setups.push_back(make_setup(study, p));
+  s.jobs = options.jobs > 0 ? options.jobs : study.jobs;
+  {
+    std::set<std::string> used;
+    for (const StudySolver& v : study.solvers) {
+      std::string f = file_safe(v.label);
+      for (int k = 2; !used.insert(f).second; ++k) f = file_safe(v.label) + "-" + std::to_string(k);
+      s.solver_files.push_back(f);
+    }
+  }
+  int starts = 0;
+  for (const StudySolver& v : study.solvers) starts += v.starts;
+  s.runs_total = static_cast<int>(s.points.size()) * starts;
+
+  std::error_code ec;
+  fs::create_directories(s.out / "trajectories", ec);
+  if (ec) throw InputError(s.out.string() + ": cannot create the results folder: " + ec.message());
+  // A previous run's files would be mistaken for this one's.
+  for (const char* f : {"runs.csv", "runs.json", "summary.md"}) fs::remove(s.out / f, ec);
+
+  StudyProgress progress;
+  progress.runs_total = s.runs_total;
+  progress.points = static_cast<int>(s.points.size());
+  progress.best_energy = std::numeric_limits<double>::quiet_NaN();
+  Estimator estimator;
+  std::map<int, int> runs_left;
+  for (std::size_t i = 0; i < study.solvers.size(); ++i)
+    runs_left[static_cast<int>(i)] = study.solvers[i].starts * static_cast<int>(s.points.size());
+  const auto report = [&](StudyProgress::Event event) {
+    progress.event = event;
+    progress.elapsed_s = elapsed();
+    progress.remaining_s = estimator.remaining(runs_left, progress.elapsed_s);
+    progress.interrupted = stopped();
+    if (options.progress) options.progress(progress);
+  };
+  report(StudyProgress::Event::Started);
+  detail::write_runs(s);
+
+  for (std::size_t pi = 0; pi < s.points.size() && !stopped(); ++pi) {
+    const int point = static_cast<int>(pi);
+    const SwingSetup& setup = *s.setups[pi];
+    progress.point = point;
+    progress.point_label = s.points[pi].label;
+    progress.best_energy = std::numeric_limits<double>::quiet_NaN();
+    s.seeds.push_back(evaluate_seed(s.setups[pi], point));
+    {
+      const std::string file = "trajectories/p" + std::to_string(point + 1) + "_seed.csv";
+      const SeedReference& seed = s.seeds.back();
+      detail::write_trajectory(s.out / file, setup, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
+      s.seed_files.push_back(file);
+    }
+    for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
+      const int solver = static_cast<int>(si);
+      const StudySolver& v = study.solvers[si];
+      s.batch(point, solver).started = true;
+      progress.solver = v.label;
+      report(StudyProgress::Event::BatchStarted);
+
+      optim::MultiStartOptions ms;
+      ms.runs = v.starts;
+      ms.jobs = s.jobs;
+      ms.base_seed = v.seed;
+      ms.on_run_finished = [&](const optim::RunRecord& r) {
+        if (not_started(r)) return;  // stopped before it began: nothing to keep
+        s.runs.push_back({point, solver, r});
+        estimator.add(solver, r.wall_time_s);
+        runs_left[solver] -= 1;
+        progress.runs_done += 1;
+        if (r.feasible && (std::isnan(progress.best_energy) || r.best_objective < progress.best_energy))
+          progress.best_energy = r.best_objective;
+        detail::write_runs(s);  // a run that finished is on disk, whatever happens next
+        progress.last_run = v.label + " run " + std::to_string(r.run_index) + ": " + std::string(optim::to_string(r.status)) + ", " +
+                            (r.feasible ? detail::format_number(r.best_objective) + " J" : std::string("infeasible")) + ", " +
+                            std::to_string(r.objective_evaluations) + " evaluations, " + detail::format_number(r.wall_time_s, 3) + " s";
+        report(StudyProgress::Event::RunFinished);
+      };
+      optim::SolverOptions so = v.options;
+      so.run.stop = stop;
+      const std::shared_ptr<const SwingSetup> shared = s.setups[pi];
+      const optim::ProblemFactory factory = [shared] { return make_swing_problem(shared); };
+      optim::run_multistart(factory, v.name, so, ms);
+
+      detail::Batch& b = s.batch(point, solver);
+      b.best = detail::best_run(s.runs, point, solver);
+      if (b.best >= 0) {
+        const std::vector<double>& bx = s.runs[static_cast<std::size_t>(b.best)].record.best_x;
+        b.trajectory = "trajectories/p" + std::to_string(point + 1) + "_" + s.solver_files[si] + ".csv";
+        try {
+          b.best_exact = detail::write_trajectory(s.out / b.trajectory, setup,
+                                                  Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
+        } catch (const std::exception& e) {
+          s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": no trajectory: " + e.what());
+          b.trajectory.clear();
+        }
+      }
+    }
+  }
+
+  s.interrupted = stopped();
+  s.complete = !s.interrupted && progress.runs_done == s.runs_total;
+  s.wall_time_s = elapsed();
+  detail::sort_runs(s.runs);
+  // best indices refer to the sorted order from here on
+  for (auto& [key, b] : s.batches) b.best = detail::best_run(s.runs, key.first, key.second);
+  detail::write_runs(s);
+  s.files.push_back("runs.csv");
+  s.files.push_back("runs.json");
+  for (const std::string& f : s.seed_files) s.files.push_back(f);
+  for (const auto& [key, b] : s.batches)
+    if (!b.trajectory.empty()) s.files.push_back(b.trajectory);
+  const bool plots = options.plots < 0 ? study.plots : options.plots > 0;
+  if (plots) detail::write_plots(s);
+  s.files.insert(s.files.begin(), "summary.md");
+  s.wall_time_s = elapsed();
+  detail::write_summary(s);
+  report(StudyProgress::Event::Finished);
+
+  StudyResult result;
+  result.points = s.points;
+  for (const auto& [key, b] : s.batches)
+    if (b.started) result.batches.push_back({key.first, key.second, b.best, b.best_exact});
+  result.seeds = s.seeds;
+  result.runs = s.runs;
+  result.runs_total = s.runs_total;
+  result.interrupted = s.interrupted;
+  result.wall_time_s = s.wall_time_s;
+  result.files = s.files;
+  result.warnings = s.warnings;
+  return result;
+}
+
+}  // namespace landergait::problems
