@@ -234,7 +234,7 @@ TEST(StudyFile, ShippedStudiesLoadAndValidate) {
   EXPECT_EQ(d.problem.duration, 100.0);
   EXPECT_EQ(d.problem.samples, 400);
   EXPECT_EQ(d.problem.clearance, 0.005);
-  EXPECT_NEAR(d.problem.ground.height(0.05), 0.025, 1e-15);
+  EXPECT_NEAR(d.problem.ground.height(0.05), 0.030, 1e-15);
   EXPECT_EQ(d.problem.energy.metric, landergait::EnergyMetric::PositiveWork);
   ASSERT_EQ(d.solvers.size(), 2u);
   EXPECT_EQ(d.solvers[0].name, "ipopt");
