@@ -8,6 +8,7 @@
 #include "landergait/leg_kinematics.hpp"
 #include "landergait/leg_limits.hpp"
 #include "landergait/yaml_reader.hpp"
+#include "landergait/format.hpp"
 
 namespace landergait {
 
@@ -15,12 +16,6 @@ extern const char* const kReferenceLanderYaml;  // generated from data/reference
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 void check_inertia(YamlReader& r, const std::string& key, double mass, const Mat3& I) {
   const double scale = std::max(1e-300, I.cwiseAbs().maxCoeff());
@@ -28,16 +23,16 @@ void check_inertia(YamlReader& r, const std::string& key, double mass, const Mat
   if (mass == 0.0 && I.isZero(0.0)) return;  // an ideal massless body
   const Eigen::SelfAdjointEigenSolver<Mat3> es(I);
   const Vec3 ev = es.eigenvalues();  // ascending
-  if (!(ev(0) > 0.0)) r.fail_at(key, "inertia tensor is not positive definite (smallest principal moment " + fmt(ev(0)) + " kg m^2)");
+  if (!(ev(0) > 0.0)) r.fail_at(key, "inertia tensor is not positive definite (smallest principal moment " + format_number(ev(0)) + " kg m^2)");
   if (ev(0) + ev(1) < ev(2) * (1.0 - 1e-12))
-    r.fail_at(key, "principal moments " + fmt(ev(0)) + ", " + fmt(ev(1)) + ", " + fmt(ev(2)) +
+    r.fail_at(key, "principal moments " + format_number(ev(0)) + ", " + format_number(ev(1)) + ", " + format_number(ev(2)) +
                        " kg m^2 violate the triangle inequality (I1 + I2 >= I3)");
 }
 
 RigidBodyInertia read_inertia(YamlReader r) {
   RigidBodyInertia b;
   b.mass = r.number("mass");
-  if (b.mass < 0.0) r.fail_at("mass", "negative mass " + fmt(b.mass) + " kg");
+  if (b.mass < 0.0) r.fail_at("mass", "negative mass " + format_number(b.mass) + " kg");
   b.com = r.vec3("com");
   YamlReader in = r.child("inertia");
   if (in.is_sequence() && in.size() == 3 && in.at(0).is_scalar()) {
@@ -54,13 +49,13 @@ RigidBodyInertia read_inertia(YamlReader r) {
 std::array<double, 2> read_interval(YamlReader& r, const std::string& key, const std::string& what) {
   const std::vector<double> v = r.numbers(key);
   if (v.size() != 2) r.fail_at(key, "expected [min, max]");
-  if (!(v[0] < v[1])) r.fail_at(key, what + " min " + fmt(v[0]) + " must be below max " + fmt(v[1]));
+  if (!(v[0] < v[1])) r.fail_at(key, what + " min " + format_number(v[0]) + " must be below max " + format_number(v[1]));
   return {v[0], v[1]};
 }
 
 void check_rotation(YamlReader& r, const std::string& key, const Mat3& R) {
   const double err = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
-  if (err > 1e-9) r.fail_at(key, "rotation is not orthonormal (|R^T R - I| = " + fmt(err) + ")");
+  if (err > 1e-9) r.fail_at(key, "rotation is not orthonormal (|R^T R - I| = " + format_number(err) + ")");
   if (R.determinant() < 0.0) r.fail_at(key, "rotation has determinant -1 (a reflection, not a rotation)");
 }
 
@@ -92,8 +87,8 @@ void read_hooke(YamlReader r, HookeJointModel& h, bool is_main) {
 void check_range(YamlReader& r, const std::string& key, double v, double lo, double hi, bool lo_open, const std::string& unit) {
   const bool below = lo_open ? !(v > lo) : !(v >= lo);
   if (below || !(v <= hi)) {
-    r.fail_at(key, fmt(v) + (unit.empty() ? "" : " " + unit) + " is out of range: must lie in " + (lo_open ? "(" : "[") + fmt(lo) +
-                       ", " + (std::isinf(hi) ? std::string("inf)") : fmt(hi) + "]"));
+    r.fail_at(key, format_number(v) + (unit.empty() ? "" : " " + unit) + " is out of range: must lie in " + (lo_open ? "(" : "[") + format_number(lo) +
+                       ", " + (std::isinf(hi) ? std::string("inf)") : format_number(hi) + "]"));
   }
 }
 
@@ -148,13 +143,13 @@ ActuatorModel read_actuator(YamlReader r) {
 void read_strut(YamlReader r, LegModel& leg, std::size_t j) {
   StrutModel& s = leg.struts[j];
   s.fixed_length = r.number("fixed_length");
-  if (!(s.fixed_length > 0.0)) r.fail_at("fixed_length", "must be positive, got " + fmt(s.fixed_length) + " m");
+  if (!(s.fixed_length > 0.0)) r.fail_at("fixed_length", "must be positive, got " + format_number(s.fixed_length) + " m");
   s.stroke_limits = read_interval(r, "stroke", "stroke");
   if (s.fixed_length + s.stroke_limits[0] <= 0.0) r.fail_at("stroke", "minimum strut length B + b_min must be positive");
   s.force_limit = r.number("force_limit");
-  if (!(s.force_limit > 0.0)) r.fail_at("force_limit", "must be positive, got " + fmt(s.force_limit) + " N");
+  if (!(s.force_limit > 0.0)) r.fail_at("force_limit", "must be positive, got " + format_number(s.force_limit) + " N");
   s.power_limit = r.number("power_limit");
-  if (!(s.power_limit > 0.0)) r.fail_at("power_limit", "must be positive, got " + fmt(s.power_limit) + " W");
+  if (!(s.power_limit > 0.0)) r.fail_at("power_limit", "must be positive, got " + format_number(s.power_limit) + " W");
   s.fixed_part = read_inertia(r.child("fixed_part"));
   s.sliding_part = read_inertia(r.child("sliding_part"));
   s.actuator = read_actuator(r.child("actuator"));

@@ -11,6 +11,7 @@
 
 #include "landergait/input_error.hpp"
 #include "study_detail.hpp"
+#include "landergait/format.hpp"
 
 namespace landergait::problems::detail {
 
@@ -35,11 +36,6 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 void write_file(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
@@ -136,11 +132,11 @@ void write_plots(StudyState& s) {
           if (r.point != point || r.solver != l.solver || r.record.history.empty()) continue;
           std::ostringstream block;
           for (const optim::HistoryPoint& h : r.record.history) {
-            block << h.evaluation << "," << num(h.best_feasible_objective) << "\n";
+            block << h.evaluation << "," << format_number(h.best_feasible_objective) << "\n";
             lo = std::min(lo, h.best_feasible_objective);
           }
           block << std::max(r.record.objective_evaluations, r.record.history.back().evaluation) << ","
-                << num(r.record.history.back().best_feasible_objective) << "\n";
+                << format_number(r.record.history.back().best_feasible_objective) << "\n";
           max_eval = std::max(max_eval, r.record.objective_evaluations);
           hi_best = std::max(hi_best, r.record.history.back().best_feasible_objective);
           if (&r.record == l.best) best << block.str();
@@ -177,11 +173,11 @@ void write_plots(StudyState& s) {
         if (std::isfinite(lo) && lo > 0.0) top = std::min(std::max(top, 1.1 * lo), 2.0 * std::max(lo, seed.feasible ? seed.objective : lo));
         if (std::isfinite(lo) && std::isfinite(top) && top > lo) {
           const double pad = 0.05 * (top - lo);
-          g << "set yrange [" << num(lo - pad) << ":" << num(top + pad) << "]\n";
+          g << "set yrange [" << format_number(lo - pad) << ":" << format_number(top + pad) << "]\n";
         }
         g << "plot " << plot.str();
         if (seed.feasible)
-          g << ", \\\n     " << num(seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
+          g << ", \\\n     " << format_number(seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
             << gp_text("seed via points " + format_number(seed.objective, 5) + " J");
         g << "\n";
         write_file(s.out / ("plots/" + tag + "_energy.gp"), g.str());
@@ -205,7 +201,7 @@ void write_plots(StudyState& s) {
       std::sort(xs.begin(), xs.end());
       for (double x : xs) {
         const double h = o.ground.height(x);
-        ground << num(1e3 * x) << "," << num(1e3 * h) << "," << num(1e3 * (h > 0.0 ? h + o.clearance : 0.0)) << "\n";
+        ground << format_number(1e3 * x) << "," << format_number(1e3 * h) << "," << format_number(1e3 * (h > 0.0 ? h + o.clearance : 0.0)) << "\n";
       }
       write_file(s.out / ("plots/data/" + tag + "_ground.csv"), ground.str());
       // Via points: block 0 the seed, then one block per solver line.
@@ -213,7 +209,7 @@ void write_plots(StudyState& s) {
       const auto add_via = [&](const std::vector<double>& x, bool first) {
         const SwingCandidate c = decode(setup, x);
         if (!first) via << "\n\n";
-        for (std::size_t k = 0; k < c.times.size(); ++k) via << num(1e3 * c.forward[k]) << "," << num(1e3 * c.heights[k]) << "\n";
+        for (std::size_t k = 0; k < c.times.size(); ++k) via << format_number(1e3 * c.forward[k]) << "," << format_number(1e3 * c.heights[k]) << "\n";
       };
       add_via(seed_x(seed), true);
       for (const Line& l : lines) add_via(l.best->best_x, false);
@@ -225,7 +221,7 @@ void write_plots(StudyState& s) {
       g << "set key outside right top vertical box opaque\n";
       g << "set title " << gp_text("Swing foot path in the step frame, leg " + std::to_string(o.leg + 1) + title_point) << "\n";
       g << "set xlabel 'forward x [mm]'\nset ylabel 'height z [mm]'\n";
-      g << "set xrange [" << num(-0.05e3 * L) << ":" << num(1.05e3 * L) << "]\nset yrange [0:*]\n";
+      g << "set xrange [" << format_number(-0.05e3 * L) << ":" << format_number(1.05e3 * L) << "]\nset yrange [0:*]\n";
       g << "plot " << gp_text("plots/data/" + tag + "_ground.csv") << " using 1:2 with filledcurves y1=0 fc rgb '#c8c8c8' fs solid 1.0 title 'obstacle'";
       if (!o.ground.empty() && o.clearance > 0.0)
         g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title " << gp_text("obstacle + clearance " + format_number(1e3 * o.clearance, 3) + " mm");
@@ -254,7 +250,7 @@ void write_plots(StudyState& s) {
       g << preamble(terminal, 1000, 1050, png);
       g << "set multiplot layout 3,1 title " << gp_text("Actuator forces along the foot path, leg " + std::to_string(o.leg + 1) + title_point)
         << " font ',14' margins 0.09,0.97,0.06,0.87 spacing 0,0.07\n";
-      g << "set xrange [0:" << num(c_duration_max(s, point)) << "]\n";
+      g << "set xrange [0:" << format_number(c_duration_max(s, point)) << "]\n";
       const char* names[3] = {"main strut f1", "auxiliary strut (left) f2", "auxiliary strut (right) f3"};
       const std::string seed_file = s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())];
       for (int a = 0; a < 3; ++a) {

@@ -13,6 +13,7 @@
 #include "landergait/lander_io.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/yaml_reader.hpp"
+#include "landergait/format.hpp"
 
 namespace landergait::problems {
 
@@ -20,12 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -40,13 +35,13 @@ std::string where(const YamlReader& r) {
 
 double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
   const double v = r.number_or(key, fallback);
-  if (!(v > 0.0)) r.fail_at(key, "must be positive, got " + fmt(v) + (unit.empty() ? "" : " " + unit));
+  if (!(v > 0.0)) r.fail_at(key, "must be positive, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
   return v;
 }
 
 double non_negative(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
   const double v = r.number_or(key, fallback);
-  if (!(v >= 0.0)) r.fail_at(key, "must not be negative, got " + fmt(v) + (unit.empty() ? "" : " " + unit));
+  if (!(v >= 0.0)) r.fail_at(key, "must not be negative, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
   return v;
 }
 
@@ -104,8 +99,8 @@ Obstacle read_obstacle(YamlReader o) {
     if (o.has("box")) {
       const std::vector<double> b = o.numbers("box");
       if (b.size() != 3) o.fail_at("box", "expected [x_start, x_end, height] (m), got " + std::to_string(b.size()) + " numbers");
-      if (!(b[1] > b[0])) o.fail_at("box", "x_end " + fmt(b[1]) + " m must exceed x_start " + fmt(b[0]) + " m");
-      if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + fmt(b[2]) + " m");
+      if (!(b[1] > b[0])) o.fail_at("box", "x_end " + format_number(b[1]) + " m must exceed x_start " + format_number(b[0]) + " m");
+      if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + format_number(b[2]) + " m");
       o.reject_unknown_keys();
       return Obstacle::box(b[0], b[1], b[2]);
     }
@@ -118,9 +113,9 @@ Obstacle read_obstacle(YamlReader o) {
         p.fail_at("h", "has " + std::to_string(h.size()) + " heights for " + std::to_string(x.size()) + " x values");
       for (std::size_t i = 1; i < x.size(); ++i)
         if (!(x[i] > x[i - 1]))
-          p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + fmt(x[i]) + " m after " + fmt(x[i - 1]) + " m");
+          p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + format_number(x[i]) + " m after " + format_number(x[i - 1]) + " m");
       for (std::size_t i = 0; i < h.size(); ++i)
-        if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + fmt(h[i]) + " m is below the ground (0)");
+        if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + format_number(h[i]) + " m is below the ground (0)");
       p.reject_unknown_keys();
       o.reject_unknown_keys();
       return Obstacle::profile(x, h);
@@ -173,7 +168,7 @@ void read_problem(YamlReader& r, Study& s) {
   if (p.has("duration_bounds")) {
     const std::vector<double> b = p.numbers("duration_bounds");
     if (b.size() != 2) p.fail_at("duration_bounds", "expected [min, max] (s)");
-    if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + fmt(b[0]) + ", " + fmt(b[1]) + "] s");
+    if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
     o.duration_min = b[0];
     o.duration_max = b[1];
   }
@@ -182,7 +177,7 @@ void read_problem(YamlReader& r, Study& s) {
   o.samples = int_at_least(p, "samples", o.samples, 3);
   o.min_time_gap = positive(p, "min_time_gap", o.min_time_gap, "");
   if (!(o.min_time_gap * (o.via_points + 1) < 1.0))
-    p.fail_at("min_time_gap", "must be below 1/(K+1) = " + fmt(1.0 / (o.via_points + 1)) + " of the duration, got " + fmt(o.min_time_gap));
+    p.fail_at("min_time_gap", "must be below 1/(K+1) = " + format_number(1.0 / (o.via_points + 1)) + " of the duration, got " + format_number(o.min_time_gap));
   o.max_height = positive(p, "max_height", o.max_height, "m");
   if (p.has("obstacles")) {
     YamlReader l = p.child("obstacles");
@@ -354,7 +349,7 @@ std::vector<double> positive_list(YamlReader& w, const std::string& key, const s
   for (std::size_t i = 0; i < l.size(); ++i) {
     const YamlReader e = l.at(i);
     const double x = e.as_number();
-    if (!(x > 0.0)) e.fail("must be positive, got " + fmt(x) + " " + unit);
+    if (!(x > 0.0)) e.fail("must be positive, got " + format_number(x) + " " + unit);
     v.push_back(x);
   }
   return v;
@@ -372,7 +367,7 @@ void read_sweeps(YamlReader& r, Study& s) {
       GravityValue g;
       if (e.is_sequence()) {
         g.vector = e.as_vec3();
-        g.label = fmt(g.vector.norm());
+        g.label = format_number(g.vector.norm());
       } else if (e.is_scalar() && gravity_preset(e.as_text(), g.vector)) {
         g.label = e.as_text();
       } else if (e.is_scalar()) {
@@ -382,9 +377,9 @@ void read_sweeps(YamlReader& r, Study& s) {
         } catch (const InputError&) {
           e.fail("unknown gravity '" + e.as_text() + "' (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
         }
-        if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + fmt(m) + " m/s^2");
+        if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + format_number(m) + " m/s^2");
         g.vector = Vec3(0.0, 0.0, -m);
-        g.label = fmt(m);
+        g.label = format_number(m);
       } else {
         e.fail("expected moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz]");
       }

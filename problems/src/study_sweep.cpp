@@ -6,17 +6,12 @@
 #include <sstream>
 
 #include "landergait/problems/study.hpp"
+#include "landergait/format.hpp"
 
 namespace landergait::problems {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 double tallest_obstacle(const GroundProfile& g) {
   double tallest = 0.0;
@@ -31,7 +26,7 @@ std::vector<SweepPoint> expand_sweeps(const Study& study) {
   const StudySweeps& w = study.sweeps;
   GravityValue base_gravity;
   base_gravity.vector = study.lander.gravity_world;
-  base_gravity.label = fmt(study.lander.gravity_world.norm());
+  base_gravity.label = format_number(study.lander.gravity_world.norm());
   const std::vector<GravityValue> gravity = w.gravity.empty() ? std::vector<GravityValue>{base_gravity} : w.gravity;
   const std::vector<double> step = w.step_length.empty() ? std::vector<double>{study.problem.step_length} : w.step_length;
   const std::vector<double> height =
@@ -50,10 +45,10 @@ std::vector<SweepPoint> expand_sweeps(const Study& study) {
           p.obstacle_height = h;
           p.duration = T;
           std::vector<std::string> parts;
-          if (!w.gravity.empty()) parts.push_back("gravity=" + g.label + (g.label == fmt(g.vector.norm()) ? " m/s^2" : ""));
-          if (!w.step_length.empty()) parts.push_back("step_length=" + fmt(l) + " m");
-          if (!w.obstacle_height.empty()) parts.push_back("obstacle_height=" + fmt(h) + " m");
-          if (!w.duration.empty()) parts.push_back("duration=" + fmt(T) + " s");
+          if (!w.gravity.empty()) parts.push_back("gravity=" + g.label + (g.label == format_number(g.vector.norm()) ? " m/s^2" : ""));
+          if (!w.step_length.empty()) parts.push_back("step_length=" + format_number(l) + " m");
+          if (!w.obstacle_height.empty()) parts.push_back("obstacle_height=" + format_number(h) + " m");
+          if (!w.duration.empty()) parts.push_back("duration=" + format_number(T) + " s");
           for (std::size_t i = 0; i < parts.size(); ++i) p.label += (i ? ", " : "") + parts[i];
           if (p.label.empty()) p.label = "base";
           points.push_back(p);

@@ -6,16 +6,12 @@
 #include "landergait/input_error.hpp"
 #include "landergait/optim/constraint_set.hpp"
 #include "landergait/optim/cost_term.hpp"
+#include "landergait/format.hpp"
 
 namespace landergait::problems {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 double min_jerk_slope(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
 
@@ -49,23 +45,23 @@ SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
   auto bad = [](const std::string& key, const std::string& what) { throw InputError("swing problem: '" + key + "': " + what); };
   if (o.leg < 0 || o.leg > 3) bad("leg", "must be 0..3 (legs 1..4), got " + std::to_string(o.leg));
   if (o.via_points < 1 || o.via_points > 20) bad("via_points", "must be 1..20, got " + std::to_string(o.via_points));
-  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) bad("duration", "must be positive, got " + num(o.duration) + " s");
+  if (!(o.duration > 0.0) || !std::isfinite(o.duration)) bad("duration", "must be positive, got " + format_number(o.duration) + " s");
   if (o.optimise_duration && !(o.duration_min > 0.0 && o.duration_min <= o.duration && o.duration <= o.duration_max))
-    bad("duration_bounds", "need 0 < min <= duration <= max, got [" + num(o.duration_min) + ", " + num(o.duration_max) + "] s");
-  if (!(o.step_length > 0.0) || !std::isfinite(o.step_length)) bad("step_length", "must be positive, got " + num(o.step_length) + " m");
+    bad("duration_bounds", "need 0 < min <= duration <= max, got [" + format_number(o.duration_min) + ", " + format_number(o.duration_max) + "] s");
+  if (!(o.step_length > 0.0) || !std::isfinite(o.step_length)) bad("step_length", "must be positive, got " + format_number(o.step_length) + " m");
   if (o.samples < 3) bad("samples", "must be at least 3, got " + std::to_string(o.samples));
   if (!(o.min_time_gap > 0.0 && o.min_time_gap * (o.via_points + 1) < 1.0))
-    bad("min_time_gap", "must lie in (0, 1/(K+1)) of the duration, got " + num(o.min_time_gap));
-  if (!(o.max_height > 0.0)) bad("max_height", "must be positive, got " + num(o.max_height) + " m");
-  if (!(o.clearance >= 0.0)) bad("clearance", "must not be negative, got " + num(o.clearance) + " m");
+    bad("min_time_gap", "must lie in (0, 1/(K+1)) of the duration, got " + format_number(o.min_time_gap));
+  if (!(o.max_height > 0.0)) bad("max_height", "must be positive, got " + format_number(o.max_height) + " m");
+  if (!(o.clearance >= 0.0)) bad("clearance", "must not be negative, got " + format_number(o.clearance) + " m");
   if (!(o.stroke_margin >= 0.0) || !(o.angle_margin >= 0.0)) bad("margins", "stroke and angle margins must not be negative");
   if (o.limit_samples == 1 || o.limit_samples < 0) bad("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
   for (std::size_t i = 0; i < o.ground.obstacles().size(); ++i) {
     const Obstacle& ob = o.ground.obstacles()[i];
     if (!(ob.x.front() > 0.0 && ob.x.back() < o.step_length))
       bad("ground[" + std::to_string(i) + "]", "an obstacle must lie strictly between the start (0 m) and the end (" +
-                                                    num(o.step_length) + " m) of the step, got [" + num(ob.x.front()) + ", " +
-                                                    num(ob.x.back()) + "] m");
+                                                    format_number(o.step_length) + " m) of the step, got [" + format_number(ob.x.front()) + ", " +
+                                                    format_number(ob.x.back()) + "] m");
   }
   start_points_ = o.start.empty() ? default_start(o) : o.start;
   if (static_cast<int>(start_points_.size()) != o.via_points)
