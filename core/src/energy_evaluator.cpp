@@ -229,9 +229,13 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
       const auto ii = static_cast<Eigen::Index>(i);
       r.gradient += 0.5 * e.a * param->d_time.row(i + 1 < n ? ii + 1 : ii).transpose();
       r.gradient -= 0.5 * e.a * param->d_time.row(i > 0 ? ii - 1 : ii).transpose();
-      for (int k = 0; k < kMarginsPerSample; ++k) {
-        chain(cj.margins[static_cast<std::size_t>(k)].v, r.margin_jacobian.row(static_cast<Eigen::Index>(kMarginsPerSample * i) + k));
-      }
+      // All margins of the sample at once: (24 x 9) times the sample's (9 x P) input Jacobian.
+      Eigen::Matrix<double, kMarginsPerSample, 9> G;
+      for (int k = 0; k < kMarginsPerSample; ++k) G.row(k) = cj.margins[static_cast<std::size_t>(k)].v.transpose();
+      auto rows = r.margin_jacobian.middleRows<kMarginsPerSample>(static_cast<Eigen::Index>(kMarginsPerSample * i));
+      rows.noalias() = G.leftCols<3>() * param->d_position.middleRows<3>(row);
+      rows.noalias() += G.middleCols<3>(3) * param->d_velocity.middleRows<3>(row);
+      rows.noalias() += G.rightCols<3>() * param->d_acceleration.middleRows<3>(row);
     }
   }
   for (std::size_t j = 0; j < 3; ++j) {
