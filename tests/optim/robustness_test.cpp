@@ -68,7 +68,9 @@ TEST(Budget, WallTimeReturnsBestPointWithMaxTime) {
     o.run.max_wall_time = 0.02;
     const lo::RunRecord r = lo::solve(solver, *p, o);
     EXPECT_EQ(r.status, lo::Status::MaxTime) << solver << ": " << r.message;
-    EXPECT_LT(r.wall_time_s, 0.5);
+    // Stopped by the budget, not by convergence: each evaluation sleeps 5 ms,
+    // so a 20 ms budget leaves room for a handful (no timing asserted).
+    EXPECT_LT(r.objective_evaluations, 50) << solver;
     expect_consistent_best(*clean, r, o.run.feasibility_tolerance);
   }
 }
