@@ -85,43 +85,28 @@ std::vector<optim::VariableSet> SwingSetup::variable_sets() const {
   const double t_min = o.optimise_duration ? o.duration_min : o.duration;
   const double t_max = o.optimise_duration ? o.duration_max : o.duration;
   const double gap = o.min_time_gap * t_min;
+  // One set of n components named prefix + index, with one bound and per-component starts.
+  auto make_set = [](const std::string& name, const std::string& prefix, int first_index, const optim::Bounds& b,
+                     const Eigen::VectorXd& start) {
+    std::vector<std::string> names;
+    for (Eigen::Index k = 0; k < start.size(); ++k) names.push_back(prefix + std::to_string(first_index + k));
+    return optim::VariableSet(name, names, std::vector<optim::Bounds>(static_cast<std::size_t>(start.size()), b), start);
+  };
+  Eigen::VectorXd gaps(K + 1), heights(K), forward(K);
+  double previous = 0.0;
+  for (int k = 0; k <= K; ++k) {
+    const double t = k < K ? start_points_[static_cast<std::size_t>(k)].time : o.duration;
+    gaps(k) = t - previous;
+    previous = t;
+    if (k < K) {
+      heights(k) = start_points_[static_cast<std::size_t>(k)].height;
+      forward(k) = start_points_[static_cast<std::size_t>(k)].forward;
+    }
+  }
   std::vector<optim::VariableSet> sets;
-  {
-    std::vector<std::string> names;
-    std::vector<optim::Bounds> bounds;
-    Eigen::VectorXd start(K + 1);
-    double previous = 0.0;
-    for (int k = 0; k <= K; ++k) {
-      names.push_back("dt" + std::to_string(k));
-      bounds.push_back(optim::Bounds::between(gap, t_max - K * gap));
-      const double t = k < K ? start_points_[static_cast<std::size_t>(k)].time : o.duration;
-      start(k) = t - previous;
-      previous = t;
-    }
-    sets.emplace_back("via_time_gaps", names, bounds, start);
-  }
-  {
-    std::vector<std::string> names;
-    std::vector<optim::Bounds> bounds;
-    Eigen::VectorXd start(K);
-    for (int k = 0; k < K; ++k) {
-      names.push_back("z" + std::to_string(k + 1));
-      bounds.push_back(optim::Bounds::between(0.0, o.max_height));
-      start(k) = start_points_[static_cast<std::size_t>(k)].height;
-    }
-    sets.emplace_back("via_heights", names, bounds, start);
-  }
-  if (o.optimise_forward) {
-    std::vector<std::string> names;
-    std::vector<optim::Bounds> bounds;
-    Eigen::VectorXd start(K);
-    for (int k = 0; k < K; ++k) {
-      names.push_back("x" + std::to_string(k + 1));
-      bounds.push_back(optim::Bounds::between(0.0, o.step_length));
-      start(k) = start_points_[static_cast<std::size_t>(k)].forward;
-    }
-    sets.emplace_back("via_forward", names, bounds, start);
-  }
+  sets.push_back(make_set("via_time_gaps", "dt", 0, optim::Bounds::between(gap, t_max - K * gap), gaps));
+  sets.push_back(make_set("via_heights", "z", 1, optim::Bounds::between(0.0, o.max_height), heights));
+  if (o.optimise_forward) sets.push_back(make_set("via_forward", "x", 1, optim::Bounds::between(0.0, o.step_length), forward));
   return sets;
 }
 
