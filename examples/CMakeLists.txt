@@ -10,3 +10,8 @@ if(TARGET landergait_virtual_prototype)
 else()
   message(STATUS "examples: seed_section4 skipped (needs the virtual prototype: LANDERGAIT_BUILD_TESTS=ON)")
 endif()
+
+# optimise_swing: the swing via-point problem from C++ (Ipopt and SLSQP).
+add_executable(optimise_swing optimise_swing/main.cpp)
+target_link_libraries(optimise_swing PRIVATE landergait_problems)
+landergait_warnings(optimise_swing)
