@@ -209,10 +209,13 @@ TEST(StudyRun, InterruptedAfterTheFirstRunKeepsIt) {
 }
 
 TEST(StudyRun, StopWhileRunningReturnsBestPointsAsStopped) {
-  // No evaluation budget: the runs would take seconds; stop 0.5 s after the
+  // No evaluation budget: the runs would take long; stop 1.5 s after the
   // batch starts (time for the workers to evaluate at least once even on a
   // loaded machine). With two jobs the two Ipopt runs run in worker processes.
-  const lp::Study study = lp::parse_study(tiny_study(0), "tiny.yaml");
+  // 400 samples: each Ipopt run takes tens of seconds, far longer than the wait.
+  std::string text = tiny_study(0);
+  text.replace(text.find("samples: 100"), 12, "samples: 400");
+  const lp::Study study = lp::parse_study(text, "tiny.yaml");
   const fs::path out = temp_dir("stop_running");
   std::atomic<bool> stop{false};
   lp::StudyRunOptions o;
@@ -226,7 +229,7 @@ TEST(StudyRun, StopWhileRunningReturnsBestPointsAsStopped) {
   };
   std::thread stopper([&stop, &running] {
     while (!running) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     stop = true;
   });
   const lp::StudyResult r = lp::run_study(study, o);
