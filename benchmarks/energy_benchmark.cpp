@@ -2,8 +2,13 @@
 //   build/benchmarks/bench_energy --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "landergait/energy_evaluator.hpp"
 #include "landergait/lander_io.hpp"
+#include "landergait/sample_block.hpp"
 
 using namespace landergait;
 
@@ -36,6 +41,35 @@ static void BM_LegSample(benchmark::State& state) {
 }
 BENCHMARK(BM_LegSample);
 
+// The evaluator's kernel (sample_block.hpp), 4 samples a block in SIMD
+// lanes, for each instruction set this CPU runs: kinematics, Newton-Euler,
+// the three actuators' energy terms (exact and smoothed), the 24 margins and
+// the condition number; time per sample.
+static void BM_SampleKernel(benchmark::State& state, const std::string& isa) {
+  const detail::SampleKernelInfo& k = detail::sample_kernel(isa);
+  const Leg leg(lander(), 0);
+  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  std::vector<detail::SampleBlockInput> blocks;
+  for (std::size_t i = 0; i + detail::kSampleBlock <= tr.size(); i += detail::kSampleBlock) {
+    detail::SampleBlockInput in;
+    in.count = detail::kSampleBlock;
+    for (std::size_t l = 0; l < static_cast<std::size_t>(detail::kSampleBlock); ++l) in.feet[l] = tr[i + l];
+    blocks.push_back(in);
+  }
+  detail::SampleBlockRequest rq;
+  rq.leg = &leg;
+  detail::SampleBlockOutput out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    k.kernel(rq, blocks[i], out);
+    benchmark::DoNotOptimize(out.cost[0].actuators[0].integrand);
+    i = (i + 1) % blocks.size();
+  }
+  state.SetItemsProcessed(state.iterations() * detail::kSampleBlock);
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(state.iterations() * detail::kSampleBlock),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 // Kinematics and Newton-Euler only.
 static void BM_LegDynamicsOnly(benchmark::State& state) {
   const Leg leg(lander(), 0);
@@ -51,22 +85,48 @@ static void BM_LegDynamicsOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_LegDynamicsOnly);
 
-// The full evaluator on the seed's 400-sample swing step (cost only).
-static void BM_SwingStepEnergy(benchmark::State& state) {
-  const LegEnergyEvaluator ev(lander(), 0);
+// The full evaluator on the seed's 400-sample swing step (cost and report).
+static void BM_SwingStepEnergy(benchmark::State& state, const std::string& isa) {
+  EnergyOptions o;
+  o.instruction_set = isa;
+  const LegEnergyEvaluator ev(lander(), 0, o);
   const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).total);
 }
-BENCHMARK(BM_SwingStepEnergy)->Unit(benchmark::kMicrosecond);
 
-// The same with the exact gradient with respect to all via points (and all margins).
-static void BM_SwingStepGradient(benchmark::State& state) {
+// The same plus the exact gradient of the cost with respect to all 9
+// via-point parameters (reverse sweep).
+static void BM_SwingStepGradient(benchmark::State& state, const std::string& isa) {
   EnergyOptions o;
+  o.instruction_set = isa;
   o.gradient = true;
   const LegEnergyEvaluator ev(lander(), 0, o);
   const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).gradient(0));
 }
-BENCHMARK(BM_SwingStepGradient)->Unit(benchmark::kMicrosecond);
+
+// What the swing problem asks at a new point: the cost gradient and the
+// Jacobian of the 24 margins at 50 of the 400 samples (reverse sweeps).
+static void BM_SwingStepGradientAndLimitJacobian(benchmark::State& state) {
+  EnergyOptions o;
+  o.gradient = true;
+  o.margin_jacobian = true;
+  for (int k = 0; k < 50; ++k) o.jacobian_samples.push_back(static_cast<int>(std::lround(k * 399.0 / 49.0)));
+  const LegEnergyEvaluator ev(lander(), 0, o);
+  const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).margin_jacobian(0, 0));
+}
+BENCHMARK(BM_SwingStepGradientAndLimitJacobian)->Unit(benchmark::kMicrosecond);
+
+// Every instruction set this CPU runs, widest last.
+static const bool registered = [] {
+  for (const detail::SampleKernelInfo& k : detail::sample_kernels()) {
+    if (!k.supported) continue;
+    benchmark::RegisterBenchmark(("BM_SampleKernel/" + k.name).c_str(), BM_SampleKernel, k.name);
+    benchmark::RegisterBenchmark(("BM_SwingStepEnergy/" + k.name).c_str(), BM_SwingStepEnergy, k.name)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_SwingStepGradient/" + k.name).c_str(), BM_SwingStepGradient, k.name)->Unit(benchmark::kMicrosecond);
+  }
+  return true;
+}();
 
 BENCHMARK_MAIN();

@@ -10,3 +10,11 @@ add_custom_command(OUTPUT ${LANDERGAIT_EMBED_CPP}
 landergait_library(landergait_core core ${LANDERGAIT_EMBED_CPP})
 # Ceres for ceres::Jet (automatic differentiation through the templated model).
 target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp Ceres::ceres)
+
+# The evaluator's block kernel is built a second time for AVX2 + FMA and
+# chosen at run time on CPUs that have them (sample_block.hpp).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" LANDERGAIT_HAS_AVX2_FLAGS)
+if(LANDERGAIT_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(src/sample_block_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()

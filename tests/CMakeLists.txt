@@ -24,3 +24,10 @@ landergait_test_suite(test_problems problems landergait_problems)
 add_subdirectory(virtual_prototype)
 add_subdirectory(install)
 add_subdirectory(cli)
+
+# The AVX2 kernel shares no code with the rest of the library (tests/isa).
+if(CMAKE_NM)
+  add_test(NAME isa_kernel_shares_no_code
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=$<TARGET_OBJECTS:landergait_core>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/isa/check_kernel_symbols.cmake)
+endif()

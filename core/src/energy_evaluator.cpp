@@ -1,48 +1,16 @@
 #include "landergait/energy_evaluator.hpp"
 
-#include <ceres/jet.h>
-
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "landergait/input_error.hpp"
+#include "landergait/sample_block.hpp"
 
 namespace landergait {
 
 namespace {
 
-using Jet9 = ceres::Jet<double, 9>;
-
-template <class S> struct SampleTerms {
-  std::array<ActuatorSample<S>, 3> actuators;
-  std::array<S, kMarginsPerSample> margins;
-};
-
-/// Everything the cost and the constraints need at one sample, from the
-/// leg's kinematics and dynamics there.
-template <class S>
-void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<S>& ws,
-                  SampleTerms<S>& out) {
-  const LegModel& m = leg.model();
-  for (std::size_t j = 0; j < 3; ++j) {
-    const StrutState<S>& s = ws.kinematics.struts[j];
-    // Transverse force of the prismatic joint in the link frame.
-    const Vec3T<S> F = s.rotation.transpose() * ws.dynamics.prismatic_force[j];
-    out.actuators[j] = actuator_sample(m.struts[j].actuator, metric, sm, ws.dynamics.drive_force[j], s.extension_rate,
-                                       F.y(), F.z());
-    const auto& stroke = m.struts[j].stroke_limits;
-    out.margins[j] = s.extension - S(stroke[0]);
-    out.margins[3 + j] = S(stroke[1]) - s.extension;
-    out.margins[kForceMargin + j] = S(m.struts[j].force_limit) - smooth::abs(out.actuators[j].force, sm.force, sm.enabled);
-    out.margins[kPowerMargin + j] = S(m.struts[j].power_limit) - smooth::abs(out.actuators[j].power, sm.power, sm.enabled);
-    const auto& la = m.hooke[j].first_angle_limits;
-    const auto& lb = m.hooke[j].second_angle_limits;
-    out.margins[kHookeMargin + 4 * j] = s.angle_a - S(la[0]);
-    out.margins[kHookeMargin + 1 + 4 * j] = S(la[1]) - s.angle_a;
-    out.margins[kHookeMargin + 2 + 4 * j] = s.angle_b - S(lb[0]);
-    out.margins[kHookeMargin + 3 + 4 * j] = S(lb[1]) - s.angle_b;
-  }
-}
 
 std::string at_time(int leg, double t) {
   std::ostringstream s;
@@ -82,13 +50,16 @@ EnergyMetric metric_from_name(const std::string& name) {
 }
 
 LegEnergyEvaluator::LegEnergyEvaluator(const LanderModel& lander, int leg, EnergyOptions options)
-    : leg_(lander, leg), limits_(lander.limits), options_(options) {
+    : leg_(lander, leg), limits_(lander.limits), options_(options),
+      kernel_(&detail::sample_kernel(options_.instruction_set)) {
   const Smoothing& s = options_.smoothing;
   if (!(s.velocity > 0.0) || !(s.power > 0.0) || !(s.force > 0.0) || !std::isfinite(s.velocity + s.power + s.force))
     throw InputError("energy options: smoothing parameters must be positive and finite (velocity " +
                      std::to_string(s.velocity) + " m/s, power " + std::to_string(s.power) + " W, force " +
                      std::to_string(s.force) + " N)");
 }
+
+const std::string& LegEnergyEvaluator::instruction_set() const { return kernel_->name; }
 
 EnergyReport LegEnergyEvaluator::evaluate(const FootTrajectory& trajectory) const {
   if (options_.gradient) throw InputError("energy evaluator: a gradient needs a ParametrizedTrajectory");
@@ -111,11 +82,11 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
   validate_trajectory(samples, "energy evaluator, " + at_time(leg_.index(), samples.empty() ? 0.0 : samples[0].time));
   const std::size_t n = samples.size();
   const bool want_grad = options_.gradient && param != nullptr;
-  const bool want_margins = options_.margins || want_grad;
-  const Eigen::Index P = want_grad ? param->parameter_count() : 0;
+  const bool want_jac = options_.margin_jacobian && param != nullptr;
+  const bool want_margins = options_.margins || want_jac;
+  const Eigen::Index P = param != nullptr ? param->parameter_count() : 0;
   const EnergyMetric metric = options_.metric;
-  Smoothing exact = options_.smoothing;
-  exact.enabled = false;
+  const LegModel& model = leg_.model();
 
   EnergyReport r;
   r.leg = leg_.index();
@@ -123,119 +94,136 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
   r.min_stroke_margin = r.min_force_margin = r.min_power_margin = r.min_hooke_margin = std::numeric_limits<double>::infinity();
   if (want_grad) r.gradient = Eigen::VectorXd::Zero(P);
   if (want_margins) r.margins.resize(static_cast<Eigen::Index>(kMarginsPerSample * n));
-  if (want_grad) r.margin_jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(kMarginsPerSample * n), P);
+  // Row block of each sample in the margin Jacobian (-1: none).
+  std::vector<int> jac_row;
+  if (want_jac) {
+    jac_row.assign(n, -1);
+    r.jacobian_samples.reserve(options_.jacobian_samples.empty() ? n : options_.jacobian_samples.size());
+    if (options_.jacobian_samples.empty()) {
+      for (std::size_t i = 0; i < n; ++i) r.jacobian_samples.push_back(static_cast<int>(i));
+    } else {
+      for (int i : options_.jacobian_samples) {
+        if (i < 0 || static_cast<std::size_t>(i) >= n || (!r.jacobian_samples.empty() && i <= r.jacobian_samples.back()))
+          throw InputError("energy evaluator: jacobian_samples must be ascending sample indices in [0, " +
+                           std::to_string(n - 1) + "], got " + std::to_string(i));
+        r.jacobian_samples.push_back(i);
+      }
+    }
+    for (std::size_t k = 0; k < r.jacobian_samples.size(); ++k) jac_row[static_cast<std::size_t>(r.jacobian_samples[k])] = static_cast<int>(k);
+    r.margin_jacobian.resize(static_cast<Eigen::Index>(kMarginsPerSample * r.jacobian_samples.size()), P);
+  }
   if (options_.time_series) {
     r.series.time.reserve(n);
     for (auto* v : {&r.series.force, &r.series.friction, &r.series.power, &r.series.current, &r.series.electrical}) v->reserve(n);
   }
 
-  LegSample<double> ws;
-  LegSample<Jet9> wj;
-  SampleTerms<double> cost, rep;
-  SampleTerms<Jet9> cj;
+  // Samples go through the model in blocks, in SIMD lanes (sample_block.hpp).
+  detail::SampleBlockRequest request;
+  request.leg = &leg_;
+  request.metric = metric;
+  request.smoothing = options_.smoothing;
+  request.gradient = want_grad;
+  detail::SampleBlockInput block;
+  detail::SampleBlockOutput out;
   std::array<double, 3> current_sq{{0, 0, 0}};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = samples[i].time;
-    // Trapezoidal weights on the (possibly non-uniform) sample times.
-    const double w = 0.5 * ((i + 1 < n ? samples[i + 1].time : t) - (i > 0 ? samples[i - 1].time : t));
+  for (std::size_t i0 = 0; i0 < n; i0 += detail::kSampleBlock) {
+    const int lanes = static_cast<int>(std::min<std::size_t>(detail::kSampleBlock, n - i0));
+    block.count = lanes;
+    for (int l = 0; l < lanes; ++l) {
+      const auto ul = static_cast<std::size_t>(l);
+      block.feet[ul] = samples[i0 + ul];
+      block.margin_jacobian[ul] = want_jac && jac_row[i0 + ul] >= 0;
+    }
+    kernel_->kernel(request, block, out);
 
-    leg_.evaluate(samples[i], ws);
-    sample_terms(leg_, metric, exact, ws, rep);
-    if (options_.smoothing.enabled) {
-      sample_terms(leg_, metric, options_.smoothing, ws, cost);
-    } else {
-      cost = rep;
-    }
-    double e_cost = 0.0, e_exact = 0.0;
-    for (std::size_t j = 0; j < 3; ++j) {
-      e_cost += cost.actuators[j].integrand;
-      e_exact += rep.actuators[j].integrand;
-    }
-    if (!std::isfinite(e_cost) || !std::isfinite(e_exact))
-      throw InputError("energy evaluator, " + at_time(leg_.index(), t) +
-                       ": the energy is not finite (a singular configuration or an unreachable foot position)");
-    r.total += w * e_cost;
-    r.total_exact += w * e_exact;
-
-    for (std::size_t j = 0; j < 3; ++j) {
-      const ActuatorSample<double>& a = rep.actuators[j];
-      ActuatorEnergyReport& ar = r.actuators[j];
-      ar.energy += w * a.integrand;
-      ar.positive_work += w * std::max(a.power, 0.0);
-      ar.negative_work += w * std::min(a.power, 0.0);
-      const double drawn = std::max(a.electrical, 0.0);
-      ar.electrical += w * (drawn + leg_.model().struts[j].actuator.drive.regeneration_efficiency * (a.electrical - drawn));
-      ar.peak_force = std::max(ar.peak_force, std::abs(a.force));
-      ar.peak_power = std::max(ar.peak_power, std::abs(a.power));
-      current_sq[j] += w * a.current * a.current;
-      r.min_stroke_margin = std::min({r.min_stroke_margin, rep.margins[j], rep.margins[3 + j]});
-      r.min_force_margin = std::min(r.min_force_margin, rep.margins[kForceMargin + j]);
-      r.min_power_margin = std::min(r.min_power_margin, rep.margins[kPowerMargin + j]);
-      if (rep.margins[kForceMargin + j] < 0.0)
-        r.violations.push_back({leg_.index(), t, "force limit f" + std::to_string(j + 1), a.force, leg_.model().struts[j].force_limit});
-      if (rep.margins[kPowerMargin + j] < 0.0)
-        r.violations.push_back({leg_.index(), t, "power limit f" + std::to_string(j + 1), a.power, leg_.model().struts[j].power_limit});
-    }
-    for (int k = kHookeMargin; k < kMarginsPerSample; ++k) r.min_hooke_margin = std::min(r.min_hooke_margin, rep.margins[static_cast<std::size_t>(k)]);
-    const double cond = actuator_condition_number(leg_.model(), ws.kinematics);
-    check_leg_limits(leg_.model(), limits_, ws.kinematics, cond, leg_.index(), t, r.violations);
-    r.max_condition_number = std::max(r.max_condition_number, cond);
-
-    if (want_margins) {
-      for (int k = 0; k < kMarginsPerSample; ++k)
-        r.margins(static_cast<Eigen::Index>(kMarginsPerSample * i) + k) = cost.margins[static_cast<std::size_t>(k)];
-    }
-    if (options_.time_series) {
-      r.series.time.push_back(t);
-      std::array<double, 3> f, fr, p, c, e;
+    for (int l = 0; l < lanes; ++l) {
+      const std::size_t i = i0 + static_cast<std::size_t>(l);
+      const double t = samples[i].time;
+      // Trapezoidal weights on the (possibly non-uniform) sample times.
+      const double w = 0.5 * ((i + 1 < n ? samples[i + 1].time : t) - (i > 0 ? samples[i - 1].time : t));
+      const auto ul = static_cast<std::size_t>(l);
+      const SampleTerms<double>& rep = out.exact[ul];
+      const SampleTerms<double>& cost = out.cost[ul];
+      double e_cost = 0.0, e_exact = 0.0;
       for (std::size_t j = 0; j < 3; ++j) {
-        f[j] = rep.actuators[j].force;
-        fr[j] = rep.actuators[j].friction;
-        p[j] = rep.actuators[j].power;
-        c[j] = rep.actuators[j].current;
-        e[j] = rep.actuators[j].electrical;
+        e_cost += cost.actuators[j].integrand;
+        e_exact += rep.actuators[j].integrand;
       }
-      r.series.force.push_back(f);
-      r.series.friction.push_back(fr);
-      r.series.power.push_back(p);
-      r.series.current.push_back(c);
-      r.series.electrical.push_back(e);
-    }
+      if (!std::isfinite(e_cost) || !std::isfinite(e_exact))
+        throw InputError("energy evaluator, " + at_time(leg_.index(), t) +
+                         ": the energy is not finite (a singular configuration or an unreachable foot position)");
+      r.total += w * e_cost;
+      r.total_exact += w * e_exact;
 
-    if (want_grad) {
-      // Forward-mode derivatives of the sample's integrand and margins with
-      // respect to the 9 foot inputs (p, v, a), then the chain rule through
-      // the trajectory's parameter Jacobian.
-      FootSample<Jet9> fj;
-      fj.time = Jet9(t);
-      for (int k = 0; k < 3; ++k) {
-        fj.position(k) = Jet9(samples[i].position(k), k);
-        fj.velocity(k) = Jet9(samples[i].velocity(k), 3 + k);
-        fj.acceleration(k) = Jet9(samples[i].acceleration(k), 6 + k);
+      for (std::size_t j = 0; j < 3; ++j) {
+        const ActuatorSample<double>& a = rep.actuators[j];
+        ActuatorEnergyReport& ar = r.actuators[j];
+        ar.energy += w * a.integrand;
+        ar.positive_work += w * std::max(a.power, 0.0);
+        ar.negative_work += w * std::min(a.power, 0.0);
+        const double drawn = std::max(a.electrical, 0.0);
+        ar.electrical += w * (drawn + model.struts[j].actuator.drive.regeneration_efficiency * (a.electrical - drawn));
+        ar.peak_force = std::max(ar.peak_force, std::abs(a.force));
+        ar.peak_power = std::max(ar.peak_power, std::abs(a.power));
+        current_sq[j] += w * a.current * a.current;
+        r.min_stroke_margin = std::min({r.min_stroke_margin, rep.margins[j], rep.margins[3 + j]});
+        r.min_force_margin = std::min(r.min_force_margin, rep.margins[kForceMargin + j]);
+        r.min_power_margin = std::min(r.min_power_margin, rep.margins[kPowerMargin + j]);
+        if (rep.margins[kForceMargin + j] < 0.0)
+          r.violations.push_back({leg_.index(), t, "force limit f" + std::to_string(j + 1), a.force, model.struts[j].force_limit});
+        if (rep.margins[kPowerMargin + j] < 0.0)
+          r.violations.push_back({leg_.index(), t, "power limit f" + std::to_string(j + 1), a.power, model.struts[j].power_limit});
       }
-      leg_.evaluate(fj, wj);
-      sample_terms(leg_, metric, options_.smoothing, wj, cj);
-      Jet9 e = cj.actuators[0].integrand + cj.actuators[1].integrand + cj.actuators[2].integrand;
+      for (int k = kHookeMargin; k < kMarginsPerSample; ++k) r.min_hooke_margin = std::min(r.min_hooke_margin, rep.margins[static_cast<std::size_t>(k)]);
+      const JointLimitState& joints = out.joints[ul];
+      check_leg_limits(model, limits_, joints, leg_.index(), t, r.violations);
+      r.max_condition_number = std::max(r.max_condition_number, joints.condition_number);
+
+      if (want_margins) {
+        for (int k = 0; k < kMarginsPerSample; ++k)
+          r.margins(static_cast<Eigen::Index>(kMarginsPerSample * i) + k) = cost.margins[static_cast<std::size_t>(k)];
+      }
+      if (options_.time_series) {
+        r.series.time.push_back(t);
+        std::array<double, 3> f, fr, p, c, e;
+        for (std::size_t j = 0; j < 3; ++j) {
+          f[j] = rep.actuators[j].force;
+          fr[j] = rep.actuators[j].friction;
+          p[j] = rep.actuators[j].power;
+          c[j] = rep.actuators[j].current;
+          e[j] = rep.actuators[j].electrical;
+        }
+        r.series.force.push_back(f);
+        r.series.friction.push_back(fr);
+        r.series.power.push_back(p);
+        r.series.current.push_back(c);
+        r.series.electrical.push_back(e);
+      }
+
       const auto row = static_cast<Eigen::Index>(3 * i);
-      auto chain = [&](const Eigen::Matrix<double, 9, 1>& g, auto&& dst) {
-        dst.noalias() += g.head<3>().transpose() * param->d_position.middleRows<3>(row);
-        dst.noalias() += g.segment<3>(3).transpose() * param->d_velocity.middleRows<3>(row);
-        dst.noalias() += g.tail<3>().transpose() * param->d_acceleration.middleRows<3>(row);
-      };
-      const Eigen::Matrix<double, 9, 1> ge = w * e.v;
-      chain(ge, r.gradient.transpose());
-      // Weights move with the sample times: w_i = (t_{i+1} - t_{i-1}) / 2
-      // inside, (t_1 - t_0) / 2 and (t_{n-1} - t_{n-2}) / 2 at the ends.
-      const auto ii = static_cast<Eigen::Index>(i);
-      r.gradient += 0.5 * e.a * param->d_time.row(i + 1 < n ? ii + 1 : ii).transpose();
-      r.gradient -= 0.5 * e.a * param->d_time.row(i > 0 ? ii - 1 : ii).transpose();
-      // All margins of the sample at once: (24 x 9) times the sample's (9 x P) input Jacobian.
-      Eigen::Matrix<double, kMarginsPerSample, 9> G;
-      for (int k = 0; k < kMarginsPerSample; ++k) G.row(k) = cj.margins[static_cast<std::size_t>(k)].v.transpose();
-      auto rows = r.margin_jacobian.middleRows<kMarginsPerSample>(static_cast<Eigen::Index>(kMarginsPerSample * i));
-      rows.noalias() = G.leftCols<3>() * param->d_position.middleRows<3>(row);
-      rows.noalias() += G.middleCols<3>(3) * param->d_velocity.middleRows<3>(row);
-      rows.noalias() += G.rightCols<3>() * param->d_acceleration.middleRows<3>(row);
+      if (want_grad) {
+        // The sample's integrand gradient in its 9 foot inputs (p, v, a),
+        // from the reverse sweep, through the trajectory's parameter Jacobian.
+        Eigen::Matrix<double, 9, 1> g;
+        for (int k = 0; k < 9; ++k) g(k) = w * out.gradient[ul][static_cast<std::size_t>(k)];
+        r.gradient.noalias() += param->d_position.middleRows<3>(row).transpose() * g.head<3>();
+        r.gradient.noalias() += param->d_velocity.middleRows<3>(row).transpose() * g.segment<3>(3);
+        r.gradient.noalias() += param->d_acceleration.middleRows<3>(row).transpose() * g.tail<3>();
+        // Weights move with the sample times: w_i = (t_{i+1} - t_{i-1}) / 2
+        // inside, (t_1 - t_0) / 2 and (t_{n-1} - t_{n-2}) / 2 at the ends.
+        const auto ii = static_cast<Eigen::Index>(i);
+        r.gradient += 0.5 * e_cost * param->d_time.row(i + 1 < n ? ii + 1 : ii).transpose();
+        r.gradient -= 0.5 * e_cost * param->d_time.row(i > 0 ? ii - 1 : ii).transpose();
+      }
+      if (want_jac && jac_row[i] >= 0) {
+        // All margins of the sample at once (reverse sweeps): (24 x 9) times
+        // the sample's (9 x P) input Jacobian.
+        const Eigen::Matrix<double, kMarginsPerSample, 9>& G = out.margin_jacobian[ul];
+        auto rows = r.margin_jacobian.middleRows<kMarginsPerSample>(static_cast<Eigen::Index>(kMarginsPerSample) * jac_row[i]);
+        rows.noalias() = G.leftCols<3>() * param->d_position.middleRows<3>(row);
+        rows.noalias() += G.middleCols<3>(3) * param->d_velocity.middleRows<3>(row);
+        rows.noalias() += G.rightCols<3>() * param->d_acceleration.middleRows<3>(row);
+      }
     }
   }
   for (std::size_t j = 0; j < 3; ++j) {

@@ -1,6 +1,5 @@
 #include "landergait/leg_limits.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
@@ -16,17 +15,7 @@ std::string LimitViolation::describe() const {
 
 Mat3 actuator_jacobian(const LegModel& leg, const LegKinematics<double>& k) {
   (void)leg;
-  const StrutState<double>& m = k.struts[kMain];
-  // omega_1 = W v for a foot velocity v (see strut_kinematics.hpp).
-  const Mat3 W = m.axis_a * m.axis_b.transpose() / (m.length * m.cos_b) +
-                 m.axis_b * m.rotation.col(1).transpose() / m.length;
-  Mat3 J;
-  J.row(0) = m.rotation.col(0).transpose();
-  for (int a = 0; a < 2; ++a) {
-    const Vec3 u = k.struts[static_cast<std::size_t>(a + 1)].rotation.col(0);
-    J.row(a + 1) = k.ball[static_cast<std::size_t>(a)].cross(u).transpose() * W;
-  }
-  return J;
+  return actuator_jacobian<double>(k);
 }
 
 LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k) {
@@ -46,43 +35,58 @@ LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k) {
 }
 
 double actuator_condition_number(const LegModel& leg, const LegKinematics<double>& k) {
-  const Mat3 J = actuator_jacobian(leg, k);
-  Eigen::SelfAdjointEigenSolver<Mat3> es;
-  es.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
-  const Vec3 ev = es.eigenvalues();  // ascending
-  if (!(ev(0) > 0.0)) return std::numeric_limits<double>::infinity();
-  return std::sqrt(ev(2) / ev(0));
+  (void)leg;
+  return actuator_condition_number(actuator_jacobian<double>(k));
 }
+
+namespace {
+JointLimitState joint_limit_state(const LegKinematics<double>& k, double condition_number) {
+  JointLimitState s;
+  for (std::size_t j = 0; j < 3; ++j) {
+    s.extension[j] = k.struts[j].extension;
+    s.angle_a[j] = k.struts[j].angle_a;
+    s.angle_b[j] = k.struts[j].angle_b;
+    s.cos_b[j] = k.struts[j].cos_b;
+  }
+  s.condition_number = condition_number;
+  return s;
+}
+}  // namespace
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
                       int leg_index, double time, std::vector<LimitViolation>& out) {
-  check_leg_limits(leg, limits, k, actuator_condition_number(leg, k), leg_index, time, out);
+  check_leg_limits(leg, limits, joint_limit_state(k, actuator_condition_number(leg, k)), leg_index, time, out);
 }
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
                       double condition_number, int leg_index, double time, std::vector<LimitViolation>& out) {
+  check_leg_limits(leg, limits, joint_limit_state(k, condition_number), leg_index, time, out);
+}
+
+void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const JointLimitState& st,
+                      int leg_index, double time, std::vector<LimitViolation>& out) {
   static const char* const kStrut[3] = {"b1", "b2", "b3"};
   static const char* const kAngle[6] = {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6"};
   for (std::size_t j = 0; j < 3; ++j) {
-    const auto& s = k.struts[j];
     const auto& lim = leg.struts[j].stroke_limits;
-    if (s.extension < lim[0]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (min)", s.extension, lim[0]});
-    if (s.extension > lim[1]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (max)", s.extension, lim[1]});
+    const double b = st.extension[j];
+    if (b < lim[0]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (min)", b, lim[0]});
+    if (b > lim[1]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (max)", b, lim[1]});
     const std::array<double, 2>* ang[2] = {&leg.hooke[j].first_angle_limits, &leg.hooke[j].second_angle_limits};
-    const double val[2] = {s.angle_a, s.angle_b};
+    const double val[2] = {st.angle_a[j], st.angle_b[j]};
     for (int q = 0; q < 2; ++q) {
       // Names are built only for a violation: the common path allocates nothing.
       auto name = [&] { return std::string("Hooke U") + std::to_string(j + 1) + " " + kAngle[2 * j + static_cast<std::size_t>(q)]; };
       if (val[q] < (*ang[q])[0]) out.push_back({leg_index, time, name() + " (min)", val[q], (*ang[q])[0]});
       if (val[q] > (*ang[q])[1]) out.push_back({leg_index, time, name() + " (max)", val[q], (*ang[q])[1]});
     }
-    if (s.cos_b < limits.min_hooke_cos) {
+    if (st.cos_b[j] < limits.min_hooke_cos) {
       out.push_back({leg_index, time, std::string("Hooke U") + std::to_string(j + 1) + " gimbal lock cos(theta_b)",
-                     s.cos_b, limits.min_hooke_cos});
+                     st.cos_b[j], limits.min_hooke_cos});
     }
   }
-  if (!(condition_number <= limits.max_condition_number)) {
-    out.push_back({leg_index, time, "actuator Jacobian condition number", condition_number, limits.max_condition_number});
+  if (!(st.condition_number <= limits.max_condition_number)) {
+    out.push_back({leg_index, time, "actuator Jacobian condition number", st.condition_number, limits.max_condition_number});
   }
 }
 

@@ -30,14 +30,26 @@ std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
   return v;
 }
 
+/// Evenly spaced sample indices, or all of them.
+std::vector<int> spread_samples(int samples, int wanted) {
+  std::vector<int> v;
+  const int every = wanted <= 1 || wanted >= samples ? samples : wanted;  // 1 is rejected by the caller
+  for (int k = 0; k < every && samples >= 2; ++k)
+    v.push_back(every == samples ? k : static_cast<int>(std::lround(static_cast<double>(k) * (samples - 1) / (every - 1))));
+  return v;
+}
+
 }  // namespace
 
 SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
     : lander_(lander), options_(std::move(options)),
+      limit_samples_(spread_samples(options_.samples, options_.limit_samples)),
       evaluator_(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0,
                  [&] {
                    EnergyOptions e = options_.energy;
                    e.gradient = true;
+                   e.margin_jacobian = true;
+                   e.jacobian_samples = limit_samples_;
                    return e;
                  }()),
       frame_(step_frame(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0)) {
@@ -214,6 +226,7 @@ struct SwingCache {
         values_only(setup->lander(), setup->options().leg, [&] {
           EnergyOptions o = setup->evaluator().options();
           o.gradient = false;
+          o.margin_jacobian = false;
           o.margins = true;
           return o;
         }()) {}
@@ -322,6 +335,7 @@ class LegLimits : public optim::ConstraintSet {
  public:
   struct Row {
     int sample, margin;
+    int block;  ///< the sample's row block in the margin Jacobian
   };
   LegLimits(std::shared_ptr<SwingCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n)
       : ConstraintSet("leg_limits", std::move(b), std::move(n)), cache_(std::move(c)), rows_(std::move(rows)) {}
@@ -335,7 +349,7 @@ class LegLimits : public optim::ConstraintSet {
     const optim::VariableSlice s = x.layout().slice(set);
     for (std::size_t r = 0; r < rows_.size(); ++r)
       b.row(static_cast<Eigen::Index>(r)) =
-          cache_->report.margin_jacobian.block(kMarginsPerSample * rows_[r].sample + rows_[r].margin, s.offset, 1, s.size);
+          cache_->report.margin_jacobian.block(kMarginsPerSample * rows_[r].block + rows_[r].margin, s.offset, 1, s.size);
     return true;
   }
 
@@ -360,16 +374,16 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
   std::vector<optim::Bounds> bounds;
   std::vector<std::string> names;
   const std::vector<std::string> margin = margin_names();
-  const int every = o.limit_samples <= 0 || o.limit_samples >= o.samples ? o.samples : o.limit_samples;
-  for (int k = 0; k < every; ++k) {
-    const int i = every == o.samples ? k : static_cast<int>(std::lround(static_cast<double>(k) * (o.samples - 1) / (every - 1)));
+  const std::vector<int>& at = setup->limit_samples();
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const int i = at[k];
     for (int m = 0; m < kMarginsPerSample; ++m) {
       double lower;
       if (m < kForceMargin) lower = o.stroke_margin;
       else if (m < kPowerMargin) { if (!o.force_limits) continue; lower = 0.0; }
       else if (m < kHookeMargin) { if (!o.power_limits) continue; lower = 0.0; }
       else lower = o.angle_margin;
-      rows.push_back({i, m});
+      rows.push_back({i, m, static_cast<int>(k)});
       bounds.push_back(optim::Bounds::at_least(lower));
       names.push_back(margin[static_cast<std::size_t>(m)] + "@" + std::to_string(i));
     }
@@ -381,6 +395,7 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
 EnergyReport evaluate_swing(const SwingSetup& setup, const Eigen::VectorXd& x, bool time_series) {
   EnergyOptions o = setup.evaluator().options();
   o.gradient = false;
+  o.margin_jacobian = false;
   o.time_series = time_series;
   const LegEnergyEvaluator ev(setup.lander(), setup.options().leg, o);
   return ev.evaluate(sample_in_leg(setup.decode(x).path, step_frame(setup.lander(), setup.options().leg), setup.options().samples));

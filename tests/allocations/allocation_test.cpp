@@ -38,6 +38,7 @@ TEST(Allocations, EvaluatorAllocationsDoNotGrowWithSamples) {
   for (bool gradient : {false, true}) {
     EnergyOptions o;
     o.gradient = gradient;
+    o.margin_jacobian = gradient;
     o.time_series = true;
     const LegEnergyEvaluator ev(m, 0, o);
     long count[2];

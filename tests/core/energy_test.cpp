@@ -148,6 +148,7 @@ TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
   EnergyOptions o;
   o.metric = GetParam();
   o.gradient = true;
+  o.margin_jacobian = true;
   // Smoothing scaled to the fast step's power levels keeps the cost smooth
   // enough for finite differences to be accurate.
   o.smoothing.power = 1e-2;
@@ -184,6 +185,68 @@ INSTANTIATE_TEST_SUITE_P(Metrics, EnergyGradient,
                          ::testing::Values(EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork,
                                            EnergyMetric::Electrical),
                          [](const auto& info) { return metric_name(info.param); });
+
+// The evaluator runs samples in SIMD lanes; every sample count (a partial
+// last block) must give what the one-sample model gives, sample by sample.
+TEST(Energy, BatchedEvaluationMatchesTheOneSampleModel) {
+  const LanderModel m = reference_lander();
+  for (EnergyMetric metric : {EnergyMetric::PositiveWork, EnergyMetric::Electrical}) {
+    EnergyOptions o;
+    o.metric = metric;
+    o.margins = true;
+    const LegEnergyEvaluator ev(m, 1, o);
+    Smoothing exact = o.smoothing;
+    exact.enabled = false;
+    for (int n : {2, 3, 5, 8, 9, 31}) {
+      const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), n);
+      const EnergyReport r = ev.evaluate(tr);
+      double total = 0.0, total_exact = 0.0, peak0 = 0.0, cond = 0.0;
+      LegSample<double> s;
+      for (std::size_t i = 0; i < tr.size(); ++i) {
+        const double w = 0.5 * ((i + 1 < tr.size() ? tr[i + 1].time : tr[i].time) - (i > 0 ? tr[i - 1].time : tr[i].time));
+        ev.leg().evaluate(tr[i], s);
+        for (std::size_t j = 0; j < 3; ++j) {
+          const Vec3 F = s.kinematics.struts[j].rotation.transpose() * s.dynamics.prismatic_force[j];
+          const ActuatorModel& a = m.legs[1].struts[j].actuator;
+          const double f = s.dynamics.drive_force[j], v = s.kinematics.struts[j].extension_rate;
+          total += w * actuator_sample(a, metric, o.smoothing, f, v, F.y(), F.z()).integrand;
+          const ActuatorSample<double> e = actuator_sample(a, metric, exact, f, v, F.y(), F.z());
+          total_exact += w * e.integrand;
+          if (j == 0) peak0 = std::max(peak0, std::abs(e.force));
+          EXPECT_NEAR(r.margins(kMarginsPerSample * static_cast<Eigen::Index>(i) + static_cast<Eigen::Index>(j)),
+                      s.kinematics.struts[j].extension - m.legs[1].struts[j].stroke_limits[0], 1e-15);
+        }
+        cond = std::max(cond, actuator_condition_number(m.legs[1], s.kinematics));
+      }
+      EXPECT_NEAR(r.total, total, 1e-13 * std::abs(total)) << n << " samples";
+      EXPECT_NEAR(r.total_exact, total_exact, 1e-13 * std::abs(total_exact)) << n << " samples";
+      EXPECT_NEAR(r.actuators[0].peak_force, peak0, 1e-13 * peak0);
+      EXPECT_NEAR(r.max_condition_number, cond, 1e-13 * cond);
+    }
+  }
+}
+
+// Margin Jacobian rows for a subset of the samples are those rows of the full Jacobian.
+TEST(Energy, MarginJacobianForChosenSamples) {
+  const LanderModel m = reference_lander();
+  EnergyOptions o;
+  o.margin_jacobian = true;
+  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), 41);
+  const EnergyReport all = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  ASSERT_EQ(all.margin_jacobian.rows(), kMarginsPerSample * 41);
+  EXPECT_EQ(all.gradient.size(), 0) << "the cost gradient was not asked for";
+  o.jacobian_samples = {0, 7, 40};
+  const EnergyReport some = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  ASSERT_EQ(some.margin_jacobian.rows(), kMarginsPerSample * 3);
+  EXPECT_EQ(some.jacobian_samples, o.jacobian_samples);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(some.margin_jacobian.middleRows<kMarginsPerSample>(kMarginsPerSample * k),
+              all.margin_jacobian.middleRows<kMarginsPerSample>(kMarginsPerSample * o.jacobian_samples[static_cast<std::size_t>(k)]));
+  for (const std::vector<int>& bad : {std::vector<int>{3, 3}, std::vector<int>{5, 2}, std::vector<int>{41}, std::vector<int>{-1}}) {
+    o.jacobian_samples = bad;
+    EXPECT_THROW(LegEnergyEvaluator(m, 0, o).evaluate(tr), InputError);
+  }
+}
 
 TEST(Energy, ConcurrentEvaluationsAgreeWithSerial) {
   const LanderModel m = reference_lander();

@@ -3,6 +3,7 @@
 // rates against high-order finite differences.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <random>
 
 #include "landergait/leg_limits.hpp"
@@ -102,6 +103,35 @@ TEST(ActuatorSpace, JacobianMatchesFiniteDifferences) {
     const Vec3 fd = (actuator_extensions<double>(leg, p + e) - actuator_extensions<double>(leg, p - e)) / (2 * h);
     EXPECT_LT((fd - J.col(c)).norm(), 1e-9) << "column " << c;
   }
+}
+
+// The closed-form condition number against the singular values of a full SVD,
+// on the leg's workspace and on matrices of any conditioning up to 1e7.
+TEST(ActuatorSpace, ConditionNumberMatchesTheSingularValues) {
+  const LegModel& leg = reference_lander().legs[0];
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-0.15, 0.15), u(-1.0, 1.0);
+  auto svd_condition = [](const Mat3& J) {
+    const Vec3 s = Eigen::JacobiSVD<Mat3>(J).singularValues();
+    return s(0) / s(2);
+  };
+  for (int i = 0; i < 200; ++i) {
+    const Mat3 J = actuator_jacobian(leg, solve_at(leg, leg.home_foot + Vec3(d(rng), d(rng), d(rng))));
+    const double ref = svd_condition(J);
+    EXPECT_NEAR(actuator_condition_number(J), ref, 1e-12 * ref);
+  }
+  for (double kappa : {1.0, 1.0 + 1e-9, 2.0, 1e3, 1e7}) {
+    for (int i = 0; i < 50; ++i) {
+      // U diag(1, s2, 1/kappa) V^T with random orthogonal U, V.
+      const Mat3 U = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+      const Mat3 V = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+      const double s2 = 1.0 + (1.0 / kappa - 1.0) * 0.5 * (1.0 + u(rng));
+      const Mat3 J = U * Vec3(1.0, s2, 1.0 / kappa).asDiagonal() * V.transpose();
+      EXPECT_NEAR(actuator_condition_number(J), kappa, 1e-9 * kappa) << "kappa " << kappa;
+    }
+  }
+  EXPECT_TRUE(std::isinf(actuator_condition_number(Mat3(Vec3(1.0, 0.5, 0.0).asDiagonal()))));
+  EXPECT_EQ(actuator_condition_number(Mat3(2.0 * Mat3::Identity())), 1.0);
 }
 
 // Eighth-order central differences of f along t.

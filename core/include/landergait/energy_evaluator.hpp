@@ -13,6 +13,7 @@
 #include "landergait/lander_model.hpp"
 #include "landergait/leg.hpp"
 #include "landergait/leg_limits.hpp"
+#include "landergait/sample_terms.hpp"
 
 namespace landergait {
 
@@ -20,9 +21,21 @@ struct EnergyOptions {
   EnergyMetric metric = EnergyMetric::Electrical;
   Smoothing smoothing;            ///< for the cost and its gradient; reports also give exact values
   bool time_series = false;       ///< fill EnergyReport::series
-  bool gradient = false;          ///< fill gradient and margin Jacobian (needs a ParametrizedTrajectory)
-  bool margins = false;           ///< fill per-sample margins (implied by gradient)
+  bool gradient = false;          ///< fill EnergyReport::gradient, by a reverse sweep (needs a ParametrizedTrajectory)
+  bool margins = false;           ///< fill per-sample margins (implied by margin_jacobian)
+  bool margin_jacobian = false;   ///< fill EnergyReport::margin_jacobian, by reverse sweeps (needs a ParametrizedTrajectory)
+  /// Samples whose margins get Jacobian rows, ascending; empty = every
+  /// sample. Optimisers constrain the limits at a subset of the samples.
+  std::vector<int> jacobian_samples;
+  /// Which build of the sample kernel runs: "auto" (the widest this CPU
+  /// supports), "baseline" (x86-64 SSE2, 2 lanes) or "avx2" (AVX2 + FMA, 4
+  /// lanes). Results agree to round-off (docs/energy.md).
+  std::string instruction_set = "auto";
 };
+
+namespace detail {
+struct SampleKernelInfo;
+}
 
 /// Per-actuator figures, always with the exact (unsmoothed) terms.
 struct ActuatorEnergyReport {
@@ -47,12 +60,7 @@ struct EnergySeries {
   std::vector<std::array<double, 3>> force, friction, power, current, electrical;
 };
 
-/// Per-sample margins (positive = inside the limit), in this order per sample:
-/// stroke lower b1..b3 (m), stroke upper b1..b3 (m), force f1..f3 (N),
-/// power f1..f3 (W), Hooke angle (theta1 lower, theta1 upper, theta2 lower,
-/// ..., theta6 upper) (rad).
-inline constexpr int kMarginsPerSample = 24;
-enum MarginOffset : int { kStrokeLowerMargin = 0, kStrokeUpperMargin = 3, kForceMargin = 6, kPowerMargin = 9, kHookeMargin = 12 };
+/// Names of the kMarginsPerSample margins of one sample (sample_terms.hpp).
 std::vector<std::string> margin_names();
 
 struct EnergyReport {
@@ -71,8 +79,11 @@ struct EnergyReport {
   bool feasible() const { return violations.empty(); }
 
   Eigen::VectorXd gradient;         ///< dtotal/dtheta (P)
-  Eigen::VectorXd margins;          ///< kMarginsPerSample * N
-  Eigen::MatrixXd margin_jacobian;  ///< (kMarginsPerSample * N) x P
+  Eigen::VectorXd margins;          ///< kMarginsPerSample * N (smoothed force and power margins if smoothing is on)
+  /// d margins / dtheta: (kMarginsPerSample * M) x P, the margins of
+  /// jacobian_samples[k] in rows kMarginsPerSample * k ...
+  Eigen::MatrixXd margin_jacobian;
+  std::vector<int> jacobian_samples;  ///< the M samples of margin_jacobian, ascending
   EnergySeries series;
 };
 
@@ -83,13 +94,16 @@ class LegEnergyEvaluator {
 
   const EnergyOptions& options() const { return options_; }
   const Leg& leg() const { return leg_; }
+  /// The instruction set the kernel runs with ("baseline", "avx2").
+  const std::string& instruction_set() const;
 
   /// Energy of the swing leg along sampled foot motion (O0). Throws
   /// InputError naming the sample time for NaN input or a non-finite result.
   EnergyReport evaluate(const FootTrajectory& trajectory) const;
 
-  /// The same, plus the exact gradient with respect to the trajectory's
-  /// parameters when options().gradient is set.
+  /// The same, plus the exact gradient of the cost and the Jacobian of the
+  /// margins with respect to the trajectory's parameters when
+  /// options().gradient / options().margin_jacobian are set.
   EnergyReport evaluate(const ParametrizedTrajectory& trajectory) const;
 
  private:
@@ -98,6 +112,7 @@ class LegEnergyEvaluator {
   Leg leg_;
   KinematicLimits limits_;
   EnergyOptions options_;
+  const detail::SampleKernelInfo* kernel_;
 };
 
 /// Name of a metric, and the metric for a name ("positive_work",

@@ -1,12 +1,15 @@
 #pragma once
 // Per-sample actuator energy: friction, mechanical power, and the
 // electrical power of a ball-screw drive with a DC motor. Templated on the
-// scalar so gradients come from automatic differentiation. Every
-// non-smooth term has an exact form (for reporting) and a smooth form (for
-// gradient-based solvers); docs/energy.md gives the equations.
+// scalar so gradients come from automatic differentiation (and a hand-written
+// reverse sweep, sample_cost_adjoint.hpp). Every non-smooth term has an exact
+// form (for reporting) and a smooth form (for gradient-based solvers);
+// docs/energy.md gives the equations. Branch-free on values: the exact forms
+// pick with select() (scalar_ops.hpp), so a SIMD batch of samples works too.
 #include <cmath>
 
 #include "landergait/actuator_model.hpp"
+#include "landergait/scalar_ops.hpp"
 
 namespace landergait {
 
@@ -33,12 +36,12 @@ template <class S> S sign(const S& x, double eps, bool on) {
   using std::tanh;
   if (on) return tanh(x / eps);
   const S band(1e-8 * eps);
-  return x > band ? S(1) : (x < -band ? S(-1) : S(0));
+  return select(x > band, S(1), select(x < -band, S(-1), S(0)));
 }
 template <class S> S positive_part(const S& x, double eps, bool on) {
   using std::sqrt;
   if (on) return S(0.5) * (x + sqrt(x * x + S(eps * eps)));
-  return x > S(0) ? x : S(0);
+  return select(x > S(0), x, S(0));
 }
 template <class S> S abs(const S& x, double eps, bool on) {
   using std::sqrt;
@@ -50,7 +53,7 @@ template <class S> S abs(const S& x, double eps, bool on) {
 template <class S> S step(const S& x, double eps, bool on) {
   using std::tanh;
   if (on) return S(0.5) * (S(1) + tanh(x / eps));
-  return x > S(0) ? S(1) : S(0);
+  return select(x > S(0), S(1), S(0));
 }
 }  // namespace smooth
 
@@ -71,8 +74,14 @@ S friction_force(const FrictionModel& m, const S& v, const S& f_perp, const Smoo
   using std::pow;
   const S sgn = smooth::sign(v, sm.velocity, sm.enabled);
   // |v/vs|^delta as (v^2/vs^2)^(delta/2); the tiny offset keeps the derivative finite at v = 0.
-  const S x2 = v * v / S(m.stribeck_velocity * m.stribeck_velocity) + S(1e-300);
-  const S stribeck = S(m.static_force - m.coulomb) * exp(-pow(x2, S(0.5 * m.stribeck_exponent)));
+  // Model-data shortcuts give the same values: no Stribeck peak, or the
+  // common Gaussian exponent 2 (pow(x, 1) = x exactly).
+  S stribeck(0);
+  if (m.static_force != m.coulomb) {
+    const S x2 = v * v / S(m.stribeck_velocity * m.stribeck_velocity) + S(1e-300);
+    const S q = m.stribeck_exponent == 2.0 ? x2 : S(pow(x2, S(0.5 * m.stribeck_exponent)));
+    stribeck = S(m.static_force - m.coulomb) * exp(-q);
+  }
   return (S(m.coulomb) + stribeck + S(m.load_coefficient) * f_perp) * sgn + S(m.viscous) * v;
 }
 
@@ -97,7 +106,7 @@ ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, c
     // The brake (or a self-locking screw) carries the load at rest, at zero current.
     using std::exp;
     const S engaged = sm.enabled ? exp(-(v * v) / S(d.brake_speed * d.brake_speed))
-                                 : (v * v < S(d.brake_speed * d.brake_speed) ? S(1) : S(0));
+                                 : select(v * v < S(d.brake_speed * d.brake_speed), S(1), S(0));
     torque = torque * (S(1) - engaged);
   }
   out.current = torque / S(d.torque_constant) + S(d.no_load_current) * smooth::sign(omega, sm.velocity / k, sm.enabled);

@@ -11,6 +11,7 @@
 #include <array>
 
 #include "landergait/leg_kinematics.hpp"
+#include "landergait/scalar_ops.hpp"
 
 namespace landergait {
 
@@ -202,7 +203,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     across[static_cast<std::size_t>(a)] = ((g22 * r1 - g12 * r2) / det) * c1 + ((g11 * r2 - g12 * r1) / det) * c2;
     along[static_cast<std::size_t>(a)] = s.rotation.col(0);
     const S q = det / (g11 * g22);  // 1 = orthogonal rows, 0 = Hooke singularity
-    if (q < conditioning) conditioning = q;
+    conditioning = min_of(q, conditioning);
   }
   {
     const StrutState<S>& s = k.struts[kMain];
@@ -222,7 +223,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     using std::abs;
     using std::sqrt;
     const S q = abs(det) / sqrt((m11 * m11 + m21 * m21) * (m12 * m12 + m22 * m22));
-    if (q < conditioning) conditioning = q;
+    conditioning = min_of(q, conditioning);
   }
   out.solve_conditioning = conditioning;
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "landergait/math_types.hpp"
+#include "landergait/scalar_ops.hpp"
 
 namespace landergait {
 
@@ -46,8 +47,8 @@ void solve_strut(const Mat3& base, const Vec3& origin, double fixed_length, cons
   out.extension = L - S(fixed_length);
   out.cos_b = rho / L;
   // Rz(theta_a) Rx(-pi/2) Rz(theta_b) from the direction cosines, without trigonometry.
-  const bool on_axis = !(rho > S(0));  // gimbal lock: theta_a is arbitrary, take 0
-  const S ca = on_axis ? S(1) : dl.x() / rho, sa = on_axis ? S(0) : dl.y() / rho;
+  const auto off_axis = S(0) < rho;  // else gimbal lock: theta_a is arbitrary, take 0
+  const S ca = select(off_axis, dl.x() / rho, S(1)), sa = select(off_axis, dl.y() / rho, S(0));
   const S cb = out.cos_b, sb = -dl.z() / L;
   Mat3T<S> local;
   local << ca * cb, -ca * sb, -sa, sa * cb, -sa * sb, ca, -sb, -cb, S(0);

@@ -72,10 +72,14 @@ class SwingSetup {
   /// The seed's own via points as a flat variable vector (the reference to beat).
   Eigen::VectorXd start() const;
   int variable_count() const;
+  /// The samples where the leg limits are constrained (options().limit_samples
+  /// of them, evenly spaced, or every sample), ascending.
+  const std::vector<int>& limit_samples() const { return limit_samples_; }
 
  private:
   LanderModel lander_;
   SwingProblemOptions options_;
+  std::vector<int> limit_samples_;
   LegEnergyEvaluator evaluator_;
   StepFrame frame_;
   std::vector<FootViaPoint<double>> start_points_;

@@ -1,0 +1,65 @@
+#pragma once
+// The evaluator's inner kernel: a block of up to kSampleBlock samples
+// through the kinematics, Newton-Euler, the energy terms (exact and
+// smoothed), the condition number and, on request, the reverse sweep, with
+// the samples in SIMD lanes. The kernel is compiled once per instruction
+// set (baseline x86-64 and AVX2+FMA) and chosen when the program runs, so
+// one binary is portable and fast. In and out are plain doubles: nothing
+// whose layout depends on the instruction set crosses between the two.
+// Internal to the evaluator; public only for its tests and benchmarks.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "landergait/energy_model.hpp"
+#include "landergait/leg.hpp"
+#include "landergait/leg_limits.hpp"
+#include "landergait/sample_terms.hpp"
+
+namespace landergait::detail {
+
+inline constexpr int kSampleBlock = 4;
+
+struct SampleBlockInput {
+  int count = 0;                  ///< samples used, 1..kSampleBlock (the rest repeat the last one)
+  std::array<FootSample<double>, kSampleBlock> feet;
+  std::array<bool, kSampleBlock> margin_jacobian{};  ///< which samples need it
+};
+
+struct SampleBlockOutput {
+  std::array<SampleTerms<double>, kSampleBlock> exact;     ///< unsmoothed terms (reports)
+  std::array<SampleTerms<double>, kSampleBlock> cost;      ///< with the options' smoothing (the cost)
+  std::array<JointLimitState, kSampleBlock> joints;        ///< for the limit checks
+  std::array<std::array<double, 9>, kSampleBlock> gradient;  ///< d cost integrand / d(p, v, a), if asked
+  /// d margins / d(p, v, a) of the samples input.margin_jacobian names.
+  std::array<Eigen::Matrix<double, kMarginsPerSample, 9>, kSampleBlock> margin_jacobian;
+};
+
+struct SampleBlockRequest {
+  const Leg* leg = nullptr;
+  EnergyMetric metric = EnergyMetric::Electrical;
+  Smoothing smoothing;
+  bool gradient = false;
+};
+
+using SampleBlockKernel = void (*)(const SampleBlockRequest&, const SampleBlockInput&, SampleBlockOutput&);
+
+/// An instruction set the kernel is built for.
+struct SampleKernelInfo {
+  std::string name;         ///< "baseline" (x86-64 SSE2, 2 lanes), "avx2" (AVX2 + FMA, 4 lanes)
+  int lanes = 0;
+  SampleBlockKernel kernel = nullptr;
+  bool supported = false;   ///< this CPU can run it
+};
+/// Every kernel built into the library, baseline first.
+const std::vector<SampleKernelInfo>& sample_kernels();
+/// The widest kernel this CPU supports, or the one named (InputError if it
+/// is unknown or unsupported here).
+const SampleKernelInfo& sample_kernel(const std::string& name = "auto");
+
+/// The kernels themselves (one translation unit each).
+void sample_block_baseline(const SampleBlockRequest&, const SampleBlockInput&, SampleBlockOutput&);
+void sample_block_avx2(const SampleBlockRequest&, const SampleBlockInput&, SampleBlockOutput&);
+bool sample_block_avx2_built();
+
+}  // namespace landergait::detail

@@ -1,0 +1,89 @@
+// The evaluator's block kernel is built once per instruction set: every
+// build must give the one-sample model's values, so results never depend
+// on the CPU a study runs on.
+#include <gtest/gtest.h>
+
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/sample_block.hpp"
+#include "landergait/sample_cost_adjoint.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using namespace landergait::detail;
+using landergait::test::reference_lander;
+
+namespace {
+double worst_relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+}  // namespace
+
+TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
+  const LanderModel& m = reference_lander();
+  const Leg leg(m, 2);
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 37);
+  ASSERT_FALSE(sample_kernels().empty());
+  EXPECT_EQ(sample_kernels().front().name, "baseline");
+  for (const SampleKernelInfo& k : sample_kernels()) {
+    if (!k.supported) continue;
+    for (EnergyMetric metric : {EnergyMetric::PositiveWork, EnergyMetric::Electrical}) {
+      SampleBlockRequest rq;
+      rq.leg = &leg;
+      rq.metric = metric;
+      rq.gradient = true;
+      Smoothing exact = rq.smoothing;
+      exact.enabled = false;
+      double worst = 0.0;
+      for (std::size_t i0 = 0; i0 < tr.size(); i0 += kSampleBlock) {
+        SampleBlockInput in;
+        in.count = static_cast<int>(std::min<std::size_t>(kSampleBlock, tr.size() - i0));
+        for (int l = 0; l < in.count; ++l) in.feet[static_cast<std::size_t>(l)] = tr[i0 + static_cast<std::size_t>(l)];
+        SampleBlockOutput out;
+        k.kernel(rq, in, out);
+        for (int l = 0; l < in.count; ++l) {
+          const auto ul = static_cast<std::size_t>(l);
+          LegSample<double> s;
+          leg.evaluate(in.feet[ul], s);
+          SampleTerms<double> ref_exact, ref_cost;
+          sample_terms(leg, metric, exact, s, ref_exact);
+          sample_terms(leg, metric, rq.smoothing, s, ref_cost);
+          Eigen::Matrix<double, 9, 1> g;
+          CostAdjointWorkspace<double> ws;
+          sample_cost_gradient(leg, metric, rq.smoothing, s, g, ws);
+          for (std::size_t j = 0; j < 3; ++j) {
+            worst = std::max(worst, worst_relative(out.exact[ul].actuators[j].integrand, ref_exact.actuators[j].integrand));
+            worst = std::max(worst, worst_relative(out.exact[ul].actuators[j].force, ref_exact.actuators[j].force));
+            worst = std::max(worst, worst_relative(out.cost[ul].actuators[j].integrand, ref_cost.actuators[j].integrand));
+            worst = std::max(worst, worst_relative(out.cost[ul].actuators[j].current, ref_cost.actuators[j].current));
+            worst = std::max(worst, worst_relative(out.joints[ul].extension[j], s.kinematics.struts[j].extension));
+            worst = std::max(worst, worst_relative(out.joints[ul].angle_a[j], s.kinematics.struts[j].angle_a));
+            worst = std::max(worst, worst_relative(out.joints[ul].angle_b[j], s.kinematics.struts[j].angle_b));
+          }
+          for (std::size_t q = 0; q < ref_cost.margins.size(); ++q)
+            worst = std::max(worst, worst_relative(out.cost[ul].margins[q], ref_cost.margins[q]));
+          worst = std::max(worst, worst_relative(out.joints[ul].condition_number, actuator_condition_number(leg.model(), s.kinematics)));
+          for (int c = 0; c < 9; ++c)
+            worst = std::max(worst, std::abs(out.gradient[ul][static_cast<std::size_t>(c)] - g(c)) / std::max(1.0, g.cwiseAbs().maxCoeff()));
+        }
+      }
+      // Vector elementary functions are within 2 ulp of glibc's, and the AVX2
+      // build contracts a*b+c into fused multiply-adds: round-off only.
+      EXPECT_LT(worst, 1e-13) << k.name << ", " << metric_name(metric);
+    }
+  }
+}
+
+TEST(SampleBlock, UnknownOrUnsupportedInstructionSetIsAnError) {
+  EXPECT_NO_THROW(sample_kernel("auto"));
+  EXPECT_NO_THROW(sample_kernel("baseline"));
+  try {
+    sample_kernel("avx9");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown instruction set 'avx9'"), std::string::npos) << e.what();
+  }
+  for (const SampleKernelInfo& k : sample_kernels()) {
+    if (!k.supported) {
+      EXPECT_THROW(sample_kernel(k.name), InputError);
+    }
+  }
+}

@@ -1,0 +1,42 @@
+# The AVX2 build of the block kernel must define no code that another
+# translation unit could link to instead of its own copy: such a copy would
+# run AVX2 instructions on any CPU. Everything in it lives in an inline
+# namespace named after the instruction set (abi_...), except its two entry
+# points. Its static initialiser (from <iostream>) runs on every CPU, so it
+# must contain no VEX/EVEX-encoded (AVX) instruction.
+#   cmake -DNM=... -DOBJDUMP=... -DOBJECTS="a.o;b.o" -P check_kernel_symbols.cmake
+set(found FALSE)
+foreach(object IN LISTS OBJECTS)
+  if(NOT object MATCHES "sample_block_avx2")
+    continue()
+  endif()
+  set(found TRUE)
+  execute_process(COMMAND ${NM} -C --defined-only ${object} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${NM} failed on ${object}")
+  endif()
+  string(REPLACE "\n" ";" lines "${symbols}")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "^[0-9a-f]+ [TWVu] (.*)$")
+      set(name "${CMAKE_MATCH_1}")
+      if(NOT name MATCHES "::abi_" AND NOT name MATCHES "^landergait::detail::sample_block_avx2(_built)?\\(")
+        list(APPEND shared "${name}")
+      endif()
+    endif()
+  endforeach()
+  if(OBJDUMP)
+    execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${object} OUTPUT_VARIABLE code)
+    string(REGEX MATCH "<_GLOBAL__sub_I[^>]*>:[^<]*" init "${code}")
+    if(init MATCHES "\tv[a-z]")
+      list(APPEND shared "its static initialiser uses AVX instructions")
+    endif()
+  endif()
+endforeach()
+if(NOT found)
+  message(FATAL_ERROR "no sample_block_avx2 object among: ${OBJECTS}")
+endif()
+if(shared)
+  list(JOIN shared "\n  " text)
+  message(FATAL_ERROR "sample_block_avx2 defines code outside its instruction-set namespace:\n  ${text}")
+endif()
+message(STATUS "sample_block_avx2: only its entry points and abi_ code")
