@@ -12,9 +12,16 @@ landergait_library(landergait_core core ${LANDERGAIT_EMBED_CPP})
 target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp Ceres::ceres)
 
 # The evaluator's block kernel is built a second time for AVX2 + FMA and
-# chosen at run time on CPUs that have them (sample_block.hpp).
+# chosen at run time on CPUs that have them (sample_block.hpp). Only in
+# optimised builds: there everything it uses is inlined, so it emits no
+# AVX2 copy of shared code that the linker could pick for other files
+# (ctest isa_kernel_shares_no_code); an unoptimised build emits such copies,
+# so Debug builds run the baseline kernel only.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" LANDERGAIT_HAS_AVX2_FLAGS)
+set(LANDERGAIT_AVX2_KERNEL OFF CACHE INTERNAL "the AVX2 block kernel is compiled (optimised builds)")
 if(LANDERGAIT_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(src/sample_block_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set(LANDERGAIT_AVX2_KERNEL ON CACHE INTERNAL "the AVX2 block kernel is compiled (optimised builds)")
+  set_source_files_properties(src/sample_block_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-mavx2;-mfma>")
 endif()

@@ -29,5 +29,6 @@ add_subdirectory(cli)
 if(CMAKE_NM)
   add_test(NAME isa_kernel_shares_no_code
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=$<TARGET_OBJECTS:landergait_core>"
+            "-DAVX2=$<AND:$<BOOL:${LANDERGAIT_AVX2_KERNEL}>,$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/isa/check_kernel_symbols.cmake)
 endif()

@@ -218,7 +218,7 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
       if (want_jac && jac_row[i] >= 0) {
         // All margins of the sample at once (reverse sweeps): (24 x 9) times
         // the sample's (9 x P) input Jacobian.
-        const Eigen::Matrix<double, kMarginsPerSample, 9>& G = out.margin_jacobian[ul];
+        const Eigen::Map<const Eigen::Matrix<double, kMarginsPerSample, 9, Eigen::RowMajor>> G(out.margin_jacobian[ul].data());
         auto rows = r.margin_jacobian.middleRows<kMarginsPerSample>(static_cast<Eigen::Index>(kMarginsPerSample) * jac_row[i]);
         rows.noalias() = G.leftCols<3>() * param->d_position.middleRows<3>(row);
         rows.noalias() += G.middleCols<3>(3) * param->d_velocity.middleRows<3>(row);

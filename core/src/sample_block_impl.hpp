@@ -70,7 +70,7 @@ void run_lanes(const SampleBlockRequest& rq, const SampleBlockInput& in, int fir
       for (int k = 0; k < 9; ++k) out.gradient[i][static_cast<std::size_t>(k)] = ws.gradient(k)[l];
     if (in.margin_jacobian[i])
       for (int k = 0; k < kMarginsPerSample; ++k)
-        for (int c = 0; c < 9; ++c) out.margin_jacobian[i](k, c) = ws.margin_jacobian(k, c)[l];
+        for (int c = 0; c < 9; ++c) out.margin_jacobian[i][static_cast<std::size_t>(9 * k + c)] = ws.margin_jacobian(k, c)[l];
   }
 }
 

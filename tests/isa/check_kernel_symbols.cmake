@@ -5,7 +5,12 @@
 # points. Its static initialiser (from <iostream>) runs on every CPU, so it
 # must contain no VEX/EVEX-encoded (AVX) instruction.
 #   cmake -DNM=... -DOBJDUMP=... -DOBJECTS="a.o;b.o" -P check_kernel_symbols.cmake
+if(NOT AVX2)
+  message(STATUS "sample_block_avx2 is not built for AVX2 in this configuration: nothing to check")
+  return()
+endif()
 set(found FALSE)
+set(shared "")
 foreach(object IN LISTS OBJECTS)
   if(NOT object MATCHES "sample_block_avx2")
     continue()

@@ -4,8 +4,9 @@
 // smoothed), the condition number and, on request, the reverse sweep, with
 // the samples in SIMD lanes. The kernel is compiled once per instruction
 // set (baseline x86-64 and AVX2+FMA) and chosen when the program runs, so
-// one binary is portable and fast. In and out are plain doubles: nothing
-// whose layout depends on the instruction set crosses between the two.
+// one binary is portable and fast. In and out are plain doubles (and Vec3,
+// which Eigen never over-aligns): nothing whose layout depends on the
+// instruction set crosses between the two.
 // Internal to the evaluator; public only for its tests and benchmarks.
 #include <array>
 #include <string>
@@ -31,8 +32,10 @@ struct SampleBlockOutput {
   std::array<SampleTerms<double>, kSampleBlock> cost;      ///< with the options' smoothing (the cost)
   std::array<JointLimitState, kSampleBlock> joints;        ///< for the limit checks
   std::array<std::array<double, 9>, kSampleBlock> gradient;  ///< d cost integrand / d(p, v, a), if asked
-  /// d margins / d(p, v, a) of the samples input.margin_jacobian names.
-  std::array<Eigen::Matrix<double, kMarginsPerSample, 9>, kSampleBlock> margin_jacobian;
+  /// d margins / d(p, v, a) of the samples input.margin_jacobian names,
+  /// row-major 24 x 9. Plain arrays, not Eigen matrices: a fixed-size Eigen
+  /// matrix is aligned differently with AVX, and this struct crosses builds.
+  std::array<std::array<double, kMarginsPerSample * 9>, kSampleBlock> margin_jacobian;
 };
 
 struct SampleBlockRequest {
@@ -41,6 +44,13 @@ struct SampleBlockRequest {
   Smoothing smoothing;
   bool gradient = false;
 };
+
+// Layouts that differ between instruction sets would break the kernels
+// silently; a member Eigen over-aligns under AVX would show here.
+static_assert(alignof(SampleBlockInput) == alignof(double), "plain data only");
+static_assert(alignof(SampleBlockOutput) == alignof(double), "plain data only");
+static_assert(alignof(SampleBlockRequest) == alignof(double), "plain data only");
+static_assert(alignof(Leg) == alignof(double), "plain data only");
 
 using SampleBlockKernel = void (*)(const SampleBlockRequest&, const SampleBlockInput&, SampleBlockOutput&);
 
