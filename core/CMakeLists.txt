@@ -25,3 +25,12 @@ if(LANDERGAIT_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(src/sample_block_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-mavx2;-mfma>")
 endif()
+
+# A sanitizer build's static library needs the sanitizer runtimes wherever
+# it is linked, also in projects that use the installed package, and the
+# same compile flag there: Eigen allocates differently under AddressSanitizer
+# (its own aligned malloc), so both sides of the API must agree.
+if(LANDERGAIT_SANITIZE)
+  target_compile_options(landergait_core INTERFACE -fsanitize=address,undefined)
+  target_link_options(landergait_core INTERFACE -fsanitize=address,undefined)
+endif()
