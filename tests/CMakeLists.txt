@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Seconds per test. A sanitizer build (Debug, instrumented) runs the longest
+# optimisation tests about 50 times slower than Release.
+if(LANDERGAIT_SANITIZE)
+  set(LANDERGAIT_TEST_TIMEOUT 3600)
+else()
+  set(LANDERGAIT_TEST_TIMEOUT 600)
+endif()
+
 # One GoogleTest executable per folder; a new *_test.cpp in a folder joins it.
 function(landergait_test_suite name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -14,7 +22,7 @@ function(landergait_test_suite name dir)
     LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LANDERGAIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   landergait_warnings(${name})
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LANDERGAIT_TEST_TIMEOUT})
 endfunction()
 
 landergait_test_suite(test_core core landergait_core)
