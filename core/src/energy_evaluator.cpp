@@ -11,7 +11,6 @@ namespace landergait {
 
 namespace {
 
-
 std::string at_time(int leg, double t) {
   std::ostringstream s;
   s << "leg " << leg + 1 << " at t = " << t << " s";
