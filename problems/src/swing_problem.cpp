@@ -217,9 +217,10 @@ namespace {
 
 /// One evaluation per point, shared by the cost and the constraints of one
 /// problem instance (not shared between instances: each thread or worker
-/// builds its own problem). Values are computed first; the gradient (about
-/// twenty times dearer) only when a solver asks for a derivative at that
-/// point, so line-search trials cost a plain evaluation.
+/// builds its own problem). Values are computed first; the gradient and the
+/// margin Jacobian (together about three times dearer) only when a solver
+/// asks for a derivative at that point, so line-search trials cost a plain
+/// evaluation.
 struct SwingCache {
   SwingCache(std::shared_ptr<const SwingSetup> s)
       : setup(std::move(s)),
