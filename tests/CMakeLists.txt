@@ -22,6 +22,10 @@ function(landergait_test_suite name dir)
     LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     LANDERGAIT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   landergait_warnings(${name})
+  # Tests run Batch<4> and Batch<8> on the baseline target too; GCC's note
+  # that passing such vectors by value has another ABI with AVX is moot for
+  # code that never crosses instruction sets (simd_math.hpp).
+  target_compile_options(${name} PRIVATE -Wno-psabi)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LANDERGAIT_TEST_TIMEOUT})
 endfunction()
 
