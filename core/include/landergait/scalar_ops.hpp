@@ -19,8 +19,4 @@ ceres::Jet<T, N> select(bool m, const ceres::Jet<T, N>& a, const ceres::Jet<T, N
 template <class S> S min_of(const S& a, const S& b) { return select(a < b, a, b); }
 template <class S> S max_of(const S& a, const S& b) { return select(a < b, b, a); }
 
-/// The value part of a scalar: itself for double, the value of a Jet.
-inline double value_of(double x) { return x; }
-template <class T, int N> T value_of(const ceres::Jet<T, N>& x) { return x.a; }
-
 }  // namespace landergait

@@ -53,14 +53,6 @@ template <int W> struct Batch {
   /// Every lane x.
   explicit Batch(double x) : v(Lanes{} + x) {}
   explicit Batch(Lanes x) : v(x) {}
-  static Batch load(const double* p) {
-    Batch b;
-    for (int i = 0; i < W; ++i) b.v[i] = p[i];
-    return b;
-  }
-  void store(double* p) const {
-    for (int i = 0; i < W; ++i) p[i] = v[i];
-  }
   double operator[](int i) const { return v[i]; }
   void set(int i, double x) { v[i] = x; }
 
@@ -74,14 +66,6 @@ template <int W> struct Batch {
 template <int W> struct BatchMask {
   using Bits = typename LaneTypes<W>::Bits;
   Bits m;
-  BatchMask operator!() const { return {~m}; }
-  BatchMask operator&&(const BatchMask& o) const { return {m & o.m}; }
-  BatchMask operator||(const BatchMask& o) const { return {m | o.m}; }
-  bool any() const {
-    for (int i = 0; i < W; ++i)
-      if (m[i]) return true;
-    return false;
-  }
   bool all() const {
     for (int i = 0; i < W; ++i)
       if (!m[i]) return false;
@@ -122,10 +106,10 @@ template <int W> Batch<W> select(const BatchMask<W>& m, const Batch<W>& a, const
 /// Exact zero in every lane (the base-at-rest test of the dynamics).
 template <int W> bool exactly_zero(const Batch<W>& x) { return (x == Batch<W>(0.0)).all(); }
 
-/// Elementary functions per lane: simd_math.hpp's vector versions (within
-/// 1 ulp of glibc, 2 for tanh) where they beat a lane loop over libm; on
-/// plain SSE2, glibc's table-driven exp, log and pow are faster than a
-/// two-lane polynomial, so those stay lane loops there.
+/// The elementary functions the model uses, per lane: simd_math.hpp's vector
+/// versions (within 1 ulp of glibc, 2 for tanh) where they beat a lane loop
+/// over libm; on plain SSE2, glibc's table-driven exp and pow are faster
+/// than a two-lane polynomial, so those stay lane loops there.
 namespace batch_detail {
 template <int W, class F> Batch<W> map(const Batch<W>& a, F f) {
   Batch<W> r;
@@ -138,9 +122,9 @@ template <int W, class F> Batch<W> map2(const Batch<W>& a, const Batch<W>& b, F 
   return r;
 }
 #if defined(__AVX2__) && defined(__FMA__)
-inline constexpr bool kVectorExpLogPow = true;
+inline constexpr bool kVectorExpPow = true;
 #else
-inline constexpr bool kVectorExpLogPow = false;
+inline constexpr bool kVectorExpPow = false;
 #endif
 }  // namespace batch_detail
 
@@ -149,26 +133,12 @@ template <int W> Batch<W> abs(const Batch<W>& a) { return Batch<W>(simd::abs(a.v
 template <int W> Batch<W> tanh(const Batch<W>& a) { return Batch<W>(simd::tanh(a.v)); }
 template <int W> Batch<W> atan2(const Batch<W>& y, const Batch<W>& x) { return Batch<W>(simd::atan2(y.v, x.v)); }
 template <int W> Batch<W> exp(const Batch<W>& a) {
-  if constexpr (batch_detail::kVectorExpLogPow) return Batch<W>(simd::exp(a.v));
+  if constexpr (batch_detail::kVectorExpPow) return Batch<W>(simd::exp(a.v));
   return batch_detail::map(a, [](double x) { return std::exp(x); });
 }
-template <int W> Batch<W> log(const Batch<W>& a) {
-  if constexpr (batch_detail::kVectorExpLogPow) return Batch<W>(simd::log(a.v));
-  return batch_detail::map(a, [](double x) { return std::log(x); });
-}
 template <int W> Batch<W> pow(const Batch<W>& a, const Batch<W>& b) {
-  if constexpr (batch_detail::kVectorExpLogPow) return Batch<W>(simd::pow(a.v, b.v));
+  if constexpr (batch_detail::kVectorExpPow) return Batch<W>(simd::pow(a.v, b.v));
   return batch_detail::map2(a, b, [](double x, double y) { return std::pow(x, y); });
-}
-template <int W> Batch<W> cos(const Batch<W>& a) {
-  return batch_detail::map(a, [](double x) { return std::cos(x); });
-}
-template <int W> Batch<W> sin(const Batch<W>& a) {
-  return batch_detail::map(a, [](double x) { return std::sin(x); });
-}
-template <int W> bool isfinite_all(const Batch<W>& a) {
-  const Batch<W> z = a - a;  // 0 for finite lanes, NaN otherwise
-  return (z == z).all();
 }
 
 }  // namespace LANDERGAIT_SIMD_ABI
