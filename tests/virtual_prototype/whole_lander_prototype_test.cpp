@@ -9,6 +9,8 @@
 // - the input helpers (ZYX pose, stance feet) against finite differences.
 #include <gtest/gtest.h>
 
+#include "asymmetric_leg.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -35,6 +37,40 @@ const LanderModel& reference_lander() {
   static const LanderModel m = default_lander();
   return m;
 }
+
+/// Adds an isotropic part so that the principal moments satisfy the triangle
+/// inequality. test::asymmetric_leg's full tensor (principal moments 0.059,
+/// 0.444, 0.507) violates it by 0.004: no rigid body has it, and Simbody's
+/// Inertia check rejects it once it is re-expressed in Ground
+/// (calcSystemMomentumAboutGroundOrigin).
+void make_physical(RigidBodyInertia& b) { b.inertia += 0.05 * b.inertia.trace() / 3.0 * Mat3::Identity(); }
+
+/// The reference lander with every leg made asymmetric (off-axis centres of
+/// mass, full inertia tensors, moved U2 and S3) and an off-centre body with a
+/// full inertia tensor: hides none of the terms a symmetric lander cancels.
+const LanderModel& asymmetric_lander() {
+  static const LanderModel m = [] {
+    LanderModel l = default_lander();
+    for (LegModel& leg : l.legs) {
+      leg = test::asymmetric_leg(leg);
+      for (std::size_t j = 0; j < 3; ++j) {
+        make_physical(leg.hooke[j].cross);
+        make_physical(leg.struts[j].fixed_part);
+        make_physical(leg.struts[j].sliding_part);
+      }
+    }
+    l.body.inertia.com = Vec3(0.02, -0.015, 0.03);
+    l.body.inertia.inertia << 48.5, 1.2, -0.8, 1.2, 50.1, 0.6, -0.8, 0.6, 64.5;
+    return l;
+  }();
+  return m;
+}
+
+struct LanderCase {
+  const char* name;
+  const LanderModel& (*lander)();
+};
+std::string lander_case_name(const testing::TestParamInfo<LanderCase>& info) { return info.param.name; }
 
 double lander_mass(const LanderModel& lander) {
   double m = lander.body.inertia.mass;
@@ -246,8 +282,10 @@ const char* quantity_name(int q) {
   return names[q];
 }
 
-TEST(WholeLanderPrototype, MovingBodyThreeStanceFeetOneSwingLegAgreesWithLegModel) {
-  const LanderModel& lander = reference_lander();
+class WholeLanderOnMovingBody : public testing::TestWithParam<LanderCase> {};
+
+TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
+  const LanderModel& lander = GetParam().lander();
   const double weight = lander_mass(lander) * lander.gravity_world.norm();
   const int swing = 3;
   const double T = 2.0;
@@ -276,9 +314,9 @@ TEST(WholeLanderPrototype, MovingBodyThreeStanceFeetOneSwingLegAgreesWithLegMode
     }
     int q = 0, q_rest = 0;
     const double w = cmp.worst(i, &q), w_rest = at_rest.worst(i, &q_rest);
-    std::printf("leg %d (%s): worst relative deviation %.3e (%s), drive forces %.3e; model without base motion "
+    std::printf("%s leg %d (%s): worst relative deviation %.3e (%s), drive forces %.3e; model without base motion "
                 "%.3e (%s), drive forces %.3e\n",
-                i, i == swing ? "swing" : "stance", w, quantity_name(q), cmp.worst_drive_force(i), w_rest,
+                GetParam().name, i, i == swing ? "swing" : "stance", w, quantity_name(q), cmp.worst_drive_force(i), w_rest,
                 quantity_name(q_rest), at_rest.worst_drive_force(i));
     // The comparison has teeth: the base-motion terms matter on this path.
     EXPECT_GT(at_rest.worst_drive_force(i), 1e-3) << "leg " << i;
@@ -294,8 +332,8 @@ TEST(WholeLanderPrototype, MovingBodyThreeStanceFeetOneSwingLegAgreesWithLegMode
               cmp.rate, cmp.frame, cmp.foot_position, cmp.foot_velocity, cmp.foot_acceleration);
 }
 
-TEST(WholeLanderPrototype, MomentumAndPowerBalanceOfAll37Bodies) {
-  const LanderModel& lander = reference_lander();
+TEST_P(WholeLanderOnMovingBody, MomentumAndPowerBalanceOfAll37Bodies) {
+  const LanderModel& lander = GetParam().lander();
   const double weight = lander_mass(lander) * lander.gravity_world.norm();
   const int swing = 1;
   const double T = 2.0;
@@ -333,9 +371,14 @@ TEST(WholeLanderPrototype, MomentumAndPowerBalanceOfAll37Bodies) {
   EXPECT_LT(worst_angular, 1e-9);
   EXPECT_LT(worst_power, 1e-9);
   EXPECT_LT(worst_momentum, 1e-12);
-  std::printf("relative residuals: linear momentum %.2e, angular momentum %.2e, power %.2e; |dP/dt|/(m g) up to %.2f\n",
-              worst_linear, worst_angular, worst_power, peak_rate);
+  std::printf("%s: relative residuals: linear momentum %.2e, angular momentum %.2e, power %.2e; |dP/dt|/(m g) up to %.2f\n",
+              GetParam().name, worst_linear, worst_angular, worst_power, peak_rate);
 }
+
+INSTANTIATE_TEST_SUITE_P(Landers, WholeLanderOnMovingBody,
+                         testing::Values(LanderCase{"reference", &reference_lander},
+                                         LanderCase{"asymmetric", &asymmetric_lander}),
+                         lander_case_name);
 
 TEST(WholeLanderPrototype, MomentumAndEnergyRatesAreTimeDerivatives) {
   // The analytic rates (from Simbody's accelerations) against differences of

@@ -15,40 +15,16 @@
 #include <utility>
 
 #include "landergait/step_frame.hpp"
+#include "simbody_eigen.hpp"
 
 namespace landergait {
 
 namespace {
 
-Vec3 to_eigen(const SimTK::Vec3& v) { return Vec3(v[0], v[1], v[2]); }
-
-SimTK::Vec3 to_simtk(const Vec3& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-
-Mat3 to_eigen(const SimTK::Rotation& R) {
-  Mat3 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = R[r][c];
-  return m;
-}
-
-SimTK::Mat33 to_simtk(const Mat3& m) {
-  return SimTK::Mat33(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
-}
-
-/// Simbody's mass properties take the inertia about the body frame origin;
-/// ours is about the centre of mass (body-frame axes).
-SimTK::MassProperties mass_properties(const RigidBodyInertia& b) {
-  const Mat3 sym = 0.5 * (b.inertia + b.inertia.transpose());
-  const SimTK::Inertia about_com(to_simtk(sym));
-  const SimTK::Vec3 com = to_simtk(b.com);
-  return SimTK::MassProperties(b.mass, com, about_com.shiftFromMassCenter(-com, b.mass));
-}
-
-double max_abs(const SimTK::Vector& v) {
-  double m = 0.0;
-  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
-  return m;
-}
+using simbody_eigen::mass_properties;
+using simbody_eigen::max_abs;
+using simbody_eigen::to_eigen;
+using simbody_eigen::to_simtk;
 
 /// The motion-driver input: the commanded foot motion and the extensions it
 /// needs, from the project's inverse kinematics. Cached by time, because

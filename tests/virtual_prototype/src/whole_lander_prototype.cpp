@@ -23,6 +23,7 @@
 
 namespace landergait {
 
+using simbody_eigen::mass_properties;
 using simbody_eigen::max_abs;
 using simbody_eigen::to_eigen;
 using simbody_eigen::to_simtk;
@@ -213,7 +214,7 @@ class BodyPoseMotion : public SimTK::Motion::Custom::Implementation {
 
  private:
   static SimTK::Vec3 angles(const BodyPose& p) {
-    return SimTK::Rotation(simbody_eigen::to_simtk(p.rotation)).convertRotationToBodyFixedXYZ();
+    return SimTK::Rotation(to_simtk(p.rotation)).convertRotationToBodyFixedXYZ();
   }
   static void check(int nq) {
     if (nq != 6)
@@ -280,7 +281,7 @@ struct WholeLanderPrototype::Impl {
   Impl(const LanderModel& l, WholeLanderOptions o) : lander(l), options(o) {
     using namespace SimTK;
     Force::UniformGravity(forces, matter, to_simtk(lander.gravity_world), 0.0);
-    body = MobilizedBody::Free(matter.Ground(), Transform(), Body::Rigid(simbody_eigen::mass_properties(lander.body.inertia)),
+    body = MobilizedBody::Free(matter.Ground(), Transform(), Body::Rigid(mass_properties(lander.body.inertia)),
                                Transform());
     Motion::Custom(body, new BodyPoseMotion(source));
     for (std::size_t i = 0; i < kLegs; ++i) {
@@ -291,15 +292,15 @@ struct WholeLanderPrototype::Impl {
         const StrutModel& st = leg.struts[j];
         // Cross: pin on the body about the first Hooke axis; the joint base
         // frame in B is (mount rotation * R_base, mount + mount rotation * U_j).
-        const Transform on_body(Rotation(simbody_eigen::to_simtk(Mat3(leg.mount_rotation * h.rotation))),
+        const Transform on_body(Rotation(to_simtk(Mat3(leg.mount_rotation * h.rotation))),
                                 to_simtk(Vec3(leg.mount_position + leg.mount_rotation * h.position)));
-        b.cross[j] = MobilizedBody::Pin(body, on_body, Body::Rigid(simbody_eigen::mass_properties(h.cross)), Transform());
+        b.cross[j] = MobilizedBody::Pin(body, on_body, Body::Rigid(mass_properties(h.cross)), Transform());
         // Fixed part: strut frame R_cross Rx(-pi/2) Rz(theta_b), origin at U_j.
         b.fixed[j] = MobilizedBody::Pin(b.cross[j], Transform(Rotation(-Pi / 2, XAxis), SimTK::Vec3(0)),
-                                        Body::Rigid(simbody_eigen::mass_properties(st.fixed_part)), Transform());
+                                        Body::Rigid(mass_properties(st.fixed_part)), Transform());
         // Sliding part: origin at the strut's end B_j + b_j along x.
         b.slide[j] = MobilizedBody::Slider(b.fixed[j], Transform(SimTK::Vec3(st.fixed_length, 0, 0)),
-                                           Body::Rigid(simbody_eigen::mass_properties(st.sliding_part)), Transform());
+                                           Body::Rigid(mass_properties(st.sliding_part)), Transform());
         Motion::Custom(b.slide[j], new StrokeMotion(source, static_cast<int>(i), static_cast<int>(j)));
       }
       for (std::size_t k = 0; k < 2; ++k) {
