@@ -316,7 +316,8 @@ TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
     const double w = cmp.worst(i, &q), w_rest = at_rest.worst(i, &q_rest);
     std::printf("%s leg %d (%s): worst relative deviation %.3e (%s), drive forces %.3e; model without base motion "
                 "%.3e (%s), drive forces %.3e\n",
-                GetParam().name, i, i == swing ? "swing" : "stance", w, quantity_name(q), cmp.worst_drive_force(i), w_rest,
+                GetParam().name, i, i == swing ? "swing" : "stance", w, quantity_name(q), cmp.worst_drive_force(i),
+                w_rest,
                 quantity_name(q_rest), at_rest.worst_drive_force(i));
     // The comparison has teeth: the base-motion terms matter on this path.
     EXPECT_GT(at_rest.worst_drive_force(i), 1e-3) << "leg " << i;
@@ -371,7 +372,8 @@ TEST_P(WholeLanderOnMovingBody, MomentumAndPowerBalanceOfAll37Bodies) {
   EXPECT_LT(worst_angular, 1e-9);
   EXPECT_LT(worst_power, 1e-9);
   EXPECT_LT(worst_momentum, 1e-12);
-  std::printf("%s: relative residuals: linear momentum %.2e, angular momentum %.2e, power %.2e; |dP/dt|/(m g) up to %.2f\n",
+  std::printf("%s: relative residuals: linear momentum %.2e, angular momentum %.2e, power %.2e; |dP/dt|/(m g) up "
+              "to %.2f\n",
               GetParam().name, worst_linear, worst_angular, worst_power, peak_rate);
 }
 
@@ -420,10 +422,13 @@ TEST(WholeLanderPrototype, MomentumAndEnergyRatesAreTimeDerivatives) {
   std::printf("momentum and energy rates against Richardson differences (h = %g s): worst relative %.2e\n", h, worst);
 }
 
-TEST(WholeLanderPrototype, StaticsFootForcesThatCancelTheBodyWrenchCarryTheWeight) {
-  const LanderModel& lander = reference_lander();
+/// Statics: body at rest, four feet down. Solves the foot forces that make
+/// the body's required wrench vanish (minimum norm over the 12 components,
+/// from the linear map Simbody gives) and checks that they carry the weight.
+/// Returns them.
+FootForces expect_statics(const LanderModel& lander, const BodyPath& body) {
   const double weight = lander_mass(lander) * lander.gravity_world.norm();
-  const Gait g = make_gait(lander, body_at_rest(lander), -1, 1.0);
+  const Gait g = make_gait(lander, body, -1, 1.0);
   WholeLanderPrototype vp(lander);
   drive(vp, lander, g);
   const FootForceWrenchMap map = vp.foot_force_map(0.0);
@@ -454,13 +459,7 @@ TEST(WholeLanderPrototype, StaticsFootForcesThatCancelTheBodyWrenchCarryTheWeigh
   for (const Vec3& fi : f) total += fi;
   EXPECT_NEAR(total.z(), weight, 1e-9 * weight) << "the feet carry the lander's weight";
   EXPECT_LT(total.head<2>().norm(), 1e-9 * weight);
-  // The reference lander is four-fold symmetric: the minimum-norm forces are
-  // a quarter of the weight each, straight up.
-  for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_NEAR(f[i].z(), weight / 4, 1e-9 * weight) << "leg " << i;
-    EXPECT_LT(f[i].head<2>().norm(), 1e-9 * weight) << "leg " << i;
-  }
-  // ... and the legs' actuator forces are the single-leg model's under those loads.
+  // The legs' actuator forces are the single-leg model's under those loads.
   for (int i = 0; i < 4; ++i) {
     const WholeLanderLegSample& p = s.legs[static_cast<std::size_t>(i)];
     const LegSample<double> m = model_leg(lander, i, g, 0.0, p.foot_force);
@@ -468,8 +467,29 @@ TEST(WholeLanderPrototype, StaticsFootForcesThatCancelTheBodyWrenchCarryTheWeigh
       EXPECT_NEAR(p.drive_force[j], m.dynamics.drive_force[j], 1e-9 * std::abs(m.dynamics.drive_force[j]))
           << "leg " << i << " f" << j + 1;
   }
-  std::printf("static foot forces: %.6f N each (weight %.6f N), residual body wrench %.2e N, %.2e N m\n", f[0].z(),
-              weight, s.body_force.norm(), s.body_moment.norm());
+  std::printf("static vertical foot forces %.6f %.6f %.6f %.6f N (weight %.6f N), residual body wrench %.2e N, "
+              "%.2e N m\n",
+              f[0].z(), f[1].z(), f[2].z(), f[3].z(), weight, s.body_force.norm(), s.body_moment.norm());
+  return f;
+}
+
+TEST(WholeLanderPrototype, StaticsLevelBodyFeetCarryTheWeight) {
+  const LanderModel& lander = reference_lander();
+  const double weight = lander_mass(lander) * lander.gravity_world.norm();
+  const FootForces f = expect_statics(lander, body_at_rest(lander));
+  // The reference lander is four-fold symmetric: the minimum-norm forces are
+  // a quarter of the weight each, straight up.
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(f[i].z(), weight / 4, 1e-9 * weight) << "leg " << i;
+    EXPECT_LT(f[i].head<2>().norm(), 1e-9 * weight) << "leg " << i;
+  }
+}
+
+TEST(WholeLanderPrototype, StaticsTiltedBodyAsymmetricLanderFeetCarryTheWeight) {
+  const LanderModel& lander = asymmetric_lander();
+  const BodyPose p = body_pose_from_zyx(Vec3(0.03, -0.02, standing_height(lander) - 0.04), Vec3::Zero(),
+                                        Vec3::Zero(), Vec3(0.05, -0.04, 0.3), Vec3::Zero(), Vec3::Zero());
+  expect_statics(lander, [p](double) { return p; });
 }
 
 TEST(WholeLanderPrototype, SwingLegUnderBodyAtRestReproducesSwingPrototype) {
@@ -492,6 +512,31 @@ TEST(WholeLanderPrototype, SwingLegUnderBodyAtRestReproducesSwingPrototype) {
     }
   }
   for (std::size_t q = 0; q < d.size(); ++q) EXPECT_LT(d[q].relative(), 1e-9) << "quantity " << q;
+}
+
+TEST(WholeLanderPrototype, PlainSampleInputEqualsFunctionInput) {
+  // The sample-struct form (what a gait-cycle evaluator hands over) gives the
+  // function form's results.
+  const LanderModel& lander = reference_lander();
+  const double weight = lander_mass(lander) * lander.gravity_world.norm();
+  const Gait g = make_gait(lander, swaying_body(lander), 0, 2.0);
+  WholeLanderPrototype by_function(lander), by_sample(lander);
+  drive(by_function, lander, g);
+  const auto loads = stance_loads(weight, 0);
+  for (double t : {0.0, 0.7, 1.3}) {
+    WholeLanderInput in;
+    in.time = t;
+    in.body = g.body(t);
+    for (std::size_t i = 0; i < 4; ++i)
+      in.actuators[i] = actuator_motion_from_foot(lander.legs[i], g.feet[i])(t);
+    in.foot_forces = loads(t);
+    const WholeLanderSample a = by_function.evaluate(t, loads(t)), b = by_sample.evaluate(in);
+    EXPECT_LT((a.body_force - b.body_force).norm(), 1e-9 * weight) << "t = " << t;
+    EXPECT_LT((a.body_moment - b.body_moment).norm(), 1e-9 * weight) << "t = " << t;
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        EXPECT_NEAR(a.legs[i].drive_force[j], b.legs[i].drive_force[j], 1e-9 * weight) << "t = " << t;
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -522,6 +522,13 @@ WholeLanderSample WholeLanderPrototype::evaluate(double t, const FootForces& foo
   return impl_->read(t, foot_forces);
 }
 
+WholeLanderSample WholeLanderPrototype::evaluate(const WholeLanderInput& input) {
+  set_body_motion([pose = input.body](double) { return pose; });
+  for (int i = 0; i < kLegs; ++i)
+    set_actuator_motion(i, [a = input.actuators[static_cast<std::size_t>(i)]](double) { return a; });
+  return evaluate(input.time, input.foot_forces);
+}
+
 std::vector<WholeLanderSample> WholeLanderPrototype::run(const std::vector<double>& times,
                                                          const std::function<FootForces(double)>& foot_forces) {
   if (!foot_forces) throw std::logic_error("WholeLanderPrototype::run: empty foot-force function");

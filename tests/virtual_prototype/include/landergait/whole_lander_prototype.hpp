@@ -83,6 +83,16 @@ FootMotion stance_foot_motion(const LegModel& leg, BodyPath body, const Vec3& fo
 /// W, applied at the end of link 2; zero for a swing leg.
 using FootForces = std::array<Vec3, 4>;
 
+/// Everything the prototype needs at one sample, as plain values: the body's
+/// pose with its derivatives, each leg's actuator extensions with theirs, and
+/// the foot forces (W). What a gait-cycle evaluator produces per sample.
+struct WholeLanderInput {
+  double time = 0.0;                             ///< s
+  BodyPose body;
+  std::array<ActuatorMotionSample, 4> actuators;
+  FootForces foot_forces{{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}};
+};
+
 struct WholeLanderOptions {
   /// Assembler error tolerance (RMS of the ball-joint position errors, m).
   double assembly_tolerance = 1e-12;
@@ -196,6 +206,10 @@ class WholeLanderPrototype {
   /// is missing, InputError on a non-finite input, std::runtime_error when the
   /// assembly fails.
   WholeLanderSample evaluate(double t, const FootForces& foot_forces);
+
+  /// The same from plain sample values. The body and actuator motions set
+  /// before are replaced by these values (Simbody reads them at this time only).
+  WholeLanderSample evaluate(const WholeLanderInput& input);
 
   /// evaluate() at each time, foot forces from a function of time.
   std::vector<WholeLanderSample> run(const std::vector<double>& times,
