@@ -296,9 +296,13 @@ TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
   const std::vector<WholeLanderSample> samples = vp.run(uniform_times(T, 81), loads);
 
   LegComparison cmp, at_rest;  // at_rest: the model without its base motion (must fail)
+  double wrench_readouts = 0.0;
   for (const WholeLanderSample& s : samples) {
     ASSERT_LT(s.constraint_error, 1e-10) << "t = " << s.time;
     ASSERT_LT(s.motion_error, 1e-12) << "t = " << s.time;
+    // Simbody's two read-outs of the body wrench: -tau and the Free mobilizer's reaction.
+    EXPECT_LT(s.body_wrench_mismatch, 1e-9 * weight) << "t = " << s.time;
+    wrench_readouts = std::max(wrench_readouts, s.body_wrench_mismatch);
     for (int i = 0; i < 4; ++i) {
       const WholeLanderLegSample& p = s.legs[static_cast<std::size_t>(i)];
       cmp.add(lander, i, g, p, s.time, model_leg(lander, i, g, s.time, p.foot_force));
@@ -329,8 +333,10 @@ TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
   EXPECT_LT(cmp.foot_velocity, 1e-9) << "m/s";
   EXPECT_LT(cmp.foot_acceleration, 1e-9) << "m/s^2";
   EXPECT_LT(cmp.stance_foot_speed, 1e-9) << "stance feet stay put";
-  std::printf("Hooke angles %.2e rad, rates %.2e rad/s, O0 %.2e, foot p/v/a %.2e m %.2e m/s %.2e m/s^2\n", cmp.angle,
-              cmp.rate, cmp.frame, cmp.foot_position, cmp.foot_velocity, cmp.foot_acceleration);
+  std::printf("Hooke angles %.2e rad, rates %.2e rad/s, O0 %.2e, foot p/v/a %.2e m %.2e m/s %.2e m/s^2, body wrench "
+              "read-outs %.2e\n",
+              cmp.angle, cmp.rate, cmp.frame, cmp.foot_position, cmp.foot_velocity, cmp.foot_acceleration,
+              wrench_readouts);
 }
 
 TEST_P(WholeLanderOnMovingBody, MomentumAndPowerBalanceOfAll37Bodies) {
@@ -511,7 +517,12 @@ TEST(WholeLanderPrototype, SwingLegUnderBodyAtRestReproducesSwingPrototype) {
       d[3 + j].add(s.base_force[j], w.in_o0(w.base_force[j]));
     }
   }
-  for (std::size_t q = 0; q < d.size(); ++q) EXPECT_LT(d[q].relative(), 1e-9) << "quantity " << q;
+  double worst = 0.0;
+  for (std::size_t q = 0; q < d.size(); ++q) {
+    EXPECT_LT(d[q].relative(), 1e-9) << "quantity " << q;
+    worst = std::max(worst, d[q].relative());
+  }
+  std::printf("swing leg under a body at rest against the swing prototype: worst relative deviation %.2e\n", worst);
 }
 
 TEST(WholeLanderPrototype, PlainSampleInputEqualsFunctionInput) {
