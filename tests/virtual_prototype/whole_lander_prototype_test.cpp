@@ -284,16 +284,31 @@ const char* quantity_name(int q) {
 
 class WholeLanderOnMovingBody : public testing::TestWithParam<LanderCase> {};
 
+/// The swaying body over 2 s, three feet loaded (stance_loads), leg `swing`
+/// stepping: `count` samples from the prototype.
+struct MovingRun {
+  Gait gait;
+  double weight = 0.0;
+  std::vector<WholeLanderSample> samples;
+};
+MovingRun run_moving(const LanderModel& lander, int swing, int count) {
+  const double T = 2.0;
+  MovingRun r;
+  r.weight = lander_mass(lander) * lander.gravity_world.norm();
+  r.gait = make_gait(lander, swaying_body(lander), swing, T);
+  WholeLanderPrototype vp(lander);
+  drive(vp, lander, r.gait);
+  r.samples = vp.run(uniform_times(T, count), stance_loads(r.weight, swing));
+  return r;
+}
+
 TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
   const LanderModel& lander = GetParam().lander();
-  const double weight = lander_mass(lander) * lander.gravity_world.norm();
   const int swing = 3;
-  const double T = 2.0;
-  const Gait g = make_gait(lander, swaying_body(lander), swing, T);
-  WholeLanderPrototype vp(lander);
-  drive(vp, lander, g);
-  const auto loads = stance_loads(weight, swing);
-  const std::vector<WholeLanderSample> samples = vp.run(uniform_times(T, 81), loads);
+  const MovingRun run = run_moving(lander, swing, 81);
+  const Gait& g = run.gait;
+  const double weight = run.weight;
+  const std::vector<WholeLanderSample>& samples = run.samples;
 
   LegComparison cmp, at_rest;  // at_rest: the model without its base motion (must fail)
   double wrench_readouts = 0.0;
@@ -341,15 +356,8 @@ TEST_P(WholeLanderOnMovingBody, ThreeStanceFeetOneSwingLegAgreeWithLegModel) {
 
 TEST_P(WholeLanderOnMovingBody, MomentumAndPowerBalanceOfAll37Bodies) {
   const LanderModel& lander = GetParam().lander();
-  const double weight = lander_mass(lander) * lander.gravity_world.norm();
-  const int swing = 1;
-  const double T = 2.0;
-  const Gait g = make_gait(lander, swaying_body(lander), swing, T);
-  WholeLanderPrototype vp(lander);
-  drive(vp, lander, g);
-  const auto loads = stance_loads(weight, swing);
   double worst_linear = 0.0, worst_angular = 0.0, worst_power = 0.0, worst_momentum = 0.0, peak_rate = 0.0;
-  for (const WholeLanderSample& s : vp.run(uniform_times(T, 41), loads)) {
+  for (const WholeLanderSample& s : run_moving(lander, 1, 41).samples) {
     EXPECT_NEAR(s.total_mass, lander_mass(lander), 1e-12 * s.total_mass);
     // Linear: body wrench + foot forces + gravity = dP/dt.
     Vec3 linear = s.body_force + s.gravity_force - s.linear_momentum_rate;

@@ -169,7 +169,9 @@ struct WholeLanderSample {
   // ---- checks ----
   double constraint_error = 0.0;     ///< max |qerr|, |uerr|, |udoterr| (8 ball joints)
   double motion_error = 0.0;         ///< max |prescribed - actual| over the 13 prescribed mobilizers
-  double body_wrench_mismatch = 0.0; ///< |-tau - mobilizer reaction| of the body (two read-outs)
+  /// |-tau - the Free mobilizer's reaction on the body|: Simbody derives one
+  /// from the other for a 6-dof mobilizer (measured 0), a consistency check only.
+  double body_wrench_mismatch = 0.0;
   /// |sum over the bodies of m v_c (and I w + r_c x m v_c) - Simbody's system
   /// momentum|: the per-body read-outs behind the momentum rates are Simbody's.
   double momentum_mismatch = 0.0;
