@@ -363,7 +363,7 @@ TEST_P(WholeLanderOnMovingBody, MomentumAndPowerBalanceOfAll37Bodies) {
     Vec3 linear = s.body_force + s.gravity_force - s.linear_momentum_rate;
     double scale = std::max({s.body_force.norm(), s.gravity_force.norm(), s.linear_momentum_rate.norm()});
     // Angular about W's origin (a fixed point).
-    Vec3 angular = s.body_moment + s.body_position.cross(s.body_force) + s.gravity_moment - s.angular_momentum_rate;
+    Vec3 angular = s.body_moment_about(Vec3::Zero()) + s.gravity_moment - s.angular_momentum_rate;
     double moment_scale = std::max({s.body_moment.norm(), s.gravity_moment.norm(), s.angular_momentum_rate.norm()});
     for (const WholeLanderLegSample& l : s.legs) {
       linear += l.foot_force;

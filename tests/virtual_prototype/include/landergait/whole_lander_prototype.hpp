@@ -144,6 +144,8 @@ struct WholeLanderSample {
   Vec3 body_moment = Vec3::Zero();
   Vec3 body_position = Vec3::Zero();             ///< m, B's origin as Simbody holds it
   Mat3 body_rotation = Mat3::Identity();         ///< R_WB as Simbody holds it
+  /// The required moment about another point (W), e.g. the centre of mass.
+  Vec3 body_moment_about(const Vec3& point) const { return body_moment + (body_position - point).cross(body_force); }
 
   /// Momentum of all 37 bodies: Simbody's calcSystemMomentumAboutGroundOrigin.
   Vec3 linear_momentum = Vec3::Zero();
