@@ -20,64 +20,9 @@
 #include <vector>
 
 #include "landergait/lander_model.hpp"
-#include "landergait/virtual_prototype.hpp"
+#include "landergait/whole_lander_motion.hpp"
 
 namespace landergait {
-
-/// Pose of the body frame B in the world frame W and its first and second
-/// time derivatives. Everything is expressed in W (docs/conventions.md).
-struct BodyPose {
-  Vec3 position = Vec3::Zero();              ///< m, origin of B (the body's geometric centre)
-  Vec3 velocity = Vec3::Zero();              ///< m/s, of that origin
-  Vec3 acceleration = Vec3::Zero();          ///< m/s^2, of that origin
-  Mat3 rotation = Mat3::Identity();          ///< R_WB: columns are B's axes in W
-  Vec3 angular_velocity = Vec3::Zero();      ///< rad/s, of B
-  Vec3 angular_acceleration = Vec3::Zero();  ///< rad/s^2, of B
-};
-
-/// A pose from ZYX angles (yaw psi about W's z, then pitch theta about the
-/// new y, then roll phi about the newest x: R_WB = Rz(psi) Ry(theta) Rx(phi))
-/// and their first and second time derivatives; the angular velocity and
-/// acceleration follow exactly. `angles` = (roll phi, pitch theta, yaw psi),
-/// so that angles = 0 is B parallel to W. Any quintic path of the six
-/// numbers (position, angles) feeds this directly.
-BodyPose body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Vec3& acceleration,
-                            const Vec3& angles, const Vec3& angle_rates, const Vec3& angle_accelerations);
-
-/// The body's prescribed motion as a function of time (s).
-using BodyPath = std::function<BodyPose(double)>;
-
-/// The motion of a leg's base frame O0 (origin U1) in W, rigidly attached to the body.
-struct LegBaseFrame {
-  Vec3 origin = Vec3::Zero();                ///< m, U1 in W
-  Vec3 velocity = Vec3::Zero();              ///< m/s
-  Vec3 acceleration = Vec3::Zero();          ///< m/s^2
-  Mat3 rotation = Mat3::Identity();          ///< R_W,O0: columns X0, Y0, Z0 in W
-  Vec3 angular_velocity = Vec3::Zero();      ///< rad/s, in W (the body's)
-  Vec3 angular_acceleration = Vec3::Zero();  ///< rad/s^2, in W
-};
-/// Plain rigid-body kinematics of O0 from the body's pose.
-LegBaseFrame leg_base_frame(const LegModel& leg, const BodyPose& body);
-
-/// The extensions of one leg's three actuators (main, aux left, aux right)
-/// and their first and second time derivatives.
-struct ActuatorMotionSample {
-  std::array<double, 3> extension{{0, 0, 0}};     ///< m, b_j
-  std::array<double, 3> rate{{0, 0, 0}};          ///< m/s, b_j'
-  std::array<double, 3> acceleration{{0, 0, 0}};  ///< m/s^2, b_j''
-};
-/// One leg's prescribed actuator motion as a function of time (s).
-using ActuatorMotion = std::function<ActuatorMotionSample(double)>;
-
-/// The actuator motion that makes the foot follow `foot` (relative to O0),
-/// from the project's exact inverse kinematics (the motion-driver input, as
-/// in the swing prototype).
-ActuatorMotion actuator_motion_from_foot(const LegModel& leg, FootMotion foot);
-
-/// A stance foot: the foot stays at the world point `foot_in_world` while the
-/// body follows `body`; its motion relative to O0 (position, derivatives in
-/// O0 coordinates) by plain rigid-body kinematics.
-FootMotion stance_foot_motion(const LegModel& leg, BodyPath body, const Vec3& foot_in_world);
 
 /// External forces on the four feet (the ground on the foot, not gravity), in
 /// W, applied at the end of link 2; zero for a swing leg.
