@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,7 @@ struct LanderCase {
   const LanderModel& (*lander)();
 };
 std::string lander_case_name(const testing::TestParamInfo<LanderCase>& info) { return info.param.name; }
+void PrintTo(const LanderCase& c, std::ostream* os) { *os << c.name << " lander"; }
 
 double lander_mass(const LanderModel& lander) {
   double m = lander.body.inertia.mass;
