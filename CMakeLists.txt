@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(optim)
+add_subdirectory(fitting)
 add_subdirectory(problems)
 
 if(LANDERGAIT_BUILD_TESTS)

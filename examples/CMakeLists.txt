@@ -15,3 +15,15 @@ endif()
 add_executable(optimise_swing optimise_swing/main.cpp)
 target_link_libraries(optimise_swing PRIVATE landergait_problems)
 landergait_warnings(optimise_swing)
+
+# fit_friction: friction identification from C++ (docs/friction-fit.md).
+add_executable(fit_friction fit_friction/main.cpp)
+target_link_libraries(fit_friction PRIVATE landergait_fitting)
+landergait_warnings(fit_friction)
+
+# friction_rig: the friction test rig, reference data from the virtual prototype.
+if(TARGET landergait_virtual_prototype)
+  add_executable(friction_rig friction_rig/main.cpp)
+  target_link_libraries(friction_rig PRIVATE landergait_virtual_prototype CLI11::CLI11)
+  landergait_warnings(friction_rig)
+endif()

@@ -161,7 +161,7 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
         ar.positive_work += w * std::max(a.power, 0.0);
         ar.negative_work += w * std::min(a.power, 0.0);
         const double drawn = std::max(a.electrical, 0.0);
-        ar.electrical += w * (drawn + model.struts[j].actuator.drive.regeneration_efficiency * (a.electrical - drawn));
+        ar.electrical += w * battery_power(a.electrical, drawn, model.struts[j].actuator.drive.regeneration_efficiency);
         ar.peak_force = std::max(ar.peak_force, std::abs(a.force));
         ar.peak_power = std::max(ar.peak_power, std::abs(a.power));
         current_sq[j] += w * a.current * a.current;

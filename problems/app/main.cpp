@@ -8,6 +8,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"LanderGait: gait and energy optimisation of a four-legged walking lander"};
   app.require_subcommand(1);
+  landergait::app::add_fit_friction_command(app);
   landergait::app::add_forces_command(app);
   landergait::app::add_study_command(app);
   try {

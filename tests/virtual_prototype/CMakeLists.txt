@@ -6,7 +6,7 @@ if(VP_SOURCES)
   add_library(landergait_virtual_prototype ${VP_SOURCES})
   target_include_directories(landergait_virtual_prototype PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_include_directories(landergait_virtual_prototype SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
-  target_link_libraries(landergait_virtual_prototype PUBLIC landergait_core ${Simbody_LIBRARIES})
+  target_link_libraries(landergait_virtual_prototype PUBLIC landergait_core landergait_fitting ${Simbody_LIBRARIES})
   # Debian's libsimbody 3.7 is built without NDEBUG, and SimTKcommon's inline
   # code (StateImpl.h: CacheEntryInfo has extra members unless NDEBUG) must be
   # compiled the same way or the program crashes inside Simbody (ODR

@@ -7,14 +7,18 @@ namespace landergait {
 /// Friction in a prismatic joint, added to the Newton-Euler drive force
 /// along the joint's motion:
 ///   F = [Fc + (Fs - Fc) exp(-|v/vs|^delta) + mu |F_perp|] sgn(v) + c v.
-struct FrictionModel {
-  double coulomb = 0.0;             ///< N, Fc
-  double static_force = 0.0;        ///< N, Fs (Stribeck peak at rest, >= Fc)
-  double stribeck_velocity = 1e-3;  ///< m/s, vs
-  double stribeck_exponent = 2.0;   ///< delta
-  double viscous = 0.0;             ///< N s/m, c
-  double load_coefficient = 0.0;    ///< mu, on the joint's transverse force |F_perp|
+/// Templated on the parameter scalar P so that a fit (landergait/fitting)
+/// runs ceres::Jet parameters through the same friction_force the energy
+/// evaluator uses; the lander model holds FrictionModel = P double.
+template <class P> struct FrictionParameters {
+  P coulomb = P(0.0);             ///< N, Fc
+  P static_force = P(0.0);        ///< N, Fs (Stribeck peak at rest, >= Fc)
+  P stribeck_velocity = P(1e-3);  ///< m/s, vs
+  P stribeck_exponent = P(2.0);   ///< delta
+  P viscous = P(0.0);             ///< N s/m, c
+  P load_coefficient = P(0.0);    ///< mu, on the joint's transverse force |F_perp|
 };
+using FrictionModel = FrictionParameters<double>;
 
 /// A ball screw driven by a DC motor through a gear.
 struct DriveModel {

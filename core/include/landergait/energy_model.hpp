@@ -7,6 +7,7 @@
 // docs/energy.md gives the equations. Branch-free on values: the exact forms
 // pick with select() (scalar_ops.hpp), so a SIMD batch of samples works too.
 #include <cmath>
+#include <type_traits>
 
 #include "landergait/actuator_model.hpp"
 #include "landergait/scalar_ops.hpp"
@@ -67,22 +68,63 @@ template <class S> struct ActuatorSample {
   S integrand{0};    ///< W, the metric's integrand
 };
 
-/// Friction force in the direction of motion (docs/energy.md, eq. F1).
-template <class S>
-S friction_force(const FrictionModel& m, const S& v, const S& f_perp, const Smoothing& sm) {
+/// The friction force and the intermediates its reverse sweep needs
+/// (sample_cost_adjoint.hpp): the one friction implementation.
+template <class S> struct FrictionTerms {
+  S sgn{0};       ///< sgn(v), smoothed or exact
+  S x2{0};        ///< v^2 / vs^2 (+ a tiny offset)
+  S q{0};         ///< x2^(delta/2) = |v/vs|^delta
+  S stribeck{0};  ///< (Fs - Fc) exp(-q)
+  S load{0};      ///< Fc + stribeck + mu F_perp, the force magnitude that sgn(v) multiplies
+  S force{0};     ///< load sgn(v) + c v
+};
+
+/// Friction in the direction of motion (docs/energy.md, eq. F1) with its
+/// intermediates. S is the value scalar (double, Jet, Batch), P the parameter
+/// scalar: double for the lander model, a Jet (P = S) when fitting.
+template <class S, class P>
+FrictionTerms<S> friction_terms(const FrictionParameters<P>& m, const S& v, const S& f_perp, const Smoothing& sm) {
   using std::exp;
   using std::pow;
-  const S sgn = smooth::sign(v, sm.velocity, sm.enabled);
-  // |v/vs|^delta as (v^2/vs^2)^(delta/2); the tiny offset keeps the derivative finite at v = 0.
-  // Model-data shortcuts give the same values: no Stribeck peak, or the
-  // common Gaussian exponent 2 (pow(x, 1) = x exactly).
-  S stribeck(0);
-  if (m.static_force != m.coulomb) {
-    const S x2 = v * v / S(m.stribeck_velocity * m.stribeck_velocity) + S(1e-300);
-    const S q = m.stribeck_exponent == 2.0 ? x2 : S(pow(x2, S(0.5 * m.stribeck_exponent)));
-    stribeck = S(m.static_force - m.coulomb) * exp(-q);
+  // Model-data shortcuts (same values), only for plain-double parameters: no
+  // Stribeck peak, or the common Gaussian exponent 2 (pow(x, 1) = x exactly).
+  // A fit keeps every term so that each parameter has its derivative.
+  constexpr bool data = std::is_same<P, double>::value;
+  FrictionTerms<S> t;
+  t.sgn = smooth::sign(v, sm.velocity, sm.enabled);
+  if (!data || m.static_force != m.coulomb) {
+    // |v/vs|^delta as (v^2/vs^2)^(delta/2); the tiny offset keeps the derivative finite at v = 0.
+    t.x2 = v * v / (S(m.stribeck_velocity) * S(m.stribeck_velocity)) + S(1e-300);
+    if (data && m.stribeck_exponent == 2.0)
+      t.q = t.x2;
+    else
+      t.q = S(pow(t.x2, S(0.5) * S(m.stribeck_exponent)));
+    t.stribeck = (S(m.static_force) - S(m.coulomb)) * exp(-t.q);
   }
-  return (S(m.coulomb) + stribeck + S(m.load_coefficient) * f_perp) * sgn + S(m.viscous) * v;
+  t.load = S(m.coulomb) + t.stribeck + S(m.load_coefficient) * f_perp;
+  t.force = t.load * t.sgn + S(m.viscous) * v;
+  return t;
+}
+
+/// Friction force in the direction of motion (docs/energy.md, eq. F1).
+template <class S, class P>
+S friction_force(const FrictionParameters<P>& m, const S& v, const S& f_perp, const Smoothing& sm) {
+  return friction_terms(m, v, f_perp, sm).force;
+}
+
+/// |F_perp| of the transverse joint force (link frame y, z), smoothed at 0;
+/// `root` returns the square root it takes (the reverse sweep divides by it).
+template <class S> S transverse_force(const S& fy, const S& fz, const Smoothing& sm, S& root) {
+  using std::sqrt;
+  if (!sm.enabled) return root = sqrt(fy * fy + fz * fz);
+  root = sqrt(fy * fy + fz * fz + S(sm.force * sm.force));
+  return root - S(sm.force);
+}
+
+/// Battery power of a motor at terminal power P_e of which `drawn` is drawn
+/// (P_e > 0): drawn + eta_r (P_e - drawn), eta_r of the generated power returned.
+template <class S> S battery_power(const S& electrical, const S& drawn, double regeneration_efficiency) {
+  return drawn + S(regeneration_efficiency) * (electrical - drawn);
 }
 
 /// One actuator at one sample: drive force f (Newton-Euler), rate v = db/dt,
@@ -90,9 +132,9 @@ S friction_force(const FrictionModel& m, const S& v, const S& f_perp, const Smoo
 template <class S>
 ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, const Smoothing& sm, const S& f,
                                   const S& v, const S& fy, const S& fz) {
-  using std::sqrt;
   ActuatorSample<S> out;
-  const S f_perp = sm.enabled ? sqrt(fy * fy + fz * fz + S(sm.force * sm.force)) - S(sm.force) : sqrt(fy * fy + fz * fz);
+  S root;
+  const S f_perp = transverse_force(fy, fz, sm, root);
   out.friction = friction_force(a.friction, v, f_perp, sm);
   out.force = f + out.friction;
   out.power = out.force * v;
@@ -117,7 +159,7 @@ ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, c
     case EnergyMetric::NetWork: out.integrand = out.power; break;
     case EnergyMetric::Electrical: {
       const S drawn = smooth::positive_part(out.electrical, sm.power, sm.enabled);
-      out.integrand = drawn + S(d.regeneration_efficiency) * (out.electrical - drawn);
+      out.integrand = battery_power(out.electrical, drawn, d.regeneration_efficiency);
       break;
     }
   }

@@ -112,29 +112,20 @@ template <class S> S positive_part_with_derivative(const S& x, double eps, bool 
 }
 
 /// The actuator force F = f + F_friction(v, F_perp(fy, fz)) and power P = F v
-/// with the intermediates their reverse needs: actuator_sample's expressions
-/// in its order (the same values).
+/// with the intermediates their reverse needs, from actuator_sample's own
+/// functions (energy_model.hpp): the same values.
 template <class S> struct ActuatorForceTape {
-  S root{0}, sgn{0}, x2{0}, q{0}, stribeck{0}, load{0}, force{0}, power{0};
+  S root{0};                 ///< the square root in F_perp
+  FrictionTerms<S> friction;
+  S force{0}, power{0};
 };
 template <class S>
 ActuatorForceTape<S> actuator_force(const FrictionModel& fm, const Smoothing& sm, const S& f, const S& v, const S& fy,
                                     const S& fz) {
-  using std::exp;
-  using std::pow;
-  using std::sqrt;
-  const bool on = sm.enabled;
   ActuatorForceTape<S> t;
-  // f_perp = sqrt(fy^2 + fz^2 + eps_F^2) - eps_F (smooth) or |(fy, fz)|.
-  t.root = on ? sqrt(fy * fy + fz * fz + S(sm.force * sm.force)) : sqrt(fy * fy + fz * fz);
-  const S f_perp = on ? t.root - S(sm.force) : t.root;
-  // friction_force: sgn, the Stribeck term, (load) sgn + c v.
-  t.sgn = smooth::sign(v, sm.velocity, on);
-  t.x2 = v * v / S(fm.stribeck_velocity * fm.stribeck_velocity) + S(1e-300);
-  t.q = pow(t.x2, S(0.5 * fm.stribeck_exponent));
-  t.stribeck = S(fm.static_force - fm.coulomb) * exp(-t.q);
-  t.load = S(fm.coulomb) + t.stribeck + S(fm.load_coefficient) * f_perp;
-  t.force = f + (t.load * t.sgn + S(fm.viscous) * v);
+  const S f_perp = transverse_force(fy, fz, sm, t.root);
+  t.friction = friction_terms(fm, v, f_perp, sm);
+  t.force = f + t.friction.force;
   t.power = t.force * v;
   return t;
 }
@@ -151,13 +142,14 @@ void actuator_force_adjoint(const FrictionModel& fm, const Smoothing& sm, const 
   // F = f + F_friction, F_friction = load sgn + c v
   f_bar += force_bar;
   v_bar += S(fm.viscous) * force_bar;
-  const S load_bar = force_bar * t.sgn;
+  const FrictionTerms<S>& fr = t.friction;
+  const S load_bar = force_bar * fr.sgn;
   // sgn = tanh(v / eps_v) (exact: constant)
-  if (sm.enabled) v_bar += force_bar * t.load * S(1.0 / sm.velocity) * (S(1) - t.sgn * t.sgn);
+  if (sm.enabled) v_bar += force_bar * fr.load * S(1.0 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
   // stribeck = (Fs - Fc) exp(-q), q = x2^(delta/2), x2 = v^2 / vs^2 + tiny
   if (fm.static_force != fm.coulomb) {
-    const S q_bar = -t.stribeck * load_bar;
-    const S x2_bar = q_bar * S(0.5 * fm.stribeck_exponent) * t.q / t.x2;  // q / x2 = x2^(delta/2 - 1)
+    const S q_bar = -fr.stribeck * load_bar;
+    const S x2_bar = q_bar * S(0.5 * fm.stribeck_exponent) * fr.q / fr.x2;  // q / x2 = x2^(delta/2 - 1)
     v_bar += x2_bar * S(2.0 / (fm.stribeck_velocity * fm.stribeck_velocity)) * v;
   }
   // f_perp = sqrt(fy^2 + fz^2 (+ eps_F^2)) (- eps_F)
@@ -221,7 +213,7 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
     S drawn_bar;
     const S drawn = positive_part_with_derivative(electrical, sm.power, on, drawn_bar);
     const double eta_r = d.regeneration_efficiency;
-    integrand = drawn + S(eta_r) * (electrical - drawn);
+    integrand = battery_power(electrical, drawn, eta_r);
     // ---- reverse of the drive ----
     const S electrical_bar = S(eta_r) + S(1.0 - eta_r) * drawn_bar;
     // electrical = kt omega I + R I^2

@@ -122,6 +122,47 @@ class StrutDriverMotion : public SimTK::Motion::Custom::Implementation {
   std::size_t strut_;
 };
 
+/// The test rig's joint friction (docs/friction-fit.md), written here from
+/// the equation and sharing no code with the project's friction model:
+///   F = [Fc + (Fs - Fc) exp(-(|v|/vs)^delta) + mu |F_perp|] sgn(v) + c v,
+/// applied to slider j against its motion. |F_perp| (the joint's transverse
+/// reaction) is an input: evaluate() reads it from a frictionless pass, which
+/// it does not change (the friction acts along the slider only).
+class PrismaticFriction : public SimTK::Force::Custom::Implementation {
+ public:
+  PrismaticFriction(const std::array<SimTK::MobilizedBody::Slider, 3>& slides, const LegModel& leg) : slides_(slides) {
+    for (std::size_t j = 0; j < 3; ++j) parameters_[j] = leg.struts[j].actuator.friction;
+  }
+
+  static double force(const FrictionModel& p, double v, double transverse) {
+    if (v == 0.0) return 0.0;  // at rest friction is static: whatever holds the joint
+    const double peak = (p.static_force - p.coulomb) * std::exp(-std::pow(std::abs(v) / p.stribeck_velocity, p.stribeck_exponent));
+    return std::copysign(p.coulomb + peak + p.load_coefficient * transverse, v) + p.viscous * v;
+  }
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector& mobility_forces) const override {
+    for (std::size_t j = 0; j < 3; ++j) {
+      applied_[j] = active_ ? force(parameters_[j], slides_[j].getRate(s), transverse_[j]) : 0.0;
+      slides_[j].applyOneMobilityForce(s, 0, -applied_[j], mobility_forces);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+  void set(bool active, const std::array<double, 3>& transverse) {
+    active_ = active;
+    transverse_ = transverse;
+  }
+  const std::array<double, 3>& applied() const { return applied_; }
+
+ private:
+  std::array<SimTK::MobilizedBody::Slider, 3> slides_;
+  std::array<FrictionModel, 3> parameters_;
+  bool active_ = false;
+  std::array<double, 3> transverse_{{0, 0, 0}};
+  mutable std::array<double, 3> applied_{{0, 0, 0}};
+};
+
 }  // namespace
 
 FootMotion step_foot_motion(const LanderModel& lander, int leg, const FootPath<double>& path) {
@@ -147,6 +188,7 @@ struct VirtualPrototype::Impl {
   std::array<SimTK::Constraint::Ball, 2> ball;       // link 1 (S2/S3) -- link 4/6 end
   std::unique_ptr<SimTK::Assembler> assembler;
   SimTK::State state;
+  PrismaticFriction* friction = nullptr;  // owned by `forces`; only with options.joint_friction
 
   Impl(const LegModel& l, const Vec3& g, PrototypeOptions o)
       : leg(l), gravity(g), options(o), driver(std::make_shared<Driver>(l)) {
@@ -172,6 +214,10 @@ struct VirtualPrototype::Impl {
       // S_k on link 1: O3 = link-1 frame shifted by B1 along x.
       const Vec3 s_in_link1 = Vec3(leg.struts[kMain].fixed_length, 0, 0) + leg.ball_in_o3[k];
       ball[k] = Constraint::Ball(fixed[kMain], to_simtk(s_in_link1), slide[k + 1], SimTK::Vec3(0));
+    }
+    if (options.joint_friction) {
+      friction = new PrismaticFriction(slide, leg);
+      Force::Custom(forces, friction);
     }
     system.realizeTopology();
     state = system.getDefaultState();
@@ -223,6 +269,24 @@ PrototypeSample VirtualPrototype::evaluate(double t) {
 
   PrototypeSample out;
   out.time = t;
+  if (m.friction) {
+    // Frictionless pass: its drive forces and the transverse joint forces the
+    // friction's load term needs; then the same state with friction.
+    Vector_<SpatialVec> r0;
+    m.matter.calcMobilizerReactionForces(s, r0);
+    Vector f0;
+    m.matter.findMotionForces(s, f0);
+    for (std::size_t j = 0; j < 3; ++j) {
+      out.frictionless_drive_force[j] = -f0[m.slide[j].getFirstUIndex(s)];
+      const Vec3 P = to_eigen(m.fixed[j].getBodyRotation(s)).transpose() * to_eigen(r0[m.slide[j].getMobilizedBodyIndex()][1]);
+      out.transverse_force[j] = std::hypot(P.y(), P.z());
+    }
+    m.friction->set(true, out.transverse_force);
+    s.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+    m.system.realize(s, Stage::Acceleration);
+    out.joint_friction = m.friction->applied();
+    m.friction->set(false, out.transverse_force);
+  }
 
   Vector_<SpatialVec> reactions;
   m.matter.calcMobilizerReactionForces(s, reactions);

@@ -35,6 +35,11 @@ struct PrototypeOptions {
   /// Added to every seeded Hooke angle (rad) before assembly, to show that
   /// the Assembler -- not the seed -- finds the configuration.
   double seed_perturbation = 0.0;
+  /// Friction in the three prismatic joints (the test rig, friction_rig.hpp):
+  /// a Simbody force element with the leg's own friction parameters
+  /// (struts[j].actuator.friction), implemented here on its own. With the
+  /// motion prescribed, drive_force then includes the friction it overcomes.
+  bool joint_friction = false;
 };
 
 /// Every quantity the prototype reports for one sample. Vectors in O0
@@ -79,6 +84,11 @@ struct PrototypeSample {
   double mechanical_power = 0.0;      ///< W
   double kinetic_energy = 0.0;        ///< J (Simbody's)
   double potential_energy = 0.0;      ///< J (Simbody's; zero at U1)
+
+  // ---- joint friction (PrototypeOptions::joint_friction; zero otherwise) ----
+  std::array<double, 3> frictionless_drive_force{{0, 0, 0}};  ///< N, drive force of the same motion without friction
+  std::array<double, 3> joint_friction{{0, 0, 0}};  ///< N, the element's friction, in the direction of motion
+  std::array<double, 3> transverse_force{{0, 0, 0}};  ///< N, |F_perp| = |(y, z) of prismatic_force_link| it used
 };
 
 /// A Simbody model of one swing leg: ground = the leg base frame O0 (body at

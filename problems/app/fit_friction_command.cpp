@@ -1,0 +1,91 @@
+// lander-gait fit-friction: friction parameters of the actuators from
+// measured forces (docs/friction-fit.md): a report, plots and a copy of the
+// lander file with the fitted friction.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "landergait/fitting/friction_fit.hpp"
+#include "landergait/fitting/friction_report.hpp"
+#include "landergait/format.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+
+namespace landergait::app {
+
+namespace {
+struct FitFrictionOptions {
+  std::string lander, data, output, model = "stribeck", loss = "squared", truth;
+  std::vector<std::string> holdout;
+  bool load_dependent = false;
+  double exponent = 2.0;
+};
+
+void run_fit_friction(const FitFrictionOptions& o) {
+  namespace fs = std::filesystem;
+  const LanderModel lander = load_lander(o.lander);
+  fitting::FrictionFitOptions options;
+  options.form = fitting::parse_friction_form(o.model);
+  fitting::parse_robust_loss(o.loss, options);
+  options.load_dependent = o.load_dependent;
+  options.stribeck_exponent = o.exponent;
+  options.holdout = o.holdout;
+  if (!(o.exponent >= options.min_stribeck_exponent && o.exponent <= options.max_stribeck_exponent))
+    throw InputError("--exponent: must lie in [" + format_number(options.min_stribeck_exponent) + ", " + format_number(options.max_stribeck_exponent) +
+                     "], got " + format_number(o.exponent));
+  const fitting::FrictionData data = fitting::read_friction_csv(o.data, lander);
+  fitting::FrictionTruth truth;
+  if (!o.truth.empty()) truth = fitting::read_friction_truth(o.truth);
+  fitting::FrictionFitSummary summary = fitting::fit_friction(data, options);
+  summary.set_truth(truth);
+
+  std::error_code ec;
+  fs::create_directories(o.output, ec);
+  if (ec) throw InputError(o.output + ": cannot create the output folder: " + ec.message());
+  const fs::path report = fs::path(o.output) / "friction_report.md";
+  {
+    std::ofstream out(report);
+    if (!out) throw InputError(report.string() + ": cannot write file");
+    fitting::write_friction_report(out, summary);
+  }
+  const fs::path lander_copy = fs::path(o.output) / "fitted_lander.yaml";
+  fitting::write_fitted_lander(o.lander, lander_copy.string(), summary);
+  const std::vector<std::string> plots = fitting::write_friction_plots(o.output, data, summary, truth);
+
+  for (const fitting::ActuatorFrictionFit& a : summary.actuators) {
+    std::cout << "actuator " << a.actuator << ": " << a.termination << ", " << a.iterations << " iterations, RMS residual "
+              << format_number(a.rms_fit) << " N (fit)";
+    if (a.holdout_samples) std::cout << ", " << format_number(a.rms_holdout) << " N (held out)";
+    std::cout << "\n";
+    for (const fitting::ParameterEstimate& e : a.estimates) {
+      if (!e.estimated) continue;
+      std::cout << "  " << e.name << " = " << format_number(e.value) << " +- " << format_number(e.std_error) << " " << e.unit
+                << (e.identifiable() ? "" : "   NOT IDENTIFIABLE: " + e.flags()) << "\n";
+    }
+    if (!a.covariance_available) std::cout << "  covariance: " << a.covariance_message << "\n";
+  }
+  for (const std::string& n : summary.notes) std::cout << "note: " << n << "\n";
+  std::cout << "wrote " << report.string() << ", " << lander_copy.string();
+  for (const std::string& p : plots) std::cout << ", " << p;
+  std::cout << "\n";
+}
+}  // namespace
+
+void add_fit_friction_command(CLI::App& app) {
+  auto o = std::make_shared<FitFrictionOptions>();
+  CLI::App* c = app.add_subcommand("fit-friction", "Fit the actuators' friction to measured forces (Ceres), with uncertainty");
+  c->add_option("--lander", o->lander, "Lander file (YAML): motor constants, and the file the fit is written into a copy of")->required();
+  c->add_option("--data", o->data, "Reference data (CSV, docs/friction-fit.md)")->required();
+  c->add_option("--model", o->model, "coulomb-viscous, stribeck or stribeck-free-exponent")->capture_default_str();
+  c->add_option("--exponent", o->exponent, "Stribeck exponent delta when it is not fitted")->capture_default_str();
+  c->add_flag("--load-dependent", o->load_dependent, "Also fit mu of mu |F_perp| (needs the transverse_force column)");
+  c->add_option("--loss", o->loss, "squared, huber:SCALE or cauchy:SCALE (SCALE in N)")->capture_default_str();
+  c->add_option("--holdout", o->holdout, "Motions left out of the fit and reported separately");
+  c->add_option("--truth", o->truth, "True parameters (YAML, as the rig generator writes) for the report and plots");
+  c->add_option("-o,--output", o->output, "Output folder")->required();
+  c->callback([o] { run_fit_friction(*o); });
+}
+
+}  // namespace landergait::app

@@ -1,0 +1,230 @@
+// Friction identification against the test rig: the Simbody prototype with
+// its own friction element generates the data, the fit (landergait/fitting)
+// recovers the parameters, and the energy evaluator with the fitted
+// parameters predicts the held-out motions' energy. docs/friction-fit.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/fitting/friction_fit.hpp"
+#include "landergait/fitting/friction_report.hpp"
+#include "landergait/foot_trajectory.hpp"
+#include "landergait/friction_rig.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/step_frame.hpp"
+
+namespace landergait {
+namespace {
+
+using fitting::FrictionData;
+using fitting::FrictionFitOptions;
+using fitting::FrictionFitSummary;
+
+const LanderModel& lander() {
+  static const LanderModel m = default_lander();
+  return m;
+}
+
+/// The standard programme on leg 1, noise-free, generated once.
+const FrictionData& rig_data() {
+  static const FrictionData d = run_friction_rig(lander(), 0, standard_rig_motions(lander(), 0));
+  return d;
+}
+
+FrictionFitOptions stribeck_with_load() {
+  FrictionFitOptions o;
+  o.form = fitting::FrictionForm::Stribeck;
+  o.load_dependent = true;
+  return o;
+}
+
+double relative_error(const fitting::ParameterEstimate& e) { return std::abs(e.value - e.truth) / std::abs(e.truth); }
+
+TEST(FrictionRig, ElementAddsItsFrictionToTheDriveForceAndDissipatesIt) {
+  PrototypeOptions with;
+  with.joint_friction = true;
+  VirtualPrototype rig(lander(), 0, with), plain(lander(), 0);
+  const FootMotion motion = step_foot_motion(lander(), 0, fast_seed_swing_step(2.0));
+  rig.set_foot_motion(motion);
+  plain.set_foot_motion(motion);
+  const fitting::FrictionTruth truth = rig_truth(lander(), 0);
+  for (int i = 1; i < 40; ++i) {
+    const double t = 0.05 * i;
+    const PrototypeSample p = rig.evaluate(t), q = plain.evaluate(t);
+    double friction_power = 0.0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double v = p.extension_rate[j];
+      const double scale = std::abs(p.drive_force[j]) + 1.0;
+      // The frictionless pass is the prototype without the element.
+      EXPECT_NEAR(p.frictionless_drive_force[j], q.drive_force[j], 1e-9 * scale) << "t = " << t;
+      EXPECT_NEAR(p.drive_force[j] - p.frictionless_drive_force[j], p.joint_friction[j], 1e-9 * scale) << "t = " << t;
+      EXPECT_GT(p.joint_friction[j] * v, 0.0) << "friction opposes the motion, t = " << t;
+      EXPECT_NEAR(p.transverse_force[j], std::hypot(q.prismatic_force_link[j].y(), q.prismatic_force_link[j].z()), 1e-9 * scale);
+      // The element's own equation, by hand.
+      const FrictionModel& m = *truth[j];
+      const double expected = (m.coulomb + (m.static_force - m.coulomb) * std::exp(-std::pow(std::abs(v) / m.stribeck_velocity, 2.0)) +
+                               m.load_coefficient * p.transverse_force[j]) * (v > 0 ? 1.0 : -1.0) + m.viscous * v;
+      EXPECT_NEAR(p.joint_friction[j], expected, 1e-12 * std::abs(expected));
+      friction_power += p.joint_friction[j] * v;
+    }
+    // Energy balance: the drives' power is the bodies' mechanical power plus the heat.
+    EXPECT_NEAR(p.actuator_power - p.mechanical_power, friction_power, 1e-9 * (std::abs(p.actuator_power) + 1.0)) << "t = " << t;
+  }
+}
+
+TEST(FrictionFit, NoiseFreeRigDataGiveEveryParameterToOneMillionth) {
+  for (fitting::FrictionForm form : {fitting::FrictionForm::Stribeck, fitting::FrictionForm::StribeckFreeExponent}) {
+    FrictionFitOptions o = stribeck_with_load();
+    o.form = form;
+    FrictionFitSummary s = fitting::fit_friction(rig_data(), o);
+    s.set_truth(rig_truth(lander(), 0));
+    ASSERT_EQ(s.actuators.size(), 3u);
+    for (const fitting::ActuatorFrictionFit& a : s.actuators) {
+      EXPECT_TRUE(a.usable) << a.ceres_report;
+      EXPECT_LT(a.rms_fit, 1e-6) << "actuator " << a.actuator;
+      for (const fitting::ParameterEstimate& e : a.estimates) {
+        if (!e.estimated) continue;
+        EXPECT_LT(relative_error(e), 1e-6) << to_string(form) << ", actuator " << a.actuator << ", " << e.name << " = " << e.value
+                                           << ", truth " << e.truth;
+      }
+    }
+  }
+}
+
+TEST(FrictionFit, WithNoiseTheResidualIsTheNoiseAndTheIntervalsCoverTheTruth) {
+  const double sigma = 2.0;  // N
+  const int trials = 50;
+  std::map<std::string, int> covered, total;
+  int all_covered = 0, all_total = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    FrictionData d = rig_data();
+    add_rig_noise(d, {sigma, 0.0, 0.0, static_cast<std::uint64_t>(1000 + trial)});
+    FrictionFitSummary s = fitting::fit_friction(d, stribeck_with_load());
+    s.set_truth(rig_truth(lander(), 0));
+    for (const fitting::ActuatorFrictionFit& a : s.actuators) {
+      ASSERT_TRUE(a.covariance_available) << a.covariance_message;
+      EXPECT_NEAR(a.rms_fit, sigma, 0.1 * sigma) << "trial " << trial << ", actuator " << a.actuator;
+      for (const fitting::ParameterEstimate& e : a.estimates) {
+        if (!e.estimated) continue;
+        const std::string key = "actuator " + std::to_string(a.actuator) + " " + e.name;
+        const bool in = e.lower_95 <= e.truth && e.truth <= e.upper_95;
+        covered[key] += in;
+        ++total[key];
+        all_covered += in;
+        ++all_total;
+      }
+    }
+  }
+  for (const auto& [key, n] : total) std::printf("  95 %% interval coverage, %s: %d/%d\n", key.c_str(), covered[key], n);
+  const double coverage = static_cast<double>(all_covered) / all_total;
+  std::printf("  95 %% interval coverage over %d trials, every parameter: %.1f %%\n", trials, 100.0 * coverage);
+  EXPECT_GE(coverage, 0.90);
+  EXPECT_LE(coverage, 0.99);
+}
+
+TEST(FrictionFit, RobustLossShrugsOffFivePercentOutliers) {
+  FrictionData d = rig_data();
+  add_rig_noise(d, {2.0, 0.05, 100.0, 7});
+  std::printf("  | actuator | parameter | truth | squared loss | huber:10 | cauchy:10 |\n");
+  double worst_ls = 0.0, worst_robust = 0.0;
+  std::array<FrictionFitSummary, 3> fits;
+  const char* const losses[3] = {"squared", "huber:10", "cauchy:10"};
+  for (int k = 0; k < 3; ++k) {
+    FrictionFitOptions o = stribeck_with_load();
+    fitting::parse_robust_loss(losses[k], o);
+    fits[static_cast<std::size_t>(k)] = fitting::fit_friction(d, o);
+    fits[static_cast<std::size_t>(k)].set_truth(rig_truth(lander(), 0));
+  }
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t p = 0; p < 6; ++p) {
+      const fitting::ParameterEstimate& ls = fits[0].actuators[a].estimates[p];
+      if (!ls.estimated) continue;
+      const fitting::ParameterEstimate& hu = fits[1].actuators[a].estimates[p];
+      const fitting::ParameterEstimate& ca = fits[2].actuators[a].estimates[p];
+      std::printf("  | %zu | %s | %.6g | %.6g (%.2f %%) | %.6g (%.2f %%) | %.6g (%.2f %%) |\n", a + 1, ls.name.c_str(), ls.truth, ls.value,
+                  100 * relative_error(ls), hu.value, 100 * relative_error(hu), ca.value, 100 * relative_error(ca));
+      worst_ls = std::max(worst_ls, relative_error(ls));
+      worst_robust = std::max({worst_robust, relative_error(hu), relative_error(ca)});
+    }
+  std::printf("  worst relative error: squared %.3g, robust %.3g\n", worst_ls, worst_robust);
+  EXPECT_LT(worst_robust, 0.25 * worst_ls);
+}
+
+TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
+  FrictionData d = rig_data();
+  add_rig_noise(d, {2.0, 0.0, 0.0, 11});
+  FrictionFitOptions o = stribeck_with_load();
+  o.holdout = {"seed", "fast-seed"};
+  const FrictionFitSummary s = fitting::fit_friction(d, o);
+  LanderModel fitted = lander();
+  for (LegModel& leg : fitted.legs)
+    for (const fitting::ActuatorFrictionFit& a : s.actuators) leg.struts[static_cast<std::size_t>(a.actuator - 1)].actuator.friction = a.parameters;
+  EnergyOptions eo;
+  eo.metric = EnergyMetric::AbsoluteWork;
+  const LegEnergyEvaluator evaluator(fitted, 0, eo);
+  for (const auto& [name, path] : {std::make_pair(std::string("seed"), seed_swing_step()), std::make_pair(std::string("fast-seed"), fast_seed_swing_step(2.0))}) {
+    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander(), 0), kSeedSampleCount));
+    // The data's own energy: trapezoid of |F v| over each actuator's samples of the motion.
+    double reference = 0.0;
+    for (int j = 1; j <= 3; ++j) {
+      std::vector<const fitting::FrictionSample*> x;
+      for (const fitting::FrictionSample& q : d.samples)
+        if (q.motion == name && q.actuator == j) x.push_back(&q);
+      for (std::size_t i = 0; i + 1 < x.size(); ++i)
+        reference += 0.5 * (x[i + 1]->time - x[i]->time) * (std::abs(x[i]->force * x[i]->velocity) + std::abs(x[i + 1]->force * x[i + 1]->velocity));
+    }
+    std::printf("  %s: evaluator with fitted friction %.6g J, held-out data %.6g J (%.3f %%)\n", name.c_str(), r.total_exact, reference,
+                100 * (r.total_exact - reference) / reference);
+    EXPECT_NEAR(r.total_exact, reference, 0.01 * reference) << name;
+  }
+}
+
+TEST(FrictionFit, SweepsAloneGetTheStribeckTermsFlagged) {
+  FrictionData d = run_friction_rig(lander(), 0, sweep_rig_motions(lander(), 0));
+  add_rig_noise(d, {2.0, 0.0, 0.0, 3});
+  FrictionFitOptions o = stribeck_with_load();
+  const FrictionFitSummary s = fitting::fit_friction(d, o);
+  for (const fitting::ActuatorFrictionFit& a : s.actuators) {
+    EXPECT_FALSE(a.estimates[fitting::kStaticForce].identifiable()) << "actuator " << a.actuator << ": " << a.estimates[fitting::kStaticForce].flags();
+    EXPECT_FALSE(a.estimates[fitting::kStribeckVelocity].identifiable()) << "actuator " << a.actuator;
+    EXPECT_TRUE(a.estimates[fitting::kViscous].identifiable()) << "actuator " << a.actuator << ": " << a.estimates[fitting::kViscous].flags();
+    EXPECT_FALSE(a.identifiable());
+  }
+  EXPECT_FALSE(s.identifiable());
+  std::ostringstream report;
+  fitting::write_friction_report(report, s);
+  EXPECT_NE(report.str().find("**not identifiable**"), std::string::npos);
+}
+
+TEST(FrictionFit, FittedLanderIsTheOldFileWithNewFrictionNumbers) {
+  namespace fs = std::filesystem;
+  const FrictionFitSummary s = fitting::fit_friction(rig_data(), stribeck_with_load());
+  const std::string in = std::string(LANDERGAIT_DATA_DIR) + "/reference_lander.yaml";
+  const fs::path out = fs::temp_directory_path() / "landergait_fitted_lander_test.yaml";
+  fitting::write_fitted_lander(in, out.string(), s);
+  const LanderModel back = load_lander(out.string());
+  for (const fitting::ActuatorFrictionFit& a : s.actuators)
+    for (const LegModel& leg : back.legs) EXPECT_EQ(leg.struts[static_cast<std::size_t>(a.actuator - 1)].actuator.friction.viscous, a.parameters.viscous);
+  std::ifstream x(in), y(out);
+  std::string lx, ly;
+  int changed = 0;
+  while (std::getline(x, lx)) {
+    ASSERT_TRUE(static_cast<bool>(std::getline(y, ly)));
+    if (lx != ly) {
+      ++changed;
+      EXPECT_NE(lx.find("friction:"), std::string::npos) << "unexpected change: " << lx;
+    }
+  }
+  EXPECT_FALSE(static_cast<bool>(std::getline(y, ly)));
+  EXPECT_EQ(changed, 3);
+  fs::remove(out);
+}
+
+}  // namespace
+}  // namespace landergait
