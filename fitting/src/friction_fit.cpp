@@ -56,20 +56,43 @@ std::array<bool, 6> estimated_variables(const FrictionFitOptions& o) {
   return {true, stribeck, stribeck, o.form == FrictionForm::StribeckFreeExponent, true, o.load_dependent};
 }
 
+/// rho(s) of Ceres' loss at s = r^2, and its derivative (the IRLS weight).
+double loss_rho(const FrictionFitOptions& o, double s, double* weight) {
+  const double a2 = o.loss_scale * o.loss_scale;
+  switch (o.loss) {
+    case RobustLoss::Huber:
+      if (s <= a2) {
+        *weight = 1.0;
+        return s;
+      }
+      *weight = o.loss_scale / std::sqrt(s);
+      return 2.0 * o.loss_scale * std::sqrt(s) - a2;
+    case RobustLoss::Cauchy:
+      *weight = 1.0 / (1.0 + s / a2);
+      return a2 * std::log1p(s / a2);
+    case RobustLoss::Squared: break;
+  }
+  *weight = 1.0;
+  return s;
+}
+
 /// Starting point by variable projection: for fixed vs and delta the model is
-/// linear in (Fc, Fs - Fc, c, mu); solve that on a grid of vs, keep the best.
+/// linear in (Fc, Fs - Fc, c, mu); solve that on a grid of vs (by
+/// iteratively reweighted least squares under the robust loss, so outliers
+/// do not pick the start), keep the point of least robust cost.
 std::array<double, 6> initial_guess(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o,
                                     const std::array<bool, 6>& est) {
   const auto n = static_cast<Eigen::Index>(s.size());
   std::array<double, 6> best{0.0, 0.0, 1e-3, o.stribeck_exponent, 0.0, 0.0};
-  if (!est[kVarStribeckPeak]) best[kVarStribeckVelocity] = 1e-3;
-  double best_sse = std::numeric_limits<double>::infinity();
+  double best_cost = std::numeric_limits<double>::infinity();
   const int grid = est[kVarStribeckVelocity] ? 41 : 1;
+  const int reweightings = o.loss == RobustLoss::Squared ? 1 : 8;
   const double lo = std::log(std::max(o.min_stribeck_velocity, 1e-4)), hi = std::log(std::min(o.max_stribeck_velocity, 0.5));
+  Eigen::MatrixXd A(n, 4);
+  Eigen::VectorXd b(n), w(n), r(n);
   for (int g = 0; g < grid; ++g) {
     const double vs = grid == 1 ? 1e-3 : std::exp(lo + (hi - lo) * g / (grid - 1));
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, 4);
-    Eigen::VectorXd b(n);
+    A.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
       const FrictionSample& x = *s[static_cast<std::size_t>(i)];
       const double sgn = x.velocity > 0 ? 1.0 : (x.velocity < 0 ? -1.0 : 0.0);
@@ -79,12 +102,21 @@ std::array<double, 6> initial_guess(const std::vector<const FrictionSample*>& s,
       if (est[kVarLoad]) A(i, 3) = sgn * x.transverse_force;
       b(i) = x.force - x.model_force;
     }
-    Eigen::VectorXd y = A.colPivHouseholderQr().solve(b);
-    for (Eigen::Index k = 0; k < 4; ++k) y(k) = std::max(y(k), 0.0);  // the bounds
-    const double sse = (A * y - b).squaredNorm();
-    if (sse < best_sse) {
-      best_sse = sse;
-      best = {y(0), y(1), vs, o.stribeck_exponent, y(2), std::min(y(3), o.max_load_coefficient)};
+    w.setOnes();
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(4);
+    double cost = 0.0;
+    for (int it = 0; it < reweightings; ++it) {
+      const Eigen::VectorXd sw = w.cwiseSqrt();
+      y = (sw.asDiagonal() * A).colPivHouseholderQr().solve(sw.asDiagonal() * b);
+      for (Eigen::Index k = 0; k < 4; ++k) y(k) = std::max(y(k), 0.0);  // the bounds
+      y(3) = std::min(y(3), o.max_load_coefficient);
+      r = A * y - b;
+      cost = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) cost += loss_rho(o, r(i) * r(i), &w(i));
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = {y(0), y(1), vs, o.stribeck_exponent, y(2), y(3)};
     }
   }
   return best;
@@ -199,7 +231,16 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   out.rms_holdout = rms(r_hold);
   out.max_holdout = max_abs(r_hold);
   const double dof = static_cast<double>(fit.size()) - p;
-  out.residual_std = std::sqrt(2.0 * summary.final_cost / dof);
+  if (o.loss == RobustLoss::Squared) {
+    out.residual_std = std::sqrt(2.0 * summary.final_cost / dof);
+  } else {
+    // A robust loss: the outliers must not inflate the scale either, so the
+    // normal-consistent median absolute deviation, with the same dof factor.
+    std::vector<double> a(r_fit.size());
+    std::transform(r_fit.begin(), r_fit.end(), a.begin(), [](double x) { return std::abs(x); });
+    std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
+    out.residual_std = 1.482602218505602 * a[a.size() / 2] * std::sqrt(static_cast<double>(fit.size()) / dof);
+  }
 
   // Rank of the column-scaled Jacobian at the solution (free variables only).
   Eigen::MatrixXd J(static_cast<Eigen::Index>(fit.size()), p);
@@ -238,29 +279,46 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   }
 
   // Covariance of the free variables, scaled by the residual variance, then
-  // mapped to the physical parameters (Fs = Fc + (Fs - Fc)).
+  // mapped to the physical parameters (Fs = Fc + (Fs - Fc)). With a
+  // rank-deficient Jacobian the variables in its null space are held fixed
+  // and the others get their covariance (exact when the held ones have no
+  // effect, as Stribeck terms on fast data).
   Eigen::MatrixXd Cv = Eigen::MatrixXd::Constant(6, 6, kNaN);
+  std::array<bool, 6> in_covariance{};
   {
+    std::vector<double*> blocks;
+    for (std::size_t k = 0; k < 6; ++k) {
+      if (!est[k]) continue;
+      if (null_space[k]) {
+        problem.SetParameterBlockConstant(&x[k]);
+      } else {
+        blocks.push_back(&x[k]);
+        in_covariance[k] = true;
+      }
+    }
+    if (out.jacobian_rank < p)
+      out.covariance_message = "the Jacobian is rank-deficient (rank " + std::to_string(out.jacobian_rank) + " of " + std::to_string(p) +
+                               "): these data cannot identify every parameter; the others' covariance holds those fixed";
     ceres::Covariance::Options co;
     co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = 0;  // a rank-deficient Jacobian: no covariance, reported
+    co.null_space_rank = 0;  // still rank-deficient: no covariance, reported
     co.apply_loss_function = true;
     co.num_threads = 1;
     ceres::Covariance cov(co);
     std::vector<std::pair<const double*, const double*>> pairs;
-    for (double* a : free_blocks)
-      for (double* c : free_blocks) pairs.emplace_back(a, c);
-    if (out.jacobian_rank < p) {
-      out.covariance_message = "the Jacobian is rank-deficient (rank " + std::to_string(out.jacobian_rank) + " of " + std::to_string(p) +
-                               "): these data cannot identify every parameter";
+    for (double* a : blocks)
+      for (double* c : blocks) pairs.emplace_back(a, c);
+    if (blocks.empty()) {
+      out.covariance_message += out.covariance_message.empty() ? "no parameter left to estimate" : "";
     } else if (!cov.Compute(pairs, &problem)) {
       out.covariance_message = "ceres::Covariance::Compute failed (the Jacobian is numerically rank-deficient)";
+      in_covariance.fill(false);
     } else {
       out.covariance_available = true;
       const double scale = out.residual_std * out.residual_std;
       for (std::size_t i = 0; i < 6; ++i)
         for (std::size_t j = 0; j < 6; ++j) {
-          if (!est[i] || !est[j]) continue;
+          if (!in_covariance[i] || !in_covariance[j]) continue;
           double c = 0.0;
           cov.GetCovarianceBlock(&x[i], &x[j], &c);
           Cv(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = scale * c;
@@ -274,6 +332,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   Eigen::MatrixXd Cz = Cv.unaryExpr([](double v) { return std::isnan(v) ? 0.0 : v; });
   const Eigen::MatrixXd C = T * Cz * T.transpose();
   std::array<bool, 6> phys_est = est;  // Fs is estimated when the peak is
+  std::array<bool, 6> phys_cov{};       // has a variance
   out.correlation = Eigen::MatrixXd::Constant(6, 6, kNaN);
   for (int k = 0; k < 6; ++k) {
     ParameterEstimate& e = out.estimates[static_cast<std::size_t>(k)];
@@ -287,8 +346,11 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
       e.lower_95 = e.upper_95 = e.value;
       continue;
     }
-    e.no_covariance = !out.covariance_available;
-    e.std_error = out.covariance_available ? std::sqrt(std::max(C(k, k), 0.0)) : kNaN;
+    // Fs has a variance when both Fc and the peak have one.
+    const bool has_var = k == kStaticForce ? in_covariance[kVarCoulomb] && in_covariance[kVarStribeckPeak] : in_covariance[static_cast<std::size_t>(k)];
+    phys_cov[static_cast<std::size_t>(k)] = has_var;
+    e.no_covariance = !has_var;
+    e.std_error = has_var ? std::sqrt(std::max(C(k, k), 0.0)) : kNaN;
     e.lower_95 = e.value - o.confidence_z * e.std_error;
     e.upper_95 = e.value + o.confidence_z * e.std_error;
     const double var = x[static_cast<std::size_t>(k)];  // the Ceres variable
@@ -296,11 +358,12 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     e.on_bound = std::abs(var - lo) <= o.bound_tolerance * std::max(1.0, std::abs(lo)) ||
                  (std::isfinite(hi) && std::abs(var - hi) <= o.bound_tolerance * std::max(1.0, std::abs(hi)));
     e.rank_deficient = null_space[static_cast<std::size_t>(k)];
-    e.large_error = out.covariance_available && e.std_error > o.max_relative_std_error * std::abs(e.value);
-    for (int j = 0; j < 6; ++j)
-      if (out.covariance_available && phys_est[static_cast<std::size_t>(j)])
-        out.correlation(k, j) = C(k, j) / std::sqrt(C(k, k) * C(j, j));
+    e.large_error = has_var && e.std_error > o.max_relative_std_error * std::abs(e.value);
   }
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      if (phys_cov[static_cast<std::size_t>(k)] && phys_cov[static_cast<std::size_t>(j)])
+        out.correlation(k, j) = C(k, j) / std::sqrt(C(k, k) * C(j, j));
   // Without a Stribeck peak, vs and delta have no effect on the force.
   if (est[kVarStribeckPeak] && out.estimates[kStaticForce].on_bound) {
     out.estimates[kStribeckVelocity].rank_deficient = true;

@@ -53,10 +53,11 @@ void write_friction_report(std::ostream& o, const FrictionFitSummary& s) {
     o << "| final cost | " << num(a.final_cost) << " |\n";
     o << "| samples fit / held out | " << a.fit_samples << " / " << a.holdout_samples << " |\n";
     o << "| parameters / Jacobian rank | " << a.estimated_count << " / " << a.jacobian_rank << " |\n";
-    o << "| residual std (sqrt(2 cost / (n - p))) | " << num(a.residual_std) << " N |\n";
+    o << "| residual std (" << (opt.loss == RobustLoss::Squared ? "sqrt(2 cost / (n - p))" : "1.4826 MAD sqrt(n / (n - p))") << ") | " << num(a.residual_std) << " N |\n";
     o << "| RMS / max residual, fit | " << num(a.rms_fit) << " / " << num(a.max_fit) << " N |\n";
     o << "| RMS / max residual, held out | " << num(a.rms_holdout) << " / " << num(a.max_holdout) << " N |\n";
-    o << "| covariance | " << (a.covariance_available ? "computed (ceres::Covariance, dense SVD), scaled by the residual variance" : "not computed: " + a.covariance_message) << " |\n\n";
+    o << "| covariance | " << (a.covariance_available ? "computed (ceres::Covariance, dense SVD), scaled by the residual variance" : "not computed")
+      << (a.covariance_message.empty() ? "" : "; " + a.covariance_message) << " |\n\n";
     o << "| parameter | value | 1 sigma | 95 % interval | truth | flags |\n| --- | --- | --- | --- | --- | --- |\n";
     for (const ParameterEstimate& e : a.estimates) {
       o << "| " << e.name << " [" << e.unit << "] | " << num(e.value) << " | ";
@@ -67,19 +68,20 @@ void write_friction_report(std::ostream& o, const FrictionFitSummary& s) {
       o << num(e.std_error) << " | [" << num(e.lower_95) << ", " << num(e.upper_95) << "] | " << num(e.truth) << " | "
         << (e.identifiable() ? "" : "**not identifiable**: " + e.flags()) << " |\n";
     }
+    auto has = [&a](int k) { return !a.estimates[static_cast<std::size_t>(k)].no_covariance && a.estimates[static_cast<std::size_t>(k)].estimated; };
     if (a.covariance_available) {
       o << "\nCorrelation of the estimated parameters:\n\n|";
-      for (const ParameterEstimate& e : a.estimates)
-        if (e.estimated) o << " | " << e.name;
+      for (int k = 0; k < kFrictionParameterCount; ++k)
+        if (has(k)) o << " | " << a.estimates[static_cast<std::size_t>(k)].name;
       o << " |\n| ---";
-      for (const ParameterEstimate& e : a.estimates)
-        if (e.estimated) o << " | ---";
+      for (int k = 0; k < kFrictionParameterCount; ++k)
+        if (has(k)) o << " | ---";
       o << " |\n";
       for (int i = 0; i < kFrictionParameterCount; ++i) {
-        if (!a.estimates[static_cast<std::size_t>(i)].estimated) continue;
+        if (!has(i)) continue;
         o << "| " << a.estimates[static_cast<std::size_t>(i)].name;
         for (int j = 0; j < kFrictionParameterCount; ++j) {
-          if (!a.estimates[static_cast<std::size_t>(j)].estimated) continue;
+          if (!has(j)) continue;
           char buf[32];
           std::snprintf(buf, sizeof buf, "%.3f", a.correlation(i, j));
           o << " | " << buf;

@@ -64,7 +64,7 @@ void run_fit_friction(const FitFrictionOptions& o) {
       std::cout << "  " << e.name << " = " << format_number(e.value) << " +- " << format_number(e.std_error) << " " << e.unit
                 << (e.identifiable() ? "" : "   NOT IDENTIFIABLE: " + e.flags()) << "\n";
     }
-    if (!a.covariance_available) std::cout << "  covariance: " << a.covariance_message << "\n";
+    if (!a.covariance_message.empty()) std::cout << "  covariance: " << a.covariance_message << "\n";
   }
   for (const std::string& n : summary.notes) std::cout << "note: " << n << "\n";
   std::cout << "wrote " << report.string() << ", " << lander_copy.string();

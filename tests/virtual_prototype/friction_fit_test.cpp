@@ -4,6 +4,7 @@
 // parameters predicts the held-out motions' energy. docs/friction-fit.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -98,12 +99,16 @@ TEST(FrictionFit, NoiseFreeRigDataGiveEveryParameterToOneMillionth) {
 }
 
 TEST(FrictionFit, WithNoiseTheResidualIsTheNoiseAndTheIntervalsCoverTheTruth) {
+  // Every third sample of the programme keeps 50 fits quick; coverage holds for any size.
+  FrictionData thinned = rig_data();
+  thinned.samples.clear();
+  for (std::size_t i = 0; i < rig_data().samples.size(); i += 3) thinned.samples.push_back(rig_data().samples[i]);
   const double sigma = 2.0;  // N
   const int trials = 50;
   std::map<std::string, int> covered, total;
   int all_covered = 0, all_total = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    FrictionData d = rig_data();
+    FrictionData d = thinned;
     add_rig_noise(d, {sigma, 0.0, 0.0, static_cast<std::uint64_t>(1000 + trial)});
     FrictionFitSummary s = fitting::fit_friction(d, stribeck_with_load());
     s.set_truth(rig_truth(lander(), 0));
@@ -129,31 +134,39 @@ TEST(FrictionFit, WithNoiseTheResidualIsTheNoiseAndTheIntervalsCoverTheTruth) {
 }
 
 TEST(FrictionFit, RobustLossShrugsOffFivePercentOutliers) {
-  FrictionData d = rig_data();
+  // Errors in units of the standard error of the same data without outliers,
+  // over the parameters that data identify.
+  FrictionData clean_data = rig_data(), d = rig_data();
+  add_rig_noise(clean_data, {2.0, 0.0, 0.0, 7});
   add_rig_noise(d, {2.0, 0.05, 100.0, 7});
-  std::printf("  | actuator | parameter | truth | squared loss | huber:10 | cauchy:10 |\n");
-  double worst_ls = 0.0, worst_robust = 0.0;
-  std::array<FrictionFitSummary, 3> fits;
+  FrictionFitSummary clean = fitting::fit_friction(clean_data, stribeck_with_load());
+  clean.set_truth(rig_truth(lander(), 0));
   const char* const losses[3] = {"squared", "huber:10", "cauchy:10"};
-  for (int k = 0; k < 3; ++k) {
+  std::array<FrictionFitSummary, 3> fits;
+  for (std::size_t k = 0; k < 3; ++k) {
     FrictionFitOptions o = stribeck_with_load();
     fitting::parse_robust_loss(losses[k], o);
-    fits[static_cast<std::size_t>(k)] = fitting::fit_friction(d, o);
-    fits[static_cast<std::size_t>(k)].set_truth(rig_truth(lander(), 0));
+    fits[k] = fitting::fit_friction(d, o);
   }
+  std::printf("  | actuator | parameter | truth | no outliers, squared | squared | huber:10 | cauchy:10 |\n");
+  std::array<double, 3> worst{0.0, 0.0, 0.0};  // max |error| / sigma
   for (std::size_t a = 0; a < 3; ++a)
     for (std::size_t p = 0; p < 6; ++p) {
-      const fitting::ParameterEstimate& ls = fits[0].actuators[a].estimates[p];
-      if (!ls.estimated) continue;
-      const fitting::ParameterEstimate& hu = fits[1].actuators[a].estimates[p];
-      const fitting::ParameterEstimate& ca = fits[2].actuators[a].estimates[p];
-      std::printf("  | %zu | %s | %.6g | %.6g (%.2f %%) | %.6g (%.2f %%) | %.6g (%.2f %%) |\n", a + 1, ls.name.c_str(), ls.truth, ls.value,
-                  100 * relative_error(ls), hu.value, 100 * relative_error(hu), ca.value, 100 * relative_error(ca));
-      worst_ls = std::max(worst_ls, relative_error(ls));
-      worst_robust = std::max({worst_robust, relative_error(hu), relative_error(ca)});
+      const fitting::ParameterEstimate& c = clean.actuators[a].estimates[p];
+      if (!c.estimated) continue;
+      std::printf("  | %zu | %s | %.6g | %.6g ± %.2g%s |", a + 1, c.name.c_str(), c.truth, c.value, c.std_error,
+                  c.identifiable() ? "" : (" (" + c.flags() + ")").c_str());
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double v = fits[k].actuators[a].estimates[p].value;
+        const double z = std::abs(v - c.truth) / c.std_error;
+        std::printf(" %.6g (%.1f σ) |", v, z);
+        if (c.identifiable()) worst[k] = std::max(worst[k], z);
+      }
+      std::printf("\n");
     }
-  std::printf("  worst relative error: squared %.3g, robust %.3g\n", worst_ls, worst_robust);
-  EXPECT_LT(worst_robust, 0.25 * worst_ls);
+  std::printf("  worst error over the identifiable parameters: squared %.3g σ, huber %.3g σ, cauchy %.3g σ\n", worst[0], worst[1], worst[2]);
+  EXPECT_LT(worst[1], 0.25 * worst[0]);
+  EXPECT_LT(worst[2], 0.25 * worst[0]);
 }
 
 TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
@@ -186,7 +199,11 @@ TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
 }
 
 TEST(FrictionFit, SweepsAloneGetTheStribeckTermsFlagged) {
+  // Sweeps that never go slow: stroke velocities at least 10 v_s.
   FrictionData d = run_friction_rig(lander(), 0, sweep_rig_motions(lander(), 0));
+  const double slow = 10.0 * lander().legs[0].struts[0].actuator.friction.stribeck_velocity;
+  d.samples.erase(std::remove_if(d.samples.begin(), d.samples.end(), [slow](const fitting::FrictionSample& q) { return std::abs(q.velocity) < slow; }),
+                  d.samples.end());
   add_rig_noise(d, {2.0, 0.0, 0.0, 3});
   FrictionFitOptions o = stribeck_with_load();
   const FrictionFitSummary s = fitting::fit_friction(d, o);

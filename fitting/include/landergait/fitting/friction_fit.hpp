@@ -75,10 +75,10 @@ struct ActuatorFrictionFit {
   FrictionModel parameters;              ///< the fitted model
   std::array<ParameterEstimate, kFrictionParameterCount> estimates;
   Eigen::MatrixXd correlation;           ///< 6 x 6 over the physical parameters, NaN where not estimated
-  bool covariance_available = false;
-  std::string covariance_message;        ///< why not, when not
+  bool covariance_available = false;     ///< for the parameters not flagged no_covariance
+  std::string covariance_message;        ///< why not, or why only in part
   int estimated_count = 0, jacobian_rank = 0;
-  double residual_std = 0.0;             ///< N, sqrt(2 cost / (n - p))
+  double residual_std = 0.0;             ///< N, sqrt(2 cost / (n - p)); robust loss: 1.4826 MAD sqrt(n / (n - p))
   double rms_fit = 0.0, max_fit = 0.0;   ///< N, plain residuals on the fitting data
   double rms_holdout = 0.0, max_holdout = 0.0;  ///< N, on the held-out motions (NaN without)
   // Ceres
