@@ -26,27 +26,31 @@ Smoothing exact_terms() {
 }
 
 /// Ceres' variables: Fs enters as Fc + (Fs - Fc) with Fs - Fc >= 0, so the
-/// physical bound Fs >= Fc holds by construction.
+/// physical bound Fs >= Fc holds by construction. Each is divided by a scale
+/// (its starting magnitude) so that the Jacobian's columns, and with them the
+/// trust region and ceres::Covariance's conditioning, are balanced.
+using Scales = std::array<double, 6>;
 enum Variable { kVarCoulomb, kVarStribeckPeak, kVarStribeckVelocity, kVarStribeckExponent, kVarViscous, kVarLoad };
 
-template <class T> FrictionParameters<T> physical(const T* const* x) {
+template <class T> FrictionParameters<T> physical(const T* const* x, const Scales& k) {
   FrictionParameters<T> m;
-  m.coulomb = x[kVarCoulomb][0];
-  m.static_force = x[kVarCoulomb][0] + x[kVarStribeckPeak][0];
-  m.stribeck_velocity = x[kVarStribeckVelocity][0];
-  m.stribeck_exponent = x[kVarStribeckExponent][0];
-  m.viscous = x[kVarViscous][0];
-  m.load_coefficient = x[kVarLoad][0];
+  m.coulomb = x[kVarCoulomb][0] * k[kVarCoulomb];
+  m.static_force = m.coulomb + x[kVarStribeckPeak][0] * k[kVarStribeckPeak];
+  m.stribeck_velocity = x[kVarStribeckVelocity][0] * k[kVarStribeckVelocity];
+  m.stribeck_exponent = x[kVarStribeckExponent][0] * k[kVarStribeckExponent];
+  m.viscous = x[kVarViscous][0] * k[kVarViscous];
+  m.load_coefficient = x[kVarLoad][0] * k[kVarLoad];
   return m;
 }
 
 /// measured force - frictionless model force - friction(v, |F_perp|).
 struct FrictionResidual {
   double velocity, transverse, target;
+  Scales scale;
   template <class T>
   bool operator()(const T* fc, const T* peak, const T* vs, const T* delta, const T* c, const T* mu, T* r) const {
     const T* const x[6] = {fc, peak, vs, delta, c, mu};
-    r[0] = T(target) - friction_force(physical(x), T(velocity), T(transverse), exact_terms());
+    r[0] = T(target) - friction_force(physical(x, scale), T(velocity), T(transverse), exact_terms());
     return true;
   }
 };
@@ -79,12 +83,12 @@ double loss_rho(const FrictionFitOptions& o, double s, double* weight) {
 /// Starting point by variable projection: for fixed vs and delta the model is
 /// linear in (Fc, Fs - Fc, c, mu); solve that on a grid of vs (by
 /// iteratively reweighted least squares under the robust loss, so outliers
-/// do not pick the start), keep the point of least robust cost.
-std::array<double, 6> initial_guess(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o,
-                                    const std::array<bool, 6>& est) {
+/// do not pick the start). Returns the grid's local minima of the robust
+/// cost, best first (at most `count`): the starts of the minimiser.
+std::vector<std::array<double, 6>> initial_guesses(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o,
+                                                   const std::array<bool, 6>& est, std::size_t count) {
   const auto n = static_cast<Eigen::Index>(s.size());
-  std::array<double, 6> best{0.0, 0.0, 1e-3, o.stribeck_exponent, 0.0, 0.0};
-  double best_cost = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, std::array<double, 6>>> grid_points;
   const int grid = est[kVarStribeckVelocity] ? 41 : 1;
   const int reweightings = o.loss == RobustLoss::Squared ? 1 : 8;
   const double lo = std::log(std::max(o.min_stribeck_velocity, 1e-4)), hi = std::log(std::min(o.max_stribeck_velocity, 0.5));
@@ -114,12 +118,18 @@ std::array<double, 6> initial_guess(const std::vector<const FrictionSample*>& s,
       cost = 0.0;
       for (Eigen::Index i = 0; i < n; ++i) cost += loss_rho(o, r(i) * r(i), &w(i));
     }
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = {y(0), y(1), vs, o.stribeck_exponent, y(2), y(3)};
-    }
+    grid_points.push_back({cost, {y(0), y(1), vs, o.stribeck_exponent, y(2), y(3)}});
   }
-  return best;
+  std::vector<std::pair<double, std::array<double, 6>>> minima;
+  for (std::size_t g = 0; g < grid_points.size(); ++g) {
+    const double c = grid_points[g].first;
+    if ((g == 0 || c <= grid_points[g - 1].first) && (g + 1 == grid_points.size() || c <= grid_points[g + 1].first))
+      minima.push_back(grid_points[g]);
+  }
+  std::sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::array<double, 6>> out;
+  for (std::size_t i = 0; i < minima.size() && i < count; ++i) out.push_back(minima[i].second);
+  return out;
 }
 
 struct Bounds {
@@ -175,14 +185,25 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   out.fit_samples = fit.size();
   out.holdout_samples = holdout.size();
   out.estimated_count = p;
-  std::array<double, 6> x = initial_guess(fit, o, est);
+  // Starts: the best local minima of the variable-projection grid (the
+  // Stribeck velocity makes the cost multi-modal); the best result is kept.
+  std::vector<std::array<double, 6>> starts = initial_guesses(fit, o, est, 3);
   const Bounds b = bounds(o);
-  for (int k = 0; k < 6; ++k) x[static_cast<std::size_t>(k)] = std::clamp(x[static_cast<std::size_t>(k)], b.lower[static_cast<std::size_t>(k)], b.upper[static_cast<std::size_t>(k)]);
+  for (std::array<double, 6>& x0 : starts)
+    for (std::size_t k = 0; k < 6; ++k) x0[k] = std::clamp(x0[k], b.lower[k], b.upper[k]);
+  // Scales from the best start (floors where a term starts at zero); x is the scaled variable.
+  const Scales floor{1.0, 1.0, 1e-3, 1.0, 1.0, 0.01};
+  Scales scale;
+  std::array<double, 6> x;
+  for (std::size_t k = 0; k < 6; ++k) {
+    scale[k] = std::max(std::abs(starts[0][k]), floor[k]);
+    x[k] = starts[0][k] / scale[k];
+  }
 
   ceres::Problem problem;
   for (const FrictionSample* s : fit) {
     auto* cost = new ceres::AutoDiffCostFunction<FrictionResidual, 1, 1, 1, 1, 1, 1, 1>(
-        new FrictionResidual{s->velocity, s->transverse_force, s->force - s->model_force});
+        new FrictionResidual{s->velocity, s->transverse_force, s->force - s->model_force, scale});
     ceres::LossFunction* loss = nullptr;
     if (o.loss == RobustLoss::Huber) loss = new ceres::HuberLoss(o.loss_scale);
     if (o.loss == RobustLoss::Cauchy) loss = new ceres::CauchyLoss(o.loss_scale);
@@ -195,8 +216,8 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
       continue;
     }
     free_blocks.push_back(&x[k]);
-    problem.SetParameterLowerBound(&x[k], 0, b.lower[k]);
-    if (std::isfinite(b.upper[k])) problem.SetParameterUpperBound(&x[k], 0, b.upper[k]);
+    problem.SetParameterLowerBound(&x[k], 0, b.lower[k] / scale[k]);
+    if (std::isfinite(b.upper[k])) problem.SetParameterUpperBound(&x[k], 0, b.upper[k] / scale[k]);
   }
 
   ceres::Solver::Options so;
@@ -210,7 +231,17 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  std::array<double, 6> best_x = x;
+  for (std::size_t start = 0; start < starts.size(); ++start) {
+    for (std::size_t k = 0; k < 6; ++k) x[k] = starts[start][k] / scale[k];
+    ceres::Solver::Summary trial;
+    ceres::Solve(so, &problem, &trial);
+    if (start == 0 || (trial.IsSolutionUsable() && trial.final_cost < summary.final_cost)) {
+      summary = trial;
+      best_x = x;
+    }
+  }
+  x = best_x;
   out.termination = ceres::TerminationTypeToString(summary.termination_type);
   out.usable = summary.IsSolutionUsable();
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
@@ -219,7 +250,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   out.ceres_report = summary.FullReport();
   {
     const double* const xp[6] = {&x[0], &x[1], &x[2], &x[3], &x[4], &x[5]};
-    out.parameters = physical(xp);
+    out.parameters = physical(xp, scale);
   }
 
   // Residuals, plain (not robustified).
@@ -302,6 +333,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     ceres::Covariance::Options co;
     co.algorithm_type = ceres::DENSE_SVD;
     co.null_space_rank = 0;  // still rank-deficient: no covariance, reported
+    co.min_reciprocal_condition_number = o.rank_tolerance * o.rank_tolerance;  // of J^T J: as the rank test on J
     co.apply_loss_function = true;
     co.num_threads = 1;
     ceres::Covariance cov(co);
@@ -315,13 +347,13 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
       in_covariance.fill(false);
     } else {
       out.covariance_available = true;
-      const double scale = out.residual_std * out.residual_std;
+      const double variance = out.residual_std * out.residual_std;
       for (std::size_t i = 0; i < 6; ++i)
         for (std::size_t j = 0; j < 6; ++j) {
           if (!in_covariance[i] || !in_covariance[j]) continue;
           double c = 0.0;
           cov.GetCovarianceBlock(&x[i], &x[j], &c);
-          Cv(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = scale * c;
+          Cv(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = variance * scale[i] * scale[j] * c;
         }
     }
   }
@@ -353,7 +385,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     e.std_error = has_var ? std::sqrt(std::max(C(k, k), 0.0)) : kNaN;
     e.lower_95 = e.value - o.confidence_z * e.std_error;
     e.upper_95 = e.value + o.confidence_z * e.std_error;
-    const double var = x[static_cast<std::size_t>(k)];  // the Ceres variable
+    const double var = x[static_cast<std::size_t>(k)] * scale[static_cast<std::size_t>(k)];  // the unscaled Ceres variable
     const double lo = b.lower[static_cast<std::size_t>(k)], hi = b.upper[static_cast<std::size_t>(k)];
     e.on_bound = std::abs(var - lo) <= o.bound_tolerance * std::max(1.0, std::abs(lo)) ||
                  (std::isfinite(hi) && std::abs(var - hi) <= o.bound_tolerance * std::max(1.0, std::abs(hi)));

@@ -18,3 +18,13 @@ add_test(NAME cli_error_nan_in_trajectory COMMAND ${LG} forces --trajectory ${DA
 set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): not")
 add_test(NAME cli_error_bad_leg COMMAND ${LG} forces --leg 7)
 set_tests_properties(cli_error_bad_leg PROPERTIES PASS_REGULAR_EXPRESSION "--leg: must be 1..4")
+# fit-friction (docs/friction-fit.md): a fit that writes its outputs, and bad data named by line and column.
+add_test(NAME cli_fit_friction COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+         --data ${DATA}/friction_small.csv --model coulomb-viscous -o ${CMAKE_CURRENT_BINARY_DIR}/friction_fit)
+set_tests_properties(cli_fit_friction PROPERTIES PASS_REGULAR_EXPRESSION "coulomb = 12 \\+- [^\n]*\n  viscous = 80 \\+-.*wrote .*fitted_lander.yaml")
+add_test(NAME cli_error_fit_friction_nan COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+         --data ${DATA}/friction_nan.csv -o ${CMAKE_CURRENT_BINARY_DIR}/friction_nan)
+set_tests_properties(cli_error_fit_friction_nan PROPERTIES PASS_REGULAR_EXPRESSION "error: .*friction_nan.csv:5: column 6 \\(stroke_velocity\\): 'nan' is not finite")
+add_test(NAME cli_error_fit_friction_one_sign COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+         --data ${DATA}/friction_small.csv --holdout back -o ${CMAKE_CURRENT_BINARY_DIR}/friction_one_sign)
+set_tests_properties(cli_error_fit_friction_one_sign PROPERTIES PASS_REGULAR_EXPRESSION "actuator 1: the stroke velocity never changes sign")

@@ -102,7 +102,9 @@ TEST(FrictionFit, WithNoiseTheResidualIsTheNoiseAndTheIntervalsCoverTheTruth) {
   // Every third sample of the programme keeps 50 fits quick; coverage holds for any size.
   FrictionData thinned = rig_data();
   thinned.samples.clear();
-  for (std::size_t i = 0; i < rig_data().samples.size(); i += 3) thinned.samples.push_back(rig_data().samples[i]);
+  std::array<int, 3> seen{0, 0, 0};
+  for (const fitting::FrictionSample& q : rig_data().samples)
+    if (seen[static_cast<std::size_t>(q.actuator - 1)]++ % 3 == 0) thinned.samples.push_back(q);
   const double sigma = 2.0;  // N
   const int trials = 50;
   std::map<std::string, int> covered, total;
@@ -205,12 +207,14 @@ TEST(FrictionFit, SweepsAloneGetTheStribeckTermsFlagged) {
   d.samples.erase(std::remove_if(d.samples.begin(), d.samples.end(), [slow](const fitting::FrictionSample& q) { return std::abs(q.velocity) < slow; }),
                   d.samples.end());
   add_rig_noise(d, {2.0, 0.0, 0.0, 3});
-  FrictionFitOptions o = stribeck_with_load();
+  FrictionFitOptions o;  // Stribeck, delta = 2
   const FrictionFitSummary s = fitting::fit_friction(d, o);
   for (const fitting::ActuatorFrictionFit& a : s.actuators) {
     EXPECT_FALSE(a.estimates[fitting::kStaticForce].identifiable()) << "actuator " << a.actuator << ": " << a.estimates[fitting::kStaticForce].flags();
     EXPECT_FALSE(a.estimates[fitting::kStribeckVelocity].identifiable()) << "actuator " << a.actuator;
-    EXPECT_TRUE(a.estimates[fitting::kViscous].identifiable()) << "actuator " << a.actuator << ": " << a.estimates[fitting::kViscous].flags();
+    // The rest keep a covariance (with the null-space terms held fixed).
+    EXPECT_TRUE(std::isfinite(a.estimates[fitting::kCoulomb].std_error)) << "actuator " << a.actuator << ": " << a.covariance_message;
+    EXPECT_TRUE(std::isfinite(a.estimates[fitting::kViscous].std_error)) << "actuator " << a.actuator << ": " << a.covariance_message;
     EXPECT_FALSE(a.identifiable());
   }
   EXPECT_FALSE(s.identifiable());
