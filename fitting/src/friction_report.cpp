@@ -62,7 +62,9 @@ void write_friction_report(std::ostream& o, const FrictionFitSummary& s) {
     for (const ParameterEstimate& e : a.estimates) {
       o << "| " << e.name << " [" << e.unit << "] | " << num(e.value) << " | ";
       if (!e.estimated) {
-        o << "fixed | — | " << num(e.truth) << " | |\n";
+        const bool unused = opt.form == FrictionForm::CoulombViscous && e.name != "load_coefficient";
+        o << (unused ? (e.name == "static_force" ? "= coulomb (no Stribeck term)" : "not used (no Stribeck term)") : "fixed") << " | — | "
+          << num(e.truth) << " | |\n";
         continue;
       }
       o << num(e.std_error) << " | [" << num(e.lower_95) << ", " << num(e.upper_95) << "] | " << num(e.truth) << " | "
