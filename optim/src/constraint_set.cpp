@@ -27,4 +27,16 @@ bool ConstraintSet::fill_jacobian_block(const std::string&, const VariableValues
 
 bool ConstraintSet::depends_on(const std::string&) const { return true; }
 
+std::optional<SparsityPattern> ConstraintSet::jacobian_pattern(const std::string&) const { return std::nullopt; }
+
+void ConstraintSet::set_row_scales(std::vector<double> scales) {
+  if (scales.size() != bounds_.size())
+    throw std::invalid_argument("constraint set '" + name_ + "': " + std::to_string(scales.size()) +
+                                " row scales for " + std::to_string(bounds_.size()) + " rows");
+  for (std::size_t i = 0; i < scales.size(); ++i)
+    if (!(scales[i] > 0.0) || !std::isfinite(scales[i]))
+      throw std::invalid_argument("constraint '" + name_ + "." + row_names_[i] + "': scale must be positive and finite");
+  row_scales_ = std::move(scales);
+}
+
 }  // namespace landergait::optim

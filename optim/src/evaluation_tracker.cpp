@@ -119,6 +119,20 @@ bool EvaluationTracker::jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& jac)
   }
 }
 
+bool EvaluationTracker::jacobian_values(const Eigen::VectorXd& x, const JacobianStructure& structure,
+                                        Eigen::VectorXd& values) {
+  if (!admit(false)) return false;
+  try {
+    ++n_jac_;
+    values.resize(structure.nonzeros());
+    problem_.jacobian_values(x, structure, values);
+    return true;
+  } catch (...) {
+    fail(describe_current_exception("jacobian"));
+    return false;
+  }
+}
+
 void EvaluationTracker::consider(const Eigen::VectorXd& x, double f, const Eigen::VectorXd& g) {
   if (std::isnan(f)) return;  // never a "best" point
   const double v = problem_.max_violation(x, g);

@@ -1,5 +1,6 @@
 #include "landergait/optim/ipopt_solver.hpp"
 
+#include <algorithm>
 #include <mutex>
 
 #include <coin/IpIpoptApplication.hpp>
@@ -12,25 +13,52 @@
 
 namespace landergait::optim {
 
+const std::vector<IpoptOptionField>& ipopt_option_fields() {
+  using O = IpoptOptions;
+  static const std::vector<IpoptOptionField> fields = {
+      {"tol", &O::tol},
+      {"acceptable_tol", &O::acceptable_tol},
+      {"acceptable_iter", nullptr, &O::acceptable_iter, nullptr, 0},
+      {"constr_viol_tol", &O::constr_viol_tol},
+      {"max_iter", nullptr, &O::max_iter, nullptr, 0},
+      {"print_level", nullptr, &O::print_level, nullptr, 0},
+      {"linear_solver", nullptr, nullptr, &O::linear_solver},
+      // Problem provides no Hessian, so only Ipopt's own approximation works.
+      {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"limited-memory"}},
+      {"limited_memory_max_history", nullptr, &O::limited_memory_max_history, nullptr, 1},
+      {"nlp_scaling_method", nullptr, nullptr, &O::nlp_scaling_method, 0, {"user-scaling", "gradient-based", "none"}},
+  };
+  return fields;
+}
+
+std::string validate_ipopt_option(const IpoptOptions& o, const IpoptOptionField& f) {
+  if (f.number && !(o.*f.number > 0.0)) return "must be positive, got " + std::to_string(o.*f.number);
+  if (f.integer && o.*f.integer < f.lowest)
+    return "must be at least " + std::to_string(f.lowest) + ", got " + std::to_string(o.*f.integer);
+  if (f.text && !f.choices.empty() &&
+      std::find(f.choices.begin(), f.choices.end(), o.*f.text) == f.choices.end()) {
+    std::string list;
+    for (const auto& c : f.choices) list += (list.empty() ? "'" : ", '") + c + "'";
+    return "must be one of " + list + ", got '" + o.*f.text + "'";
+  }
+  return {};
+}
+
 nlohmann::json to_json(const IpoptOptions& o) {
   using detail::number_to_json;
+  nlohmann::json j = nlohmann::json::object();
+  for (const IpoptOptionField& f : ipopt_option_fields()) {
+    if (f.number) j[f.name] = number_to_json(o.*f.number);
+    if (f.integer) j[f.name] = o.*f.integer;
+    if (f.text) j[f.name] = o.*f.text;
+  }
   nlohmann::json numeric = nlohmann::json::object();
   for (const auto& [k, v] : o.numeric_options) numeric[k] = number_to_json(v);
-  return {
-      {"tol", number_to_json(o.tol)},
-      {"acceptable_tol", number_to_json(o.acceptable_tol)},
-      {"acceptable_iter", o.acceptable_iter},
-      {"constr_viol_tol", number_to_json(o.constr_viol_tol)},
-      {"max_iter", o.max_iter},
-      {"print_level", o.print_level},
-      {"linear_solver", o.linear_solver},
-      {"hessian_approximation", o.hessian_approximation},
-      {"limited_memory_max_history", o.limited_memory_max_history},
-      {"string_options", o.string_options},
-      {"numeric_options", numeric},
-      {"integer_options", o.integer_options},
-      {"serialize", o.serialize},
-  };
+  j["string_options"] = o.string_options;
+  j["numeric_options"] = numeric;
+  j["integer_options"] = o.integer_options;
+  j["serialize"] = o.serialize;
+  return j;
 }
 
 namespace {
@@ -111,9 +139,10 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
 
   if (run.start && run.start->size() != problem.num_variables())
     return detail::invalid_input_record(tracker, r, "start point has the wrong size");
-  if (o.hessian_approximation != "limited-memory")
-    return detail::invalid_input_record(
-        tracker, r, "Problem provides no Hessian: hessian_approximation must be \"limited-memory\"");
+  for (const IpoptOptionField& f : ipopt_option_fields()) {
+    const std::string why = validate_ipopt_option(o, f);
+    if (!why.empty()) return detail::invalid_input_record(tracker, r, std::string("Ipopt option ") + f.name + " " + why);
+  }
 
   try {
     // No console journal unless output was asked for; "sb" drops the banner.
@@ -131,15 +160,11 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
       if (!opts.SetIntegerValue(k, v) && ok) { ok = false; rejected = k + "=" + std::to_string(v); }
     };
     str("sb", "yes");
-    integer("print_level", o.print_level);
-    num("tol", o.tol);
-    num("acceptable_tol", o.acceptable_tol);
-    integer("acceptable_iter", o.acceptable_iter);
-    num("constr_viol_tol", o.constr_viol_tol);
-    integer("max_iter", o.max_iter);
-    str("linear_solver", o.linear_solver);
-    str("hessian_approximation", o.hessian_approximation);
-    integer("limited_memory_max_history", o.limited_memory_max_history);
+    for (const IpoptOptionField& f : ipopt_option_fields()) {
+      if (f.number) num(f.name, o.*f.number);
+      if (f.integer) integer(f.name, o.*f.integer);
+      if (f.text) str(f.name, o.*f.text);
+    }
     for (const auto& [k, v] : o.string_options) str(k, v);
     for (const auto& [k, v] : o.numeric_options) num(k, v);
     for (const auto& [k, v] : o.integer_options) integer(k, v);

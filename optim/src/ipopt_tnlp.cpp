@@ -33,7 +33,8 @@ TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker)
     : tracker_(tracker),
       n_(tracker.problem().num_variables()),
       m_(tracker.problem().num_constraints()),
-      x_(n_) {}
+      x_(n_),
+      structure_(tracker.problem().jacobian_structure()) {}
 
 void TrackedTnlp::load(const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n_); }
 
@@ -41,7 +42,7 @@ bool TrackedTnlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_
                                IndexStyleEnum& index_style) {
   n = n_;
   m = m_;
-  nnz_jac_g = n_ * m_;  // dense: sizes here are tens to a few hundred
+  nnz_jac_g = structure_.nonzeros();
   nnz_h_lag = 0;
   index_style = C_STYLE;
   return true;
@@ -60,6 +61,20 @@ bool TrackedTnlp::get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number
       g_l[r] = to_ipopt(lg[r]);
       g_u[r] = to_ipopt(ug[r]);
     }
+    return true;
+  });
+}
+
+bool TrackedTnlp::get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index, Number* x_scaling,
+                                         bool& use_g_scaling, Index, Number* g_scaling) {
+  return guarded(tracker_, "get_scaling_parameters", [&] {
+    const Problem& p = tracker_.problem();
+    obj_scaling = 1.0 / p.objective_scale();
+    use_x_scaling = true;
+    use_g_scaling = true;
+    const Eigen::VectorXd sx = p.variable_scales(), sg = p.constraint_scales();
+    for (int i = 0; i < n_; ++i) x_scaling[i] = 1.0 / sx[i];
+    for (int r = 0; r < m_; ++r) g_scaling[r] = 1.0 / sg[r];
     return true;
   });
 }
@@ -100,18 +115,16 @@ bool TrackedTnlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
 bool TrackedTnlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index* iRow, Index* jCol,
                              Number* values) {
   return guarded(tracker_, "eval_jac_g", [&] {
-    if (values == nullptr) {  // structure call: dense, row-major
-      for (int r = 0, k = 0; r < m_; ++r)
-        for (int c = 0; c < n_; ++c, ++k) {
-          iRow[k] = r;
-          jCol[k] = c;
-        }
+    if (values == nullptr) {  // structure call
+      for (int k = 0; k < structure_.nonzeros(); ++k) {
+        iRow[k] = structure_.rows[static_cast<std::size_t>(k)];
+        jCol[k] = structure_.cols[static_cast<std::size_t>(k)];
+      }
       return true;
     }
     load(x);
-    if (!tracker_.jacobian(x_, jac_)) return false;
-    for (int r = 0, k = 0; r < m_; ++r)
-      for (int c = 0; c < n_; ++c, ++k) values[k] = jac_(r, c);
+    if (!tracker_.jacobian_values(x_, structure_, jac_values_)) return false;
+    Eigen::Map<Eigen::VectorXd>(values, structure_.nonzeros()) = jac_values_;
     return true;
   });
 }

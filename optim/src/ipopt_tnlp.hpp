@@ -1,5 +1,6 @@
 #pragma once
-// Ipopt::TNLP over an EvaluationTracker: dense Jacobian, no Hessian (Ipopt's
+// Ipopt::TNLP over an EvaluationTracker: sparse Jacobian (the problem's
+// declared structure), the problem's scaling, no Hessian (Ipopt's
 // limited-memory approximation is used), every callback exception-safe.
 
 #include <coin/IpTNLP.hpp>
@@ -18,6 +19,8 @@ class TrackedTnlp : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override;
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override;
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
                           Index m, bool init_lambda, Number* lambda) override;
   bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override;
@@ -43,7 +46,8 @@ class TrackedTnlp : public Ipopt::TNLP {
   EvaluationTracker& tracker_;
   const int n_, m_;
   Eigen::VectorXd x_, grad_, g_;
-  Eigen::MatrixXd jac_;
+  JacobianStructure structure_;
+  Eigen::VectorXd jac_values_;
   int iterations_ = 0;
 };
 

@@ -23,23 +23,13 @@ RunRecord not_run(const std::string& solver, int k, std::uint64_t seed, Status s
   return r;
 }
 
-// feasible beats infeasible; then lower objective (or violation); ties keep the lower index
+// better_run (run_record.hpp); -1 when no run has a point.
 int pick_best(const std::vector<RunRecord>& runs) {
   int best = -1;
-  for (int k = 0; k < static_cast<int>(runs.size()); ++k) {
-    const RunRecord& r = runs[static_cast<std::size_t>(k)];
-    if (r.best_x.empty() || std::isnan(r.best_objective) || !std::isfinite(r.max_violation)) continue;
-    if (best < 0) {
+  for (int k = 0; k < static_cast<int>(runs.size()); ++k)
+    if (has_point(runs[static_cast<std::size_t>(k)]) &&
+        (best < 0 || better_run(runs[static_cast<std::size_t>(k)], runs[static_cast<std::size_t>(best)])))
       best = k;
-      continue;
-    }
-    const RunRecord& b = runs[static_cast<std::size_t>(best)];
-    if (r.feasible != b.feasible) {
-      if (r.feasible) best = k;
-    } else if (r.feasible ? r.best_objective < b.best_objective : r.max_violation < b.max_violation) {
-      best = k;
-    }
-  }
   return best;
 }
 

@@ -26,8 +26,14 @@ void finish_record(const EvaluationTracker& tracker, Status backend_status, RunR
     case StopReason::None:
       break;
   }
-  r.status = backend_status;
-  if (is_converged(backend_status) && !r.feasible) {
+  r.status = settle_status(backend_status, r.feasible);
+  if (r.status == Status::FeasibleUnconverged) {
+    char buf[160];
+    const std::string said = r.solver_status.empty() ? std::string(to_string(backend_status)) : r.solver_status;
+    std::snprintf(buf, sizeof buf, "solver gave up (%s), but its best point is feasible (violation %.3g)",
+                  said.c_str(), r.max_violation);
+    r.message = buf;
+  } else if (is_converged(backend_status) && !r.feasible) {
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "solver reported convergence, but no evaluated point is within the feasibility "

@@ -10,7 +10,7 @@ namespace landergait::optim::detail {
 // Copies the tracker's results into r and settles r.status:
 //  - a tracker stop reason (exception, budget, time, stop flag) overrides the
 //    backend, whose status is then only a consequence of our forced stop;
-//  - "converged" without any point within the feasibility tolerance becomes Infeasible.
+//  - otherwise settle_status(backend, feasible) (status.hpp).
 void finish_record(const EvaluationTracker& tracker, Status backend_status, RunRecord& r);
 
 // Record for input rejected before any solver ran.

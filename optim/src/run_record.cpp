@@ -1,5 +1,6 @@
 #include "landergait/optim/run_record.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -10,6 +11,18 @@ namespace landergait::optim {
 
 using detail::number_from_json;
 using detail::number_to_json;
+
+bool has_point(const RunRecord& r) {
+  return !r.best_x.empty() && !std::isnan(r.best_objective) && std::isfinite(r.max_violation);
+}
+
+bool better_run(const RunRecord& a, const RunRecord& b) {
+  if (has_point(a) != has_point(b)) return has_point(a);
+  if (a.feasible != b.feasible) return a.feasible;
+  const double ka = a.feasible ? a.best_objective : a.max_violation;
+  const double kb = b.feasible ? b.best_objective : b.max_violation;
+  return ka < kb || (ka == kb && a.run_index < b.run_index);
+}
 
 void to_json(nlohmann::json& j, const RunRecord& r) {
   nlohmann::json x = nlohmann::json::array();

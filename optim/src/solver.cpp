@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "nlopt_algorithms.hpp"
+#include "screened_problem.hpp"
 
 namespace landergait::optim {
 
@@ -37,7 +38,8 @@ std::vector<std::string> available_solvers() {
   return names;
 }
 
-RunRecord solve(const std::string& solver, const Problem& problem, const SolverOptions& options) {
+namespace {
+RunRecord solve_direct(const std::string& solver, const Problem& problem, const SolverOptions& options) {
   switch (backend_of(solver)) {
     case Backend::Ipopt:
       return solve_ipopt(problem, options.ipopt, options.run);
@@ -45,6 +47,14 @@ RunRecord solve(const std::string& solver, const Problem& problem, const SolverO
       return solve_nlopt(problem, solver.substr(kNloptPrefix.size()), options.nlopt, options.run);
   }
   throw std::logic_error("unhandled backend");
+}
+}  // namespace
+
+RunRecord solve(const std::string& solver, const Problem& problem, const SolverOptions& options) {
+  if (!options.screening.enabled || !detail::has_screenable_rows(problem)) return solve_direct(solver, problem, options);
+  return detail::solve_screened(problem, options, [&](const Problem& p, const SolverOptions& o) {
+    return solve_direct(solver, p, o);
+  });
 }
 
 }  // namespace landergait::optim

@@ -8,7 +8,7 @@
 namespace landergait::optim {
 
 namespace {
-constexpr std::array<std::pair<Status, std::string_view>, 11> kNames{{
+constexpr std::array<std::pair<Status, std::string_view>, 12> kNames{{
     {Status::Converged, "Converged"},
     {Status::AcceptableConverged, "AcceptableConverged"},
     {Status::MaxEvaluations, "MaxEvaluations"},
@@ -19,6 +19,7 @@ constexpr std::array<std::pair<Status, std::string_view>, 11> kNames{{
     {Status::RoundoffLimited, "RoundoffLimited"},
     {Status::Stopped, "Stopped"},
     {Status::Failed, "Failed"},
+    {Status::FeasibleUnconverged, "FeasibleUnconverged"},
     {Status::InvalidInput, "InvalidInput"},
 }};
 }  // namespace
@@ -39,6 +40,15 @@ std::ostream& operator<<(std::ostream& out, Status status) { return out << to_st
 
 bool is_converged(Status status) {
   return status == Status::Converged || status == Status::AcceptableConverged;
+}
+
+Status settle_status(Status backend, bool feasible) {
+  if (is_converged(backend) && !feasible) return Status::Infeasible;
+  // A failed solve that still holds a feasible point is neither a
+  // convergence nor an infeasible problem.
+  const bool gave_up = backend == Status::Infeasible || backend == Status::Failed || backend == Status::Diverged;
+  if (gave_up && feasible) return Status::FeasibleUnconverged;
+  return backend;
 }
 
 }  // namespace landergait::optim

@@ -1,5 +1,6 @@
 #include "landergait/optim/variable_set.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -43,6 +44,28 @@ VariableSet& VariableSet::set_bounds(int component, Bounds bounds) {
                             " out of range");
   bounds_[static_cast<std::size_t>(component)] = bounds;
   validate();
+  return *this;
+}
+
+Eigen::VectorXd VariableSet::scales() const {
+  if (scales_.size() == size()) return scales_;
+  Eigen::VectorXd s(size());
+  for (int i = 0; i < size(); ++i) {
+    const Bounds& b = bounds_[static_cast<std::size_t>(i)];
+    s[i] = b.is_finite() && b.upper > b.lower ? b.upper - b.lower : std::max(std::abs(start_[i]), 1.0);
+  }
+  return s;
+}
+
+VariableSet& VariableSet::set_scales(Eigen::VectorXd scales) {
+  if (scales.size() != size())
+    throw std::invalid_argument("variable set '" + name_ + "': " + std::to_string(scales.size()) + " scales for " +
+                                std::to_string(size()) + " components");
+  for (int i = 0; i < size(); ++i)
+    if (!(scales[i] > 0.0) || !std::isfinite(scales[i]))
+      throw std::invalid_argument("variable '" + name_ + "." + component_names_[static_cast<std::size_t>(i)] +
+                                  "': scale must be positive and finite");
+  scales_ = std::move(scales);
   return *this;
 }
 

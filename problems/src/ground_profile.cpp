@@ -81,4 +81,89 @@ double GroundProfile::slope(double x) const {
   return slope;
 }
 
+ClearanceEnvelope::ClearanceEnvelope(const GroundProfile& ground, double clearance)
+    : edge_(clearance > 0.0 ? clearance : 1e-3) {
+  const double extra = 0.1 * edge_;  // what convex-corner rounding may eat into
+  const double lift = clearance + extra;
+  for (const Obstacle& o : ground.obstacles()) {
+    Piece p;
+    p.x.push_back(o.x.front() - edge_);
+    p.h.push_back(0.0);
+    for (std::size_t i = 0; i < o.x.size(); ++i) {
+      const double h = o.h[i] + lift;
+      if (o.x[i] == p.x.back()) {  // a vertical side: the higher point
+        p.h.back() = std::max(p.h.back(), h);
+        continue;
+      }
+      p.x.push_back(o.x[i]);
+      p.h.push_back(h);
+    }
+    p.x.push_back(o.x.back() + edge_);
+    p.h.push_back(0.0);
+    // Round each corner over +-w, w capped so that a convex corner (whose
+    // parabola lies below it by |slope change| * w / 4) loses at most half
+    // of `extra`, and so that neighbouring roundings never overlap.
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      const double s_in = i == 0 ? 0.0 : (p.h[i] - p.h[i - 1]) / (p.x[i] - p.x[i - 1]);
+      const double s_out = i + 1 == p.x.size() ? 0.0 : (p.h[i + 1] - p.h[i]) / (p.x[i + 1] - p.x[i]);
+      const double change = s_out - s_in;
+      if (change == 0.0) continue;
+      double w = 0.5 * edge_;
+      if (i > 0) w = std::min(w, 0.5 * (p.x[i] - p.x[i - 1]));
+      if (i + 1 < p.x.size()) w = std::min(w, 0.5 * (p.x[i + 1] - p.x[i]));
+      w = std::min(w, 2.0 * extra / std::abs(change));
+      p.corners.push_back({p.x[i], w, change});
+    }
+    pieces_.push_back(std::move(p));
+  }
+}
+
+void ClearanceEnvelope::evaluate(const Piece& p, double x, double& h, double& dh) const {
+  h = 0.0;
+  dh = 0.0;
+  const double reach = p.corners.empty() ? 0.0 : std::max(p.corners.front().half_width, p.corners.back().half_width);
+  const double lo = p.x.front() - reach, hi = p.x.back() + reach;
+  if (x <= lo || x >= hi) return;
+  // Polyline (extended by 0 outside), then each corner's parabola correction:
+  // for |x - c| < w add change * (x - c + w)^2 / (4 w) - change * max(x - c, 0),
+  // which blends the two slopes with a continuous derivative.
+  for (std::size_t i = 0; i + 1 < p.x.size(); ++i)
+    if (x >= p.x[i] && x <= p.x[i + 1]) {
+      const double s = (p.h[i + 1] - p.h[i]) / (p.x[i + 1] - p.x[i]);
+      h = p.h[i] + s * (x - p.x[i]);
+      dh = s;
+      break;
+    }
+  for (const Corner& c : p.corners) {
+    const double u = x - c.x;
+    if (std::abs(u) >= c.half_width) continue;
+    const double w = c.half_width, v = u + w;
+    h += c.slope_change * (v * v / (4.0 * w) - std::max(u, 0.0));
+    dh += c.slope_change * (v / (2.0 * w) - (u > 0.0 ? 1.0 : 0.0));
+  }
+}
+
+double ClearanceEnvelope::height(double x) const {
+  double best = 0.0;
+  for (const Piece& p : pieces_) {
+    double h, d;
+    evaluate(p, x, h, d);
+    best = std::max(best, h);
+  }
+  return best;
+}
+
+double ClearanceEnvelope::slope(double x) const {
+  double best = 0.0, slope = 0.0;
+  for (const Piece& p : pieces_) {
+    double h, d;
+    evaluate(p, x, h, d);
+    if (h > best) {
+      best = h;
+      slope = d;
+    }
+  }
+  return slope;
+}
+
 }  // namespace landergait::problems

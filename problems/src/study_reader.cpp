@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -234,44 +235,42 @@ void read_energy(YamlReader& r, EnergyOptions& e) {
 
 // ---- solvers ----------------------------------------------------------------
 
+// Free-form Ipopt options of one kind: a map of option name to `read(m, key)`.
+template <class T, class Read>
+void read_option_map(YamlReader& i, const std::string& key, const std::string& what, std::map<std::string, T>& out, Read read) {
+  if (!i.has(key)) return;
+  YamlReader m = i.child(key);
+  if (!m.is_map()) m.fail("expected a map of option: " + what);
+  for (const auto& kv : m.node()) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = read(m, k);
+  }
+}
+
 void read_ipopt(YamlReader i, optim::IpoptOptions& o) {
   if (!i.is_map()) i.fail("expected a map of Ipopt settings");
-  o.tol = positive(i, "tol", o.tol, "");
-  o.acceptable_tol = positive(i, "acceptable_tol", o.acceptable_tol, "");
-  o.acceptable_iter = int_at_least(i, "acceptable_iter", o.acceptable_iter, 0);
-  o.constr_viol_tol = positive(i, "constr_viol_tol", o.constr_viol_tol, "");
-  o.max_iter = int_at_least(i, "max_iter", o.max_iter, 0);
-  o.print_level = int_at_least(i, "print_level", o.print_level, 0);
-  o.linear_solver = i.text_or("linear_solver", o.linear_solver);
-  o.hessian_approximation = i.text_or("hessian_approximation", o.hessian_approximation);
-  if (o.hessian_approximation != "limited-memory")
-    i.fail_at("hessian_approximation", "only 'limited-memory' is supported (the problem has no Hessian)");
-  o.limited_memory_max_history = int_at_least(i, "limited_memory_max_history", o.limited_memory_max_history, 1);
-  if (i.has("string_options")) {
-    YamlReader m = i.child("string_options");
-    if (!m.is_map()) m.fail("expected a map of option: text");
-    for (const auto& kv : m.node()) {
-      const std::string k = kv.first.as<std::string>();
-      o.string_options[k] = m.text(k);
-    }
+  // The named options come from the solver's own table and are validated by it.
+  for (const optim::IpoptOptionField& f : optim::ipopt_option_fields()) {
+    if (!i.has(f.name)) continue;
+    if (f.number) o.*f.number = i.number(f.name);
+    if (f.integer) o.*f.integer = i.integer(f.name);
+    if (f.text) o.*f.text = i.text(f.name);
+    const std::string why = optim::validate_ipopt_option(o, f);
+    if (!why.empty()) i.fail_at(f.name, why);
   }
-  if (i.has("numeric_options")) {
-    YamlReader m = i.child("numeric_options");
-    if (!m.is_map()) m.fail("expected a map of option: number");
-    for (const auto& kv : m.node()) {
-      const std::string k = kv.first.as<std::string>();
-      o.numeric_options[k] = m.number(k);
-    }
-  }
-  if (i.has("integer_options")) {
-    YamlReader m = i.child("integer_options");
-    if (!m.is_map()) m.fail("expected a map of option: whole number");
-    for (const auto& kv : m.node()) {
-      const std::string k = kv.first.as<std::string>();
-      o.integer_options[k] = m.integer(k);
-    }
-  }
+  read_option_map(i, "string_options", "text", o.string_options, [](YamlReader& m, const std::string& k) { return m.text(k); });
+  read_option_map(i, "numeric_options", "number", o.numeric_options, [](YamlReader& m, const std::string& k) { return m.number(k); });
+  read_option_map(i, "integer_options", "whole number", o.integer_options,
+                  [](YamlReader& m, const std::string& k) { return m.integer(k); });
   i.reject_unknown_keys();
+}
+
+void read_screening(YamlReader sc, optim::ScreeningOptions& o) {
+  if (!sc.is_map()) sc.fail("expected a map {enabled, near, max_rounds}");
+  o.enabled = sc.flag_or("enabled", o.enabled);
+  o.near = positive(sc, "near", o.near, "");
+  o.max_rounds = int_at_least(sc, "max_rounds", o.max_rounds, 1);
+  sc.reject_unknown_keys();
 }
 
 void read_nlopt(YamlReader n, optim::NloptOptions& o) {
@@ -330,6 +329,7 @@ void read_solvers(YamlReader& r, Study& s, int default_seed) {
         if (ipopt) e.fail_at("nlopt", "NLopt settings for the Ipopt solver (use 'ipopt:')");
         read_nlopt(e.child("nlopt"), v.options.nlopt);
       }
+      if (e.has("screening")) read_screening(e.child("screening"), v.options.screening);
       e.reject_unknown_keys();
     } else {
       e.fail("expected a solver name (e.g. ipopt, nlopt:slsqp) or a map with 'name'");

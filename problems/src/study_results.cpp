@@ -101,20 +101,8 @@ int best_run(const std::vector<StudyRun>& runs, int point, int solver) {
   int best = -1;
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
     const StudyRun& x = runs[static_cast<std::size_t>(i)];
-    if (x.point != point || x.solver != solver) continue;
-    const optim::RunRecord& r = x.record;
-    if (r.best_x.empty() || std::isnan(r.best_objective) || !std::isfinite(r.max_violation)) continue;
-    if (best < 0) {
-      best = i;
-      continue;
-    }
-    const optim::RunRecord& b = runs[static_cast<std::size_t>(best)].record;
-    const bool better = r.feasible != b.feasible ? r.feasible
-                        : r.feasible            ? (r.best_objective < b.best_objective ||
-                                        (r.best_objective == b.best_objective && r.run_index < b.run_index))
-                                                : (r.max_violation < b.max_violation ||
-                                        (r.max_violation == b.max_violation && r.run_index < b.run_index));
-    if (better) best = i;
+    if (x.point != point || x.solver != solver || !optim::has_point(x.record)) continue;
+    if (best < 0 || optim::better_run(x.record, runs[static_cast<std::size_t>(best)].record)) best = i;
   }
   return best;
 }

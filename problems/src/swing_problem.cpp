@@ -1,5 +1,6 @@
 #include "landergait/problems/swing_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +31,12 @@ std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
   return v;
 }
 
+/// The leg index, checked before the evaluator and the frame are built from it.
+int checked_leg(const SwingProblemOptions& o) {
+  if (o.leg < 0 || o.leg > 3) throw InputError("swing problem: 'leg': must be 0..3 (legs 1..4), got " + std::to_string(o.leg));
+  return o.leg;
+}
+
 /// Evenly spaced sample indices, or all of them.
 std::vector<int> spread_samples(int samples, int wanted) {
   std::vector<int> v;
@@ -44,7 +51,7 @@ std::vector<int> spread_samples(int samples, int wanted) {
 SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
     : lander_(lander), options_(std::move(options)),
       limit_samples_(spread_samples(options_.samples, options_.limit_samples)),
-      evaluator_(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0,
+      evaluator_(lander_, checked_leg(options_),
                  [&] {
                    EnergyOptions e = options_.energy;
                    e.gradient = true;
@@ -52,10 +59,9 @@ SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
                    e.jacobian_samples = limit_samples_;
                    return e;
                  }()),
-      frame_(step_frame(lander_, options_.leg >= 0 && options_.leg < 4 ? options_.leg : 0)) {
+      frame_(step_frame(lander_, options_.leg)) {
   const SwingProblemOptions& o = options_;
   auto bad = [](const std::string& key, const std::string& what) { throw InputError("swing problem: '" + key + "': " + what); };
-  if (o.leg < 0 || o.leg > 3) bad("leg", "must be 0..3 (legs 1..4), got " + std::to_string(o.leg));
   if (o.via_points < 1 || o.via_points > 20) bad("via_points", "must be 1..20, got " + std::to_string(o.via_points));
   if (!(o.duration > 0.0) || !std::isfinite(o.duration)) bad("duration", "must be positive, got " + format_number(o.duration) + " s");
   if (o.optimise_duration && !(o.duration_min > 0.0 && o.duration_min <= o.duration && o.duration <= o.duration_max))
@@ -78,6 +84,7 @@ SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
   start_points_ = o.start.empty() ? default_start(o) : o.start;
   if (static_cast<int>(start_points_.size()) != o.via_points)
     bad("start", "has " + std::to_string(start_points_.size()) + " via points, expected " + std::to_string(o.via_points));
+  for (const auto& set : variable_sets()) layout_.add(set.name(), set.size());
   // The start must be a valid path (throws naming the via point).
   try {
     FootPath<double>(o.duration, Vec3(o.step_length, 0.0, 0.0), start_points_);
@@ -90,6 +97,8 @@ int SwingSetup::variable_count() const {
   const int K = options_.via_points;
   return (K + 1) + K + (options_.optimise_forward ? K : 0);
 }
+
+int SwingSetup::column(const std::string& set, int k) const { return layout_.slice(set).offset + k; }
 
 std::vector<optim::VariableSet> SwingSetup::variable_sets() const {
   const SwingProblemOptions& o = options_;
@@ -134,17 +143,18 @@ SwingCandidate SwingSetup::decode(const Eigen::VectorXd& x) const {
   const SwingProblemOptions& o = options_;
   const int K = o.via_points;
   if (x.size() != variable_count()) throw InputError("swing problem: expected " + std::to_string(variable_count()) + " variables, got " + std::to_string(x.size()));
-  double T = 0.0;
-  for (int k = 0; k <= K; ++k) T += x(k);
+  const optim::VariableValues v(layout_, x);
+  const auto gaps = v.at("via_time_gaps");
+  const double T = gaps.sum();
   std::vector<FootViaPoint<double>> via(static_cast<std::size_t>(K));
   SwingCandidate c{FootPath<double>(1.0, Vec3(o.step_length, 0, 0), {}), T, {}, {}, {}};
   double t = 0.0;
   for (int k = 0; k < K; ++k) {
-    t += x(k);
+    t += gaps(k);
     FootViaPoint<double>& p = via[static_cast<std::size_t>(k)];
     p.time = t;
-    p.height = x(K + 1 + k);
-    p.forward = o.optimise_forward ? x(2 * K + 1 + k) : o.step_length * minimum_jerk_progress(t / T);
+    p.height = v.at("via_heights")(k);
+    p.forward = o.optimise_forward ? v.at("via_forward")(k) : o.step_length * minimum_jerk_progress(t / T);
     c.times.push_back(p.time);
     c.forward.push_back(p.forward);
     c.heights.push_back(p.height);
@@ -161,18 +171,19 @@ ParametrizedTrajectory SwingSetup::trajectory(const Eigen::VectorXd& x, Eigen::M
   const double T = c.duration;
   // Path parameters q = [t1..tK, x1..xK, z1..zK, T] as functions of the variables: C = dq/dv.
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(3 * K + 1, V);
+  const auto gap = [&](int j) { return column("via_time_gaps", j); };
   for (int k = 0; k < K; ++k) {
-    for (int j = 0; j < k + 1; ++j) C(k, j) = 1.0;  // t_k = dt0 + ... + dt(k-1) (1-based k)
-    C(2 * K + k, K + 1 + k) = 1.0;                  // z_k
+    for (int j = 0; j < k + 1; ++j) C(k, gap(j)) = 1.0;  // t_k = dt0 + ... + dt(k-1) (1-based k)
+    C(2 * K + k, column("via_heights", k)) = 1.0;        // z_k
     if (o.optimise_forward) {
-      C(K + k, 2 * K + 1 + k) = 1.0;
+      C(K + k, column("via_forward", k)) = 1.0;
     } else {
       // x_k = L s(t_k / T): d x_k = L s'(u) (d t_k / T - t_k d T / T^2).
       const double tk = c.times[static_cast<std::size_t>(k)], u = tk / T, ds = o.step_length * min_jerk_slope(u);
-      for (int j = 0; j <= K; ++j) C(K + k, j) = ds * (C(k, j) / T - tk / (T * T));
+      for (int j = 0; j <= K; ++j) C(K + k, gap(j)) = ds * (C(k, gap(j)) / T - tk / (T * T));
     }
   }
-  for (int j = 0; j <= K; ++j) C(3 * K, j) = 1.0;  // T = sum of gaps
+  for (int j = 0; j <= K; ++j) C(3 * K, gap(j)) = 1.0;  // T = sum of gaps
 
   const FootSampleJacobian<double> J = c.path.sample_jacobian(N);
   Eigen::MatrixXd Jp(3 * N, 3 * K + 1), Jv(3 * N, 3 * K + 1), Ja(3 * N, 3 * K + 1);
@@ -281,36 +292,36 @@ class EnergyCost : public optim::CostTerm {
 /// Sum of the gaps: the duration, pinned or within its bounds.
 class DurationConstraint : public optim::ConstraintSet {
  public:
-  DurationConstraint(int gaps, optim::Bounds b) : ConstraintSet("duration", {b}, {"T"}), gaps_(gaps) {}
+  DurationConstraint(optim::Bounds b, double nominal) : ConstraintSet("duration", {b}, {"T"}) { set_row_scales({nominal}); }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override { g(0) = x.at("via_time_gaps").sum(); }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues&, Eigen::Ref<Eigen::MatrixXd> b) const override {
     if (set == "via_time_gaps") b.setOnes();
     return true;
   }
   bool depends_on(const std::string& set) const override { return set == "via_time_gaps"; }
-
- private:
-  int gaps_;
 };
 
-/// Foot above the ground profile at every interior sample.
+/// Foot above the clearance envelope (ground_profile.hpp) at every interior sample.
 class GroundClearance : public optim::ConstraintSet {
  public:
   GroundClearance(std::shared_ptr<SwingCache> c, int samples, const SwingProblemOptions& o)
       : ConstraintSet("ground_clearance", std::vector<optim::Bounds>(static_cast<std::size_t>(samples - 2), optim::Bounds::at_least(0.0)),
                       names(samples)),
-        cache_(std::move(c)), ground_(o.ground), clearance_(o.clearance) {}
+        cache_(std::move(c)), envelope_(o.ground, o.clearance) {
+    // Nominal gap: the height range the via points may use (m).
+    set_row_scales(std::vector<double>(static_cast<std::size_t>(rows()), o.max_height));
+  }
   static std::vector<std::string> names(int n) {
     std::vector<std::string> v;
     for (int i = 1; i < n - 1; ++i) v.push_back("sample" + std::to_string(i));
     return v;
   }
+  bool screenable() const override { return true; }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     cache_->at(x.flat());
     const Eigen::MatrixXd& p = cache_->step_position;
     for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
-      const double h = ground_.height(p(0, i));
-      g(i - 1) = p(2, i) - h - (h > 0.0 ? clearance_ : 0.0);
+      g(i - 1) = p(2, i) - envelope_.height(p(0, i));
     }
   }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
@@ -319,7 +330,7 @@ class GroundClearance : public optim::ConstraintSet {
     const optim::VariableSlice s = x.layout().slice(set);
     const Eigen::MatrixXd& D = cache_->d_step_position;
     for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
-      const double slope = ground_.slope(p(0, i));
+      const double slope = envelope_.slope(p(0, i));
       b.row(i - 1) = D.block(3 * i + 2, s.offset, 1, s.size) - slope * D.block(3 * i, s.offset, 1, s.size);
     }
     return true;
@@ -327,8 +338,7 @@ class GroundClearance : public optim::ConstraintSet {
 
  private:
   std::shared_ptr<SwingCache> cache_;
-  GroundProfile ground_;
-  double clearance_;
+  ClearanceEnvelope envelope_;
 };
 
 /// Stroke, force, power and Hooke angle margins at every sample.
@@ -338,13 +348,17 @@ class LegLimits : public optim::ConstraintSet {
     int sample, margin;
     int block;  ///< the sample's row block in the margin Jacobian
   };
-  LegLimits(std::shared_ptr<SwingCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n)
-      : ConstraintSet("leg_limits", std::move(b), std::move(n)), cache_(std::move(c)), rows_(std::move(rows)) {}
+  LegLimits(std::shared_ptr<SwingCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n,
+            std::vector<double> scales)
+      : ConstraintSet("leg_limits", std::move(b), std::move(n)), cache_(std::move(c)), rows_(std::move(rows)) {
+    set_row_scales(std::move(scales));
+  }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     cache_->at(x.flat());
     for (std::size_t r = 0; r < rows_.size(); ++r)
       g(static_cast<Eigen::Index>(r)) = cache_->report.margins(kMarginsPerSample * rows_[r].sample + rows_[r].margin);
   }
+  bool screenable() const override { return true; }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
     cache_->with_gradient(x.flat());
     const optim::VariableSlice s = x.layout().slice(set);
@@ -369,13 +383,23 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
   problem->add_cost_term(std::make_unique<EnergyCost>(cache));
   const optim::Bounds duration = o.optimise_duration ? optim::Bounds::between(o.duration_min, o.duration_max)
                                                      : optim::Bounds::equal_to(o.duration);
-  problem->add_constraint_set(std::make_unique<DurationConstraint>(o.via_points + 1, duration));
+  problem->add_constraint_set(std::make_unique<DurationConstraint>(duration, o.duration));
   problem->add_constraint_set(std::make_unique<GroundClearance>(cache, o.samples, o));
   std::vector<LegLimits::Row> rows;
   std::vector<optim::Bounds> bounds;
   std::vector<std::string> names;
   const std::vector<std::string> margin = margin_names();
   const std::vector<int>& at = setup->limit_samples();
+  // Nominal values in each margin's own units (m, N, W, rad): the largest
+  // |margin| of that kind along the start path, so the scaled rows are O(1).
+  cache->at(setup->start());
+  const EnergyReport& seed = cache->report;
+  problem->set_objective_scale(std::max(std::abs(seed.total), 1e-6));
+  std::vector<double> nominal(kMarginsPerSample, 0.0);
+  for (int i = 0; i < o.samples; ++i)
+    for (int m = 0; m < kMarginsPerSample; ++m)
+      nominal[static_cast<std::size_t>(m)] = std::max(nominal[static_cast<std::size_t>(m)], std::abs(seed.margins(kMarginsPerSample * i + m)));
+  std::vector<double> scales;
   for (std::size_t k = 0; k < at.size(); ++k) {
     const int i = at[k];
     for (int m = 0; m < kMarginsPerSample; ++m) {
@@ -387,9 +411,10 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
       rows.push_back({i, m, static_cast<int>(k)});
       bounds.push_back(optim::Bounds::at_least(lower));
       names.push_back(margin[static_cast<std::size_t>(m)] + "@" + std::to_string(i));
+      scales.push_back(nominal[static_cast<std::size_t>(m)] > 0.0 ? nominal[static_cast<std::size_t>(m)] : 1.0);
     }
   }
-  problem->add_constraint_set(std::make_unique<LegLimits>(cache, std::move(rows), std::move(bounds), std::move(names)));
+  problem->add_constraint_set(std::make_unique<LegLimits>(cache, std::move(rows), std::move(bounds), std::move(names), std::move(scales)));
   return problem;
 }
 

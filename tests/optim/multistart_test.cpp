@@ -120,12 +120,13 @@ TEST(MultiStart, StopFlagReachesWorkerProcesses) {
     std::this_thread::sleep_for(std::chrono::milliseconds(120));
     stop = true;
   });
-  const auto t0 = std::chrono::steady_clock::now();
   const lo::MultiStartResult r = lo::run_multistart(factory, "ipopt", o, ms);
   stopper.join();
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
-  EXPECT_LT(elapsed.count(), 2.0);
+  // Stopped early, counted in evaluations rather than seconds: fewer than the
+  // same run takes to its end without the flag.
+  const long to_the_end = lo::solve("ipopt", *factory(), {}).objective_evaluations;
   ASSERT_EQ(r.runs.size(), 4u);
+  for (const auto& run : r.runs) EXPECT_LT(run.objective_evaluations, to_the_end) << run.message;
   for (const auto& run : r.runs) EXPECT_EQ(run.status, lo::Status::Stopped) << run.message;
   // The first two were running: they come back with the feasible start or better.
   EXPECT_TRUE(r.runs[0].feasible);

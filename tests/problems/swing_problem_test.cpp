@@ -200,3 +200,82 @@ TEST(GroundProfile, HeightAndSlope) {
   EXPECT_NEAR(g.slope(0.08), -1.5, 1e-12);
   EXPECT_EQ(g.height(0.1), 0.0);
 }
+
+TEST(ClearanceEnvelope, ContinuousWithContinuousSlopeAndNeverBelowTheClearance) {
+  const GroundProfile g({Obstacle::box(0.02, 0.04, 0.01), Obstacle::profile({0.05, 0.07, 0.09}, {0.0, 0.03, 0.0})});
+  const double clearance = 0.004;
+  const ClearanceEnvelope e(g, clearance);
+  const double dx = 1e-7;
+  double max_curvature = 0.0;
+  for (double x = 0.0; x <= 0.1; x += dx * 97) {
+    // The slope is the derivative of the height (central differences) ...
+    const double fd = (e.height(x + dx) - e.height(x - dx)) / (2 * dx);
+    // (to the differences' own error, curvature (< 1e4 /m) x dx, where a rounding starts or ends)
+    EXPECT_NEAR(e.slope(x), fd, 1e-6 * (1.0 + std::abs(fd)) + 1e4 * dx) << "x = " << x;
+    // ... and itself continuous: its change over dx stays bounded by the sharpest rounding.
+    max_curvature = std::max(max_curvature, std::abs(e.slope(x + dx) - e.slope(x)) / dx);
+    if (g.height(x) > 0.0) {
+      EXPECT_GE(e.height(x), g.height(x) + clearance - 1e-15) << "x = " << x;
+    }
+  }
+  EXPECT_LT(max_curvature, 1e6);  // a jump in the slope would show as ~1/dx = 1e7
+  EXPECT_EQ(e.height(0.0), 0.0);
+  EXPECT_EQ(e.height(0.1), 0.0);
+}
+
+TEST(SwingProblem, GroundRowsAndTheirJacobianAreContinuousAlongASweptViaPoint) {
+  auto setup = std::make_shared<const SwingSetup>(lander(), seed_step_over_obstacle(200));
+  const auto p = make_swing_problem(setup);
+  const int row0 = p->constraint_offset("ground_clearance");
+  const int rows = p->constraint_set(1).rows();
+  // Sweep the second via time by 1 s (every sample's forward position moves
+  // by up to ~2 mm, across the ridge's edges and peak, ~0.5 mm apart) and
+  // record the largest change per step. Halving the step halves it for a
+  // continuous function; a jump (the clearance switching on at an edge, a
+  // kink in the slope) would keep it.
+  const auto worst_change = [&](int steps) {
+    Eigen::VectorXd x = p->start();
+    const double h = 1.0 / steps;
+    Eigen::VectorXd g0 = p->constraints(x).segment(row0, rows);
+    Eigen::MatrixXd j0 = p->jacobian(x).middleRows(row0, rows);
+    std::pair<double, double> worst{0.0, 0.0};
+    for (int k = 0; k < steps; ++k) {
+      x(1) += h;
+      x(2) -= h;  // keep the duration
+      const Eigen::VectorXd g = p->constraints(x).segment(row0, rows);
+      const Eigen::MatrixXd j = p->jacobian(x).middleRows(row0, rows);
+      worst.first = std::max(worst.first, (g - g0).cwiseAbs().maxCoeff());
+      worst.second = std::max(worst.second, (j - j0).cwiseAbs().maxCoeff());
+      g0 = g;
+      j0 = j;
+    }
+    return worst;
+  };
+  const auto coarse = worst_change(100), fine = worst_change(200);
+  EXPECT_LT(fine.first, 0.6 * coarse.first);
+  EXPECT_LT(fine.second, 0.6 * coarse.second);
+}
+
+TEST(SwingProblem, DeclaredJacobianStructureCoversEveryDerivative) {
+  SwingProblemOptions o = seed_step_over_obstacle(60);
+  o.limit_samples = 10;
+  auto setup = std::make_shared<const SwingSetup>(lander(), o);
+  const auto p = make_swing_problem(setup);
+  const optim::JacobianStructure s = p->jacobian_structure();
+  Eigen::MatrixXd declared = Eigen::MatrixXd::Zero(p->num_constraints(), p->num_variables());
+  for (int k = 0; k < s.nonzeros(); ++k) declared(s.rows[static_cast<std::size_t>(k)], s.cols[static_cast<std::size_t>(k)]) = 1.0;
+  Eigen::VectorXd x = p->start();
+  x(0) *= 0.93;
+  const Eigen::MatrixXd J = p->jacobian(x);
+  for (Eigen::Index r = 0; r < J.rows(); ++r)
+    for (Eigen::Index c = 0; c < J.cols(); ++c)
+      if (J(r, c) != 0.0) {
+        EXPECT_EQ(declared(r, c), 1.0) << p->constraint_name(static_cast<int>(r));
+      }
+  // The duration row touches the gaps only.
+  EXPECT_EQ(declared.row(0).sum(), static_cast<double>(o.via_points + 1));
+  Eigen::VectorXd values(s.nonzeros());
+  p->jacobian_values(x, s, values);
+  for (int k = 0; k < s.nonzeros(); ++k)
+    EXPECT_EQ(values[k], J(s.rows[static_cast<std::size_t>(k)], s.cols[static_cast<std::size_t>(k)]));
+}

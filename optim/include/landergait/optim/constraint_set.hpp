@@ -2,12 +2,14 @@
 // A named block of constraint rows lower <= g(x) <= upper. Each set fills
 // its own Jacobian block per variable set, addressed by name.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "landergait/optim/bounds.hpp"
+#include "landergait/optim/sparsity.hpp"
 #include "landergait/optim/variable_values.hpp"
 
 namespace landergait::optim {
@@ -37,10 +39,30 @@ class ConstraintSet {
   // zero and is never differenced.
   virtual bool depends_on(const std::string& var_set) const;
 
+  // Nonzero entries of the block d g / d x[var_set] (block-local indices),
+  // asked once per solve for each set depends_on() accepts. nullopt (the
+  // default): the whole block. Entries written outside the pattern are an
+  // error (Problem throws std::logic_error naming the set), so a wrong
+  // pattern never silently drops a derivative.
+  virtual std::optional<SparsityPattern> jacobian_pattern(const std::string& var_set) const;
+
+  // Nominal magnitude of each row in its own units (N, W, m, rad): the
+  // solver sees g / scale. Empty (the default) means 1 for every row.
+  const std::vector<double>& row_scales() const { return row_scales_; }
+
+  // True for sampled path constraints (a limit at every sample): the solver
+  // may keep only the rows near their bounds in the NLP (screening.hpp).
+  virtual bool screenable() const { return false; }
+
+ protected:
+  // One positive, finite value per row; throws std::invalid_argument otherwise.
+  void set_row_scales(std::vector<double> scales);
+
  private:
   std::string name_;
   std::vector<Bounds> bounds_;
   std::vector<std::string> row_names_;
+  std::vector<double> row_scales_;
 };
 
 }  // namespace landergait::optim

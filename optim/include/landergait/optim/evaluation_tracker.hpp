@@ -28,6 +28,8 @@ class EvaluationTracker {
   bool gradient(const Eigen::VectorXd& x, Eigen::VectorXd& grad);
   bool constraints(const Eigen::VectorXd& x, Eigen::VectorXd& g);
   bool jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& jac);
+  // Sparse form, in the order of `structure` (Problem::jacobian_structure()).
+  bool jacobian_values(const Eigen::VectorXd& x, const JacobianStructure& structure, Eigen::VectorXd& values);
 
   // Polls wall time and the stop flag; true once any stop reason is set.
   bool stop_requested();

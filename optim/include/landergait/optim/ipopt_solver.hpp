@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,10 @@ struct IpoptOptions {
   std::string linear_solver = "mumps";
   std::string hessian_approximation = "limited-memory";
   int limited_memory_max_history = 6;
+  // "gradient-based" (Ipopt's default; measured best on the swing problem,
+  // docs/optimisation.md), "user-scaling": the problem's own variable, row
+  // and objective scales (Problem::variable_scales etc.), or "none".
+  std::string nlp_scaling_method = "gradient-based";
   // Passed verbatim after the options above, for anything not listed.
   std::map<std::string, std::string> string_options;
   std::map<std::string, double> numeric_options;
@@ -32,6 +37,22 @@ struct IpoptOptions {
   // unless the linear solver is known thread-safe.
   bool serialize = true;
 };
+
+// The one table of named Ipopt options: to_json, the solver and the study
+// reader all walk it, so an option is declared once. Numbers must be
+// positive, integers at least `lowest`; `choices` (if any) lists the accepted texts.
+struct IpoptOptionField {
+  const char* name;
+  double IpoptOptions::*number = nullptr;
+  int IpoptOptions::*integer = nullptr;
+  std::string IpoptOptions::*text = nullptr;
+  int lowest = 0;
+  std::vector<std::string> choices = {};
+};
+const std::vector<IpoptOptionField>& ipopt_option_fields();
+
+// Empty when valid, else why `field` is not (checked once, by the solver and the study reader).
+std::string validate_ipopt_option(const IpoptOptions& options, const IpoptOptionField& field);
 
 nlohmann::json to_json(const IpoptOptions& options);
 

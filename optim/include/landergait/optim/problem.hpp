@@ -14,6 +14,7 @@
 #include "landergait/optim/constraint_set.hpp"
 #include "landergait/optim/cost_term.hpp"
 #include "landergait/optim/finite_difference.hpp"
+#include "landergait/optim/sparsity.hpp"
 #include "landergait/optim/variable_layout.hpp"
 #include "landergait/optim/variable_set.hpp"
 #include "landergait/optim/variable_values.hpp"
@@ -45,6 +46,8 @@ class Problem {
   int constraint_offset(const std::string& set) const;
   int num_constraint_sets() const { return static_cast<int>(constraints_.size()); }
   int num_cost_terms() const { return static_cast<int>(costs_.size()); }
+  const ConstraintSet& constraint_set(int k) const { return *constraints_.at(static_cast<std::size_t>(k)); }
+  const CostTerm& cost_term(int k) const { return *costs_.at(static_cast<std::size_t>(k)); }
 
   // "set.component" for variable i, "set.row" for constraint row i.
   std::string variable_name(int index) const;
@@ -65,6 +68,21 @@ class Problem {
   Eigen::VectorXd constraints(const Eigen::VectorXd& x) const;
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& x) const;  // dense, rows x variables
 
+  // Sparse Jacobian: the triplets every set declares (jacobian_pattern, or
+  // whole blocks), built once per solve; values are written in that order.
+  JacobianStructure jacobian_structure() const;
+  void jacobian_values(const Eigen::VectorXd& x, const JacobianStructure& structure,
+                       Eigen::Ref<Eigen::VectorXd> values) const;
+
+  // Scaling the solver applies (Ipopt user-scaling): x / variable_scales,
+  // g / constraint_scales, f / objective_scale. Every reported number stays
+  // in the problem's own units.
+  Eigen::VectorXd variable_scales() const;
+  Eigen::VectorXd constraint_scales() const;
+  double objective_scale() const { return objective_scale_; }
+  // Nominal objective magnitude (e.g. J); positive and finite.
+  void set_objective_scale(double scale);
+
   // Largest violation of the variable bounds by x and of the row bounds by g.
   double max_violation(const Eigen::VectorXd& x, const Eigen::VectorXd& g) const;
 
@@ -76,6 +94,15 @@ class Problem {
 
  private:
   void check_size(const Eigen::VectorXd& x) const;
+  // One value per variable / row, read from each component by `get`.
+  template <class Get>
+  Eigen::VectorXd per_variable(Get get) const;
+  template <class Get>
+  Eigen::VectorXd per_row(Get get) const;
+  // Calls visit(set index, row0, col0, block) with every exact or differenced
+  // block d g_k / d x_v the sets depend on.
+  template <class Visit>
+  void for_each_jacobian_block(const Eigen::VectorXd& x, Visit visit) const;
 
   std::string name_;
   FiniteDifferenceOptions fd_;
@@ -85,6 +112,7 @@ class Problem {
   std::vector<int> constraint_offsets_;
   std::vector<std::unique_ptr<CostTerm>> costs_;
   int num_rows_ = 0;
+  double objective_scale_ = 1.0;
 };
 
 // Builds a fresh, independent Problem. Runners call it once per run/worker so

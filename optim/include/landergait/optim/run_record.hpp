@@ -45,6 +45,12 @@ struct RunRecord {
   std::vector<HistoryPoint> history;
 };
 
+// The best-run rule, written once (multi-start and studies use it): a run
+// with a point beats one without; feasible beats infeasible; then the lower
+// objective (feasible) or violation (infeasible); ties go to the lower run_index.
+bool has_point(const RunRecord& record);
+bool better_run(const RunRecord& a, const RunRecord& b);
+
 // ADL hooks so `nlohmann::json j = record;` and `j.get<RunRecord>()` work.
 // Non-finite doubles are written as the strings "inf", "-inf", "nan".
 void to_json(nlohmann::json& j, const RunRecord& record);

@@ -20,10 +20,23 @@
 
 namespace landergait::optim {
 
+// Active-set screening of sampled path constraints (ConstraintSet::screenable):
+// the NLP holds only the rows near or beyond their bounds; after each solve
+// every row is checked at the best point, the violated and near ones join,
+// and the solve restarts from there, until no row is violated (or max_rounds).
+struct ScreeningOptions {
+  bool enabled = true;
+  // A row is "near" when its distance to a bound is below near * its scale
+  // (ConstraintSet::row_scales, 1 by default).
+  double near = 0.1;
+  int max_rounds = 6;
+};
+
 struct SolverOptions {
   RunOptions run;
   IpoptOptions ipopt;
   NloptOptions nlopt;
+  ScreeningOptions screening;
 };
 
 enum class Backend { Ipopt, Nlopt };
@@ -35,6 +48,10 @@ void validate_solver_name(const std::string& solver);
 // The names listed above (MLSL/AUGLAG shown with an example subsidiary).
 std::vector<std::string> available_solvers();
 
+// With screening enabled and screenable sets present, the record is the
+// last round's, with evaluation counts and wall time summed over the rounds,
+// the best point's violation and feasibility judged on every row, and
+// options["screening"] = {rounds, rows: NLP rows per round, of: all rows}.
 RunRecord solve(const std::string& solver, const Problem& problem, const SolverOptions& options);
 
 }  // namespace landergait::optim

@@ -18,6 +18,8 @@ enum class Status {
   RoundoffLimited,      // progress halted by round-off (point may still be useful)
   Stopped,              // stop flag raised (e.g. Ctrl-C)
   Failed,               // solver error or exception from a user callback
+  FeasibleUnconverged,  // solver gave up (failed, diverged, "infeasible"), yet its best point is feasible;
+                        // RunRecord::solver_status keeps what the solver said
   InvalidInput,         // problem/options rejected before or by the solver
 };
 
@@ -26,6 +28,10 @@ std::string_view to_string(Status status);
 Status status_from_string(std::string_view text);
 // Converged or AcceptableConverged.
 bool is_converged(Status status);
+// The run's status from the backend's verdict and whether the best point is
+// feasible: "converged" but infeasible -> Infeasible; Infeasible, Failed or
+// Diverged with a feasible best point -> FeasibleUnconverged; else the verdict.
+Status settle_status(Status backend, bool feasible);
 // Prints to_string(status) (also makes test failures readable).
 std::ostream& operator<<(std::ostream& out, Status status);
 

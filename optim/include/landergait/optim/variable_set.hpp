@@ -27,6 +27,12 @@ class VariableSet {
   VariableSet& set_start(Eigen::VectorXd start);
   VariableSet& set_bounds(int component, Bounds bounds);
 
+  // Typical magnitude of each component in its own units (s, m, ...): the
+  // solver sees x / scale. Default: the bound range where both bounds are
+  // finite, else max(|start|, 1). set_scales overrides it (positive, finite).
+  Eigen::VectorXd scales() const;
+  VariableSet& set_scales(Eigen::VectorXd scales);
+
  private:
   void validate() const;
 
@@ -34,6 +40,7 @@ class VariableSet {
   std::vector<std::string> component_names_;
   std::vector<Bounds> bounds_;
   Eigen::VectorXd start_;
+  Eigen::VectorXd scales_;  // empty: the default rule above
 };
 
 }  // namespace landergait::optim

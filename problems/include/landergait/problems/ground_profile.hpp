@@ -30,4 +30,36 @@ class GroundProfile {
   std::vector<Obstacle> obstacles_;
 };
 
+/// The height the foot must keep above the start level: each obstacle's
+/// profile lifted by the clearance (plus a tenth of the edge width),
+/// its sides ramped down to the ground over one edge width outside the
+/// obstacle, and every corner rounded by a parabola, so the constraint
+/// z - envelope(x) and its slope are continuous in x (C1; only where two
+/// obstacles' envelopes cross is it merely continuous). The edge width is the
+/// clearance (1 mm if the clearance is 0). Guarantee: wherever the ground
+/// profile is above 0, envelope >= profile + clearance (rounding a convex
+/// corner lowers it by at most half the extra tenth, because each corner's
+/// rounding half-width is capped at 2 * extra / |slope change|). docs/swing-problem.md.
+class ClearanceEnvelope {
+ public:
+  ClearanceEnvelope() = default;
+  ClearanceEnvelope(const GroundProfile& ground, double clearance);
+  /// Required height (m) at forward position x (m), and its slope.
+  double height(double x) const;
+  double slope(double x) const;
+  double edge_width() const { return edge_; }
+
+ private:
+  struct Corner {
+    double x, half_width, slope_change;
+  };
+  struct Piece {  ///< one obstacle's lifted polyline and its rounded corners
+    std::vector<double> x, h;
+    std::vector<Corner> corners;
+  };
+  void evaluate(const Piece& p, double x, double& h, double& dh) const;
+  std::vector<Piece> pieces_;
+  double edge_ = 0.0;
+};
+
 }  // namespace landergait::problems

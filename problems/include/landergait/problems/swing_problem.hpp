@@ -72,6 +72,8 @@ class SwingSetup {
   /// The seed's own via points as a flat variable vector (the reference to beat).
   Eigen::VectorXd start() const;
   int variable_count() const;
+  /// Flat index of component k of a variable set (the problem's layout).
+  int column(const std::string& set, int k) const;
   /// The samples where the leg limits are constrained (options().limit_samples
   /// of them, evenly spaced, or every sample), ascending.
   const std::vector<int>& limit_samples() const { return limit_samples_; }
@@ -83,6 +85,7 @@ class SwingSetup {
   LegEnergyEvaluator evaluator_;
   StepFrame frame_;
   std::vector<FootViaPoint<double>> start_points_;
+  optim::VariableLayout layout_;
 };
 
 /// Build the problem. Each call builds an independent instance (its own
