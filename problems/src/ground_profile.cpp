@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "landergait/input_error.hpp"
 
@@ -56,30 +57,26 @@ void evaluate(const Obstacle& o, double x, double& h, double& dh) {
     }
   }
 }
-}  // namespace
 
-double GroundProfile::height(double x) const {
-  double best = 0.0;
-  for (const auto& o : obstacles_) {
-    double h, d;
-    evaluate(o, x, h, d);
-    best = std::max(best, h);
-  }
-  return best;
-}
-
-double GroundProfile::slope(double x) const {
+// The highest of several pieces at x (0 if none is above the ground), and its slope.
+template <class Pieces, class Evaluate>
+std::pair<double, double> highest(const Pieces& pieces, double x, Evaluate evaluate_piece) {
   double best = 0.0, slope = 0.0;
-  for (const auto& o : obstacles_) {
+  for (const auto& p : pieces) {
     double h, d;
-    evaluate(o, x, h, d);
+    evaluate_piece(p, x, h, d);
     if (h > best) {
       best = h;
       slope = d;
     }
   }
-  return slope;
+  return {best, slope};
 }
+}  // namespace
+
+double GroundProfile::height(double x) const { return highest(obstacles_, x, evaluate).first; }
+
+double GroundProfile::slope(double x) const { return highest(obstacles_, x, evaluate).second; }
 
 ClearanceEnvelope::ClearanceEnvelope(const GroundProfile& ground, double clearance)
     : edge_(clearance > 0.0 ? clearance : 1e-3) {
@@ -144,26 +141,11 @@ void ClearanceEnvelope::evaluate(const Piece& p, double x, double& h, double& dh
 }
 
 double ClearanceEnvelope::height(double x) const {
-  double best = 0.0;
-  for (const Piece& p : pieces_) {
-    double h, d;
-    evaluate(p, x, h, d);
-    best = std::max(best, h);
-  }
-  return best;
+  return highest(pieces_, x, [this](const Piece& p, double at, double& h, double& d) { evaluate(p, at, h, d); }).first;
 }
 
 double ClearanceEnvelope::slope(double x) const {
-  double best = 0.0, slope = 0.0;
-  for (const Piece& p : pieces_) {
-    double h, d;
-    evaluate(p, x, h, d);
-    if (h > best) {
-      best = h;
-      slope = d;
-    }
-  }
-  return slope;
+  return highest(pieces_, x, [this](const Piece& p, double at, double& h, double& d) { evaluate(p, at, h, d); }).second;
 }
 
 }  // namespace landergait::problems
