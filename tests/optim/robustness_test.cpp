@@ -63,14 +63,18 @@ TEST(Budget, WallTimeReturnsBestPointWithMaxTime) {
   const auto clean = lo::testing::make_bracken(lo::Bounds::between(-3, 3));
   for (const std::string solver : {"ipopt", "nlopt:cobyla"}) {
     auto p = lo::testing::make_bracken(lo::Bounds::between(-3, 3));
-    p->add_cost_term(lo::testing::make_hook_cost([](long) { std::this_thread::sleep_for(std::chrono::milliseconds(5)); }));
+    // The first two evaluations are instant (the feasible start is recorded);
+    // the third outlasts the whole budget, so the run must stop right after
+    // it however fast or loaded the machine is (a 5 ms sleep per evaluation
+    // against a 20 ms budget failed under load: no point was paired in time).
+    p->add_cost_term(lo::testing::make_hook_cost([](long n) {
+      if (n >= 3) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    }));
     lo::SolverOptions o;
-    o.run.max_wall_time = 0.02;
+    o.run.max_wall_time = 0.25;
     const lo::RunRecord r = lo::solve(solver, *p, o);
     EXPECT_EQ(r.status, lo::Status::MaxTime) << solver << ": " << r.message;
-    // Stopped by the budget, not by convergence: each evaluation sleeps 5 ms,
-    // so a 20 ms budget leaves room for a handful (no timing asserted).
-    EXPECT_LT(r.objective_evaluations, 50) << solver;
+    EXPECT_LE(r.objective_evaluations, 4) << solver;
     expect_consistent_best(*clean, r, o.run.feasibility_tolerance);
   }
 }
