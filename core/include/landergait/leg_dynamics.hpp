@@ -77,6 +77,7 @@ template <class S> struct LegDynamics {
   std::array<Vec3T<S>, 3> base_moment;           ///< about the Hooke centre U_j
   Vec3T<S> foot_force = Vec3T<S>::Zero();        ///< F_e, external force on the foot (not gravity)
   S solve_conditioning{1};                       ///< in [0, 1]: 0 = the joint forces are indeterminate (singular)
+  bool base_at_rest = true;                      ///< the base frame was inertial (swing phase)
 };
 
 namespace detail {
@@ -164,6 +165,7 @@ template <class S>
 void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
                         const Vec3T<S>& foot_force, LegDynamics<S>& out) {
   leg_body_motions(leg, k, base, out.bodies);
+  out.base_at_rest = base_at_rest(base);
   for (std::size_t b = 0; b < kBodyCount; ++b) {
     const std::size_t j = b / 3;
     const RigidBodyInertia& m = (b % 3 == 0)   ? leg.hooke[j].cross

@@ -30,6 +30,7 @@
 // workspace per thread.
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "landergait/energy_model.hpp"
 #include "landergait/leg.hpp"
@@ -547,6 +548,9 @@ void kinematics_adjoint(const LegKinematics<S>& K, const LegSeeds<S>& seeds, std
 template <class S>
 void leg_reverse_sweep(const Leg& leg, const LegSample<S>& primal, const LegSeeds<S>& seeds,
                        Eigen::Matrix<S, 9, 1>& gradient, CostAdjointWorkspace<S>& ws) {
+  // The sweep has no transport terms of a moving base and no foot-force terms.
+  if (!primal.dynamics.base_at_rest || !exactly_zero(primal.dynamics.foot_force))
+    throw std::logic_error("leg_reverse_sweep: the swing-phase reverse sweep needs a base at rest and no foot force");
   for (auto& a : ws.struts) a = StrutAdjoint<S>();
   adjoint_detail::dynamics_adjoint(leg, primal, seeds, ws);
   adjoint_detail::kinematics_adjoint(primal.kinematics, seeds, ws.struts, gradient);
