@@ -1,0 +1,235 @@
+// Foot-force distribution (b): the wrench balance holds to round-off, the
+// KKT conditions hold, no feasible distribution is cheaper, the result is
+// symmetric for a symmetric pose, and with it the lander's momentum and
+// energy balances close without any external wrench on the body. Plus the
+// contact margins and the static stability margin.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "landergait/foot_force_distribution.hpp"
+#include "landergait/ground_contact.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/support_polygon.hpp"
+#include "moving_lander.hpp"
+
+using namespace landergait;
+using namespace landergait::test;
+
+namespace {
+
+double weight(const LanderModel& m) { return lander_mass(m) * m.gravity_world.norm(); }
+
+LanderSample<double> at_rest(const LanderModel& m, int swing_leg = -1) {
+  LanderSample<double> s;
+  const auto g = ground_points(m);
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    s.feet[i].position = g[i];
+    s.feet[i].stance = static_cast<int>(i) != swing_leg;
+  }
+  return s;
+}
+
+Eigen::VectorXd drive_forces(const DistributionProblem& p, const LanderSample<double>& s) {
+  Eigen::VectorXd f(3 * p.stance_count);
+  for (int k = 0; k < p.stance_count; ++k)
+    for (int j = 0; j < 3; ++j)
+      f(3 * k + j) = s.legs[static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)])].dynamics.drive_force[static_cast<std::size_t>(j)];
+  return f;
+}
+
+Eigen::VectorXd stance_forces(const DistributionProblem& p, const LanderSample<double>& s) {
+  Eigen::VectorXd F(3 * p.stance_count);
+  for (int k = 0; k < p.stance_count; ++k)
+    F.segment<3>(3 * k) = s.feet[static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)])].force;
+  return F;
+}
+
+}  // namespace
+
+TEST(FootForceDistribution, BalancesTheWrenchAndSatisfiesKkt) {
+  const LanderModel m = test_lander();
+  DistributionOptions options;
+  options.weights[1] = {{2.0, 0.5, 1.0}};  // unequal weights: a general problem
+  for (double t : {0.1, 0.35, 0.6, 0.85}) {
+    LanderSample<double> s;
+    moving_sample(m, t, s);
+    const DistributionSummary sum = distribute_foot_forces(m, options, s);
+    EXPECT_EQ(sum.stance_count, 3);
+    EXPECT_GT(sum.conditioning, 0.1);
+    EXPECT_LT(sum.wrench_residual, 1e-9 * weight(m)) << "t = " << t;
+    const DistributionProblem p = distribution_problem(m, options, s);
+    const int n = 3 * p.stance_count;
+    const Eigen::VectorXd F = stance_forces(p, s);
+    // The maps are exact: the re-solved legs give f0 + J F.
+    const Eigen::VectorXd f = drive_forces(p, s);
+    const Eigen::MatrixXd J = p.drive_jacobian.topLeftCorner(n, n);
+    const Eigen::VectorXd W = p.weights.head(n);
+    EXPECT_LT((p.drive_at_zero.head(n) + J * F - f).norm(), 1e-9 * f.norm());
+    const Eigen::MatrixXd A = p.balance.leftCols(n);
+    EXPECT_LT((A * F - p.required).norm(), 1e-9 * weight(m));
+    // KKT: the cost's gradient lies in the row space of A (grad + A^T lambda = 0).
+    const Eigen::VectorXd grad = 2.0 * J.transpose() * W.asDiagonal() * f;
+    const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(A).kernel();
+    ASSERT_EQ(N.cols(), n - 6);
+    EXPECT_LT((N.transpose() * grad).norm(), 1e-9 * grad.norm()) << "t = " << t;
+    // No feasible neighbour is cheaper.
+    std::mt19937 rng(7);
+    std::normal_distribution<double> z(0.0, 10.0);
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd dz(N.cols());
+      for (int k = 0; k < dz.size(); ++k) dz(k) = z(rng);
+      const Eigen::VectorXd f2 = f + J * (N * dz);
+      EXPECT_GT(f2.dot(W.asDiagonal() * f2), sum.cost);
+    }
+  }
+}
+
+TEST(FootForceDistribution, SymmetricPoseAndEqualWeightsGiveSymmetricForces) {
+  const LanderModel& m = reference_lander();
+  LanderSample<double> s = at_rest(m);
+  const DistributionSummary sum = distribute_foot_forces(m, DistributionOptions(), s);
+  EXPECT_EQ(sum.stance_count, 4);
+  const double G = weight(m);
+  Vec3 total = Vec3::Zero();
+  for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    total += s.feet[i].force;
+    // The legs sit at azimuths 45 + 90 i degrees: each foot's force is foot 0's turned by 90 i degrees.
+    const Vec3 expected = rot_z(M_PI / 2 * static_cast<double>(i)) * s.feet[0].force;
+    EXPECT_LT((s.feet[i].force - expected).norm(), 1e-9 * G) << "leg " << i;
+    EXPECT_NEAR(s.feet[i].force.z(), G / 4, 1e-9 * G);
+  }
+  // At rest the feet carry the lander's weight.
+  EXPECT_LT((total + lander_mass(m) * m.gravity_world).norm(), 1e-9 * G);
+}
+
+TEST(FootForceDistribution, ThreeFeetAtRestCarryTheWeight) {
+  const LanderModel& m = reference_lander();
+  for (int swing = 0; swing < kLegCount; ++swing) {
+    LanderSample<double> s = at_rest(m, swing);
+    distribute_foot_forces(m, DistributionOptions(), s);
+    Vec3 total = Vec3::Zero(), moment = Vec3::Zero();
+    for (const FootState<double>& f : s.feet) {
+      total += f.force;
+      moment += f.position.cross(f.force);
+    }
+    const Vec3 weight_force = lander_mass(m) * m.gravity_world;
+    EXPECT_LT((total + weight_force).norm(), 1e-9 * weight_force.norm());
+    EXPECT_LT((moment + lander_mass_centre(m, s).cross(weight_force)).norm(), 1e-9 * weight_force.norm());
+    EXPECT_TRUE(s.feet[static_cast<std::size_t>(swing)].force.isZero());
+  }
+}
+
+TEST(FootForceDistribution, MomentumBalanceClosesWithoutAnExternalWrench) {
+  const LanderModel m = test_lander();
+  const double M = lander_mass(m);
+  for (double t : {0.2, 0.55, 0.9}) {
+    LanderSample<double> s;
+    moving_sample(m, t, s);
+    distribute_foot_forces(m, DistributionOptions(), s);
+    std::array<Vec3, kLegCount> forces;
+    for (std::size_t i = 0; i < forces.size(); ++i) forces[i] = s.feet[i].force;
+    LanderSample<J1> sj;
+    moving_sample(m, J1(t, 0), sj, &forces);
+    const Totals<J1> tot = totals(m, sj);
+    Vec3 force = M * m.gravity_world, moment = lander_mass_centre(m, s).cross(M * m.gravity_world);
+    for (const FootState<double>& f : s.feet) {
+      force += f.force;
+      moment += f.position.cross(f.force);
+    }
+    EXPECT_LT((derivative(tot.momentum) - force).norm(), 1e-9 * weight(m)) << "t = " << t;
+    EXPECT_LT((derivative(tot.angular_momentum) - moment).norm(), 1e-9 * weight(m)) << "t = " << t;
+  }
+}
+
+TEST(FootForceDistribution, ActuatorWorkIsTheChangeOfEnergy) {
+  // With the distribution no external wrench acts on the body and the
+  // stance feet do not move: the frictionless actuators alone change the energy.
+  const LanderModel m = test_lander();
+  const int n = 1000;
+  const double h = kDuration / n;
+  double work = 0.0;
+  LanderSample<double> first, last;
+  for (int k = 0; k <= n; ++k) {
+    LanderSample<double> s;
+    moving_sample(m, k * h, s);
+    distribute_foot_forces(m, DistributionOptions(), s);
+    double p = 0.0;
+    for (const LegSample<double>& leg : s.legs)
+      for (std::size_t j = 0; j < 3; ++j) p += leg.dynamics.drive_force[j] * leg.kinematics.struts[j].extension_rate;
+    work += ((k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0)) * p * h / 3.0;
+    if (k == 0) first = s;
+    if (k == n) last = s;
+  }
+  const Totals<double> a = totals(m, first), b = totals(m, last);
+  EXPECT_NEAR(work, (b.kinetic + b.potential) - (a.kinetic + a.potential), 1e-6);
+}
+
+TEST(FootForceDistribution, TwoFeetCannotBalanceTheLander) {
+  const LanderModel& m = reference_lander();
+  LanderSample<double> s = at_rest(m);
+  s.time = 1.25;
+  s.feet[0].stance = false;
+  s.feet[2].stance = false;
+  try {
+    distribute_foot_forces(m, DistributionOptions(), s);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t = 1.25 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 stance feet"), std::string::npos) << e.what();
+  }
+  DistributionOptions bad;
+  bad.weights[3][1] = 0.0;
+  LanderSample<double> r = at_rest(m);
+  EXPECT_THROW(distribute_foot_forces(m, bad, r), InputError);
+}
+
+TEST(GroundContact, MarginsAndFlags) {
+  GroundContact ground;
+  ground.friction_coefficient = 0.4;
+  const ContactMargins c = contact_margins(Vec3(30, 40, 200), ground);
+  EXPECT_DOUBLE_EQ(c.normal_force, 200);
+  EXPECT_DOUBLE_EQ(c.tangential_force, 50);
+  EXPECT_DOUBLE_EQ(c.friction_margin, 0.4 * 200 - 50);
+  // A 10 degree slope about x: the normal turns, so a vertical force has a tangential part.
+  GroundContact slope;
+  slope.normal = Vec3(0, -std::sin(0.1745), std::cos(0.1745));
+  const ContactMargins v = contact_margins(Vec3(0, 0, 100), slope);
+  EXPECT_NEAR(v.tangential_force, 100 * std::sin(0.1745), 1e-12);
+  LanderSample<double> s;
+  s.time = 0.5;
+  s.feet[0].force = Vec3(0, 0, -1);   // pulls
+  s.feet[1].force = Vec3(60, 0, 100);  // slips (mu = 0.4)
+  s.feet[2].force = Vec3(0, 0, 100);
+  s.feet[3].stance = false;
+  s.feet[3].force = Vec3(0, 0, -5);   // swing feet are not flagged
+  std::vector<ContactFlag> flags;
+  flag_contacts(s, ground, flags);
+  ASSERT_EQ(flags.size(), 2u);
+  EXPECT_EQ(flags[0].leg, 0);
+  EXPECT_TRUE(flags[0].pulling);
+  EXPECT_EQ(flags[1].leg, 1);
+  EXPECT_TRUE(flags[1].slipping);
+  EXPECT_FALSE(flags[1].pulling);
+  EXPECT_DOUBLE_EQ(flags[1].time, 0.5);
+  EXPECT_DOUBLE_EQ(flags[1].margins.friction_margin, 40 - 60);
+}
+
+TEST(SupportPolygon, SignedDistanceToTheNearestEdge) {
+  const Vec3 g(0, 0, -1.62);
+  const std::vector<Vec3> square{{1, 1, 0}, {-1, 1, 0.1}, {-1, -1, 0}, {1, -1, -0.1}};
+  EXPECT_NEAR(static_stability_margin(square, Vec3(0, 0, 2), g), 1.0, 1e-15);
+  EXPECT_NEAR(static_stability_margin(square, Vec3(0.7, 0.2, 2), g), 0.3, 1e-15);
+  EXPECT_NEAR(static_stability_margin(square, Vec3(1.5, 0, 2), g), -0.5, 1e-15);
+  EXPECT_NEAR(static_stability_margin(square, Vec3(2, 2, 0), g), -std::sqrt(2.0), 1e-15);
+  // Three feet: the triangle, in any order.
+  const std::vector<Vec3> tri{{-1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  EXPECT_NEAR(static_stability_margin(tri, Vec3(-0.5, 0.5, 1), g), 0.5, 1e-15);
+  EXPECT_NEAR(static_stability_margin(tri, Vec3(0.5, -0.5, 1), g), -std::sqrt(0.5), 1e-15);
+  // Projection along a tilted gravity: a mass centre above the edge moves inside.
+  const Vec3 tilted(-0.3, 0, -1);
+  EXPECT_GT(static_stability_margin(square, Vec3(1.0, 0, 1.0), tilted), 0.0);
+  // Two feet span no area: never positive.
+  EXPECT_LT(static_stability_margin({{1, 0, 0}, {-1, 0, 0}}, Vec3(0, 0.2, 1), g), 0.0);
+}
