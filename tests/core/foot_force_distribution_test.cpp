@@ -110,7 +110,7 @@ TEST(FootForceDistribution, ThreeFeetAtRestCarryTheWeight) {
     LanderSample<double> s = at_rest(m, swing);
     distribute_foot_forces(m, DistributionOptions(), s);
     Vec3 total = Vec3::Zero(), moment = Vec3::Zero();
-    for (const FootState<double>& f : s.feet) {
+    for (const LanderFoot<double>& f : s.feet) {
       total += f.force;
       moment += f.position.cross(f.force);
     }
@@ -134,7 +134,7 @@ TEST(FootForceDistribution, MomentumBalanceClosesWithoutAnExternalWrench) {
     moving_sample(m, J1(t, 0), sj, &forces);
     const Totals<J1> tot = totals(m, sj);
     Vec3 force = M * m.gravity_world, moment = lander_mass_centre(m, s).cross(M * m.gravity_world);
-    for (const FootState<double>& f : s.feet) {
+    for (const LanderFoot<double>& f : s.feet) {
       force += f.force;
       moment += f.position.cross(f.force);
     }

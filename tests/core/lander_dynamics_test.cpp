@@ -25,7 +25,7 @@ TEST(LanderDynamics, MomentumOfAll37BodiesChangesAsTheExternalForcesSay) {
     Vec3 force = M * m.gravity_world;
     Vec3 moment = Vec3::Zero();
     Vec3 scale_f = Vec3::Zero();
-    for (const FootState<J1>& f : s.feet) {
+    for (const LanderFoot<J1>& f : s.feet) {
       Vec3 F(f.force.x().a, f.force.y().a, f.force.z().a);
       Vec3 p(f.position.x().a, f.position.y().a, f.position.z().a);
       force += F;

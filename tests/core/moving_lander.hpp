@@ -68,7 +68,7 @@ void moving_sample(const LanderModel& m, const S& t, LanderSample<S>& s,
   const auto ground = ground_points(m);
   const double weight = -m.gravity_world.z() * lander_mass(m);
   for (std::size_t i = 0; i < ground.size(); ++i) {
-    FootState<S>& f = s.feet[i];
+    LanderFoot<S>& f = s.feet[i];
     f.stance = static_cast<int>(i) != kSwingLeg;
     f.position = ground[i].cast<S>();
     if (f.stance) {

@@ -43,7 +43,7 @@ struct ContactFlag {
 /// Append a flag for every stance foot of `s` that pulls or slips.
 inline void flag_contacts(const LanderSample<double>& s, const GroundContact& ground, std::vector<ContactFlag>& flags) {
   for (int i = 0; i < kLegCount; ++i) {
-    const FootState<double>& f = s.feet[static_cast<std::size_t>(i)];
+    const LanderFoot<double>& f = s.feet[static_cast<std::size_t>(i)];
     if (!f.stance) continue;
     const ContactMargins m = contact_margins(f.force, ground);
     const bool pulling = m.normal_force < 0.0, slipping = m.friction_margin < 0.0;

@@ -17,7 +17,7 @@ namespace landergait {
 inline constexpr int kLegCount = 4;
 
 /// One foot in W: its motion and the ground's force on it.
-template <class S> struct FootState {
+template <class S> struct LanderFoot {
   bool stance = true;                               ///< on the ground: velocity and acceleration are zero
   Vec3T<S> position = Vec3T<S>::Zero();             ///< m, W (stance: the ground point)
   Vec3T<S> velocity = Vec3T<S>::Zero();             ///< m/s, W
@@ -29,7 +29,7 @@ template <class S> struct FootState {
 template <class S> struct LanderSample {
   S time{0};
   BodyPose<S> pose;
-  std::array<FootState<S>, kLegCount> feet;
+  std::array<LanderFoot<S>, kLegCount> feet;
   std::array<LegBase<S>, kLegCount> bases;
   std::array<LegSample<S>, kLegCount> legs;           ///< per leg, in its O0 (legs[i].dynamics.foot_force = R0^T feet[i].force)
   std::array<Wrench<S>, kLegCount> leg_on_body;       ///< reaction of each leg on the body at its three Hooke centres
@@ -73,7 +73,7 @@ template <class S> void solve_lander_dynamics(const LanderModel& lander, LanderS
   out.body_required = out.body_inertial;
   for (std::size_t i = 0; i < static_cast<std::size_t>(kLegCount); ++i) {
     const LegModel& leg = lander.legs[i];
-    FootState<S>& foot = out.feet[i];
+    LanderFoot<S>& foot = out.feet[i];
     if (foot.stance) {
       foot.velocity.setZero();
       foot.acceleration.setZero();

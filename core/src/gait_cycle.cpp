@@ -1,0 +1,227 @@
+#include "landergait/gait_cycle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "landergait/foot_path.hpp"
+#include "landergait/format.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/leg_limits.hpp"
+#include "landergait/support_polygon.hpp"
+
+namespace landergait {
+
+const CycleEnergy& GaitCycleResult::energy_of(EnergyMetric m) const {
+  for (const CycleEnergy& e : energy)
+    if (e.metric == m) return e;
+  return energy.back();
+}
+
+GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait, CycleOptions options)
+    : lander_(lander), gait_(std::move(gait)), options_(std::move(options)) {
+  validate_gait(gait_, lander_);
+  if (gait_.has_gravity) lander_.gravity_world = gait_.gravity;
+  const GaitGround& ground = gait_.ground;
+  // Ground points: the home feet of the body at rest and level at W's origin,
+  // moved along z onto the ground plane through their centroid.
+  std::array<Vec3, kLegCount> feet;
+  Vec3 centroid = Vec3::Zero();
+  const BodyPose<double> rest;
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    const LegBase<double> b = leg_base(lander_.legs[i], rest, lander_.gravity_world);
+    feet[i] = b.origin + b.rotation * lander_.legs[i].home_foot;
+    centroid += feet[i] / kLegCount;
+  }
+  for (Vec3& f : feet) f.z() = centroid.z() + ground.rise(f.x() - centroid.x(), f.y() - centroid.y());
+  Vec3 body(gait_.start_forward, gait_.start_sideways, ground.rise(gait_.start_forward, gait_.start_sideways));
+  double t = 0.0;
+  for (std::size_t k = 0; k < gait_.steps.size(); ++k) {
+    const GaitStep& s = gait_.steps[k];
+    PhasePlan shift;
+    shift.name = "shift " + std::to_string(k + 1);
+    shift.start = t;
+    shift.duration = s.shift_duration;
+    shift.body_from = body;
+    body += Vec3(s.shift_forward, s.shift_sideways, ground.rise(s.shift_forward, s.shift_sideways));
+    shift.body_to = body;
+    shift.feet_from = shift.feet_to = feet;
+    plan_.push_back(shift);
+    t += s.shift_duration;
+    PhasePlan swing;
+    swing.name = "swing " + std::to_string(k + 1) + " (" + lander_.legs[static_cast<std::size_t>(s.leg)].name + ")";
+    swing.swing_leg = s.leg;
+    swing.start = t;
+    swing.duration = s.swing_duration;
+    swing.body_from = swing.body_to = body;
+    swing.feet_from = feet;
+    feet[static_cast<std::size_t>(s.leg)] += Vec3(gait_.step_length, 0.0, ground.rise(gait_.step_length, 0.0));
+    swing.feet_to = feet;
+    plan_.push_back(swing);
+    t += s.swing_duration;
+  }
+}
+
+double GaitCycleEvaluator::duration() const { return plan_.back().start + plan_.back().duration; }
+
+void GaitCycleEvaluator::motion_in_phase(const PhasePlan& p, double tau, LanderSample<double>& s) const {
+  s = LanderSample<double>();
+  s.time = p.start + tau;
+  // Body: one rest-to-rest quintic per axis (a via-point-free FootPath).
+  const FootPath<double> body(p.duration, Vec3(p.body_to - p.body_from), {});
+  const auto b = body.evaluate(tau);
+  s.pose.position = p.body_from + b.position;
+  s.pose.velocity = b.velocity;
+  s.pose.acceleration = b.acceleration;
+  for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    LanderFoot<double>& f = s.feet[i];
+    f.position = p.feet_from[i];
+    f.stance = static_cast<int>(i) != p.swing_leg;
+  }
+  if (p.swing_leg < 0) return;
+  // Swing: the quintic via-point spline from lift-off to touch-down; via
+  // heights are above the straight line between them.
+  const Vec3 step = p.feet_to[static_cast<std::size_t>(p.swing_leg)] - p.feet_from[static_cast<std::size_t>(p.swing_leg)];
+  std::vector<FootViaPoint<double>> via;
+  for (const GaitViaPoint& v : gait_.swing_via_points) {
+    FootViaPoint<double> q;
+    q.time = v.time_fraction * p.duration;
+    q.forward = v.forward_fraction * step.x();
+    q.height = v.height + v.forward_fraction * step.z();
+    via.push_back(q);
+  }
+  const FootPath<double> path(p.duration, step, via);
+  const auto q = path.evaluate(tau);
+  LanderFoot<double>& f = s.feet[static_cast<std::size_t>(p.swing_leg)];
+  f.position += q.position;
+  f.velocity = q.velocity;
+  f.acceleration = q.acceleration;
+}
+
+LanderSample<double> GaitCycleEvaluator::motion_at(double t) const {
+  if (!(t >= 0.0 && t <= duration()))
+    throw InputError("gait '" + gait_.name + "': t = " + format_number(t) + " s lies outside the cycle [0, " +
+                     format_number(duration()) + "] s");
+  for (const PhasePlan& p : plan_)
+    if (t <= p.start + p.duration || &p == &plan_.back()) {
+      LanderSample<double> s;
+      motion_in_phase(p, std::clamp(t - p.start, 0.0, p.duration), s);
+      return s;
+    }
+  return LanderSample<double>();
+}
+
+GaitCycleResult GaitCycleEvaluator::evaluate() const {
+  GaitCycleResult r;
+  r.gait = gait_.name;
+  r.duration = duration();
+  r.mass = lander_mass(lander_);
+  r.gravity = lander_.gravity_world.norm();
+  r.distance = (plan_.back().body_to - plan_.front().body_from).norm();  // one step along the ground
+  const std::array<Leg, kLegCount> legs{{Leg(lander_, 0), Leg(lander_, 1), Leg(lander_, 2), Leg(lander_, 3)}};
+  Smoothing exact;
+  exact.enabled = false;
+  const GaitGround& ground = gait_.ground;
+  GroundContact contact;
+  contact.normal = ground.normal();
+  contact.friction_coefficient = ground.friction_coefficient;
+  const Vec3 plane_point = plan_.front().feet_from[0];
+  for (std::size_t m = 0; m < kEnergyMetrics.size(); ++m) {
+    r.energy[m].metric = kEnergyMetrics[m];
+    r.energy[m].per_phase.assign(plan_.size(), 0.0);
+  }
+  r.min_stability_margin = std::numeric_limits<double>::infinity();
+  const int N = gait_.samples_per_phase;
+  std::vector<LimitViolation> violations;
+  for (std::size_t ph = 0; ph < plan_.size(); ++ph) {
+    const PhasePlan& p = plan_[ph];
+    CyclePhase phase;
+    phase.name = p.name;
+    phase.swing_leg = p.swing_leg;
+    phase.start = p.start;
+    phase.end = p.start + p.duration;
+    phase.first_sample = static_cast<int>(r.samples.size());
+    phase.min_stability_margin = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= N; ++k) {
+      const double tau = k == N ? p.duration : p.duration * k / N;
+      CycleSample cs;
+      cs.phase = static_cast<int>(ph);
+      LanderSample<double>& s = cs.lander;
+      motion_in_phase(p, tau, s);
+      const std::string at = "gait '" + gait_.name + "', phase '" + p.name + "', t = " + format_number(s.time) + " s";
+      // Geometry first: the workspace, the ground, the support.
+      solve_lander_dynamics(lander_, s);
+      for (int i = 0; i < kLegCount; ++i) {
+        violations.clear();
+        check_leg_limits(lander_.legs[static_cast<std::size_t>(i)], lander_.limits, s.legs[static_cast<std::size_t>(i)].kinematics,
+                         i, s.time, violations);
+        if (!violations.empty())
+          throw InputError(at + ": leg '" + lander_.legs[static_cast<std::size_t>(i)].name +
+                           "': foot outside the leg's workspace: " + violations.front().describe());
+      }
+      if (p.swing_leg >= 0) {
+        const double clearance = (s.feet[static_cast<std::size_t>(p.swing_leg)].position - plane_point).dot(contact.normal);
+        if (clearance < -1e-9)
+          throw InputError(at + ": leg '" + lander_.legs[static_cast<std::size_t>(p.swing_leg)].name +
+                           "': the swing foot sinks " + format_number(-clearance) + " m into the ground");
+      }
+      cs.mass_centre = lander_mass_centre(lander_, s);
+      std::vector<Vec3> support;
+      for (const LanderFoot<double>& f : s.feet)
+        if (f.stance) support.push_back(f.position);
+      cs.stability_margin = static_stability_margin(support, cs.mass_centre, lander_.gravity_world);
+      if (gait_.require_static_stability && cs.stability_margin < 0.0)
+        throw InputError(at + (p.swing_leg >= 0 ? ", leg '" + lander_.legs[static_cast<std::size_t>(p.swing_leg)].name + "' swinging" : std::string()) +
+                         ": the centre of mass lies " + format_number(-cs.stability_margin) +
+                         " m outside the support polygon (static stability is required)");
+      phase.min_stability_margin = std::min(phase.min_stability_margin, cs.stability_margin);
+      // Foot forces: given, or the distribution.
+      if (options_.foot_forces) {
+        for (int i = 0; i < kLegCount; ++i)
+          if (s.feet[static_cast<std::size_t>(i)].stance) s.feet[static_cast<std::size_t>(i)].force = options_.foot_forces(i, s.time);
+        solve_lander_dynamics(lander_, s);
+      } else {
+        try {
+          cs.distribution = distribute_foot_forces(lander_, gait_.distribution, s);
+        } catch (const InputError& e) {
+          throw InputError("gait '" + gait_.name + "', phase '" + p.name + "': " + e.what());
+        }
+      }
+      for (int i = 0; i < kLegCount; ++i) {
+        const auto iu = static_cast<std::size_t>(i);
+        if (s.feet[iu].stance) cs.contacts[iu] = contact_margins(s.feet[iu].force, contact);
+      }
+      flag_contacts(s, contact, r.contact_flags);
+      // Energy terms of every leg and metric (the swing evaluator's per-sample code).
+      const double w = (k == 0 || k == N ? 0.5 : 1.0) * p.duration / N;  // trapezoidal weight
+      for (std::size_t m = 0; m < kEnergyMetrics.size(); ++m) {
+        CycleEnergy& e = r.energy[m];
+        for (std::size_t i = 0; i < legs.size(); ++i) {
+          SampleTerms<double> terms;
+          sample_terms(legs[i], kEnergyMetrics[m], exact, s.legs[i], terms);
+          for (std::size_t j = 0; j < 3; ++j) {
+            const double x = terms.actuators[j].integrand;
+            if (!std::isfinite(x))
+              throw InputError(at + ": leg '" + lander_.legs[i].name + "': non-finite actuator " + std::to_string(j + 1) + " terms");
+            e.per_phase[ph] += w * x;
+            e.per_leg[i] += w * x;
+            e.per_actuator[i][j] += w * x;
+          }
+          if (kEnergyMetrics[m] == EnergyMetric::Electrical) cs.terms[i] = terms;
+        }
+      }
+      r.samples.push_back(std::move(cs));
+    }
+    phase.last_sample = static_cast<int>(r.samples.size()) - 1;
+    r.min_stability_margin = std::min(r.min_stability_margin, phase.min_stability_margin);
+    r.phases.push_back(phase);
+  }
+  for (CycleEnergy& e : r.energy) {
+    for (double x : e.per_phase) e.total += x;
+    e.per_metre = e.total / r.distance;
+    e.dimensionless = e.total / (r.mass * r.gravity * r.distance);
+  }
+  return r;
+}
+
+}  // namespace landergait

@@ -1,0 +1,205 @@
+// The crawl-gait cycle: the default gait of the reference lander balances
+// at every sample, stays statically stable, returns every foot to its
+// relative place one step on, and its frictionless actuator work equals the
+// change of potential energy (level ground and a slope). Energy bookkeeping
+// adds up; bad gaits get errors naming the phase, the leg and the time.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "landergait/gait_cycle.hpp"
+#include "landergait/input_error.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using landergait::test::reference_lander;
+
+namespace {
+
+std::string default_gait_text() {
+  std::ifstream in(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
+
+/// The default gait text with the first occurrence of each `from` replaced, in turn.
+std::string edited(const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string t = default_gait_text();
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+  }
+  return t;
+}
+std::string edited(const std::string& from, const std::string& to) { return edited({{from, to}}); }
+
+std::string error_of(const std::string& text) {
+  try {
+    const GaitSpec g = parse_gait(text, "bad.yaml", reference_lander());
+    GaitCycleEvaluator(reference_lander(), g).evaluate();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+/// Simpson's rule over each phase of the frictionless actuator power.
+double actuator_work(const GaitCycleResult& r) {
+  double work = 0.0;
+  for (const CyclePhase& p : r.phases) {
+    const int n = p.last_sample - p.first_sample;
+    const double h = (p.end - p.start) / n;
+    for (int k = 0; k <= n; ++k) {
+      const LanderSample<double>& s = r.samples[static_cast<std::size_t>(p.first_sample + k)].lander;
+      double power = 0.0;
+      for (const LegSample<double>& leg : s.legs)
+        for (std::size_t j = 0; j < 3; ++j) power += leg.dynamics.drive_force[j] * leg.kinematics.struts[j].extension_rate;
+      work += ((k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0)) * power * h / 3.0;
+    }
+  }
+  return work;
+}
+
+}  // namespace
+
+TEST(GaitCycle, DefaultGaitBalancesAndStaysStable) {
+  const GaitSpec g = default_gait();
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  ASSERT_EQ(r.phases.size(), 8u);
+  const double weight = r.mass * r.gravity;
+  for (const CycleSample& s : r.samples) {
+    EXPECT_LT(s.distribution.wrench_residual, 1e-9 * weight) << "t = " << s.lander.time;
+    EXPECT_GT(s.stability_margin, 0.0) << "t = " << s.lander.time;
+  }
+  EXPECT_GT(r.min_stability_margin, 0.02);
+  EXPECT_TRUE(r.contact_flags.empty());
+  EXPECT_NEAR(r.distance, g.step_length, 1e-15);
+  // One cycle returns every foot to its place relative to the body, one step on.
+  const LanderSample<double>& first = r.samples.front().lander;
+  const LanderSample<double>& last = r.samples.back().lander;
+  const Vec3 step(g.step_length, 0, 0);
+  EXPECT_LT((last.pose.position - first.pose.position - step).norm(), 1e-15);
+  for (std::size_t i = 0; i < first.feet.size(); ++i) {
+    EXPECT_LT((last.feet[i].position - first.feet[i].position - step).norm(), 1e-15);
+    for (std::size_t j = 0; j < 3; ++j)
+      EXPECT_NEAR(last.legs[i].kinematics.struts[j].extension, first.legs[i].kinematics.struts[j].extension, 1e-12);
+  }
+  // Phase times tile the cycle; phases carry their sample ranges.
+  for (std::size_t p = 1; p < r.phases.size(); ++p) EXPECT_DOUBLE_EQ(r.phases[p].start, r.phases[p - 1].end);
+  EXPECT_DOUBLE_EQ(r.phases.back().end, r.duration);
+}
+
+TEST(GaitCycle, EnergyBookkeepingAddsUp) {
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), default_gait()).evaluate();
+  for (const CycleEnergy& e : r.energy) {
+    double legs = 0.0, actuators = 0.0, phases = 0.0;
+    for (std::size_t i = 0; i < e.per_leg.size(); ++i) {
+      legs += e.per_leg[i];
+      for (double a : e.per_actuator[i]) actuators += a;
+    }
+    for (double p : e.per_phase) phases += p;
+    EXPECT_NEAR(legs, e.total, 1e-12 * std::abs(e.total));
+    EXPECT_NEAR(actuators, e.total, 1e-12 * std::abs(e.total));
+    EXPECT_NEAR(phases, e.total, 1e-12 * std::abs(e.total));
+    EXPECT_NEAR(e.per_metre, e.total / r.distance, 1e-12 * std::abs(e.per_metre));
+    EXPECT_NEAR(e.dimensionless, e.total / (r.mass * r.gravity * r.distance), 1e-12 * std::abs(e.dimensionless));
+  }
+  EXPECT_GT(r.energy_of(EnergyMetric::Electrical).total, r.energy_of(EnergyMetric::PositiveWork).total);  // losses
+  // Holding losses: with the body at rest a stance leg does no work, yet its
+  // motors draw current against the load: R I^2 per actuator.
+  const CyclePhase& swing = r.phases[1];  // rear_right swings, the others hold
+  const std::size_t holder = 0;           // front_left stands through it
+  const LegModel& leg = reference_lander().legs[holder];
+  double holding = 0.0;
+  for (int k = swing.first_sample; k <= swing.last_sample; ++k) {
+    const CycleSample& s = r.samples[static_cast<std::size_t>(k)];
+    for (std::size_t j = 0; j < 3; ++j) {
+      const ActuatorSample<double>& a = s.terms[holder].actuators[j];
+      EXPECT_EQ(s.lander.legs[holder].kinematics.struts[j].extension_rate, 0.0);
+      EXPECT_EQ(a.power, 0.0);
+      EXPECT_NEAR(a.electrical, leg.struts[j].actuator.drive.resistance * a.current * a.current, 1e-15);
+      holding += a.electrical;
+    }
+  }
+  EXPECT_GT(holding, 0.0);
+}
+
+TEST(GaitCycle, SlippingFeetAreFlaggedWithLegTimeAndMargin) {
+  // The least-squares distribution leans on friction (|F_t| / F_n up to ~0.77
+  // for the default gait): with mu = 0.5 the stance feet slip, and say so.
+  GaitSpec g = default_gait();
+  g.ground.friction_coefficient = 0.5;
+  g.samples_per_phase = 4;
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  ASSERT_FALSE(r.contact_flags.empty());
+  for (const ContactFlag& f : r.contact_flags) {
+    EXPECT_TRUE(f.slipping);
+    EXPECT_FALSE(f.pulling);
+    EXPECT_LT(f.margins.friction_margin, 0.0);
+    EXPECT_NEAR(f.margins.friction_margin, 0.5 * f.margins.normal_force - f.margins.tangential_force, 1e-9);
+  }
+}
+
+TEST(GaitCycle, FrictionlessActuatorWorkIsTheChangeOfPotentialEnergy) {
+  // The cycle is rest to rest: no kinetic energy change. On a slope the body
+  // (and the lander) rises by tan(slope) * step along the walking direction.
+  for (double slope : {0.0, 0.04}) {
+    GaitSpec g = default_gait();
+    g.samples_per_phase = 400;
+    g.ground.slope = slope;
+    const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g).evaluate();
+    const double rise = std::tan(slope) * g.step_length;
+    const double change = r.mass * r.gravity * rise;
+    EXPECT_NEAR(actuator_work(r), change, 1e-6) << "slope " << slope;
+    const Vec3 c0 = r.samples.front().mass_centre, c1 = r.samples.back().mass_centre;
+    EXPECT_NEAR(c1.z() - c0.z(), rise, 1e-12);
+  }
+}
+
+TEST(GaitCycle, GivenFootForcesAreUsed) {
+  // The seed's way (a): the feet get given forces; the body then needs an external wrench.
+  CycleOptions options;
+  options.foot_forces = [](int leg, double) { return Vec3(0, 0, 200.0 + 10.0 * leg); };
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g, options).evaluate();
+  const LanderSample<double>& s = r.samples[7].lander;
+  for (std::size_t i = 0; i < s.feet.size(); ++i)
+    if (s.feet[i].stance) {
+      EXPECT_EQ(s.feet[i].force, Vec3(0, 0, 200.0 + 10.0 * static_cast<double>(i)));
+    }
+  EXPECT_GT(s.body_required.force.norm(), 1.0);
+}
+
+TEST(GaitCycle, BadGaitsNamePhaseLegAndTime) {
+  auto has = [](const std::string& msg, const std::vector<std::string>& parts) {
+    for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+  };
+  has(error_of(edited("leg: rear_right,", "leg: rear_middle,")), {"bad.yaml", "unknown leg 'rear_middle'", "front_left"});
+  has(error_of(edited("leg: front_left,", "leg: rear_right,")), {"swings twice"});
+  has(error_of(edited("shift_duration: 4.0", "shift_duration: 0.0")), {"shift_duration", "must be positive"});
+  has(error_of(edited("swing_duration: 8.0", "swing_duration: -1")), {"swing_duration", "must be positive"});
+  has(error_of(edited("[0.025,  0.30]", "[0.035,  0.30]")), {"forward shifts add up to 0.11"});
+  has(error_of(edited("[0.025,  0.30]", "[0.025,  0.20]")), {"sideways shifts add up to -0.1"});
+  has(error_of(edited("{time: 0.8,", "{time: 1.2,")), {"via_points", "time", "inside (0, 1)"});
+  has(error_of(edited("samples_per_phase: 40", "samples_per_phase: 40\nspeed: 3")), {"speed", "unknown key"});
+  // The centre of mass outside the triangle: shifts the wrong way.
+  has(error_of(edited({{"start_offset: [0.0, -0.15]", "start_offset: [0.0, 0.15]"},
+                       {"[0.025,  0.30]", "[0.025, -0.3X]"},
+                       {"[0.025, -0.30]", "[0.025,  0.30]"},
+                       {"-0.3X", "-0.30"}})),
+      {"phase 'swing 1 (rear_right)'", "leg 'rear_right' swinging", "t = ", "outside the support polygon"});
+  // A body shift too far for the legs.
+  has(error_of(edited("start_offset: [0.0, -0.15]", "start_offset: [0.0, -0.95]")),
+      {"phase 'shift 1'", "leg '", "t = 0 s", "outside the leg's workspace"});
+  // A swing foot below the ground, on a slope.
+  has(error_of(edited({{"slope: 0.0 ", "slope: 0.05 "}, {"height: 0.02}", "height: -0.02}"}})),
+      {"phase 'swing 1 (rear_right)'", "leg 'rear_right'", "t = ", "sinks"});
+  // A slope too steep for the legs to reach the ground.
+  has(error_of(edited("slope: 0.0 ", "slope: 0.6 ")), {"phase 'shift 1'", "outside the leg's workspace"});
+}
