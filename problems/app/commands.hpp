@@ -5,4 +5,5 @@
 namespace landergait::app {
 void add_forces_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_gait_command(CLI::App& app);
 }  // namespace landergait::app

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   landergait::app::add_forces_command(app);
   landergait::app::add_study_command(app);
+  landergait::app::add_gait_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,3 +18,10 @@ add_test(NAME cli_error_nan_in_trajectory COMMAND ${LG} forces --trajectory ${DA
 set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): not")
 add_test(NAME cli_error_bad_leg COMMAND ${LG} forces --leg 7)
 set_tests_properties(cli_error_bad_leg PROPERTIES PASS_REGULAR_EXPRESSION "--leg: must be 1..4")
+# The crawl-gait cycle of the default gait, and a bad gait (exit code 2, names the leg).
+add_test(NAME cli_gait_default COMMAND ${LG} gait ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml
+         -o ${CMAKE_CURRENT_BINARY_DIR}/gait)
+set_tests_properties(cli_gait_default PROPERTIES PASS_REGULAR_EXPRESSION "wrote 328 samples x [0-9]+ columns")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_gait.yaml "name: bad\nstep_length: 0.1\nswing: {via_points: []}\nsequence:\n  - {leg: middle, shift: [0.1, 0], shift_duration: 1, swing_duration: 1}\n")
+add_test(NAME cli_error_bad_gait COMMAND ${LG} gait ${CMAKE_CURRENT_BINARY_DIR}/bad_gait.yaml)
+set_tests_properties(cli_error_bad_gait PROPERTIES PASS_REGULAR_EXPRESSION "error: .*bad_gait.yaml.*expected a list of 4 steps")

@@ -1,0 +1,50 @@
+// lander-gait gait: one crawl-gait cycle of the lander, written as CSV
+// series, a Markdown summary and gnuplot plots (docs/gait.md).
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/format.hpp"
+#include "landergait/gait_cycle.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/problems/gait_report.hpp"
+
+namespace landergait::app {
+
+namespace {
+struct GaitOptions {
+  std::string gait;
+  std::string lander;
+  std::string output = "gait-results";
+};
+
+void run_gait(const GaitOptions& o) {
+  const LanderModel lander = o.lander.empty() ? default_lander() : load_lander(o.lander);
+  const GaitSpec gait = load_gait(o.gait, lander);
+  const GaitCycleEvaluator evaluator(lander, gait);
+  const GaitCycleResult r = evaluator.evaluate();
+  const problems::GaitReportFiles files = problems::write_gait_report(r, evaluator.lander(), o.output);
+  std::cout << "gait '" << r.gait << "' on " << lander.name << ": " << format_number(r.duration) << " s, "
+            << format_number(r.distance) << " m\n";
+  for (const CycleEnergy& e : r.energy)
+    std::cout << "  " << metric_name(e.metric) << ": " << format_number(e.total) << " J per cycle, "
+              << format_number(e.per_metre) << " J/m, E/(m g d) = " << format_number(e.dimensionless) << "\n";
+  std::cout << "  minimum static stability margin " << format_number(r.min_stability_margin) << " m; "
+            << r.contact_flags.size() << " pulling or slipping stance-foot samples\n";
+  for (const std::string& w : files.warnings) std::cerr << "warning: " << w << "\n";
+  std::cout << "wrote " << r.samples.size() << " samples x " << problems::gait_csv_columns().size() << " columns and "
+            << files.written.size() << " files to " << o.output << "\n";
+}
+}  // namespace
+
+void add_gait_command(CLI::App& app) {
+  auto o = std::make_shared<GaitOptions>();
+  CLI::App* c = app.add_subcommand("gait", "One crawl-gait cycle: actuators, foot forces, margins, energy (CSV, Markdown, plots)");
+  c->add_option("gait", o->gait, "Gait file (YAML), e.g. data/gaits/crawl.yaml")->required();
+  c->add_option("--lander", o->lander, "Lander file (YAML); default: the embedded reference lander");
+  c->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
+  c->callback([o] { run_gait(*o); });
+}
+
+}  // namespace landergait::app
