@@ -15,3 +15,9 @@ endif()
 add_executable(optimise_swing optimise_swing/main.cpp)
 target_link_libraries(optimise_swing PRIVATE landergait_problems)
 landergait_warnings(optimise_swing)
+
+# walk_cycle: one crawl-gait cycle of the reference lander from C++.
+add_executable(walk_cycle walk_cycle/main.cpp)
+target_link_libraries(walk_cycle PRIVATE landergait_core)
+target_compile_definitions(walk_cycle PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+landergait_warnings(walk_cycle)

@@ -1,7 +1,9 @@
 // Your own C++ against the installed LanderGait package: the actuator energy
 // of the reference lander's front-left leg along the seed's swing step, and
-// its exact gradient with respect to the step's via points.
+// its exact gradient with respect to the step's via points; then a whole
+// crawl-gait cycle of the lander, its gait written in C++.
 #include <landergait/energy_evaluator.hpp>
+#include <landergait/gait_cycle.hpp>
 #include <landergait/lander_io.hpp>
 
 #include <cstdio>
@@ -21,6 +23,20 @@ int main() {
                 r.actuators[j].peak_force, r.actuators[j].rms_current);
   for (int k = 0; k < r.gradient.size(); ++k)
     std::printf("  dE/d%s = %.6g\n", step.parameter_names()[static_cast<std::size_t>(k)].c_str(), r.gradient(k));
+
+  // A crawl: shift the body off the diagonal, swing each leg 0.1 m forward.
+  GaitSpec gait;
+  gait.name = "outside crawl";
+  gait.step_length = 0.1;
+  gait.start_sideways = -0.15;
+  gait.swing_via_points = {{0.5, 0.5, 0.05}};  // mid-swing: half way, 5 cm up
+  const int order[4] = {2, 3, 1, 0};          // rear_right, front_right, rear_left, front_left
+  const double sideways[4] = {0.3, 0.0, -0.3, 0.0};
+  for (int k = 0; k < 4; ++k) gait.steps[static_cast<std::size_t>(k)] = {order[k], 0.025, sideways[k], 3.0, 8.0};
+  const GaitCycleResult cycle = GaitCycleEvaluator(lander, gait).evaluate();
+  const CycleEnergy& walk = cycle.energy_of(EnergyMetric::Electrical);
+  std::printf("gait cycle: %.3f J per cycle, %.2f J/m, stability margin >= %.3f m\n", walk.total, walk.per_metre,
+              cycle.min_stability_margin);
   std::printf("peak actuator force along the seed step: %.6f N\n", r.actuators[0].peak_force);
   return 0;
 }

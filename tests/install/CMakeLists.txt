@@ -7,4 +7,4 @@ add_test(NAME install_and_use_from_outside_project
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
 set_tests_properties(install_and_use_from_outside_project PROPERTIES TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "peak actuator force along the seed step: [-0-9.]+ N")
+  PASS_REGULAR_EXPRESSION "gait cycle: [0-9.]+ J per cycle, [0-9.]+ J/m, stability margin >= 0[.][0-9]+ m\npeak actuator force along the seed step: [-0-9.]+ N")
