@@ -2,7 +2,7 @@
 // Foot forces of a redundantly supported lander (three or four feet down):
 // the distribution that minimises the weighted sum of squared actuator drive
 // forces subject to the whole lander's wrench balance (docs/dynamics.md,
-// section 7). For a given motion the leg model is linear in the foot force,
+// section 6). For a given motion the leg model is linear in the foot force,
 // so each stance leg's drive forces are exactly f_i = f0_i + J_i F_i; the
 // balance is A F = b. The equality-constrained least-squares problem is
 // solved in closed form from its KKT system.

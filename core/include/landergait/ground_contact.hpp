@@ -1,6 +1,6 @@
 #pragma once
 // What the ground can take at a stance foot: the normal force and the
-// friction-cone margin mu F_n - |F_t| (docs/dynamics.md, section 8). A foot
+// friction-cone margin mu F_n - |F_t| (docs/dynamics.md, section 7). A foot
 // that would pull on the ground (F_n < 0) or slip (margin < 0) is flagged
 // with its leg, time and margin, never passed on as a plain number.
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Newton-Euler of the whole lander at one sample (docs/dynamics.md, section
-// 6): the body follows a prescribed pose, each foot is either on the ground
+// 5): the body follows a prescribed pose, each foot is either on the ground
 // (stance: fixed ground point) or follows a prescribed path (swing), and the
 // ground pushes on the stance feet with given forces. Every leg is solved on
 // its moving base; the body's balance of its inertial wrench, gravity and the

@@ -2,7 +2,7 @@
 // Static stability margin: the signed distance from the centre of mass's
 // projection along gravity onto the support polygon (the convex hull of the
 // stance feet) to its nearest edge; positive inside, negative outside
-// (docs/dynamics.md, section 9).
+// (docs/dynamics.md, section 8).
 #include <vector>
 
 #include "landergait/math_types.hpp"
