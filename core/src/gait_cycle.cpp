@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "landergait/foot_path.hpp"
 #include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/leg_limits.hpp"
@@ -34,78 +33,49 @@ GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait,
     centroid += feet[i] / kLegCount;
   }
   for (Vec3& f : feet) f.z() = centroid.z() + ground.rise(f.x() - centroid.x(), f.y() - centroid.y());
-  Vec3 body(gait_.start_forward, gait_.start_sideways, ground.rise(gait_.start_forward, gait_.start_sideways));
+  // Body places (x, y) on the ground before each phase; z follows the plane.
+  double x = gait_.start_forward, y = gait_.start_sideways;
   double t = 0.0;
+  std::vector<std::array<double, 3>> via;
+  for (const GaitViaPoint& v : gait_.swing_via_points) via.push_back({v.time_fraction, v.forward_fraction, v.height});
   for (std::size_t k = 0; k < gait_.steps.size(); ++k) {
     const GaitStep& s = gait_.steps[k];
     PhasePlan shift;
     shift.name = "shift " + std::to_string(k + 1);
     shift.start = t;
-    shift.duration = s.shift_duration;
-    shift.body_from = body;
-    body += Vec3(s.shift_forward, s.shift_sideways, ground.rise(s.shift_forward, s.shift_sideways));
-    shift.body_to = body;
-    shift.feet_from = shift.feet_to = feet;
+    shift.motion.duration = s.shift_duration;
+    shift.motion.body_from = body_on_ground(ground, x, y);
+    x += s.shift_forward;
+    y += s.shift_sideways;
+    shift.motion.body_to = body_on_ground(ground, x, y);
+    shift.motion.feet = feet;
     plan_.push_back(shift);
     t += s.shift_duration;
     PhasePlan swing;
     swing.name = "swing " + std::to_string(k + 1) + " (" + lander_.legs[static_cast<std::size_t>(s.leg)].name + ")";
-    swing.swing_leg = s.leg;
     swing.start = t;
-    swing.duration = s.swing_duration;
-    swing.body_from = swing.body_to = body;
-    swing.feet_from = feet;
-    feet[static_cast<std::size_t>(s.leg)] += Vec3(gait_.step_length, 0.0, ground.rise(gait_.step_length, 0.0));
-    swing.feet_to = feet;
+    swing.motion.swing_leg = s.leg;
+    swing.motion.duration = s.swing_duration;
+    swing.motion.body_from = swing.motion.body_to = body_on_ground(ground, x, y);
+    swing.motion.feet = feet;
+    swing.motion.swing_step = Vec3(gait_.step_length, 0.0, ground.rise(gait_.step_length, 0.0));
+    swing.motion.via = via;
+    feet[static_cast<std::size_t>(s.leg)] += swing.motion.swing_step;
     plan_.push_back(swing);
     t += s.swing_duration;
   }
 }
 
-double GaitCycleEvaluator::duration() const { return plan_.back().start + plan_.back().duration; }
-
-void GaitCycleEvaluator::motion_in_phase(const PhasePlan& p, double tau, LanderSample<double>& s) const {
-  s = LanderSample<double>();
-  s.time = p.start + tau;
-  // Body: one rest-to-rest quintic per axis (a via-point-free FootPath).
-  const FootPath<double> body(p.duration, Vec3(p.body_to - p.body_from), {});
-  const auto b = body.evaluate(tau);
-  s.pose.position = p.body_from + b.position;
-  s.pose.velocity = b.velocity;
-  s.pose.acceleration = b.acceleration;
-  for (std::size_t i = 0; i < s.feet.size(); ++i) {
-    LanderFoot<double>& f = s.feet[i];
-    f.position = p.feet_from[i];
-    f.stance = static_cast<int>(i) != p.swing_leg;
-  }
-  if (p.swing_leg < 0) return;
-  // Swing: the quintic via-point spline from lift-off to touch-down; via
-  // heights are above the straight line between them.
-  const Vec3 step = p.feet_to[static_cast<std::size_t>(p.swing_leg)] - p.feet_from[static_cast<std::size_t>(p.swing_leg)];
-  std::vector<FootViaPoint<double>> via;
-  for (const GaitViaPoint& v : gait_.swing_via_points) {
-    FootViaPoint<double> q;
-    q.time = v.time_fraction * p.duration;
-    q.forward = v.forward_fraction * step.x();
-    q.height = v.height + v.forward_fraction * step.z();
-    via.push_back(q);
-  }
-  const FootPath<double> path(p.duration, step, via);
-  const auto q = path.evaluate(tau);
-  LanderFoot<double>& f = s.feet[static_cast<std::size_t>(p.swing_leg)];
-  f.position += q.position;
-  f.velocity = q.velocity;
-  f.acceleration = q.acceleration;
-}
+double GaitCycleEvaluator::duration() const { return plan_.back().start + plan_.back().motion.duration; }
 
 LanderSample<double> GaitCycleEvaluator::motion_at(double t) const {
   if (!(t >= 0.0 && t <= duration()))
     throw InputError("gait '" + gait_.name + "': t = " + format_number(t) + " s lies outside the cycle [0, " +
                      format_number(duration()) + "] s");
   for (const PhasePlan& p : plan_)
-    if (t <= p.start + p.duration || &p == &plan_.back()) {
+    if (t <= p.start + p.motion.duration || &p == &plan_.back()) {
       LanderSample<double> s;
-      motion_in_phase(p, std::clamp(t - p.start, 0.0, p.duration), s);
+      phase_motion(p.motion, p.start, std::clamp(t - p.start, 0.0, p.motion.duration), s);
       return s;
     }
   return LanderSample<double>();
@@ -117,7 +87,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
   r.duration = duration();
   r.mass = lander_mass(lander_);
   r.gravity = lander_.gravity_world.norm();
-  r.distance = (plan_.back().body_to - plan_.front().body_from).norm();  // one step along the ground
+  r.distance = (plan_.back().motion.body_to - plan_.front().motion.body_from).norm();  // one step along the ground
   const std::array<Leg, kLegCount> legs{{Leg(lander_, 0), Leg(lander_, 1), Leg(lander_, 2), Leg(lander_, 3)}};
   Smoothing exact;
   exact.enabled = false;
@@ -125,7 +95,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
   GroundContact contact;
   contact.normal = ground.normal();
   contact.friction_coefficient = ground.friction_coefficient;
-  const Vec3 plane_point = plan_.front().feet_from[0];
+  const Vec3 plane_point = plan_.front().motion.feet[0];
   for (std::size_t m = 0; m < kEnergyMetrics.size(); ++m) {
     r.energy[m].metric = kEnergyMetrics[m];
     r.energy[m].per_phase.assign(plan_.size(), 0.0);
@@ -134,12 +104,13 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
   const int N = gait_.samples_per_phase;
   std::vector<LimitViolation> violations;
   for (std::size_t ph = 0; ph < plan_.size(); ++ph) {
-    const PhasePlan& p = plan_[ph];
+    const PhasePlan& plan = plan_[ph];
+    const PhaseMotion<double>& p = plan.motion;
     CyclePhase phase;
-    phase.name = p.name;
+    phase.name = plan.name;
     phase.swing_leg = p.swing_leg;
-    phase.start = p.start;
-    phase.end = p.start + p.duration;
+    phase.start = plan.start;
+    phase.end = plan.start + p.duration;
     phase.first_sample = static_cast<int>(r.samples.size());
     phase.min_stability_margin = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= N; ++k) {
@@ -147,8 +118,8 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
       CycleSample cs;
       cs.phase = static_cast<int>(ph);
       LanderSample<double>& s = cs.lander;
-      motion_in_phase(p, tau, s);
-      const std::string at = "gait '" + gait_.name + "', phase '" + p.name + "', t = " + format_number(s.time) + " s";
+      phase_motion(p, plan.start, tau, s);
+      const std::string at = "gait '" + gait_.name + "', phase '" + plan.name + "', t = " + format_number(s.time) + " s";
       // Geometry first: the workspace, the ground, the support.
       solve_lander_dynamics(lander_, s);
       for (int i = 0; i < kLegCount; ++i) {
@@ -184,7 +155,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
         try {
           cs.distribution = distribute_foot_forces(lander_, gait_.distribution, s);
         } catch (const InputError& e) {
-          throw InputError("gait '" + gait_.name + "', phase '" + p.name + "': " + e.what());
+          throw InputError("gait '" + gait_.name + "', phase '" + plan.name + "': " + e.what());
         }
       }
       for (int i = 0; i < kLegCount; ++i) {

@@ -8,6 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <algorithm>
+
+#include "landergait/energy_evaluator.hpp"
 #include "landergait/gait_cycle.hpp"
 #include "landergait/input_error.hpp"
 #include "test_support.hpp"
@@ -202,4 +205,47 @@ TEST(GaitCycle, BadGaitsNamePhaseLegAndTime) {
       {"phase 'swing 1 (rear_right)'", "leg 'rear_right'", "t = ", "sinks"});
   // A slope too steep for the legs to reach the ground.
   has(error_of(edited("slope: 0.0 ", "slope: 0.6 ")), {"phase 'shift 1'", "outside the leg's workspace"});
+}
+
+TEST(GaitCycleGradient, MatchesCentralDifferencesOnEveryGaitParameter) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 8;
+  Smoothing sm;  // the smoothed terms the gradient is for (defaults of the swing evaluator)
+  for (EnergyMetric metric : {EnergyMetric::Electrical, EnergyMetric::PositiveWork}) {
+    const GaitCycleEvaluator cycle(reference_lander(), g);
+    const CycleEnergyGradient grad = cycle.energy_gradient(metric, sm);
+    EXPECT_NEAR(grad.value, cycle.smoothed_energy(metric, sm), 1e-9 * std::abs(grad.value));
+    const Eigen::VectorXd theta = gait_parameters(g);
+    ASSERT_EQ(grad.gradient.size(), theta.size());
+    ASSERT_EQ(grad.names.size(), static_cast<std::size_t>(theta.size()));
+    const double scale = grad.gradient.cwiseAbs().maxCoeff();
+    for (int k = 0; k < theta.size(); ++k) {
+      const double h = 1e-6 * (1.0 + std::abs(theta(k)));
+      Eigen::VectorXd plus = theta, minus = theta;
+      plus(k) += h;
+      minus(k) -= h;
+      const double ep = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, plus)).smoothed_energy(metric, sm);
+      const double em = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, minus)).smoothed_energy(metric, sm);
+      const double fd = (ep - em) / (2 * h);
+      EXPECT_NEAR(grad.gradient(k), fd, 1e-6 * scale + 1e-6 * std::abs(fd))
+          << grad.names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
+    }
+    // Every kind of parameter matters.
+    for (const char* name : {"start_sideways", "shift_forward2", "shift_duration1", "swing_duration3", "via_height2"}) {
+      const auto at = std::find(grad.names.begin(), grad.names.end(), name) - grad.names.begin();
+      EXPECT_GT(std::abs(grad.gradient(at)), 1e-6 * scale) << name;
+    }
+  }
+}
+
+TEST(GaitCycleGradient, SmoothedEnergyWithExactTermsIsTheEvaluatedEnergy) {
+  // One source: the value the gradient differentiates is the cycle evaluator's energy.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 6;
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const GaitCycleResult r = cycle.evaluate();
+  Smoothing exact;
+  exact.enabled = false;
+  for (EnergyMetric m : kEnergyMetrics)
+    EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total));
 }

@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "landergait/gait.hpp"
+#include "landergait/gait_motion.hpp"
 #include "landergait/lander_dynamics.hpp"
 #include "landergait/sample_terms.hpp"
 
@@ -70,6 +73,23 @@ struct GaitCycleResult {
   const CycleEnergy& energy_of(EnergyMetric m) const;
 };
 
+/// The gait's free parameters, in this order: start offset (forward,
+/// sideways), the shifts of steps 1..3 (forward 1..3, sideways 1..3; step 4's
+/// shift closes the cycle: forward step_length minus the others, sideways
+/// minus their sum), shift durations 1..4, swing durations 1..4, and the
+/// swing via points (time fractions, forward fractions, heights).
+std::vector<std::string> gait_parameter_names(const GaitSpec& gait);
+Eigen::VectorXd gait_parameters(const GaitSpec& gait);
+/// The gait with parameters `theta` (step 4's shift recomputed).
+GaitSpec with_gait_parameters(GaitSpec gait, const Eigen::VectorXd& theta);
+
+/// A cycle's energy of one metric with smoothed terms, and its exact gradient.
+struct CycleEnergyGradient {
+  double value = 0.0;                 ///< J per cycle
+  Eigen::VectorXd gradient;           ///< dE/dtheta, gait_parameters order
+  std::vector<std::string> names;
+};
+
 class GaitCycleEvaluator {
  public:
   /// Throws InputError for an invalid gait (validate_gait).
@@ -89,15 +109,22 @@ class GaitCycleEvaluator {
   /// required) or a support that cannot balance the lander.
   GaitCycleResult evaluate() const;
 
+  /// The cycle's energy with the smoothing's terms (trapezoidal rule, the
+  /// distribution's foot forces, no checks): the function whose gradient
+  /// energy_gradient gives, from the same templated code.
+  double smoothed_energy(EnergyMetric metric, const Smoothing& smoothing) const;
+  /// Its exact gradient w.r.t. gait_parameters() by forward-mode AD
+  /// (ceres::Jet) through the motion, the legs on their moving bases, the
+  /// distribution and the energy terms, phase by phase with the phase's own
+  /// parameters only. At most 3 swing via points. Throws InputError.
+  CycleEnergyGradient energy_gradient(EnergyMetric metric, const Smoothing& smoothing) const;
+
  private:
   struct PhasePlan {
     std::string name;
-    int swing_leg = -1;
-    double start = 0.0, duration = 0.0;
-    Vec3 body_from = Vec3::Zero(), body_to = Vec3::Zero();  ///< body origin, W
-    std::array<Vec3, kLegCount> feet_from, feet_to;         ///< ground points, W
+    double start = 0.0;
+    PhaseMotion<double> motion;
   };
-  void motion_in_phase(const PhasePlan& p, double t, LanderSample<double>& s) const;
 
   LanderModel lander_;  ///< with the gait's gravity
   GaitSpec gait_;
