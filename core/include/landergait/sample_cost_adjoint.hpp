@@ -30,7 +30,6 @@
 // workspace per thread.
 #include <array>
 #include <cmath>
-#include <stdexcept>
 
 #include "landergait/energy_model.hpp"
 #include "landergait/leg.hpp"
@@ -71,6 +70,10 @@ template <class S> struct CostAdjointWorkspace {
 };
 
 namespace adjoint_detail {
+
+/// Throws std::logic_error: the swing sweep was handed a stance-phase primal.
+/// Out of line, so the SIMD kernels that inline the sweep carry no exception code.
+[[noreturn]] void refuse_moving_base();
 
 template <class S> Vec3T<S> zero3() { return Vec3T<S>::Zero(); }
 
@@ -550,7 +553,7 @@ void leg_reverse_sweep(const Leg& leg, const LegSample<S>& primal, const LegSeed
                        Eigen::Matrix<S, 9, 1>& gradient, CostAdjointWorkspace<S>& ws) {
   // The sweep has no transport terms of a moving base and no foot-force terms.
   if (!primal.dynamics.base_at_rest || !exactly_zero(primal.dynamics.foot_force))
-    throw std::logic_error("leg_reverse_sweep: the swing-phase reverse sweep needs a base at rest and no foot force");
+    adjoint_detail::refuse_moving_base();
   for (auto& a : ws.struts) a = StrutAdjoint<S>();
   adjoint_detail::dynamics_adjoint(leg, primal, seeds, ws);
   adjoint_detail::kinematics_adjoint(primal.kinematics, seeds, ws.struts, gradient);
