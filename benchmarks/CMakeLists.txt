@@ -7,3 +7,7 @@ if(TARGET landergait_virtual_prototype)  # tests/virtual_prototype (built with t
   target_link_libraries(bench_prototype PRIVATE landergait_virtual_prototype benchmark::benchmark)
   landergait_warnings(bench_prototype)
 endif()
+add_executable(bench_gait gait_benchmark.cpp)
+target_link_libraries(bench_gait PRIVATE landergait_core benchmark::benchmark)
+target_compile_definitions(bench_gait PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+landergait_warnings(bench_gait)

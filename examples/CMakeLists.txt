@@ -27,3 +27,8 @@ if(TARGET landergait_virtual_prototype)
   target_link_libraries(friction_rig PRIVATE landergait_virtual_prototype CLI11::CLI11)
   landergait_warnings(friction_rig)
 endif()
+# walk_cycle: one crawl-gait cycle of the reference lander from C++.
+add_executable(walk_cycle walk_cycle/main.cpp)
+target_link_libraries(walk_cycle PRIVATE landergait_core)
+target_compile_definitions(walk_cycle PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+landergait_warnings(walk_cycle)

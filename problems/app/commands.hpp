@@ -6,4 +6,5 @@ namespace landergait::app {
 void add_fit_friction_command(CLI::App& app);
 void add_forces_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_gait_command(CLI::App& app);
 }  // namespace landergait::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   landergait::app::add_fit_friction_command(app);
   landergait::app::add_forces_command(app);
   landergait::app::add_study_command(app);
+  landergait::app::add_gait_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,3 +28,10 @@ set_tests_properties(cli_error_fit_friction_nan PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli_error_fit_friction_one_sign COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
          --data ${DATA}/friction_small.csv --holdout back -o ${CMAKE_CURRENT_BINARY_DIR}/friction_one_sign)
 set_tests_properties(cli_error_fit_friction_one_sign PROPERTIES PASS_REGULAR_EXPRESSION "actuator 1: the stroke velocity never changes sign")
+# The crawl-gait cycle of the default gait, and a bad gait (exit code 2, names the leg).
+add_test(NAME cli_gait_default COMMAND ${LG} gait ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml
+         -o ${CMAKE_CURRENT_BINARY_DIR}/gait)
+set_tests_properties(cli_gait_default PROPERTIES PASS_REGULAR_EXPRESSION "wrote 328 samples x [0-9]+ columns")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_gait.yaml "name: bad\nstep_length: 0.1\nswing: {via_points: []}\nsequence:\n  - {leg: middle, shift: [0.1, 0], shift_duration: 1, swing_duration: 1}\n")
+add_test(NAME cli_error_bad_gait COMMAND ${LG} gait ${CMAKE_CURRENT_BINARY_DIR}/bad_gait.yaml)
+set_tests_properties(cli_error_bad_gait PROPERTIES PASS_REGULAR_EXPRESSION "error: .*bad_gait.yaml.*expected a list of 4 steps")

@@ -121,7 +121,7 @@ BodyPath swaying_body(const LanderModel& lander) {
 
 /// The body standing still, level, at its standing height.
 BodyPath body_at_rest(const LanderModel& lander) {
-  const BodyPose p = body_pose_from_zyx(Vec3(0, 0, standing_height(lander)), Vec3::Zero(), Vec3::Zero(),
+  const BodyPose<double> p = body_pose_from_zyx(Vec3(0, 0, standing_height(lander)), Vec3::Zero(), Vec3::Zero(),
                                         Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
   return [p](double) { return p; };
 }
@@ -138,7 +138,7 @@ Gait make_gait(const LanderModel& lander, BodyPath body, int swing_leg, double s
   Gait g;
   g.body = body;
   g.swing_leg = swing_leg;
-  const BodyPose start = body(0.0);
+  const BodyPose<double> start = body(0.0);
   for (int i = 0; i < 4; ++i) {
     const LegModel& leg = lander.legs[static_cast<std::size_t>(i)];
     if (i == swing_leg) {
@@ -503,7 +503,7 @@ TEST(WholeLanderPrototype, StaticsLevelBodyFeetCarryTheWeight) {
 
 TEST(WholeLanderPrototype, StaticsTiltedBodyAsymmetricLanderFeetCarryTheWeight) {
   const LanderModel& lander = asymmetric_lander();
-  const BodyPose p = body_pose_from_zyx(Vec3(0.03, -0.02, standing_height(lander) - 0.04), Vec3::Zero(),
+  const BodyPose<double> p = body_pose_from_zyx(Vec3(0.03, -0.02, standing_height(lander) - 0.04), Vec3::Zero(),
                                         Vec3::Zero(), Vec3(0.05, -0.04, 0.3), Vec3::Zero(), Vec3::Zero());
   expect_statics(lander, [p](double) { return p; });
 }
@@ -572,7 +572,7 @@ TEST(WholeLanderInputs, ZyxPoseRatesAreExact) {
   };
   const double h = 1e-5;
   for (double t : {0.0, 0.4, 1.7}) {
-    const BodyPose p = pose(t), a = pose(t - h), b = pose(t + h);
+    const BodyPose<double> p = pose(t), a = pose(t - h), b = pose(t + h);
     EXPECT_LT((p.rotation.transpose() * p.rotation - Mat3::Identity()).norm(), 1e-14);
     const Mat3 W = (b.rotation - a.rotation) / (2 * h) * p.rotation.transpose();  // [w]x
     EXPECT_LT((Vec3(W(2, 1), W(0, 2), W(1, 0)) - p.angular_velocity).norm(), 1e-8) << "t = " << t;
@@ -580,7 +580,7 @@ TEST(WholeLanderInputs, ZyxPoseRatesAreExact) {
         << "t = " << t;
   }
   // Angles (roll, pitch, yaw) = R_WB = Rz(yaw) Ry(pitch) Rx(roll).
-  const BodyPose yaw = body_pose_from_zyx(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3(0, 0, 0.5), Vec3::Zero(),
+  const BodyPose<double> yaw = body_pose_from_zyx(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3(0, 0, 0.5), Vec3::Zero(),
                                           Vec3::Zero());
   EXPECT_LT((yaw.rotation * Vec3::UnitX() - Vec3(std::cos(0.5), std::sin(0.5), 0)).norm(), 1e-15);
 }
@@ -630,7 +630,7 @@ TEST(WholeLanderInputs, BadInputGetsAClearError) {
     EXPECT_NE(std::string(e.what()).find("t = 0.5"), std::string::npos) << e.what();
   }
   vp.set_body_motion([](double) {
-    BodyPose p;
+    BodyPose<double> p;
     p.rotation(0, 0) = 2.0;  // not a rotation
     return p;
   });

@@ -9,7 +9,7 @@
 
 namespace landergait {
 
-BodyPose body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Vec3& acceleration,
+BodyPose<double> body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Vec3& acceleration,
                             const Vec3& angles, const Vec3& angle_rates, const Vec3& angle_accelerations) {
   const double roll = angles.x(), pitch = angles.y(), yaw = angles.z();
   const double droll = angle_rates.x(), dpitch = angle_rates.y(), dyaw = angle_rates.z();
@@ -19,7 +19,7 @@ BodyPose body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Ve
   // a_pitch turns with the yaw rate, a_roll with yaw and pitch rates.
   const Vec3 da_pitch = (dyaw * a_yaw).cross(a_pitch);
   const Vec3 da_roll = (dyaw * a_yaw + dpitch * a_pitch).cross(a_roll);
-  BodyPose p;
+  BodyPose<double> p;
   p.position = position;
   p.velocity = velocity;
   p.acceleration = acceleration;
@@ -30,7 +30,7 @@ BodyPose body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Ve
   return p;
 }
 
-LegBaseFrame leg_base_frame(const LegModel& leg, const BodyPose& body) {
+LegBaseFrame leg_base_frame(const LegModel& leg, const BodyPose<double>& body) {
   const Vec3 r = body.rotation * leg.mount_position;
   const Vec3& w = body.angular_velocity;
   LegBaseFrame f;

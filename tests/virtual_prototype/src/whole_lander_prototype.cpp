@@ -51,7 +51,7 @@ class MotionSource {
       if (!actuators_[static_cast<std::size_t>(i)]) return "the actuator motion of leg " + std::to_string(i);
     return {};
   }
-  const BodyPose& body(double t) const {
+  const BodyPose<double>& body(double t) const {
     update(t);
     return pose_;
   }
@@ -93,7 +93,7 @@ class MotionSource {
   std::array<ActuatorMotion, kLegs> actuators_;
   mutable bool valid_ = false;
   mutable double time_ = 0.0;
-  mutable BodyPose pose_;
+  mutable BodyPose<double> pose_;
   mutable std::array<ActuatorMotionSample, kLegs> strokes_;
 };
 
@@ -114,7 +114,7 @@ class BodyPoseMotion : public SimTK::Motion::Custom::Implementation {
 
   void calcPrescribedPosition(const SimTK::State& s, int nq, SimTK::Real* q) const override {
     check(nq);
-    const BodyPose& p = source_->body(s.getTime());
+    const BodyPose<double>& p = source_->body(s.getTime());
     const SimTK::Vec3 a = angles(p);
     for (int i = 0; i < 3; ++i) {
       q[i] = a[i];
@@ -123,7 +123,7 @@ class BodyPoseMotion : public SimTK::Motion::Custom::Implementation {
   }
   void calcPrescribedPositionDot(const SimTK::State& s, int nq, SimTK::Real* qdot) const override {
     check(nq);
-    const BodyPose& p = source_->body(s.getTime());
+    const BodyPose<double>& p = source_->body(s.getTime());
     const SimTK::Vec3 da = SimTK::Rotation::calcNForBodyXYZInParentFrame(angles(p)) * to_simtk(p.angular_velocity);
     for (int i = 0; i < 3; ++i) {
       qdot[i] = da[i];
@@ -132,7 +132,7 @@ class BodyPoseMotion : public SimTK::Motion::Custom::Implementation {
   }
   void calcPrescribedPositionDotDot(const SimTK::State& s, int nq, SimTK::Real* qdotdot) const override {
     check(nq);
-    const BodyPose& p = source_->body(s.getTime());
+    const BodyPose<double>& p = source_->body(s.getTime());
     const SimTK::Vec3 a = angles(p), w = to_simtk(p.angular_velocity);
     const SimTK::Mat33 N = SimTK::Rotation::calcNForBodyXYZInParentFrame(a);
     const SimTK::Vec3 da = N * w;
@@ -145,7 +145,7 @@ class BodyPoseMotion : public SimTK::Motion::Custom::Implementation {
   }
 
  private:
-  static SimTK::Vec3 angles(const BodyPose& p) {
+  static SimTK::Vec3 angles(const BodyPose<double>& p) {
     return SimTK::Rotation(to_simtk(p.rotation)).convertRotationToBodyFixedXYZ();
   }
   static void check(int nq) {

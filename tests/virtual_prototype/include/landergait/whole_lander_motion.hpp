@@ -7,21 +7,14 @@
 #include <array>
 #include <functional>
 
+#include "landergait/body_motion.hpp"
 #include "landergait/lander_model.hpp"
 #include "landergait/virtual_prototype.hpp"
 
 namespace landergait {
 
-/// Pose of the body frame B in the world frame W and its first and second
-/// time derivatives. Everything is expressed in W (docs/conventions.md).
-struct BodyPose {
-  Vec3 position = Vec3::Zero();              ///< m, origin of B (the body's geometric centre)
-  Vec3 velocity = Vec3::Zero();              ///< m/s, of that origin
-  Vec3 acceleration = Vec3::Zero();          ///< m/s^2, of that origin
-  Mat3 rotation = Mat3::Identity();          ///< R_WB: columns are B's axes in W
-  Vec3 angular_velocity = Vec3::Zero();      ///< rad/s, of B
-  Vec3 angular_acceleration = Vec3::Zero();  ///< rad/s^2, of B
-};
+// The pose itself is the project's BodyPose<double> (a plain struct, all in W);
+// the prototype computes every rate of it on its own.
 
 /// A pose from ZYX angles (yaw psi about W's z, then pitch theta about the
 /// new y, then roll phi about the newest x: R_WB = Rz(psi) Ry(theta) Rx(phi))
@@ -29,11 +22,11 @@ struct BodyPose {
 /// acceleration follow exactly. `angles` = (roll phi, pitch theta, yaw psi),
 /// so that angles = 0 is B parallel to W. Any quintic path of the six
 /// numbers (position, angles) feeds this directly.
-BodyPose body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Vec3& acceleration,
+BodyPose<double> body_pose_from_zyx(const Vec3& position, const Vec3& velocity, const Vec3& acceleration,
                             const Vec3& angles, const Vec3& angle_rates, const Vec3& angle_accelerations);
 
 /// The body's prescribed motion as a function of time (s).
-using BodyPath = std::function<BodyPose(double)>;
+using BodyPath = std::function<BodyPose<double>(double)>;
 
 /// The motion of a leg's base frame O0 (origin U1) in W, rigidly attached to the body.
 struct LegBaseFrame {
@@ -45,7 +38,7 @@ struct LegBaseFrame {
   Vec3 angular_acceleration = Vec3::Zero();  ///< rad/s^2, in W
 };
 /// Plain rigid-body kinematics of O0 from the body's pose.
-LegBaseFrame leg_base_frame(const LegModel& leg, const BodyPose& body);
+LegBaseFrame leg_base_frame(const LegModel& leg, const BodyPose<double>& body);
 
 /// The extensions of one leg's three actuators (main, aux left, aux right)
 /// and their first and second time derivatives.

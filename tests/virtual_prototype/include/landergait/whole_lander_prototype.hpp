@@ -33,7 +33,7 @@ using FootForces = std::array<Vec3, 4>;
 /// the foot forces (W). What a gait-cycle evaluator produces per sample.
 struct WholeLanderInput {
   double time = 0.0;                             ///< s
-  BodyPose body;
+  BodyPose<double> body;
   std::array<ActuatorMotionSample, 4> actuators;
   FootForces foot_forces{{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}};
 };
