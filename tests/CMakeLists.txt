@@ -44,3 +44,17 @@ if(CMAKE_NM)
             "-DAVX2=$<AND:$<BOOL:${LANDERGAIT_AVX2_KERNEL}>,$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/isa/check_kernel_symbols.cmake)
 endif()
+
+# A short libFuzzer run of every reader target (fuzz/) when clang with
+# libFuzzer was found (cmake/Fuzzing.cmake builds them in build/fuzz).
+if(LANDERGAIT_FUZZERS_FOUND)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt fuzz_lines REGEX "^landergait_fuzz_target\\(")
+  foreach(line IN LISTS fuzz_lines)
+    string(REGEX REPLACE "^landergait_fuzz_target\\(([a-z_0-9]+) .*" "\\1" fuzz_name "${line}")
+    add_test(NAME fuzz_smoke_${fuzz_name}
+      COMMAND ${CMAKE_COMMAND} -DFUZZER=${LANDERGAIT_FUZZ_BINARY_DIR}/fuzz/${fuzz_name}_fuzzer
+              -DSEEDS=${LANDERGAIT_FUZZ_BINARY_DIR}/fuzz/seeds/${fuzz_name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz/${fuzz_name}
+              -DSECONDS=${LANDERGAIT_FUZZ_SMOKE_SECONDS} -P ${PROJECT_SOURCE_DIR}/fuzz/smoke.cmake)
+    set_tests_properties(fuzz_smoke_${fuzz_name} PROPERTIES TIMEOUT 300 LABELS fuzz)
+  endforeach()
+endif()

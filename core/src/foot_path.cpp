@@ -12,7 +12,7 @@ FootPath<double> seed_swing_step() { return fast_seed_swing_step(kSeedStepDurati
 
 FootPath<double> fast_seed_swing_step(double duration) {
   if (!std::isfinite(duration) || !(duration > 0.0)) {
-    throw std::invalid_argument(
+    throw InputError(
         "fast_seed_swing_step: duration = " + trajectory_detail::format_number(duration) +
         " s must be finite and positive");
   }

@@ -1,10 +1,12 @@
 #include "landergait/foot_trajectory.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "landergait/input_error.hpp"
+#include "number_text.hpp"
 
 namespace landergait {
 
@@ -65,10 +67,16 @@ void validate_trajectory(const FootTrajectory& tr, const std::string& source) {
 }
 
 FootTrajectory read_foot_trajectory_csv(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, expected a CSV file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
+  return read_foot_trajectory_csv(in, path);
+}
+
+FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw InputError(path + ": empty file (expected a header t,px,py,pz,vx,vy,vz,ax,ay,az)");
+  if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
   {
     std::stringstream h(line);
     std::string cell;
@@ -90,22 +98,16 @@ FootTrajectory read_foot_trajectory_csv(const std::string& path) {
     std::string cell;
     double v[10];
     for (int c = 0; c < 10; ++c) {
-      std::string where = path + ":" + std::to_string(line_no) + ": column '" + kColumns[c] + "'";
-      if (c > 0) {
-        std::ostringstream t;
-        t << " (t = " << v[0] << " s)";
-        where += t.str();
-      }
-      if (!std::getline(row, cell, ',')) throw InputError(where + ": missing value (expected 10 columns)");
+      const auto where = [&] {
+        std::ostringstream w;
+        w << path << ":" << line_no << ": column '" << kColumns[c] << "'";
+        if (c > 0) w << " (t = " << v[0] << " s)";
+        return w.str();
+      };
+      if (!std::getline(row, cell, ',')) throw InputError(where() + ": missing value (expected 10 columns)");
       cell = trim(cell);
-      try {
-        std::size_t pos = 0;
-        v[c] = std::stod(cell, &pos);
-        if (pos != cell.size()) throw std::invalid_argument("trailing");
-      } catch (const std::logic_error&) {
-        throw InputError(where + ": not a number: '" + cell + "'");
-      }
-      if (!std::isfinite(v[c])) throw InputError(where + ": not finite: '" + cell + "'");
+      const std::string problem = detail::parse_finite_number(cell, v[c]);
+      if (!problem.empty()) throw InputError(where() + ": " + problem);
     }
     if (std::getline(row, cell, ',')) throw InputError(path + ":" + std::to_string(line_no) + ": more than 10 columns");
     FootSample<double> f;
@@ -115,6 +117,7 @@ FootTrajectory read_foot_trajectory_csv(const std::string& path) {
     f.acceleration = Vec3(v[7], v[8], v[9]);
     out.push_back(f);
   }
+  if (in.bad()) throw InputError(path + ": read error");
   validate_trajectory(out, path);
   return out;
 }

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+
+#include "landergait/format.hpp"
+#include "number_text.hpp"
 
 namespace landergait {
 
@@ -21,32 +26,70 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return row[b.size()];
 }
-}  // namespace
 
-YamlReader YamlReader::from_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path + ": cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": malformed YAML: " + e.msg);
+
+// Checks yaml-cpp lets through: a map key that is not a plain scalar, a key
+// given twice (yaml-cpp keeps both and reads the first), and nesting or
+// alias expansion beyond any real input (an alias cycle would not end).
+void check_tree(const YAML::Node& node, const std::string& source, int depth, std::size_t& visited) {
+  constexpr int kMaxDepth = 64;
+  constexpr std::size_t kMaxNodes = 1000000;
+  const auto where = [&](const YAML::Node& n) {
+    const YAML::Mark m = n.Mark();
+    return m.line < 0 ? source : source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  };
+  if (depth > kMaxDepth) throw InputError(where(node) + ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (++visited > kMaxNodes)
+    throw InputError(source + ": more than " + std::to_string(kMaxNodes) + " values (after expanding aliases)");
+  if (node.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) throw InputError(where(kv.first) + ": a key must be a plain name, not a list or map");
+      if (!keys.insert(kv.first.Scalar()).second)
+        throw InputError(where(kv.first) + ": key '" + kv.first.Scalar() + "' given twice in the same map");
+      check_tree(kv.second, source, depth + 1, visited);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& v : node) check_tree(v, source, depth + 1, visited);
   }
-  if (!root.IsMap()) throw InputError(path + ": the top level must be a map of keys");
-  return YamlReader(root, path, "");
 }
 
-YamlReader YamlReader::from_string(const std::string& text, const std::string& source) {
-  YAML::Node root;
+YAML::Node parse_document(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    if (e.mark.line < 0) throw InputError(source + ": malformed YAML: " + e.msg);
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": malformed YAML: " + e.msg);
   }
+  if (documents.empty()) throw InputError(source + ": empty file: expected a map of keys");
+  if (documents.size() > 1) {
+    const YAML::Mark m = documents[1].Mark();
+    throw InputError(source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) + ": " +
+                     std::to_string(documents.size()) + " YAML documents ('---'): a file holds one");
+  }
+  const YAML::Node root = documents.front();
   if (!root.IsMap()) throw InputError(source + ": the top level must be a map of keys");
-  return YamlReader(root, source, "");
+  std::size_t visited = 0;
+  check_tree(root, source, 0, visited);
+  return root;
+}
+}  // namespace
+
+YamlReader YamlReader::from_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, expected a YAML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  return YamlReader(parse_document(text.str(), path), path, "");
+}
+
+YamlReader YamlReader::from_string(const std::string& text, const std::string& source) {
+  return YamlReader(parse_document(text, source), source, "");
 }
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
@@ -67,7 +110,11 @@ void YamlReader::fail(const std::string& what) const {
 }
 
 void YamlReader::fail_at(const std::string& key, const std::string& what) const {
-  const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
+  YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
+  // An empty value has no place of its own (yaml-cpp marks the next token): name the key's line.
+  if (n.IsDefined() && n.IsNull())
+    for (const auto& kv : node_)
+      if (kv.first.Scalar() == key) n = kv.first;
   throw InputError(location(n.IsDefined() ? n : node_) + ": '" + key_path(key) + "': " + what);
 }
 
@@ -76,7 +123,8 @@ bool YamlReader::has(const std::string& key) const { return node_.IsMap() && nod
 YAML::Node YamlReader::require(const std::string& key) {
   if (!node_.IsMap()) fail("expected a map of keys");
   const YAML::Node n = node_[key];
-  if (!n.IsDefined() || n.IsNull()) {
+  if (n.IsDefined() && n.IsNull()) fail_at(key, "no value given");
+  if (!n.IsDefined()) {
     // A near miss is most likely a typo of this key: say so.
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
@@ -100,20 +148,14 @@ YamlReader YamlReader::at(std::size_t index) const {
 
 double YamlReader::as_number() const {
   if (!node_.IsScalar()) fail("expected a number");
-  double v = 0.0;
-  const std::string s = node_.Scalar();
-  static const char* const kNonFinite[] = {".nan", ".NaN", ".NAN", "nan", "NaN", ".inf", ".Inf", ".INF", "-.inf",
-                                           "-.Inf", "-.INF", "+.inf", "inf", "-inf"};
+  const std::string& s = node_.Scalar();
+  // YAML's own spellings of the non-finite values, besides strtod's.
+  static const char* const kNonFinite[] = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF"};
   for (const char* n : kNonFinite)
     if (s == n) fail("must be a finite number, got '" + s + "'");
-  try {
-    std::size_t pos = 0;
-    v = std::stod(s, &pos);
-    if (pos != s.size()) fail("expected a number, got '" + s + "'");
-  } catch (const std::logic_error&) {
-    fail("expected a number, got '" + s + "'");
-  }
-  if (!std::isfinite(v)) fail("must be a finite number, got '" + s + "'");
+  double v = 0.0;
+  const std::string problem = detail::parse_finite_number(s, v);
+  if (!problem.empty()) fail(problem);
   return v;
 }
 
@@ -163,6 +205,30 @@ std::vector<double> YamlReader::numbers(const std::string& key) {
   if (!c.is_sequence()) c.fail("expected a list of numbers");
   std::vector<double> v;
   for (std::size_t i = 0; i < c.size(); ++i) v.push_back(c.at(i).as_number());
+  return v;
+}
+
+void YamlReader::check_range(const std::string& key, double v, double lo, double hi, const std::string& unit, bool lo_open) const {
+  const bool below = lo_open ? !(v > lo) : !(v >= lo);
+  if (below || !(v <= hi)) {
+    std::ostringstream what;
+    what << format_number(v) << (unit.empty() ? "" : " " + unit) << " is out of range: must lie in " << (lo_open ? "(" : "[")
+         << format_number(lo) << ", " << (std::isinf(hi) ? std::string("inf)") : format_number(hi) + "]");
+    fail_at(key, what.str());
+  }
+}
+
+double YamlReader::number_in(const std::string& key, double lo, double hi, const std::string& unit, bool lo_open) {
+  const double v = number(key);
+  check_range(key, v, lo, hi, unit, lo_open);
+  return v;
+}
+
+Vec3 YamlReader::vec3_within(const std::string& key, double bound, const std::string& unit) {
+  const Vec3 v = vec3(key);
+  if (v.cwiseAbs().maxCoeff() > bound)
+    fail_at(key, "component " + format_number(v.cwiseAbs().maxCoeff()) + " " + unit + " is out of range: components must lie in [" +
+                     format_number(-bound) + ", " + format_number(bound) + "]");
   return v;
 }
 

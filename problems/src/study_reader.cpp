@@ -1,12 +1,15 @@
 // Reading study files: every key through YamlReader, so errors look like
 // lander-file errors ("file:line: 'key.path': what") and unknown keys are
 // rejected. The format: docs/studies.md.
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "landergait/energy_evaluator.hpp"
 #include "landergait/input_error.hpp"
@@ -21,6 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Physically meaningful ranges (docs/studies.md, "Ranges"): a walking
+// lander's step, not a mistyped exponent.
+constexpr double kMaxDuration = 3600.0;  // s, one swing step
+constexpr double kMaxDistance = 10.0;    // m: step length, heights, obstacle positions, margins
+constexpr double kMaxGravity = 100.0;    // m/s^2
+constexpr int kMaxSamples = 1000000;
+constexpr int kMaxStarts = 100000;
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -33,16 +43,30 @@ std::string where(const YamlReader& r) {
   return r.file() + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) + ": '" + r.path() + "'";
 }
 
-double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
+double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit,
+                double most = std::numeric_limits<double>::max()) {
   const double v = r.number_or(key, fallback);
   if (!(v > 0.0)) r.fail_at(key, "must be positive, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
+  r.check_range(key, v, 0.0, most, unit, true);
   return v;
 }
 
-double non_negative(YamlReader& r, const std::string& key, double fallback, const std::string& unit) {
+double non_negative(YamlReader& r, const std::string& key, double fallback, const std::string& unit,
+                    double most = std::numeric_limits<double>::max()) {
   const double v = r.number_or(key, fallback);
   if (!(v >= 0.0)) r.fail_at(key, "must not be negative, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
+  r.check_range(key, v, 0.0, most, unit);
   return v;
+}
+
+/// Refuses a count whose memory would not fit: the message says how much it needs.
+void check_memory(YamlReader& r, const std::string& key, double count, double bytes_each, const std::string& what) {
+  const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES)), page = static_cast<double>(::sysconf(_SC_PAGESIZE));
+  const double budget = pages > 0 && page > 0 ? 0.5 * pages * page : 4e9;  // half the machine's memory
+  const double need = count * bytes_each;
+  if (need > budget)
+    r.fail_at(key, format_number(count) + " " + what + " would need about " + format_bytes(need) + " of memory (" +
+                       format_bytes(bytes_each) + " each); the limit is half this machine's memory, " + format_bytes(budget));
 }
 
 int int_at_least(YamlReader& r, const std::string& key, int fallback, int lowest) {
@@ -101,6 +125,7 @@ Obstacle read_obstacle(YamlReader o) {
       if (b.size() != 3) o.fail_at("box", "expected [x_start, x_end, height] (m), got " + std::to_string(b.size()) + " numbers");
       if (!(b[1] > b[0])) o.fail_at("box", "x_end " + format_number(b[1]) + " m must exceed x_start " + format_number(b[0]) + " m");
       if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + format_number(b[2]) + " m");
+      for (double v : b) o.check_range("box", v, -kMaxDistance, kMaxDistance, "m");
       o.reject_unknown_keys();
       return Obstacle::box(b[0], b[1], b[2]);
     }
@@ -116,6 +141,10 @@ Obstacle read_obstacle(YamlReader o) {
           p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + format_number(x[i]) + " m after " + format_number(x[i - 1]) + " m");
       for (std::size_t i = 0; i < h.size(); ++i)
         if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + format_number(h[i]) + " m is below the ground (0)");
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        p.check_range("x", x[i], -kMaxDistance, kMaxDistance, "m");
+        p.check_range("h", h[i], 0.0, kMaxDistance, "m");
+      }
       p.reject_unknown_keys();
       o.reject_unknown_keys();
       return Obstacle::profile(x, h);
@@ -134,12 +163,15 @@ std::vector<FootViaPoint<double>> read_start(YamlReader& p) {
   std::vector<FootViaPoint<double>> v;
   for (std::size_t i = 0; i < l.size(); ++i) {
     YamlReader e = l.at(i);
-    if (!e.is_map()) e.fail("expected {time: s, forward: m, height: m[, lateral: m]}");
+    if (!e.is_map()) e.fail("expected {time: s, forward: m, height: m}");
+    // The problem keeps the via points in the step's vertical plane: a
+    // lateral start value would be dropped by the first candidate.
+    if (e.has("lateral"))
+      e.fail_at("lateral", "not supported: the swing problem's via points lie in the step's vertical plane (lateral 0); remove the key");
     FootViaPoint<double> q;
-    q.time = e.number("time");
-    q.forward = e.number("forward");
-    q.height = e.number("height");
-    q.lateral = e.number_or("lateral", 0.0);
+    q.time = e.number_in("time", 0.0, kMaxDuration, "s");
+    q.forward = e.number_in("forward", -kMaxDistance, kMaxDistance, "m");
+    q.height = e.number_in("height", -kMaxDistance, kMaxDistance, "m");
     e.reject_unknown_keys();
     v.push_back(q);
   }
@@ -163,22 +195,28 @@ void read_problem(YamlReader& r, Study& s) {
   o.leg = leg - 1;
   o.via_points = p.integer_or("via_points", o.via_points);
   if (o.via_points < 1 || o.via_points > 20) p.fail_at("via_points", "must be 1..20, got " + std::to_string(o.via_points));
-  o.duration = positive(p, "duration", o.duration, "s");
+  o.duration = positive(p, "duration", o.duration, "s", kMaxDuration);
   o.optimise_duration = p.flag_or("optimise_duration", o.optimise_duration);
   if (p.has("duration_bounds")) {
     const std::vector<double> b = p.numbers("duration_bounds");
     if (b.size() != 2) p.fail_at("duration_bounds", "expected [min, max] (s)");
     if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
+    p.check_range("duration_bounds", b[1], 0.0, kMaxDuration, "s (max)", true);
     o.duration_min = b[0];
     o.duration_max = b[1];
   }
   o.optimise_forward = p.flag_or("optimise_forward", o.optimise_forward);
-  o.step_length = positive(p, "step_length", o.step_length, "m");
+  o.step_length = positive(p, "step_length", o.step_length, "m", kMaxDistance);
   o.samples = int_at_least(p, "samples", o.samples, 3);
+  // Per sample: the trajectory and its derivatives with respect to every
+  // variable (10 numbers each), the kinematics, forces and report rows.
+  const double variables = 3.0 * o.via_points + 1.0;
+  check_memory(p, "samples", o.samples, 8.0 * (10.0 * variables + 400.0), "samples");
+  if (o.samples > kMaxSamples) p.check_range("samples", o.samples, 3, kMaxSamples, "");
   o.min_time_gap = positive(p, "min_time_gap", o.min_time_gap, "");
   if (!(o.min_time_gap * (o.via_points + 1) < 1.0))
     p.fail_at("min_time_gap", "must be below 1/(K+1) = " + format_number(1.0 / (o.via_points + 1)) + " of the duration, got " + format_number(o.min_time_gap));
-  o.max_height = positive(p, "max_height", o.max_height, "m");
+  o.max_height = positive(p, "max_height", o.max_height, "m", kMaxDistance);
   if (p.has("obstacles")) {
     YamlReader l = p.child("obstacles");
     if (!l.is_sequence()) l.fail("expected a list of {box: [...]} or {profile: {...}}");
@@ -186,12 +224,14 @@ void read_problem(YamlReader& r, Study& s) {
     for (std::size_t i = 0; i < l.size(); ++i) obstacles.push_back(read_obstacle(l.at(i)));
     o.ground = GroundProfile(std::move(obstacles));
   }
-  o.clearance = non_negative(p, "clearance", o.clearance, "m");
-  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m");
-  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad");
+  o.clearance = non_negative(p, "clearance", o.clearance, "m", kMaxDistance);
+  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m", kMaxDistance);
+  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad", M_PI / 2);
   o.force_limits = p.flag_or("force_limits", o.force_limits);
   o.power_limits = p.flag_or("power_limits", o.power_limits);
   o.limit_samples = p.integer_or("limit_samples", o.limit_samples);
+  if (o.limit_samples > o.samples)
+    p.fail_at("limit_samples", "must not exceed samples (" + std::to_string(o.samples) + "), got " + std::to_string(o.limit_samples));
   if (o.limit_samples < 0 || o.limit_samples == 1)
     p.fail_at("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
   if (p.has("start")) {
@@ -208,7 +248,7 @@ void read_problem(YamlReader& r, Study& s) {
   }
 }
 
-void read_energy(YamlReader& r, EnergyOptions& e) {
+void read_energy(YamlReader& r, EnergyOptions& e, std::string& smoothing_location) {
   if (!r.has("energy")) return;
   YamlReader en = r.child("energy");
   if (!en.is_map()) en.fail("expected a map with 'metric' and optionally 'smoothing'");
@@ -223,10 +263,11 @@ void read_energy(YamlReader& r, EnergyOptions& e) {
   if (en.has("smoothing")) {
     YamlReader sm = en.child("smoothing");
     if (!sm.is_map()) sm.fail("expected a map {enabled, power, velocity, force}");
+    smoothing_location = sm.file() + ":" + std::to_string(sm.node().Mark().line + 1) + ": 'energy.smoothing'";
     e.smoothing.enabled = sm.flag_or("enabled", e.smoothing.enabled);
-    e.smoothing.power = positive(sm, "power", e.smoothing.power, "W");
-    e.smoothing.velocity = positive(sm, "velocity", e.smoothing.velocity, "m/s");
-    e.smoothing.force = positive(sm, "force", e.smoothing.force, "N");
+    e.smoothing.power = positive(sm, "power", e.smoothing.power, "W", 1e7);
+    e.smoothing.velocity = positive(sm, "velocity", e.smoothing.velocity, "m/s", 100.0);
+    e.smoothing.force = positive(sm, "force", e.smoothing.force, "N", 1e7);
     sm.reject_unknown_keys();
   }
   en.reject_unknown_keys();
@@ -316,10 +357,12 @@ void read_solvers(YamlReader& r, Study& s, int default_seed) {
       check_solver_name(e, "name", v.name);
       v.label = e.text_or("label", v.name);
       v.starts = int_at_least(e, "starts", v.starts, 1);
+      check_memory(e, "starts", v.starts, 8.0 * (2.0 * s.problem.via_points * 3.0 + 200.0), "starts");
+      e.check_range("starts", v.starts, 1, kMaxStarts, "");
       v.seed = static_cast<std::uint64_t>(int_at_least(e, "seed", default_seed, 0));
       optim::RunOptions& run = v.options.run;
       run.max_evaluations = int_at_least(e, "max_evaluations", 0, 0);
-      run.max_wall_time = non_negative(e, "max_wall_time", 0.0, "s");
+      run.max_wall_time = non_negative(e, "max_wall_time", 0.0, "s", 1e7);
       run.feasibility_tolerance = positive(e, "feasibility_tolerance", run.feasibility_tolerance, "");
       const bool ipopt = optim::backend_of(v.name) == optim::Backend::Ipopt;
       if (e.has("ipopt")) {
@@ -343,13 +386,14 @@ void read_solvers(YamlReader& r, Study& s, int default_seed) {
 
 // ---- sweeps -----------------------------------------------------------------
 
-std::vector<double> positive_list(YamlReader& w, const std::string& key, const std::string& unit) {
+std::vector<double> positive_list(YamlReader& w, const std::string& key, const std::string& unit, double most) {
   YamlReader l = list(w, key, "value (" + unit + ")");
   std::vector<double> v;
   for (std::size_t i = 0; i < l.size(); ++i) {
     const YamlReader e = l.at(i);
     const double x = e.as_number();
     if (!(x > 0.0)) e.fail("must be positive, got " + format_number(x) + " " + unit);
+    if (!(x <= most)) e.fail(format_number(x) + " " + unit + " is out of range: must lie in (0, " + format_number(most) + "]");
     v.push_back(x);
   }
   return v;
@@ -367,6 +411,8 @@ void read_sweeps(YamlReader& r, Study& s) {
       GravityValue g;
       if (e.is_sequence()) {
         g.vector = e.as_vec3();
+        if (!(g.vector.norm() <= kMaxGravity))
+          e.fail("gravity " + format_number(g.vector.norm()) + " m/s^2 is out of range: must lie in [0, " + format_number(kMaxGravity) + "]");
         g.label = format_number(g.vector.norm());
       } else if (e.is_scalar() && gravity_preset(e.as_text(), g.vector)) {
         g.label = e.as_text();
@@ -378,6 +424,7 @@ void read_sweeps(YamlReader& r, Study& s) {
           e.fail("unknown gravity '" + e.as_text() + "' (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
         }
         if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + format_number(m) + " m/s^2");
+        if (!(m <= kMaxGravity)) e.fail(format_number(m) + " m/s^2 is out of range: must lie in (0, " + format_number(kMaxGravity) + "]");
         g.vector = Vec3(0.0, 0.0, -m);
         g.label = format_number(m);
       } else {
@@ -386,15 +433,15 @@ void read_sweeps(YamlReader& r, Study& s) {
       s.sweeps.gravity.push_back(g);
     }
   }
-  if (w.has("step_length")) s.sweeps.step_length = positive_list(w, "step_length", "m");
+  if (w.has("step_length")) s.sweeps.step_length = positive_list(w, "step_length", "m", kMaxDistance);
   if (w.has("obstacle_height")) {
-    s.sweeps.obstacle_height = positive_list(w, "obstacle_height", "m");
+    s.sweeps.obstacle_height = positive_list(w, "obstacle_height", "m", kMaxDistance);
     double tallest = 0.0;
     for (const Obstacle& o : s.problem.ground.obstacles())
       for (double h : o.h) tallest = std::max(tallest, h);
     if (!(tallest > 0.0)) w.fail_at("obstacle_height", "sweeps the obstacles' height, but the problem has no obstacle above the ground");
   }
-  if (w.has("duration")) s.sweeps.duration = positive_list(w, "duration", "s");
+  if (w.has("duration")) s.sweeps.duration = positive_list(w, "duration", "s", kMaxDuration);
   w.reject_unknown_keys();
 }
 
@@ -405,13 +452,18 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   Study s;
   s.source = source;
   s.name = r.text_or("name", fs::path(source).stem().string());
+  // The name is the default results folder: one safe path component.
   if (s.name.empty()) r.fail_at("name", "must not be empty");
+  if (s.name.size() > 100) r.fail_at("name", "names the results folder: at most 100 characters, got " + std::to_string(s.name.size()));
   for (char c : s.name)
-    if (c == '/' || c == '\\') r.fail_at("name", "names the results folder: no '/' or '\\' in it");
+    if (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      r.fail_at("name", "names the results folder: no '/', '\\' or control characters in it");
+  if (s.name == "." || s.name == ".." || s.name.front() == '-')
+    r.fail_at("name", "names the results folder: must be one folder name, not '.', '..' or starting with '-', got '" + s.name + "'");
   s.description = r.text_or("description", "");
   read_lander_entry(r, base_dir, s);
   // The energy model first: the problem check below builds an evaluator with it.
-  read_energy(r, s.problem.energy);
+  read_energy(r, s.problem.energy, s.smoothing_location);
   read_problem(r, s);
   const int seed = int_at_least(r, "seed", 0, 0);
   read_solvers(r, s, seed);

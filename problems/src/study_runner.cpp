@@ -11,7 +11,9 @@
 #include <set>
 #include <sstream>
 
+#include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
+#include "landergait/leg_kinematics.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "study_detail.hpp"
 
@@ -32,6 +34,40 @@ std::shared_ptr<const SwingSetup> make_setup(const Study& study, const SweepPoin
   } catch (const InputError& e) {
     throw InputError(point_context(study, p) + ": " + e.what());
   }
+}
+
+/// The start path at a sweep point must give a finite energy, and the
+/// smoothing widths must be well below the path's own actuator speeds and
+/// powers: a wider one smooths the friction or the power rectifier away.
+void check_start_and_smoothing(const Study& study, const SweepPoint& p, const SwingSetup& setup) {
+  EnergyReport report;
+  try {
+    report = evaluate_swing(setup, setup.start(), false);
+  } catch (const InputError& e) {
+    throw InputError(point_context(study, p) + ": the start via points ('problem.start', or the seed's scaled): " + e.what());
+  }
+  if (!std::isfinite(report.total) || !std::isfinite(report.total_exact))
+    throw InputError(point_context(study, p) + ": the start via points give a non-finite energy");
+  const Smoothing& sm = setup.evaluator().options().smoothing;
+  if (!sm.enabled) return;
+  double peak_power = 0.0, peak_speed = 0.0;
+  for (const ActuatorEnergyReport& a : report.actuators) peak_power = std::max(peak_power, a.peak_power);
+  const ParametrizedTrajectory path = setup.trajectory(setup.start());
+  LegKinematics<double> k;
+  for (const FootSample<double>& f : path.samples) {
+    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
+    for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
+  }
+  const std::string where = study.smoothing_location.empty() ? study.source + ": 'energy.smoothing' (default)" : study.smoothing_location;
+  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
+    if (width > 0.5 * peak)
+      throw InputError(where + "." + key + ": " + format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
+                       (std::string(key) == "power" ? "power " : "speed ") + format_number(peak) + " " + unit + " at sweep point " +
+                       std::to_string(p.index + 1) + " (" + p.label + "): it would smooth the " +
+                       (std::string(key) == "power" ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);
+  };
+  too_wide("velocity", sm.velocity, peak_speed, "m/s");
+  too_wide("power", sm.power, peak_power, "W");
 }
 
 bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
@@ -83,7 +119,10 @@ void validate_study(const Study& study) {
   if (study.solvers.empty()) throw InputError(study.source + ": 'solvers': empty list: give at least one solver");
   const std::vector<SweepPoint> points = expand_sweeps(study);
   std::vector<std::shared_ptr<const SwingSetup>> setups;
-  for (const SweepPoint& p : points) setups.push_back(make_setup(study, p));
+  for (const SweepPoint& p : points) {
+    setups.push_back(make_setup(study, p));
+    check_start_and_smoothing(study, p, *setups.back());
+  }
   // Each solver once, with the stop flag already raised: configuration
   // errors (a bad Ipopt option, a global algorithm without a budget) come
   // back as InvalidInput before any evaluation; anything else stops at once.

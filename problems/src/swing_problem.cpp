@@ -81,7 +81,7 @@ SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
   // The start must be a valid path (throws naming the via point).
   try {
     FootPath<double>(o.duration, Vec3(o.step_length, 0.0, 0.0), start_points_);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     bad("start", e.what());
   }
 }

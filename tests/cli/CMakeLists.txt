@@ -15,6 +15,6 @@ set_tests_properties(cli_error_malformed_lander PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli_error_missing_lander COMMAND ${LG} forces --lander /nonexistent.yaml)
 set_tests_properties(cli_error_missing_lander PROPERTIES PASS_REGULAR_EXPRESSION "error: /nonexistent.yaml: cannot open file")
 add_test(NAME cli_error_nan_in_trajectory COMMAND ${LG} forces --trajectory ${DATA}/nan_sample.csv)
-set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): not")
+set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): must be a finite number")
 add_test(NAME cli_error_bad_leg COMMAND ${LG} forces --leg 7)
 set_tests_properties(cli_error_bad_leg PROPERTIES PASS_REGULAR_EXPRESSION "--leg: must be 1..4")

@@ -20,10 +20,10 @@ using Vector = Eigen::VectorXd;
 std::string invalid_argument_message(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const landergait::InputError& e) {
     return e.what();
   } catch (...) {
-    ADD_FAILURE() << "threw something other than std::invalid_argument";
+    ADD_FAILURE() << "threw something other than landergait::InputError";
     return "";
   }
   ADD_FAILURE() << "did not throw";
@@ -280,7 +280,7 @@ TEST(FootPath, RejectsBadDurations) {
     const std::string message =
         invalid_argument_message([&] { FootPath<double>(duration, end, {}); });
     EXPECT_TRUE(contains(message, "duration")) << message;
-    EXPECT_THROW(fast_seed_swing_step(duration), std::invalid_argument);
+    EXPECT_THROW(fast_seed_swing_step(duration), landergait::InputError);
   }
 }
 
@@ -296,8 +296,8 @@ TEST(FootPath, RejectsViaTimesOutsideTheStep) {
   });
   EXPECT_TRUE(contains(early, "via point 1 time = -5")) << early;
   // The ends themselves are fixed knots, not via points.
-  EXPECT_THROW(FootPath<double>(100.0, end, {{0.0, 0.0, 0.01}}), std::invalid_argument);
-  EXPECT_THROW(FootPath<double>(100.0, end, {{100.0, 0.1, 0.01}}), std::invalid_argument);
+  EXPECT_THROW(FootPath<double>(100.0, end, {{0.0, 0.0, 0.01}}), landergait::InputError);
+  EXPECT_THROW(FootPath<double>(100.0, end, {{100.0, 0.1, 0.01}}), landergait::InputError);
 }
 
 TEST(FootPath, RejectsViaTimesNotStrictlyIncreasing) {
@@ -308,7 +308,7 @@ TEST(FootPath, RejectsViaTimesNotStrictlyIncreasing) {
   EXPECT_TRUE(contains(message, "via point 3 time = 40")) << message;
   EXPECT_TRUE(contains(message, "strictly increasing")) << message;
   EXPECT_THROW(FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {20.0, 0.05, 0.05}}),
-               std::invalid_argument);
+               landergait::InputError);
 }
 
 TEST(FootPath, RejectsNonFiniteCoordinates) {
@@ -334,19 +334,19 @@ TEST(FootPath, RejectsNonFiniteCoordinates) {
 
 TEST(FootPath, RejectsBadParametersAndSampleCounts) {
   FootPath<double> path = seed_swing_step();
-  EXPECT_THROW(path.set_parameters(Vector::Zero(4)), std::invalid_argument);
+  EXPECT_THROW(path.set_parameters(Vector::Zero(4)), landergait::InputError);
   Vector theta = path.parameters();
   theta(1) = 150.0;  // t2 beyond the 100 s step
   const std::string late = invalid_argument_message([&] { path.set_parameters(theta); });
   EXPECT_TRUE(contains(late, "via point 2 time = 150")) << late;
   EXPECT_EQ(path.parameters(), seed_swing_step().parameters());  // unchanged after the error
   for (int count : {0, -1}) {
-    EXPECT_THROW(path.sample(count), std::invalid_argument);
-    EXPECT_THROW(path.sample_jacobian(count), std::invalid_argument);
+    EXPECT_THROW(path.sample(count), landergait::InputError);
+    EXPECT_THROW(path.sample_jacobian(count), landergait::InputError);
   }
-  EXPECT_THROW(path.evaluate(100.5), std::out_of_range);
-  EXPECT_THROW(path.evaluate(-0.5), std::out_of_range);
-  EXPECT_THROW(path.axis(3), std::out_of_range);
+  EXPECT_THROW(path.evaluate(100.5), landergait::InputError);
+  EXPECT_THROW(path.evaluate(-0.5), landergait::InputError);
+  EXPECT_THROW(path.axis(3), landergait::InputError);
 }
 
 }  // namespace

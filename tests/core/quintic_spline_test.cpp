@@ -34,14 +34,14 @@ QuinticSpline<double> uneven_spline() {
   return QuinticSpline<double>(kTimes, kValues, uneven_ends());
 }
 
-// The message of the std::invalid_argument that f throws ("" and a failure otherwise).
+// The message of the landergait::InputError that f throws ("" and a failure otherwise).
 std::string invalid_argument_message(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const landergait::InputError& e) {
     return e.what();
   } catch (...) {
-    ADD_FAILURE() << "threw something other than std::invalid_argument";
+    ADD_FAILURE() << "threw something other than landergait::InputError";
     return "";
   }
   ADD_FAILURE() << "did not throw";
@@ -95,17 +95,17 @@ TEST(QuinticSegment, RejectsBadInput) {
   const QuinticEndState<double> rest{0.0, 0.0, 0.0};
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(QuinticSegment<double>(0.0, rest, rest), std::invalid_argument);
-  EXPECT_THROW(QuinticSegment<double>(-1.0, rest, rest), std::invalid_argument);
-  EXPECT_THROW(QuinticSegment<double>(nan, rest, rest), std::invalid_argument);
+  EXPECT_THROW(QuinticSegment<double>(0.0, rest, rest), landergait::InputError);
+  EXPECT_THROW(QuinticSegment<double>(-1.0, rest, rest), landergait::InputError);
+  EXPECT_THROW(QuinticSegment<double>(nan, rest, rest), landergait::InputError);
   EXPECT_THROW(QuinticSegment<double>(1.0, QuinticEndState<double>{nan, 0, 0}, rest),
-               std::invalid_argument);
+               landergait::InputError);
   EXPECT_THROW(QuinticSegment<double>(1.0, rest, QuinticEndState<double>{0, 0, inf}),
-               std::invalid_argument);
+               landergait::InputError);
   const QuinticSegment<double> segment(2.0, rest, QuinticEndState<double>{1.0, 0.0, 0.0});
-  EXPECT_THROW(segment.position(-0.1), std::out_of_range);
-  EXPECT_THROW(segment.position(2.1), std::out_of_range);
-  EXPECT_THROW(segment.derivative(1.0, -1), std::invalid_argument);
+  EXPECT_THROW(segment.position(-0.1), landergait::InputError);
+  EXPECT_THROW(segment.position(2.1), landergait::InputError);
+  EXPECT_THROW(segment.derivative(1.0, -1), landergait::InputError);
 }
 
 // ---- QuinticSpline: shape ---------------------------------------------------------
@@ -471,7 +471,7 @@ TEST(QuinticSpline, RejectsTooFewPoints) {
   EXPECT_TRUE(contains(none, "at least 2")) << none;
   const std::string one = invalid_argument_message([] { QuinticSpline<double>({0.0}, {1.0}); });
   EXPECT_TRUE(contains(one, "got 1")) << one;
-  EXPECT_THROW(QuinticSpline<double>({0.0, 1.0}, {1.0}), std::invalid_argument);
+  EXPECT_THROW(QuinticSpline<double>({0.0, 1.0}, {1.0}), landergait::InputError);
 }
 
 TEST(QuinticSpline, RejectsTimesNotStrictlyIncreasing) {
@@ -513,8 +513,8 @@ TEST(QuinticSpline, RejectsNonFiniteTimesAndValues) {
   EXPECT_TRUE(contains(nan_end, "end acceleration")) << nan_end;
 
   auto spline = uneven_spline();
-  EXPECT_THROW(spline.set_values({0, 0, nan, 0, 0}), std::invalid_argument);
-  EXPECT_THROW(spline.set_times({0, 1, 2, 3}), std::invalid_argument);  // wrong count
+  EXPECT_THROW(spline.set_values({0, 0, nan, 0, 0}), landergait::InputError);
+  EXPECT_THROW(spline.set_times({0, 1, 2, 3}), landergait::InputError);  // wrong count
 }
 
 TEST(QuinticSpline, RejectsParametersOutsideTheInterval) {
@@ -532,7 +532,7 @@ TEST(QuinticSpline, RejectsParametersOutsideTheInterval) {
   theta(0) = 2.5;  // t1 beyond t2 = 2.1
   const std::string order = invalid_argument_message([&] { spline.set_parameters(theta); });
   EXPECT_TRUE(contains(order, "t[2] = 2.1")) << order;
-  EXPECT_THROW(spline.set_parameters(Vector::Zero(5)), std::invalid_argument);
+  EXPECT_THROW(spline.set_parameters(Vector::Zero(5)), landergait::InputError);
   theta = spline.parameters();
   theta(4) = std::numeric_limits<double>::quiet_NaN();
   const std::string nan_value = invalid_argument_message([&] { spline.set_parameters(theta); });
@@ -546,16 +546,16 @@ TEST(QuinticSpline, RejectsBadSampleCounts) {
   for (int count : {0, -3, 1}) {
     const std::string message = invalid_argument_message([&] { spline.sample(count); });
     EXPECT_TRUE(contains(message, "sample count " + std::to_string(count))) << message;
-    EXPECT_THROW(spline.sample_jacobian(count), std::invalid_argument);
+    EXPECT_THROW(spline.sample_jacobian(count), landergait::InputError);
   }
 }
 
 TEST(QuinticSpline, RejectsTimesOutsideItsInterval) {
   const auto spline = uneven_spline();
-  EXPECT_THROW(spline.position(-1e-3), std::out_of_range);
-  EXPECT_THROW(spline.evaluate(5.001), std::out_of_range);
-  EXPECT_THROW(spline.derivative(2.0, -1), std::invalid_argument);
-  EXPECT_THROW(spline.segment(4), std::out_of_range);
+  EXPECT_THROW(spline.position(-1e-3), landergait::InputError);
+  EXPECT_THROW(spline.evaluate(5.001), landergait::InputError);
+  EXPECT_THROW(spline.derivative(2.0, -1), landergait::InputError);
+  EXPECT_THROW(spline.segment(4), landergait::InputError);
   EXPECT_NO_THROW(spline.position(5.0));
 }
 

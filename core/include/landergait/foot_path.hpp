@@ -80,7 +80,7 @@ class FootPath {
   using ViaPoint = FootViaPoint<Scalar>;
   using Spline = QuinticSpline<Scalar>;
 
-  /// Throws std::invalid_argument naming the via point and value for a
+  /// Throws InputError naming the via point and value for a
   /// duration that is not finite and positive, a via time outside (0, duration)
   /// or not strictly increasing, or a non-finite coordinate.
   FootPath(const Scalar& duration, const Vec3T<Scalar>& end_position,
@@ -102,7 +102,7 @@ class FootPath {
   /// The spline of one axis: 0 = x forward, 1 = y lateral, 2 = z up.
   const Spline& axis(int index) const {
     if (index < 0 || index > 2) {
-      throw std::out_of_range("FootPath: axis " + std::to_string(index) + " outside [0, 2]");
+      throw InputError("FootPath: axis " + std::to_string(index) + " outside [0, 2]");
     }
     return axes_[static_cast<std::size_t>(index)];
   }
@@ -121,7 +121,7 @@ class FootPath {
 
   // ---- evaluation (no heap allocation) -----------------------------------------
 
-  /// Throws std::out_of_range for t outside [0, duration].
+  /// Throws InputError for t outside [0, duration].
   FootState<Scalar> evaluate(const Scalar& t) const {
     FootState<Scalar> state;
     for (int a = 0; a < 3; ++a) {
@@ -181,7 +181,7 @@ class FootPath {
   /// Same checks as the constructor; the lateral via values are kept.
   void set_parameters(const Vector& theta) {
     if (theta.size() != parameter_count()) {
-      throw std::invalid_argument("FootPath: parameter vector has " + std::to_string(theta.size()) +
+      throw InputError("FootPath: parameter vector has " + std::to_string(theta.size()) +
                                   " entries, expected " + std::to_string(parameter_count()));
     }
     const int K = via_point_count();
@@ -198,7 +198,7 @@ class FootPath {
   /// Exact derivatives of sample(count) with respect to parameters().
   FootSampleJacobian<Scalar> sample_jacobian(int count = kSeedSampleCount) const {
     if (count < 2) {
-      throw std::invalid_argument("FootPath: sample count " + std::to_string(count) +
+      throw InputError("FootPath: sample count " + std::to_string(count) +
                                   " must be at least 2 (both ends are sampled)");
     }
     const int K = via_point_count();
@@ -252,14 +252,14 @@ class FootPath {
     using trajectory_detail::primal;
     const double T = primal(duration);
     if (!std::isfinite(T) || !(T > 0.0)) {
-      throw std::invalid_argument("FootPath: duration T = " + format_number(T) +
+      throw InputError("FootPath: duration T = " + format_number(T) +
                                   " must be finite and positive");
     }
     const char* axis_names[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       const double value = primal(end_position(a));
       if (!std::isfinite(value)) {
-        throw std::invalid_argument(std::string("FootPath: end position ") + axis_names[a] + " = " +
+        throw InputError(std::string("FootPath: end position ") + axis_names[a] + " = " +
                                     format_number(value) + " is not finite");
       }
     }
@@ -269,14 +269,14 @@ class FootPath {
       const ViaPoint& p = points[k];
       const double t = primal(p.time);
       if (!std::isfinite(t)) {
-        throw std::invalid_argument(name + " time = " + format_number(t) + " is not finite");
+        throw InputError(name + " time = " + format_number(t) + " is not finite");
       }
       if (!(t > 0.0 && t < T)) {
-        throw std::invalid_argument(name + " time = " + format_number(t) + " lies outside (0, " +
+        throw InputError(name + " time = " + format_number(t) + " lies outside (0, " +
                                     format_number(T) + ")");
       }
       if (k > 0 && !(t > previous_time)) {
-        throw std::invalid_argument(name + " time = " + format_number(t) +
+        throw InputError(name + " time = " + format_number(t) +
                                     " is not greater than via point " + std::to_string(k) +
                                     " time = " + format_number(previous_time) +
                                     " (times must be strictly increasing)");
@@ -286,7 +286,7 @@ class FootPath {
       const char* coordinate_names[3] = {"forward x", "lateral y", "height z"};
       for (int c = 0; c < 3; ++c) {
         if (!std::isfinite(coordinates[c])) {
-          throw std::invalid_argument(name + " " + coordinate_names[c] + " = " +
+          throw InputError(name + " " + coordinate_names[c] + " = " +
                                       format_number(coordinates[c]) + " is not finite");
         }
       }

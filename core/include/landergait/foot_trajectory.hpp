@@ -3,6 +3,7 @@
 // consume. Built from a FootPath in the step frame, read from CSV, or
 // differentiated numerically (only to reproduce the seed's method).
 #include <Eigen/Core>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& fram
 /// Read a CSV with header t,px,py,pz,vx,vy,vz,ax,ay,az (s, m, m/s, m/s^2,
 /// in O0). Throws InputError naming the file, line, column and sample time.
 FootTrajectory read_foot_trajectory_csv(const std::string& path);
+/// The same from a stream; `source` names it in messages.
+FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& source);
 
 /// Write the same format.
 void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& trajectory);

@@ -12,6 +12,8 @@
 #include <string>
 #include <type_traits>
 
+#include "landergait/input_error.hpp"
+
 namespace landergait {
 
 namespace trajectory_detail {
@@ -84,7 +86,7 @@ class QuinticSegment {
  public:
   using Coefficients = Eigen::Matrix<Scalar, 6, 1>;
 
-  /// The unique quintic with the given end states; throws std::invalid_argument
+  /// The unique quintic with the given end states; throws InputError
   /// for a duration that is not finite and positive or a non-finite state.
   QuinticSegment(const Scalar& duration, const QuinticEndState<Scalar>& start,
                  const QuinticEndState<Scalar>& end)
@@ -121,11 +123,11 @@ class QuinticSegment {
   const Coefficients& coefficients() const { return coefficients_; }
 
   /// d^order p / dt^order at t in [0, T]; order 0..5 (higher orders are zero).
-  /// Throws std::out_of_range for t outside [0, T] (beyond round-off).
+  /// Throws InputError for t outside [0, T] (beyond round-off).
   Scalar derivative(const Scalar& t, int order) const {
     check_time(t);
     if (order < 0) {
-      throw std::invalid_argument("QuinticSegment: derivative order " + std::to_string(order) +
+      throw InputError("QuinticSegment: derivative order " + std::to_string(order) +
                                   " is negative");
     }
     if (order > 5) return Scalar(0.0);
@@ -153,7 +155,7 @@ class QuinticSegment {
   static void check_duration(const Scalar& duration) {
     const double T = trajectory_detail::primal(duration);
     if (!std::isfinite(T) || !(T > 0.0)) {
-      throw std::invalid_argument(
+      throw InputError(
           "QuinticSegment: duration T = " + trajectory_detail::format_number(T) +
           " must be finite and positive");
     }
@@ -166,7 +168,7 @@ class QuinticSegment {
     const char* names[3] = {"position", "velocity", "acceleration"};
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(values[i])) {
-        throw std::invalid_argument(std::string("QuinticSegment: ") + which + " " + names[i] +
+        throw InputError(std::string("QuinticSegment: ") + which + " " + names[i] +
                                     " = " + trajectory_detail::format_number(values[i]) +
                                     " is not finite");
       }
@@ -178,7 +180,7 @@ class QuinticSegment {
     const double T = trajectory_detail::primal(duration_);
     const double slack = trajectory_detail::time_slack(0.0, T);
     if (!(time >= -slack && time <= T + slack)) {
-      throw std::out_of_range("QuinticSegment: t = " + trajectory_detail::format_number(time) +
+      throw InputError("QuinticSegment: t = " + trajectory_detail::format_number(time) +
                               " lies outside [0, " + trajectory_detail::format_number(T) + "]");
     }
   }

@@ -66,7 +66,7 @@ class QuinticSpline {
   using SampleJacobian = SplineSampleJacobian<Scalar>;
   using EndConditions = SplineEndConditions<Scalar>;
 
-  /// Throws std::invalid_argument (naming the index and value) for fewer than
+  /// Throws InputError (naming the index and value) for fewer than
   /// two points, mismatched sizes, non-finite entries or times that are not
   /// strictly increasing.
   QuinticSpline(std::vector<Scalar> times, std::vector<Scalar> values,
@@ -99,7 +99,7 @@ class QuinticSpline {
   void set_times(const std::vector<Scalar>& times) {
     check_times(times);
     if (times.size() != times_.size()) {
-      throw std::invalid_argument("QuinticSpline: set_times got " + std::to_string(times.size()) +
+      throw InputError("QuinticSpline: set_times got " + std::to_string(times.size()) +
                                   " times for " + std::to_string(times_.size()) + " via points");
     }
     times_ = times;
@@ -126,7 +126,7 @@ class QuinticSpline {
   // ---- evaluation (no heap allocation) -----------------------------------------
 
   /// Index k of the segment [t_k, t_{k+1}) holding t (the last segment holds t_n).
-  /// Throws std::out_of_range for t outside [t_0, t_n] (beyond round-off).
+  /// Throws InputError for t outside [t_0, t_n] (beyond round-off).
   int segment_index(const Scalar& t) const {
     check_time(t);
     const double time = trajectory_detail::primal(t);
@@ -142,7 +142,7 @@ class QuinticSpline {
   /// d^order y / dt^order at t; order >= 0 (zero beyond 5).
   Scalar derivative(const Scalar& t, int order) const {
     if (order < 0) {
-      throw std::invalid_argument("QuinticSpline: derivative order " + std::to_string(order) +
+      throw InputError("QuinticSpline: derivative order " + std::to_string(order) +
                                   " is negative");
     }
     const int k = segment_index(t);
@@ -234,11 +234,11 @@ class QuinticSpline {
     return theta;
   }
 
-  /// Throws std::invalid_argument for a wrong size, a non-finite entry, an
+  /// Throws InputError for a wrong size, a non-finite entry, an
   /// interior time outside (t_0, t_n) or interior times not strictly increasing.
   void set_parameters(const Vector& theta) {
     if (theta.size() != parameter_count()) {
-      throw std::invalid_argument("QuinticSpline: parameter vector has " +
+      throw InputError("QuinticSpline: parameter vector has " +
                                   std::to_string(theta.size()) + " entries, expected " +
                                   std::to_string(parameter_count()));
     }
@@ -501,13 +501,13 @@ class QuinticSpline {
 
   static void check_times(const std::vector<Scalar>& times) {
     if (times.size() < 2) {
-      throw std::invalid_argument("QuinticSpline: needs at least 2 via points, got " +
+      throw InputError("QuinticSpline: needs at least 2 via points, got " +
                                   std::to_string(times.size()));
     }
     for (std::size_t k = 0; k < times.size(); ++k) {
       const double t = trajectory_detail::primal(times[k]);
       if (!std::isfinite(t)) {
-        throw std::invalid_argument("QuinticSpline: via time t[" + std::to_string(k) + "] = " +
+        throw InputError("QuinticSpline: via time t[" + std::to_string(k) + "] = " +
                                     trajectory_detail::format_number(t) + " is not finite");
       }
     }
@@ -515,7 +515,7 @@ class QuinticSpline {
       const double previous = trajectory_detail::primal(times[k - 1]);
       const double t = trajectory_detail::primal(times[k]);
       if (!(t > previous)) {
-        throw std::invalid_argument("QuinticSpline: via time t[" + std::to_string(k) +
+        throw InputError("QuinticSpline: via time t[" + std::to_string(k) +
                                     "] = " + trajectory_detail::format_number(t) +
                                     " is not greater than t[" + std::to_string(k - 1) +
                                     "] = " + trajectory_detail::format_number(previous) +
@@ -530,7 +530,7 @@ class QuinticSpline {
     for (std::size_t k = 1; k + 1 < times.size(); ++k) {
       const double t = trajectory_detail::primal(times[k]);
       if (std::isfinite(t) && !(t > begin && t < end)) {
-        throw std::invalid_argument("QuinticSpline: interior via time t[" + std::to_string(k) +
+        throw InputError("QuinticSpline: interior via time t[" + std::to_string(k) +
                                     "] = " + trajectory_detail::format_number(t) +
                                     " lies outside (" + trajectory_detail::format_number(begin) +
                                     ", " + trajectory_detail::format_number(end) + ")");
@@ -540,13 +540,13 @@ class QuinticSpline {
 
   static void check_values(const std::vector<Scalar>& values, std::size_t expected) {
     if (values.size() != expected) {
-      throw std::invalid_argument("QuinticSpline: got " + std::to_string(values.size()) +
+      throw InputError("QuinticSpline: got " + std::to_string(values.size()) +
                                   " via values for " + std::to_string(expected) + " via times");
     }
     for (std::size_t k = 0; k < values.size(); ++k) {
       const double y = trajectory_detail::primal(values[k]);
       if (!std::isfinite(y)) {
-        throw std::invalid_argument("QuinticSpline: via value y[" + std::to_string(k) + "] = " +
+        throw InputError("QuinticSpline: via value y[" + std::to_string(k) + "] = " +
                                     trajectory_detail::format_number(y) + " is not finite");
       }
     }
@@ -561,7 +561,7 @@ class QuinticSpline {
                             "end acceleration"};
     for (int i = 0; i < 4; ++i) {
       if (!std::isfinite(values[i])) {
-        throw std::invalid_argument(std::string("QuinticSpline: ") + names[i] + " = " +
+        throw InputError(std::string("QuinticSpline: ") + names[i] + " = " +
                                     trajectory_detail::format_number(values[i]) + " is not finite");
       }
     }
@@ -569,14 +569,14 @@ class QuinticSpline {
 
   static void check_sample_count(int count) {
     if (count < 2) {
-      throw std::invalid_argument("QuinticSpline: sample count " + std::to_string(count) +
+      throw InputError("QuinticSpline: sample count " + std::to_string(count) +
                                   " must be at least 2 (both ends are sampled)");
     }
   }
 
   void check_segment(int k) const {
     if (k < 0 || k >= segment_count()) {
-      throw std::out_of_range("QuinticSpline: segment " + std::to_string(k) + " outside [0, " +
+      throw InputError("QuinticSpline: segment " + std::to_string(k) + " outside [0, " +
                               std::to_string(segment_count() - 1) + "]");
     }
   }
@@ -587,7 +587,7 @@ class QuinticSpline {
     const double end = trajectory_detail::primal(end_time());
     const double slack = trajectory_detail::time_slack(begin, end);
     if (!(time >= begin - slack && time <= end + slack)) {
-      throw std::out_of_range("QuinticSpline: t = " + trajectory_detail::format_number(time) +
+      throw InputError("QuinticSpline: t = " + trajectory_detail::format_number(time) +
                               " lies outside [" + trajectory_detail::format_number(begin) + ", " +
                               trajectory_detail::format_number(end) + "]");
     }

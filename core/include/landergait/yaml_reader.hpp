@@ -50,6 +50,14 @@ class YamlReader {
   Vec3 as_vec3() const;
   Mat3 as_mat3() const;
 
+  /// A required number in [lo, hi] (or (lo, hi] when lo_open), `unit` for
+  /// the message: every key has a physically meaningful range.
+  double number_in(const std::string& key, double lo, double hi, const std::string& unit, bool lo_open = false);
+  /// The same range check on a value already read from `key`.
+  void check_range(const std::string& key, double value, double lo, double hi, const std::string& unit, bool lo_open = false) const;
+  /// A required vector whose components all lie in [-bound, bound].
+  Vec3 vec3_within(const std::string& key, double bound, const std::string& unit);
+
   /// Throws for every key of this map that was never read.
   void reject_unknown_keys() const;
 
