@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "landergait/file_output.hpp"
 #include "landergait/input_error.hpp"
 #include "number_text.hpp"
 
@@ -123,16 +124,16 @@ FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& pat
 }
 
 void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& tr) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write file");
-  out << "t[s],px[m],py[m],pz[m],vx[m/s],vy[m/s],vz[m/s],ax[m/s^2],ay[m/s^2],az[m/s^2]\n";
-  out.precision(17);
-  for (const auto& f : tr) {
-    out << f.time;
-    for (const Vec3* v : {&f.position, &f.velocity, &f.acceleration})
-      for (int c = 0; c < 3; ++c) out << ',' << (*v)(c);
-    out << '\n';
-  }
+  write_file_atomically(path, [&tr](std::ostream& out) {
+    out << "t[s],px[m],py[m],pz[m],vx[m/s],vy[m/s],vz[m/s],ax[m/s^2],ay[m/s^2],az[m/s^2]\n";
+    out.precision(17);
+    for (const auto& f : tr) {
+      out << f.time;
+      for (const Vec3* v : {&f.position, &f.velocity, &f.acceleration})
+        for (int c = 0; c < 3; ++c) out << ',' << (*v)(c);
+      out << '\n';
+    }
+  });
 }
 
 void differentiate_numerically(FootTrajectory& tr) {
@@ -154,7 +155,15 @@ void differentiate_numerically(FootTrajectory& tr) {
       const double w2 = (2 * t - t0 - t1) / ((t2 - t0) * (t2 - t1));
       d[i] = w0 * get(a) + w1 * get(a + 1) + w2 * get(a + 2);
     }
-    for (std::size_t i = 0; i < n; ++i) set(i, d[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!d[i].allFinite()) {
+        std::ostringstream where;
+        where << "numerical differentiation: sample " << i + 1 << " (t = " << tr[i].time
+              << " s): the finite difference is not finite (time steps too small for double precision?)";
+        throw InputError(where.str());
+      }
+      set(i, d[i]);
+    }
   };
   derivative([&](std::size_t i) { return tr[i].position; }, [&](std::size_t i, const Vec3& v) { tr[i].velocity = v; });
   derivative([&](std::size_t i) { return tr[i].velocity; }, [&](std::size_t i, const Vec3& v) { tr[i].acceleration = v; });

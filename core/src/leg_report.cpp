@@ -97,42 +97,61 @@ std::vector<std::string> leg_csv_columns() {
   return n;
 }
 
-void write_leg_csv(std::ostream& out, const std::vector<LegSample<double>>& samples) {
+void write_leg_csv_header(std::ostream& out) {
   const auto& cols = columns();
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i].name;
   out << '\n' << std::setprecision(12);
-  for (const auto& s : samples) {
-    for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i].get(s);
-    out << '\n';
+}
+
+void write_leg_csv_row(std::ostream& out, const LegSample<double>& s) {
+  const auto& cols = columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i].get(s);
+  out << '\n';
+}
+
+void write_leg_csv(std::ostream& out, const std::vector<LegSample<double>>& samples) {
+  write_leg_csv_header(out);
+  for (const auto& s : samples) write_leg_csv_row(out, s);
+}
+
+std::string first_non_finite_column(const LegSample<double>& s) {
+  for (const Column& c : columns())
+    if (!std::isfinite(c.get(s))) return c.name;
+  return "";
+}
+
+void LegPeakTracker::add(const LegSample<double>& s) {
+  if (count_ == 0) first_time_ = s.foot.time;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const double f = s.dynamics.drive_force[j];
+    const double P = f * s.kinematics.struts[j].extension_rate;
+    peaks_.drive_force[j] = std::max(peaks_.drive_force[j], std::abs(f));
+    peaks_.drive_power[j] = std::max(peaks_.drive_power[j], std::abs(P));
+    peaks_.hooke_force[j] = std::max(peaks_.hooke_force[j], s.dynamics.hooke_force[j].norm());
+    peaks_.base_moment[j] = std::max(peaks_.base_moment[j], s.dynamics.base_moment[j].norm());
+    if (count_ > 0) peaks_.positive_work[j] += 0.5 * (std::max(P, 0.0) + std::max(last_power_[j], 0.0)) * (s.foot.time - last_time_);
+    last_power_[j] = P;
   }
+  for (std::size_t k = 0; k < 2; ++k) peaks_.ball_force[k] = std::max(peaks_.ball_force[k], s.dynamics.ball_force[k].norm());
+  last_time_ = s.foot.time;
+  ++count_;
 }
 
 LegPeaks leg_peaks(const std::vector<LegSample<double>>& samples) {
-  LegPeaks p;
-  for (std::size_t n = 0; n < samples.size(); ++n) {
-    const auto& s = samples[n];
-    for (std::size_t j = 0; j < 3; ++j) {
-      const double f = s.dynamics.drive_force[j];
-      const double P = f * s.kinematics.struts[j].extension_rate;
-      p.drive_force[j] = std::max(p.drive_force[j], std::abs(f));
-      p.drive_power[j] = std::max(p.drive_power[j], std::abs(P));
-      p.hooke_force[j] = std::max(p.hooke_force[j], s.dynamics.hooke_force[j].norm());
-      p.base_moment[j] = std::max(p.base_moment[j], s.dynamics.base_moment[j].norm());
-      if (n > 0) {
-        const auto& r = samples[n - 1];
-        const double Pr = r.dynamics.drive_force[j] * r.kinematics.struts[j].extension_rate;
-        p.positive_work[j] += 0.5 * (std::max(P, 0.0) + std::max(Pr, 0.0)) * (s.foot.time - r.foot.time);
-      }
-    }
-    for (std::size_t k = 0; k < 2; ++k) p.ball_force[k] = std::max(p.ball_force[k], s.dynamics.ball_force[k].norm());
-  }
-  return p;
+  LegPeakTracker t;
+  for (const auto& s : samples) t.add(s);
+  return t.peaks();
 }
 
 void print_leg_summary(std::ostream& out, const std::string& title, const std::vector<LegSample<double>>& samples) {
-  const LegPeaks p = leg_peaks(samples);
-  out << title << " (" << samples.size() << " samples, t = " << samples.front().foot.time << " .. "
-      << samples.back().foot.time << " s)\n";
+  LegPeakTracker t;
+  for (const auto& s : samples) t.add(s);
+  print_leg_summary(out, title, t);
+}
+
+void print_leg_summary(std::ostream& out, const std::string& title, const LegPeakTracker& t) {
+  const LegPeaks& p = t.peaks();
+  out << title << " (" << t.count() << " samples, t = " << t.first_time() << " .. " << t.last_time() << " s)\n";
   out << std::fixed << std::setprecision(3);
   out << "  strut      peak |f| [N]   peak |P| [W]   positive work [J]   peak |F_J| [N]   peak |M_body| [N m]\n";
   static const char* const kName[3] = {"main  b1", "aux   b2", "aux   b3"};

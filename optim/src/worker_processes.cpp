@@ -3,6 +3,7 @@
 #include "ipopt_worker.hpp"
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -112,8 +113,16 @@ std::vector<RunRecord> run_in_worker_processes(int count, int jobs, const RunTas
         continue;
       }
       std::fflush(nullptr);  // or buffered output would be written twice
+      const pid_t parent = ::getpid();
       const pid_t pid = ::fork();
       if (pid == 0) {
+        // A worker dies with its parent, however the parent ends (SIGKILL,
+        // a second Ctrl-C): the kernel sends SIGKILL when the forking
+        // thread exits, which this function outlives until it has reaped
+        // the worker. The getppid check closes the race with a parent that
+        // died before prctl.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(0);
         ::close(fds[0]);
         for (const Worker& w : active) ::close(w.fd);
         child_main(task, k, user_stop ? shared_stop : nullptr, fds[1]);  // same options as in-process

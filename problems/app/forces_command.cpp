@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "landergait/file_output.hpp"
 #include "landergait/foot_trajectory.hpp"
+#include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/lander_io.hpp"
 #include "landergait/leg.hpp"
@@ -15,6 +17,9 @@
 namespace landergait::app {
 
 namespace {
+constexpr int kMaxSamples = 10000000;
+constexpr double kMinDuration = 0.1, kMaxDuration = 3600.0;  // s, a swing step
+
 struct ForcesOptions {
   std::string lander;
   int leg = 1;
@@ -30,10 +35,14 @@ void run_forces(const ForcesOptions& o) {
   const LanderModel lander = o.lander.empty() ? default_lander() : load_lander(o.lander);
   if (o.leg < 1 || o.leg > 4) throw InputError("--leg: must be 1..4, got " + std::to_string(o.leg));
   const int li = o.leg - 1;
-  if (o.samples < 2) throw InputError("--samples: must be at least 2, got " + std::to_string(o.samples));
+  if (o.samples < 2 || o.samples > kMaxSamples)
+    throw InputError("--samples: must lie in 2.." + std::to_string(kMaxSamples) + ", got " + std::to_string(o.samples));
   FootTrajectory tr;
   std::string what;
   if (o.trajectory == "seed" || o.trajectory == "fast-seed") {
+    if (o.trajectory == "fast-seed" && !(o.duration >= kMinDuration && o.duration <= kMaxDuration))
+      throw InputError("--duration: must lie in [" + format_number(kMinDuration) + ", " + format_number(kMaxDuration) + "] s, got " +
+                       format_number(o.duration));
     const FootPath<double> path = o.trajectory == "seed" ? seed_swing_step() : fast_seed_swing_step(o.duration);
     tr = sample_in_leg(path, step_frame(lander, li), o.samples);
     what = o.trajectory == "seed" ? "seed swing step" : "fast seed swing step";
@@ -46,24 +55,42 @@ void run_forces(const ForcesOptions& o) {
   } else if (o.differentiation != "exact") {
     throw InputError("--differentiation: expected 'exact' or 'numerical', got '" + o.differentiation + "'");
   }
+  // One sample at a time, straight into the file: memory does not grow
+  // with the trajectory beyond its own samples. A sample that is not
+  // finite, or a limit under --strict, stops the command and removes the
+  // partial file.
   const Leg leg(lander, li);
-  std::vector<LegSample<double>> samples(tr.size());
-  std::vector<LimitViolation> violations;
-  for (std::size_t i = 0; i < tr.size(); ++i) {
-    leg.evaluate(tr[i], samples[i]);
-    check_leg_limits(leg.model(), lander.limits, samples[i].kinematics, li, tr[i].time, violations);
+  LegSample<double> sample;
+  LegPeakTracker peaks;
+  std::vector<LimitViolation> first_violations, at_sample;
+  std::size_t violation_count = 0;
+  write_file_atomically(o.output, [&](std::ostream& out) {
+    write_leg_csv_header(out);
+    for (std::size_t i = 0; i < tr.size(); ++i) {
+      leg.evaluate(tr[i], sample);
+      at_sample.clear();
+      check_leg_limits(leg.model(), lander.limits, sample.kinematics, li, tr[i].time, at_sample);
+      const std::string bad = first_non_finite_column(sample);
+      if (!bad.empty())
+        throw ResultError(what + ": sample " + std::to_string(i + 1) + " (t = " + format_number(tr[i].time) + " s): " + bad +
+                          " is not finite" + (at_sample.empty() ? std::string(" (the pose or its rates are out of the model's range)")
+                                                                 : ": " + at_sample.front().describe()) +
+                          "; no file written");
+      if (!at_sample.empty() && o.strict)
+        throw ResultError(what + ": limits violated (--strict): " + at_sample.front().describe() + "; no file written");
+      violation_count += at_sample.size();
+      for (const LimitViolation& v : at_sample)
+        if (first_violations.size() < 10) first_violations.push_back(v);
+      peaks.add(sample);
+      write_leg_csv_row(out, sample);
+    }
+  });
+  print_leg_summary(std::cout, lander.name + ", leg " + std::to_string(o.leg) + " (" + leg.model().name + "), " + what, peaks);
+  if (violation_count > 0) {
+    std::cerr << "warning: " << violation_count << " limit violation(s); first ones:\n";
+    for (const LimitViolation& v : first_violations) std::cerr << "  " << v.describe() << "\n";
   }
-  std::ofstream out(o.output);
-  if (!out) throw InputError(o.output + ": cannot write file");
-  write_leg_csv(out, samples);
-  print_leg_summary(std::cout, lander.name + ", leg " + std::to_string(o.leg) + " (" + leg.model().name + "), " + what, samples);
-  if (!violations.empty()) {
-    std::cerr << "warning: " << violations.size() << " limit violation(s); first ones:\n";
-    for (std::size_t i = 0; i < std::min<std::size_t>(violations.size(), 10); ++i)
-      std::cerr << "  " << violations[i].describe() << "\n";
-    if (o.strict) throw InputError("limits violated (--strict)");
-  }
-  std::cout << "wrote " << samples.size() << " samples x " << leg_csv_columns().size() << " columns to " << o.output << "\n";
+  std::cout << "wrote " << tr.size() << " samples x " << leg_csv_columns().size() << " columns to " << o.output << "\n";
 }
 }  // namespace
 

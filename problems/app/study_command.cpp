@@ -1,6 +1,6 @@
 // lander-gait study FILE [--output DIR] [--jobs N] [--no-plots]: run a study
 // file (docs/studies.md) with a progress line, write the results folder.
-// Ctrl-C stops cleanly (exit code 130); a second Ctrl-C exits at once.
+// Ctrl-C or SIGTERM stops cleanly (exit code 130 or 143); a second one exits at once.
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/problems/study.hpp"
 
@@ -28,38 +29,48 @@ namespace {
 namespace lp = landergait::problems;
 
 std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
 pid_t g_main_pid = 0;
 
-extern "C" void on_sigint(int) {
+extern "C" void on_stop_signal(int signal) {
   // Forked Ipopt workers inherit this handler: they ignore the signal and
-  // stop through the shared flag their parent mirrors.
+  // stop through the shared flag their parent mirrors (and die with the
+  // parent if it exits at once: PR_SET_PDEATHSIG in optim's workers).
   if (::getpid() != g_main_pid) return;
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signal);
   if (g_stop.exchange(true)) {
     static const char msg[] = "\nlander-gait: second interrupt: exiting now (runs.csv/runs.json hold the finished runs)\n";
     const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
     (void)ignored;
-    ::_exit(130);
+    ::_exit(signal == SIGTERM ? kExitTerminated : kExitInterrupted);
   }
 }
 
-/// Installs the SIGINT handler for its lifetime.
+/// Installs the SIGINT and SIGTERM handler for its lifetime: both stop the
+/// study cleanly, a second one exits at once.
 class InterruptGuard {
  public:
   InterruptGuard() {
     g_stop = false;
+    g_signal = 0;
     g_main_pid = ::getpid();
     struct sigaction sa {};
-    sa.sa_handler = on_sigint;
+    sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = SA_RESTART;
-    ::sigaction(SIGINT, &sa, &previous_);
+    ::sigaction(SIGINT, &sa, &previous_int_);
+    ::sigaction(SIGTERM, &sa, &previous_term_);
   }
-  ~InterruptGuard() { ::sigaction(SIGINT, &previous_, nullptr); }
+  ~InterruptGuard() {
+    ::sigaction(SIGINT, &previous_int_, nullptr);
+    ::sigaction(SIGTERM, &previous_term_, nullptr);
+  }
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
-  struct sigaction previous_ {};
+  struct sigaction previous_int_ {}, previous_term_ {};
 };
 
 /// One line updated in place on a terminal (redrawn twice a second so the
@@ -145,6 +156,7 @@ struct StudyOptions {
   int jobs = 0;
   bool jobs_given = false;
   bool no_plots = false;
+  bool force = false;
 };
 
 void run_study_command(const StudyOptions& o) {
@@ -159,6 +171,7 @@ void run_study_command(const StudyOptions& o) {
   ro.jobs = o.jobs;
   ro.stop = &g_stop;
   if (o.no_plots) ro.plots = 0;
+  ro.force = o.force;
   std::cout << "study " << study.name << " (" << study.source << "): " << points.size() << " sweep point"
             << (points.size() == 1 ? "" : "s") << " x " << starts << " runs = " << points.size() * static_cast<std::size_t>(starts)
             << " runs, jobs " << (o.jobs > 0 ? o.jobs : study.jobs) << ", results in " << ro.output_dir << "/ (Ctrl-C stops cleanly)\n";
@@ -199,7 +212,7 @@ void run_study_command(const StudyOptions& o) {
     std::cout << "interrupted: " << result.runs.size() << " of " << result.runs_total
               << " runs finished; they and the summary (marked interrupted) are written\n";
     std::cout.flush();
-    throw CLI::RuntimeError(130);
+    throw Interrupted{g_signal == SIGTERM ? kExitTerminated : kExitInterrupted};
   }
 }
 
@@ -212,6 +225,8 @@ void add_study_command(CLI::App& app) {
   c->add_option("-o,--output", o->output, "Results folder (default: results/<study name>)");
   c->add_option("-j,--jobs", o->jobs, "Parallel runs (overrides the file's 'jobs'; results do not depend on it)");
   c->add_flag("--no-plots", o->no_plots, "Do not run gnuplot");
+  c->add_flag("--force", o->force,
+              "Write into a folder holding another study's results or other files (lander-gait's earlier files there are cleared)");
   c->callback([o, c] {
     o->jobs_given = c->count("--jobs") > 0;
     run_study_command(*o);

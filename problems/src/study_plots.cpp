@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "landergait/file_output.hpp"
 #include "landergait/input_error.hpp"
 #include "study_detail.hpp"
 #include "landergait/format.hpp"
@@ -37,11 +38,7 @@ std::string shell_quote(const std::string& s) {
 }
 
 
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(file.string() + ": cannot write file");
-  out << text;
-}
+void write_file(const fs::path& file, const std::string& text) { write_file_atomically(file.string(), text); }
 
 /// "pngcairo" when this gnuplot has it, else "png"; empty: no usable gnuplot.
 std::string png_terminal() {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "landergait/energy_evaluator.hpp"
+#include "landergait/file_output.hpp"
 #include "landergait/input_error.hpp"
 #include "study_detail.hpp"
 
@@ -50,19 +51,7 @@ std::string md(const std::string& s) {  // a Markdown table cell
 }
 
 /// Write through a temporary file, so a reader (or an interruption) never sees half a file.
-void write_atomically(const fs::path& file, const std::string& content) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(tmp.string() + ": cannot write file");
-    out << content;
-    out.flush();
-    if (!out) throw InputError(tmp.string() + ": write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw InputError(file.string() + ": cannot replace file: " + ec.message());
-}
+void write_atomically(const fs::path& file, const std::string& content) { write_file_atomically(file.string(), content); }
 
 nlohmann::json point_json(const SweepPoint& p) {
   return {{"sweep_point", p.index + 1},

@@ -15,6 +15,7 @@
 #include "landergait/input_error.hpp"
 #include "landergait/leg_kinematics.hpp"
 #include "landergait/optim/multistart.hpp"
+#include "results_folder.hpp"
 #include "study_detail.hpp"
 
 namespace landergait::problems {
@@ -189,11 +190,12 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   for (const StudySolver& v : study.solvers) starts += v.starts;
   s.runs_total = static_cast<int>(s.points.size()) * starts;
 
+  // Locked for this run; an earlier run's files are cleared (they would be
+  // mistaken for this one's), another study's are refused unless forced.
   std::error_code ec;
+  const detail::ResultsFolder folder(s.out, study.name + " (" + fs::absolute(study.source, ec).lexically_normal().string() + ")", options.force);
   fs::create_directories(s.out / "trajectories", ec);
-  if (ec) throw InputError(s.out.string() + ": cannot create the results folder: " + ec.message());
-  // A previous run's files would be mistaken for this one's.
-  for (const char* f : {"runs.csv", "runs.json", "summary.md"}) fs::remove(s.out / f, ec);
+  if (ec) throw OutputError(s.out.string() + ": cannot create the results folder: " + ec.message());
 
   StudyProgress progress;
   progress.runs_total = s.runs_total;
@@ -290,6 +292,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   s.files.insert(s.files.begin(), "summary.md");
   s.wall_time_s = elapsed();
   detail::write_summary(s);
+  folder.record(s.files);
   report(StudyProgress::Event::Finished);
 
   StudyResult result;

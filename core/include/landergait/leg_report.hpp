@@ -13,6 +13,12 @@ namespace landergait {
 /// acceleration, drive forces, prismatic forces and moments in link
 /// frames, ball forces, Hooke reactions (link frames) and base reactions (O0).
 void write_leg_csv(std::ostream& out, const std::vector<LegSample<double>>& samples);
+/// The same in pieces, for streaming one sample at a time.
+void write_leg_csv_header(std::ostream& out);
+void write_leg_csv_row(std::ostream& out, const LegSample<double>& sample);
+
+/// The name of the first CSV column whose value is not finite, or "".
+std::string first_non_finite_column(const LegSample<double>& sample);
 
 /// The CSV header (column names with frame and unit).
 std::vector<std::string> leg_csv_columns();
@@ -27,7 +33,24 @@ struct LegPeaks {
 };
 LegPeaks leg_peaks(const std::vector<LegSample<double>>& samples);
 
+/// The peaks accumulated one sample at a time (samples in time order).
+class LegPeakTracker {
+ public:
+  void add(const LegSample<double>& sample);
+  const LegPeaks& peaks() const { return peaks_; }
+  std::size_t count() const { return count_; }
+  double first_time() const { return first_time_; }
+  double last_time() const { return last_time_; }
+
+ private:
+  LegPeaks peaks_;
+  std::array<double, 3> last_power_{{0, 0, 0}};
+  double first_time_ = 0.0, last_time_ = 0.0;
+  std::size_t count_ = 0;
+};
+
 /// A human-readable summary of the peaks.
 void print_leg_summary(std::ostream& out, const std::string& title, const std::vector<LegSample<double>>& samples);
+void print_leg_summary(std::ostream& out, const std::string& title, const LegPeakTracker& peaks);
 
 }  // namespace landergait

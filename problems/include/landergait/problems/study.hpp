@@ -123,6 +123,9 @@ struct StudyRunOptions {
   const std::atomic<bool>* stop = nullptr;  ///< raise to interrupt (e.g. from SIGINT)
   std::function<void(const StudyProgress&)> progress;  ///< serialised calls
   int plots = -1;                           ///< -1: as the study says, 0: no, 1: yes
+  /// Write into a folder that holds another study's results or other files
+  /// (the files an earlier study wrote there are cleared first).
+  bool force = false;
 };
 
 /// The best run of one (sweep point, solver) pair that ran.
