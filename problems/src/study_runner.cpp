@@ -59,10 +59,10 @@ void check_start_and_smoothing(const Study& study, const SweepPoint& p, const Sw
     solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
     for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
   }
-  const std::string where = study.smoothing_location.empty() ? study.source + ": 'energy.smoothing' (default)" : study.smoothing_location;
+  const std::string where = study.smoothing_location.empty() ? study.source : study.smoothing_location;
   const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
     if (width > 0.5 * peak)
-      throw InputError(where + "." + key + ": " + format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
+      throw InputError(where + ": 'energy.smoothing." + key + "'" + (study.smoothing_location.empty() ? " (default)" : "") + ": " + format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
                        (std::string(key) == "power" ? "power " : "speed ") + format_number(peak) + " " + unit + " at sweep point " +
                        std::to_string(p.index + 1) + " (" + p.label + "): it would smooth the " +
                        (std::string(key) == "power" ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);

@@ -18,3 +18,84 @@ add_test(NAME cli_error_nan_in_trajectory COMMAND ${LG} forces --trajectory ${DA
 set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): must be a finite number")
 add_test(NAME cli_error_bad_leg COMMAND ${LG} forces --leg 7)
 set_tests_properties(cli_error_bad_leg PROPERTIES PASS_REGULAR_EXPRESSION "--leg: must be 1..4")
+
+# ---- exit codes, hostile input and hard stops (docs/conventions.md, "Errors and exit codes") ----
+# cli_run(NAME CODE REGEX [PREFIX cmd...] ARGS... [ABSENT paths] [PRESENT paths] [CLEAN paths] [SETUP cmd...]):
+# runs [PREFIX] lander-gait ARGS, checks the exit code, the message and the files left.
+set(CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+function(cli_run name code regex)
+  cmake_parse_arguments(PARSE_ARGV 3 A "" "" "PREFIX;ARGS;ABSENT;PRESENT;CLEAN;SETUP")
+  string(REPLACE ";" "|" prefix "${A_PREFIX}")
+  if(prefix)
+    set(prefix "${prefix}|")
+  endif()
+  string(REPLACE ";" "|" args "${A_ARGS}")
+  string(REPLACE ";" "|" absent "${A_ABSENT}")
+  string(REPLACE ";" "|" present "${A_PRESENT}")
+  string(REPLACE ";" "|" clean "${A_CLEAN}")
+  string(REPLACE ";" "|" setup "${A_SETUP}")
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${prefix}$<TARGET_FILE:lander-gait>|${args}" -DCODE=${code} "-DREGEX=${regex}"
+           "-DABSENT=${absent}" "-DPRESENT=${present}" "-DCLEAN=${clean}" "-DSETUP=${setup}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endfunction()
+
+# One test per exit code (3, internal, has no input that reaches it by design).
+cli_run(cli_exit_0_ok 0 "wrote 400 samples" ARGS forces -o ${OUT}/exit0.csv PRESENT ${OUT}/exit0.csv)
+cli_run(cli_exit_2_unknown_subcommand 2 "error: unknown subcommand 'frobnicate' \\(known: forces, study" ARGS frobnicate)
+cli_run(cli_exit_2_unknown_option 2 "error: .*--bogus" ARGS study ${CLI_DATA}/quick.yaml --bogus)
+cli_run(cli_exit_2_bad_leg_value 2 "error: .*--leg" ARGS forces --leg abc)
+cli_run(cli_exit_2_bad_jobs_value 2 "error: .*--jobs" ARGS study ${CLI_DATA}/quick.yaml --jobs abc)
+cli_run(cli_exit_2_no_subcommand 2 "error: A subcommand is required" ARGS "")
+cli_run(cli_exit_0_help 0 "Subcommands:" ARGS --help)
+cli_run(cli_exit_4_write_error 4 "error: /dev/full: write failed" ARGS forces -o /dev/full)
+cli_run(cli_exit_5_not_finite 5 "through_hooke_centre.csv: sample 1 \\(t = 0 s\\): .* is not finite.*no file written"
+        ARGS forces --trajectory ${CLI_DATA}/through_hooke_centre.csv -o ${OUT}/hooke.csv CLEAN ${OUT}/hooke.csv ABSENT ${OUT}/hooke.csv ${OUT}/hooke.csv.tmp*)
+cli_run(cli_exit_5_strict 5 "limits violated \\(--strict\\).*no file written"
+        ARGS forces --trajectory ${CLI_DATA}/beyond_stroke.csv --strict -o ${OUT}/strict.csv CLEAN ${OUT}/strict.csv ABSENT ${OUT}/strict.csv ${OUT}/strict.csv.tmp*)
+
+# Bad values of the forces command and its files (issue 16: 1, 11).
+cli_run(cli_forces_duration_zero 2 "error: --duration: must lie in \\[0.1, 3600\\] s, got 0" ARGS forces --trajectory fast-seed --duration 0)
+cli_run(cli_forces_duration_tiny 2 "error: --duration: must lie in" ARGS forces --trajectory fast-seed --duration 1e-300 -o ${OUT}/tiny.csv
+        CLEAN ${OUT}/tiny.csv ABSENT ${OUT}/tiny.csv)
+cli_run(cli_forces_numerical_tiny_steps 2 "numerical differentiation: sample 1 \\(t = 0 s\\): the finite difference is not finite"
+        ARGS forces --trajectory ${CLI_DATA}/tiny_steps.csv --differentiation numerical --strict -o ${OUT}/tiny_steps.csv CLEAN ${OUT}/tiny_steps.csv ABSENT ${OUT}/tiny_steps.csv)
+cli_run(cli_forces_lander_is_folder 2 "error: /tmp: is a folder, expected a YAML file" ARGS forces --lander /tmp)
+cli_run(cli_forces_trajectory_with_bom 0 "wrote 2 samples" ARGS forces --trajectory ${CLI_DATA}/with_bom.csv -o ${OUT}/bom.csv)
+
+# Studies: the folder (issue 16: 5-7, issue 15: 4).
+cli_run(cli_study_validation_before_folder 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
+        ARGS study ${CLI_DATA}/huge_step.yaml -o ${OUT}/huge_step CLEAN ${OUT}/huge_step ABSENT ${OUT}/huge_step)
+cli_run(cli_study_first_run 0 "wrote" ARGS study ${CLI_DATA}/quick_other.yaml -o ${OUT}/stale CLEAN ${OUT}/stale
+        PRESENT ${OUT}/stale/trajectories/p1_other_label.csv)
+cli_run(cli_study_refuses_other_study 4 "holds the results of another study \\(quick_other.*use --force"
+        ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/stale PRESENT ${OUT}/stale/trajectories/p1_other_label.csv)
+cli_run(cli_study_force_clears_stale_files 0 "wrote" ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/stale --force
+        ABSENT ${OUT}/stale/trajectories/p1_other_label.csv PRESENT ${OUT}/stale/trajectories/p1_nlopt-slsqp.csv)
+cli_run(cli_study_rerun_same_study 0 "wrote" ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/stale)
+set_tests_properties(cli_study_refuses_other_study PROPERTIES DEPENDS cli_study_first_run)
+set_tests_properties(cli_study_force_clears_stale_files PROPERTIES DEPENDS cli_study_refuses_other_study)
+set_tests_properties(cli_study_rerun_same_study PROPERTIES DEPENDS cli_study_force_clears_stale_files)
+set_tests_properties(cli_study_first_run cli_study_refuses_other_study cli_study_force_clears_stale_files cli_study_rerun_same_study
+                     PROPERTIES RESOURCE_LOCK stale_folder)
+cli_run(cli_study_refuses_foreign_files 4 "not empty \\(notes.txt not written by lander-gait\\); use --force"
+        ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/foreign CLEAN ${OUT}/foreign
+        SETUP sh -c "mkdir -p ${OUT}/foreign && touch ${OUT}/foreign/notes.txt")
+# A second study into a folder in use is refused: flock(1) holds the lock as a running study would.
+cli_run(cli_study_folder_locked 4 "in use by another study that is running now"
+        PREFIX flock ${OUT}/locked/.lander-gait.lock ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/locked CLEAN ${OUT}/locked
+        SETUP ${CMAKE_COMMAND} -E make_directory ${OUT}/locked)
+
+# Signals: SIGTERM stops like SIGINT (143), a double Ctrl-C exits at once (130),
+# SIGKILL of the study; no forked Ipopt worker survives any of them.
+foreach(case "TERM;143" "INT INT;130" "KILL;137")
+  list(GET case 0 signals)
+  list(GET case 1 code)
+  string(REPLACE " " "_" tag "${signals}")
+  add_test(NAME cli_signal_${tag}_no_worker_survives
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh $<TARGET_FILE:lander-gait> ${CLI_DATA}/long_ipopt.yaml
+                   ${OUT}/signal_${tag} "${signals}" ${code})
+  set_tests_properties(cli_signal_${tag}_no_worker_survives PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "ok: SIG")
+endforeach()
+# A long trajectory is streamed: peak memory far below the 94-column result held in memory.
+add_test(NAME cli_forces_long_trajectory_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_test.sh $<TARGET_FILE:lander-gait>
+         ${OUT}/memory 60000 120)

@@ -54,7 +54,7 @@ struct Study {
   StudySweeps sweeps;
   double agreement_tolerance = 1e-4;  ///< relative, between the solvers' best objectives
   bool plots = true;
-  std::string smoothing_location;     ///< "file:line: 'energy.smoothing'" when the file sets it, for messages
+  std::string smoothing_location;     ///< "file:line" of 'energy.smoothing' when the file sets it, for messages
 };
 
 /// Read a study file; a lander path in it is relative to the file's folder.

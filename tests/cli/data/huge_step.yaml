@@ -1,0 +1,33 @@
+# The default study: the seed's swing step (K = 3 via points, 100 s, 400
+# samples) over a 30 mm ridge, minimising the positive actuator work
+# with Ipopt and NLopt SLSQP, 3 starts each. Run it with
+#   lander-gait study data/studies/default.yaml
+# (about half a minute on two cores). Format: docs/studies.md.
+name: huge_step
+description: >-
+  Seed swing step of leg 1 over a 30 mm ridge; Ipopt against SLSQP.
+
+lander: embedded
+
+problem:
+  type: swing_via_points
+  leg: 1                 # 1..4
+  via_points: 3          # K
+  duration: 100          # s
+  step_length: 1000
+  samples: 400
+  obstacles:
+    - profile: {x: [0.01, 0.05, 0.09], h: [0, 0.03, 0]}   # m, step frame: a ridge under the step
+  clearance: 0.005       # m, above the obstacle
+
+energy:
+  metric: positive_work
+
+solvers:
+  - name: ipopt
+    starts: 3
+  - name: nlopt:slsqp
+    starts: 3
+
+seed: 1
+jobs: 2
