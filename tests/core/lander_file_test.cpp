@@ -144,7 +144,7 @@ TEST(LanderFileErrors, NotANumber) {
 }
 
 TEST(LanderFileErrors, NegativeMass) {
-  expect_error(replace_once(ref(), "        mass: 6.0", "        mass: -6.0"), {"'legs.leg.main.fixed_part.mass'", "negative mass -6 kg"});
+  expect_error(replace_once(ref(), "        mass: 6.0", "        mass: -6.0"), {"'legs.leg.main.fixed_part.mass'", "-6 kg is out of range: must lie in [0, 100000]"});
 }
 
 TEST(LanderFileErrors, InertiaNotSymmetricPositiveDefiniteOrTriangle) {

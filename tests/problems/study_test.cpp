@@ -45,7 +45,7 @@ problem:
   limit_samples: 30
   start:
     - {time: 16, forward: 0.01, height: 0.03}
-    - {time: 40, forward: 0.06, height: 0.04, lateral: 0.0}
+    - {time: 40, forward: 0.06, height: 0.04}
     - {time: 64, forward: 0.11, height: 0.02}
 energy:
   metric: electrical
