@@ -54,22 +54,50 @@ void check_tree(const YAML::Node& node, const std::string& source, int depth, st
   }
 }
 
+/// The line (1-based) where a second YAML document starts, or 0. A "---" or
+/// "..." marker is one only at the start of a line (YAML 1.2 §9.1), so this
+/// needs no parse; it replaces YAML::LoadAll, which loops forever on some
+/// malformed inputs (",a" in yaml-cpp 0.7: found by the lander fuzzer).
+int second_document_line(const std::string& text) {
+  bool content = false, ended = false;
+  int line_no = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto marker = [&](const char* m) {
+      return line.compare(0, 3, m) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    };
+    if (marker("---")) {
+      if (content || ended) return line_no;
+      const std::size_t rest = line.find_first_not_of(" \t", 3);
+      content = rest != std::string::npos && line[rest] != '#';
+      continue;
+    }
+    if (marker("...")) {
+      ended = ended || content;
+      continue;
+    }
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#' || (line_no == 1 && line[0] == '%')) continue;
+    if (ended) return line_no;
+    content = true;
+  }
+  return 0;
+}
+
 YAML::Node parse_document(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> documents;
+  if (const int line = second_document_line(text))
+    throw InputError(source + ":" + std::to_string(line) + ": a second YAML document ('---' or '...'): a file holds one");
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     if (e.mark.line < 0) throw InputError(source + ": malformed YAML: " + e.msg);
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": malformed YAML: " + e.msg);
   }
-  if (documents.empty()) throw InputError(source + ": empty file: expected a map of keys");
-  if (documents.size() > 1) {
-    const YAML::Mark m = documents[1].Mark();
-    throw InputError(source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) + ": " +
-                     std::to_string(documents.size()) + " YAML documents ('---'): a file holds one");
-  }
-  const YAML::Node root = documents.front();
+  if (!root.IsDefined() || root.IsNull()) throw InputError(source + ": empty file: expected a map of keys");
   if (!root.IsMap()) throw InputError(source + ": the top level must be a map of keys");
   std::size_t visited = 0;
   check_tree(root, source, 0, visited);

@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -67,8 +68,18 @@ TEST(YamlStrictness, DuplicateKeyIsAnError) {
 }
 
 TEST(YamlStrictness, ExtraDocumentIsAnError) {
-  expect_lander_error(ref() + "---\nname: second\n", {"2 YAML documents ('---'): a file holds one"});
-  expect_lander_error(ref() + "---\nname: [unclosed\n", {"malformed YAML"});  // a malformed second one
+  const std::string lines = std::to_string(std::count(ref().begin(), ref().end(), '\n') + 1);
+  expect_lander_error(ref() + "---\nname: second\n", {"bad.yaml:" + lines + ": a second YAML document ('---' or '...'): a file holds one"});
+  expect_lander_error(ref() + "---\nname: [unclosed\n", {"a second YAML document"});  // a malformed second one
+  expect_lander_error(ref() + "...\nname: after the end\n", {"a second YAML document"});
+  EXPECT_EQ(lander_error("---\n" + ref() + "...\n# a comment after the end\n"), "");  // explicit markers of one document
+}
+
+TEST(YamlStrictness, InputsThatHangYamlCppLoadAllGiveAnError) {
+  // yaml-cpp 0.7's LoadAll loops forever on these (found by lander_fuzzer).
+  EXPECT_NE(lander_error(",a\n").find("bad.yaml"), std::string::npos);
+  EXPECT_NE(lander_error(", [1]\n").find("bad.yaml"), std::string::npos);
+  EXPECT_NE(lander_error(", [-0.262552537083917, 0,moon\n").find("bad.yaml"), std::string::npos);
 }
 
 TEST(YamlStrictness, ComplexKeyIsAFileLineError) {
