@@ -477,6 +477,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
 
 Study load_study(const std::string& path) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, expected a study file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": cannot open file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");

@@ -1,12 +1,11 @@
-// Hostile but fair input to the core readers and writers (issue 16): YAML
-// strictness, physical ranges per key, messages that name what is wrong,
-// the trajectory CSV's numbers, and result files that are written whole
-// or not at all.
+// Hostile but fair input to the trajectory CSV reader and the result
+// writers (issue 16): numbers beyond a double, a byte-order mark, tiny time
+// steps, and files that are written whole or not at all; the error
+// hierarchy. The lander file's cases are in lander_file_test.cpp.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -15,38 +14,12 @@
 #include "landergait/file_output.hpp"
 #include "landergait/foot_trajectory.hpp"
 #include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/foot_path.hpp"
 
 using namespace landergait;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string replace_once(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "fixture text not found: " << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
-/// The InputError message of parsing `text` as a lander ("" if it parsed).
-std::string lander_error(const std::string& text) {
-  try {
-    parse_lander(text, "bad.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expect_lander_error(const std::string& text, const std::vector<std::string>& parts) {
-  const std::string msg = lander_error(text);
-  ASSERT_FALSE(msg.empty()) << "expected an error";
-  EXPECT_EQ(msg.rfind("bad.yaml:", 0), 0u) << "names the file and line first: " << msg;
-  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "missing '" << p << "' in: " << msg;
-}
-
-const std::string& ref() { return default_lander_text(); }
 
 std::string csv_error(const std::string& text) {
   std::istringstream in(text);
@@ -61,82 +34,6 @@ std::string csv_error(const std::string& text) {
 const char* const kHeader = "t,px,py,pz,vx,vy,vz,ax,ay,az\n";
 
 }  // namespace
-
-TEST(YamlStrictness, DuplicateKeyIsAnError) {
-  expect_lander_error(replace_once(ref(), "    mass: 320.0\n", "    mass: 320.0\n    mass: -5\n"),
-                      {"bad.yaml:16:5: key 'mass' given twice in the same map"});
-}
-
-TEST(YamlStrictness, ExtraDocumentIsAnError) {
-  const std::string lines = std::to_string(std::count(ref().begin(), ref().end(), '\n') + 1);
-  expect_lander_error(ref() + "---\nname: second\n", {"bad.yaml:" + lines + ": a second YAML document ('---' or '...'): a file holds one"});
-  expect_lander_error(ref() + "---\nname: [unclosed\n", {"a second YAML document"});  // a malformed second one
-  expect_lander_error(ref() + "...\nname: after the end\n", {"a second YAML document"});
-  EXPECT_EQ(lander_error("---\n" + ref() + "...\n# a comment after the end\n"), "");  // explicit markers of one document
-}
-
-TEST(YamlStrictness, InputsThatHangYamlCppLoadAllGiveAnError) {
-  // yaml-cpp 0.7's LoadAll loops forever on these (found by lander_fuzzer).
-  EXPECT_NE(lander_error(",a\n").find("bad.yaml"), std::string::npos);
-  EXPECT_NE(lander_error(", [1]\n").find("bad.yaml"), std::string::npos);
-  EXPECT_NE(lander_error(", [-0.262552537083917, 0,moon\n").find("bad.yaml"), std::string::npos);
-}
-
-TEST(YamlStrictness, ComplexKeyIsAFileLineError) {
-  expect_lander_error(ref() + "? [1, 2]\n: 3\n", {"a key must be a plain name, not a list or map"});
-}
-
-TEST(YamlStrictness, EmptyFileAndAliasCycleAreErrors) {
-  EXPECT_NE(lander_error("").find("bad.yaml: empty file"), std::string::npos) << lander_error("");
-  EXPECT_NE(lander_error("# only a comment\n").find("empty file"), std::string::npos);
-  // Nesting deeper than any real input (and alias expansion) is bounded.
-  std::string deep = "name: " + std::string(200, '[') + std::string(200, ']') + "\n";
-  EXPECT_NE(lander_error(deep).find("nested deeper than 64 levels"), std::string::npos) << lander_error(deep);
-}
-
-TEST(YamlStrictness, ByteOrderMarkIsAccepted) {
-  EXPECT_EQ(lander_error("\xEF\xBB\xBF" + ref()), "");
-}
-
-TEST(LanderRanges, HugeValuesAreRefusedWithTheirRange) {
-  expect_lander_error(replace_once(ref(), "    mass: 320.0", "    mass: 1e300"),
-                      {"'body.mass_properties.mass': 1e+300 kg is out of range: must lie in [0, 100000]"});
-  expect_lander_error(replace_once(ref(), "    com: [0.0, 0.0, 0.0]", "    com: [1e300, 0, 0]"),
-                      {"'body.mass_properties.com'", "out of range"});
-  expect_lander_error(replace_once(ref(), "      fixed_length: 1.0", "      fixed_length: 1e300"),
-                      {"'legs.leg.main.fixed_length': 1e+300 m is out of range: must lie in (0, 100]"});
-  expect_lander_error(replace_once(ref(), "lead: 0.004", "lead: 1e300"), {"'legs.leg.main.actuator.drive.lead'", "out of range"});
-  expect_lander_error(replace_once(ref(), "gear_ratio: 5.0", "gear_ratio: 1e300"), {"'legs.leg.main.actuator.drive.gear_ratio'", "out of range"});
-  expect_lander_error(replace_once(ref(), "      force_limit: 2000.0", "      force_limit: 1e300"), {"'legs.leg.main.force_limit'", "out of range"});
-  expect_lander_error(replace_once(ref(), "gravity: moon", "gravity: [0, 0, -1e300]"), {"'gravity'", "out of range"});
-}
-
-TEST(LanderMessages, EmptyValueSaysSoOnItsOwnLine) {
-  const std::string text = replace_once(ref(), "frame_tilt: 0.36651914291880922", "frame_tilt:");
-  expect_lander_error(text, {"bad.yaml:6: 'frame_tilt': no value given"});
-  EXPECT_EQ(lander_error(text).find("typo"), std::string::npos);
-}
-
-TEST(LanderMessages, UnderflowIsNotCalledNotANumber) {
-  expect_lander_error(replace_once(ref(), "    mass: 320.0", "    mass: 1e-400"),
-                      {"'body.mass_properties.mass': too small for a double (underflows to 0): '1e-400'"});
-}
-
-TEST(LanderMessages, UnreachableHomePoseNamesTheLegsLineAndItsCauses) {
-  // The value changed is a ball point, not home_foot: the message names the
-  // leg's map (with its line) and every input the home pose follows from.
-  expect_lander_error(replace_once(ref(), "      ball: [0.0, -0.06, -0.04]", "      ball: [0.0, -0.9, -0.04]"),
-                      {"'legs.leg': unreachable home pose of leg front_left", "ball points"});
-}
-
-TEST(LanderMessages, AFolderIsNamedAsOne) {
-  try {
-    load_lander(fs::temp_directory_path().string());
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(": is a folder, expected a YAML file"), std::string::npos) << e.what();
-  }
-}
 
 TEST(TrajectoryCsv, NumbersOutOfDoubleRangeAreNamed) {
   const std::string row0 = "0,1,2,3,0,0,0,0,0,0\n";

@@ -3,6 +3,8 @@
 // the file, the key path and what is wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "landergait/input_error.hpp"
@@ -202,4 +204,82 @@ TEST(LanderFileErrors, ActuatorParameterOutOfRange) {
                {"'legs.leg.main.actuator.friction.static_force'", "at least the Coulomb force"});
   expect_error(replace_once(ref(), "stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 150.0", "stribeck_velocity: 0.0, stribeck_exponent: 2.0, viscous: 150.0"),
                {"'legs.leg.main.actuator.friction.stribeck_velocity'", "out of range"});
+}
+
+// ---- hostile but fair input (issue 16): YAML strictness, ranges, messages ----
+
+TEST(YamlStrictness, DuplicateKeyIsAnError) {
+  expect_error(replace_once(ref(), "    mass: 320.0\n", "    mass: 320.0\n    mass: -5\n"),
+                      {"bad.yaml:16:5: key 'mass' given twice in the same map"});
+}
+
+TEST(YamlStrictness, ExtraDocumentIsAnError) {
+  const std::string lines = std::to_string(std::count(ref().begin(), ref().end(), '\n') + 1);
+  expect_error(ref() + "---\nname: second\n", {"bad.yaml:" + lines + ": a second YAML document ('---' or '...'): a file holds one"});
+  expect_error(ref() + "---\nname: [unclosed\n", {"a second YAML document"});  // a malformed second one
+  expect_error(ref() + "...\nname: after the end\n", {"a second YAML document"});
+  EXPECT_EQ(error_of("---\n" + ref() + "...\n# a comment after the end\n"), "");  // explicit markers of one document
+}
+
+TEST(YamlStrictness, InputsThatHangYamlCppLoadAllGiveAnError) {
+  // yaml-cpp 0.7's LoadAll loops forever on these (found by lander_fuzzer).
+  EXPECT_NE(error_of(",a\n").find("bad.yaml"), std::string::npos);
+  EXPECT_NE(error_of(", [1]\n").find("bad.yaml"), std::string::npos);
+  EXPECT_NE(error_of(", [-0.262552537083917, 0,moon\n").find("bad.yaml"), std::string::npos);
+}
+
+TEST(YamlStrictness, ComplexKeyIsAFileLineError) {
+  expect_error(ref() + "? [1, 2]\n: 3\n", {"a key must be a plain name, not a list or map"});
+}
+
+TEST(YamlStrictness, EmptyFileAndAliasCycleAreErrors) {
+  EXPECT_NE(error_of("").find("bad.yaml: empty file"), std::string::npos) << error_of("");
+  EXPECT_NE(error_of("# only a comment\n").find("empty file"), std::string::npos);
+  // Nesting deeper than any real input (and alias expansion) is bounded.
+  std::string deep = "name: " + std::string(200, '[') + std::string(200, ']') + "\n";
+  EXPECT_NE(error_of(deep).find("nested deeper than 64 levels"), std::string::npos) << error_of(deep);
+}
+
+TEST(YamlStrictness, ByteOrderMarkIsAccepted) {
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" + ref()), "");
+}
+
+TEST(LanderRanges, HugeValuesAreRefusedWithTheirRange) {
+  expect_error(replace_once(ref(), "    mass: 320.0", "    mass: 1e300"),
+                      {"'body.mass_properties.mass': 1e+300 kg is out of range: must lie in [0, 100000]"});
+  expect_error(replace_once(ref(), "    com: [0.0, 0.0, 0.0]", "    com: [1e300, 0, 0]"),
+                      {"'body.mass_properties.com'", "out of range"});
+  expect_error(replace_once(ref(), "      fixed_length: 1.0", "      fixed_length: 1e300"),
+                      {"'legs.leg.main.fixed_length': 1e+300 m is out of range: must lie in (0, 100]"});
+  expect_error(replace_once(ref(), "lead: 0.004", "lead: 1e300"), {"'legs.leg.main.actuator.drive.lead'", "out of range"});
+  expect_error(replace_once(ref(), "gear_ratio: 5.0", "gear_ratio: 1e300"), {"'legs.leg.main.actuator.drive.gear_ratio'", "out of range"});
+  expect_error(replace_once(ref(), "      force_limit: 2000.0", "      force_limit: 1e300"), {"'legs.leg.main.force_limit'", "out of range"});
+  expect_error(replace_once(ref(), "gravity: moon", "gravity: [0, 0, -1e300]"), {"'gravity'", "out of range"});
+}
+
+TEST(LanderMessages, EmptyValueSaysSoOnItsOwnLine) {
+  const std::string text = replace_once(ref(), "frame_tilt: 0.36651914291880922", "frame_tilt:");
+  expect_error(text, {"bad.yaml:6: 'frame_tilt': no value given"});
+  EXPECT_EQ(error_of(text).find("typo"), std::string::npos);
+}
+
+TEST(LanderMessages, UnderflowIsNotCalledNotANumber) {
+  expect_error(replace_once(ref(), "    mass: 320.0", "    mass: 1e-400"),
+                      {"'body.mass_properties.mass': too small for a double (underflows to 0): '1e-400'"});
+}
+
+TEST(LanderMessages, UnreachableHomePoseNamesTheLegsLineAndItsCauses) {
+  // The value changed is a ball point, not home_foot: the message names the
+  // leg's map (with its line) and every input the home pose follows from.
+  expect_error(replace_once(ref(), "      ball: [0.0, -0.06, -0.04]", "      ball: [0.0, -0.9, -0.04]"),
+                      {"'legs.leg': unreachable home pose of leg front_left", "ball points"});
+}
+
+TEST(LanderMessages, AFolderIsNamedAsOne) {
+  try {
+    load_lander(std::filesystem::temp_directory_path().string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(": is a folder, expected a YAML file"), std::string::npos) << e.what();
+  }
 }
