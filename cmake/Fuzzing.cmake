@@ -39,12 +39,18 @@ set(fuzz_launcher "")
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   set(fuzz_launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
+# With Makefiles, $(MAKE) shares the outer build's job slots (-j2 stays -j2).
+if(CMAKE_GENERATOR MATCHES "Makefiles")
+  set(fuzz_build $(MAKE) fuzzers)
+else()
+  set(fuzz_build ${CMAKE_COMMAND} --build <BINARY_DIR> --target fuzzers)
+endif()
 ExternalProject_Add(landergait_fuzzers
   SOURCE_DIR ${PROJECT_SOURCE_DIR}
   BINARY_DIR ${LANDERGAIT_FUZZ_BINARY_DIR}
   CMAKE_ARGS -DCMAKE_CXX_COMPILER=${LANDERGAIT_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLANDERGAIT_FUZZ=ON
              -DLANDERGAIT_BUILD_TESTS=OFF -DLANDERGAIT_BUILD_BENCHMARKS=OFF -DLANDERGAIT_BUILD_EXAMPLES=OFF ${fuzz_launcher}
-  BUILD_COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR> --target fuzzers
+  BUILD_COMMAND ${fuzz_build}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   USES_TERMINAL_BUILD ON)
