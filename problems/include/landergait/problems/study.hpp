@@ -54,6 +54,7 @@ struct Study {
   StudySweeps sweeps;
   double agreement_tolerance = 1e-4;  ///< relative, between the solvers' best objectives
   bool plots = true;
+  std::string smoothing_location;     ///< "file:line" of 'energy.smoothing' when the file sets it, for messages
 };
 
 /// Read a study file; a lander path in it is relative to the file's folder.
@@ -122,6 +123,9 @@ struct StudyRunOptions {
   const std::atomic<bool>* stop = nullptr;  ///< raise to interrupt (e.g. from SIGINT)
   std::function<void(const StudyProgress&)> progress;  ///< serialised calls
   int plots = -1;                           ///< -1: as the study says, 0: no, 1: yes
+  /// Write into a folder that holds another study's results or other files
+  /// (the files an earlier study wrote there are cleared first).
+  bool force = false;
 };
 
 /// The best run of one (sweep point, solver) pair that ran.
