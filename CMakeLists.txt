@@ -14,6 +14,7 @@ option(LANDERGAIT_BUILD_TESTS "Build the test suite" ON)
 option(LANDERGAIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LANDERGAIT_BUILD_EXAMPLES "Build the examples" ON)
 option(LANDERGAIT_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BUILD_SHARED_LIBS "Build the LanderGait libraries as shared libraries" OFF)
 
 include(GNUInstallDirs)
 include(cmake/LanderGaitTargets.cmake)
@@ -37,6 +38,22 @@ add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(problems)
 
+# Python bindings (docs/python.md): on when Debian's pybind11 and NumPy are
+# found for /usr/bin/python3 (not whichever python is first on PATH).
+option(LANDERGAIT_BUILD_PYTHON "Build the Python module when pybind11 and NumPy are found" ON)
+if(LANDERGAIT_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module NumPy)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python_FOUND AND Python_NumPy_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python module skipped: needs pybind11-dev, python3-pybind11, python3-numpy, python3-dev")
+  endif()
+endif()
+
 if(LANDERGAIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -49,9 +66,9 @@ if(LANDERGAIT_BUILD_EXAMPLES)
 endif()
 
 # ---- install and export: find_package(LanderGait) from outside ----
+# (each library's component is exported by landergait_library)
 include(CMakePackageConfigHelpers)
-install(EXPORT LanderGaitTargets NAMESPACE LanderGait::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/LanderGait)
+get_property(LANDERGAIT_COMPONENTS GLOBAL PROPERTY LANDERGAIT_COMPONENTS)
 configure_package_config_file(cmake/LanderGaitConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/LanderGaitConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/LanderGait)

@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_energy energy_benchmark.cpp)
-target_link_libraries(bench_energy PRIVATE landergait_core benchmark::benchmark)
+target_link_libraries(bench_energy PRIVATE landergait_core_internal benchmark::benchmark)
 landergait_warnings(bench_energy)
 if(TARGET landergait_virtual_prototype)  # tests/virtual_prototype (built with the tests)
   add_executable(bench_prototype prototype_benchmark.cpp)

@@ -8,8 +8,15 @@ add_custom_command(OUTPUT ${LANDERGAIT_EMBED_CPP}
   COMMENT "Embedding data/reference_lander.yaml")
 
 landergait_library(landergait_core core ${LANDERGAIT_EMBED_CPP})
-# Ceres for ceres::Jet (automatic differentiation through the templated model).
-target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp Ceres::ceres)
+# Only Eigen and yaml-cpp: the templated model works with ceres::Jet without
+# a Ceres header (scalar_ops.hpp), so only code that differentiates with Jet needs Ceres.
+target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp)
+# The SIMD kernels and the adjoint (internal/) are not installed: the library
+# and the tests and benchmarks (through landergait_core_internal) see them.
+target_include_directories(landergait_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+add_library(landergait_core_internal INTERFACE)
+target_include_directories(landergait_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(landergait_core_internal INTERFACE landergait_core)
 
 # The evaluator's block kernel is built a second time for AVX2 + FMA and
 # chosen at run time on CPUs that have them (sample_block.hpp). Only in

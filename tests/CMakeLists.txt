@@ -29,13 +29,17 @@ function(landergait_test_suite name dir)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LANDERGAIT_TEST_TIMEOUT})
 endfunction()
 
-landergait_test_suite(test_core core landergait_core)
+# test_core checks the model with ceres::Jet and the internal kernels too.
+landergait_test_suite(test_core core landergait_core_internal Ceres::ceres)
 landergait_test_suite(test_allocations allocations landergait_core)
 landergait_test_suite(test_optim optim landergait_optim landergait_core)
 landergait_test_suite(test_problems problems landergait_problems)
 add_subdirectory(virtual_prototype)
 add_subdirectory(install)
 add_subdirectory(cli)
+if(TARGET _landergait)  # the Python module (python/)
+  add_subdirectory(python)
+endif()
 
 # The AVX2 kernel shares no code with the rest of the library (tests/isa).
 if(CMAKE_NM)

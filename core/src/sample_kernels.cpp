@@ -1,5 +1,6 @@
 #include <string>
 
+#include "landergait/energy_evaluator.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/sample_block.hpp"
 
@@ -43,3 +44,15 @@ const SampleKernelInfo& sample_kernel(const std::string& name) {
 }
 
 }  // namespace landergait::detail
+
+namespace landergait {
+
+std::string sample_kernel_in_use() { return detail::sample_kernel("auto").name; }
+
+std::vector<std::string> sample_kernels_built() {
+  std::vector<std::string> names;
+  for (const detail::SampleKernelInfo& k : detail::sample_kernels()) names.push_back(k.name);
+  return names;
+}
+
+}  // namespace landergait

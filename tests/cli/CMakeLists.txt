@@ -18,3 +18,11 @@ add_test(NAME cli_error_nan_in_trajectory COMMAND ${LG} forces --trajectory ${DA
 set_tests_properties(cli_error_nan_in_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "nan_sample.csv:3: column 'py' \\(t = 0.5 s\\): not")
 add_test(NAME cli_error_bad_leg COMMAND ${LG} forces --leg 7)
 set_tests_properties(cli_error_bad_leg PROPERTIES PASS_REGULAR_EXPRESSION "--leg: must be 1..4")
+# --version: program version and commit, build, sample kernel, library versions (docs/packaging.md).
+add_test(NAME cli_version COMMAND ${LG} --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
+  "^lander-gait ${PROJECT_VERSION} \\(commit [0-9a-z-]+\\)\nbuild: [A-Za-z]+, [^\n]+, (static|shared) libraries\nsample kernel: (avx2|baseline) \\(built: baseline( avx2)?\\)\nIpopt: [0-9]+\\.[0-9]+[^\n]*\nNLopt: [0-9]+\\.[0-9]+[^\n]*\nCeres: [0-9]+\\.[0-9]+[^\n]*\nEigen: [0-9]+\\.[0-9]+")
+# Outside a git checkout (an unpacked tarball) the commit is "unknown", not an error.
+add_test(NAME cli_version_commit_without_git
+  COMMAND sh -c "\"${CMAKE_COMMAND}\" -DSOURCE_DIR=/ -DOUTPUT=\"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\" -P \"${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake\" && cat \"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\"")
+set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPRESSION "kGitCommit = \"unknown\";")

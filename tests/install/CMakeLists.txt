@@ -1,5 +1,6 @@
-# Install the build into a scratch prefix, then configure, build and run a
-# tiny outside project against it with find_package(LanderGait).
+# Install the build into a scratch prefix, then configure, build and run
+# outside projects against it with find_package(LanderGait COMPONENTS ...):
+# this (static or shared) build, and a fresh shared build of the libraries.
 add_test(NAME install_and_use_from_outside_project
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
@@ -7,4 +8,14 @@ add_test(NAME install_and_use_from_outside_project
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
 set_tests_properties(install_and_use_from_outside_project PROPERTIES TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "peak actuator force along the seed step: [-0-9.]+ N")
+  PASS_REGULAR_EXPRESSION "peak actuator force along the seed step: [-0-9.]+ N.*install test passed")
+if(NOT BUILD_SHARED_LIBS)
+  add_test(NAME install_and_use_shared_libraries
+    COMMAND ${CMAKE_COMMAND}
+      -DSHARED=ON -DPROJECT_DIR=${PROJECT_SOURCE_DIR} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/outside_project
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside-shared
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
+  set_tests_properties(install_and_use_shared_libraries PROPERTIES TIMEOUT 2400 RUN_SERIAL ON
+    PASS_REGULAR_EXPRESSION "peak actuator force along the seed step: [-0-9.]+ N.*install test passed")
+endif()

@@ -115,6 +115,11 @@ class LegEnergyEvaluator {
   const detail::SampleKernelInfo* kernel_;
 };
 
+/// The sample kernel instruction_set "auto" picks on this CPU ("avx2", "baseline").
+std::string sample_kernel_in_use();
+/// Every sample kernel compiled into this build, narrowest first.
+std::vector<std::string> sample_kernels_built();
+
 /// Name of a metric, and the metric for a name ("positive_work",
 /// "absolute_work", "net_work", "electrical"); throws InputError.
 std::string metric_name(EnergyMetric m);

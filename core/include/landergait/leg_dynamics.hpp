@@ -6,8 +6,6 @@
 // revolute axis), three 2x2 solves, and every other joint wrench
 // follows from one body's balance. Works for a moving base (stance phase):
 // the base motion enters as the absolute motion of frame O0.
-#include <ceres/jet.h>
-
 #include <array>
 
 #include "landergait/leg_kinematics.hpp"
@@ -36,7 +34,9 @@ template <class S> struct BaseMotion {
 /// Zero including every derivative (a Jet whose value is zero may still
 /// carry derivatives, e.g. of a base motion that depends on parameters).
 inline bool exactly_zero(double x) { return x == 0.0; }
-template <class T, int N> bool exactly_zero(const ceres::Jet<T, N>& x) { return x.a == T(0) && x.v.isZero(T(0)); }
+template <class J> auto exactly_zero(const J& x) -> decltype(x.a == 0 && x.v.isZero(0)) {  // ceres::Jet, by its members
+  return x.a == 0 && x.v.isZero(0);
+}
 template <class S> bool exactly_zero(const Vec3T<S>& v) {
   return exactly_zero(v.x()) && exactly_zero(v.y()) && exactly_zero(v.z());
 }

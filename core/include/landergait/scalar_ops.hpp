@@ -4,14 +4,17 @@
 // and with a SIMD batch of samples (landergait/simd_batch.hpp), so it must
 // not branch on a value: a comparison yields a mask (bool for double and
 // Jet, a lane mask for a batch) and `select` picks per lane.
-#include <ceres/jet.h>
+// No Ceres header here: a Jet is recognised by its members, so LanderGait::core
+// needs Ceres only where a user differentiates with it (and includes ceres/jet.h).
+#include <utility>
 
 namespace landergait {
 
 /// m ? a : b, per lane for a batch.
 inline double select(bool m, double a, double b) { return m ? a : b; }
-template <class T, int N>
-ceres::Jet<T, N> select(bool m, const ceres::Jet<T, N>& a, const ceres::Jet<T, N>& b) {
+/// m ? a : b for a forward-mode scalar (ceres::Jet: value `.a`, derivatives `.v`).
+template <class J, class = decltype(std::declval<const J&>().a, std::declval<const J&>().v)>
+J select(bool m, const J& a, const J& b) {
   return m ? a : b;
 }
 
