@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "landergait/build_info.hpp"
 #include "landergait/input_error.hpp"
 
 namespace {
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   using namespace landergait::app;
   CLI::App app{"LanderGait: gait and energy optimisation of a four-legged walking lander"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] { return landergait::format_build_info(landergait::build_info()); },
+                       "Print the version, commit, libraries and sample kernel, and exit");
   add_forces_command(app);
   add_study_command(app);
   add_gait_command(app);

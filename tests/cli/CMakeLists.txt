@@ -116,3 +116,11 @@ endforeach()
 # A long trajectory is streamed: peak memory far below the 94-column result held in memory.
 add_test(NAME cli_forces_long_trajectory_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_test.sh $<TARGET_FILE:lander-gait>
          ${OUT}/memory 60000 120)
+# --version: program version and commit, build, sample kernel, library versions (docs/packaging.md).
+add_test(NAME cli_version COMMAND ${LG} --version)
+set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
+  "^lander-gait ${PROJECT_VERSION} \\(commit [0-9a-z-]+\\)\nbuild: [A-Za-z]+, [^\n]+, (static|shared) libraries\nsample kernel: (avx2|baseline) \\(built: baseline( avx2)?\\)\nIpopt: [0-9]+\\.[0-9]+[^\n]*\nNLopt: [0-9]+\\.[0-9]+[^\n]*\nCeres: [0-9]+\\.[0-9]+[^\n]*\nEigen: [0-9]+\\.[0-9]+")
+# Outside a git checkout (an unpacked tarball) the commit is "unknown", not an error.
+add_test(NAME cli_version_commit_without_git
+  COMMAND sh -c "\"${CMAKE_COMMAND}\" -DSOURCE_DIR=/ -DOUTPUT=\"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\" -P \"${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake\" && cat \"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\"")
+set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPRESSION "kGitCommit = \"unknown\";")
