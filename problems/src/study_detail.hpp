@@ -3,12 +3,14 @@
 // and the writers of the results folder.
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "landergait/problems/study.hpp"
+#include "landergait/problems/swing_point_report.hpp"
 
 namespace landergait::problems::detail {
 
@@ -37,6 +39,10 @@ struct StudyState {
   double wall_time_s = 0.0;
   std::vector<std::string> files;
   std::vector<std::string> warnings;
+  /// Each finished run's point described once (runs.json is rewritten after
+  /// every run), keyed by (point, solver, run_index); a cache of derived text.
+  mutable std::map<std::tuple<int, int, int>, SwingPointReport> point_reports;
+  const SwingPointReport& point_report(const StudyRun& run) const;
 
   Batch& batch(int point, int solver) { return batches[{point, solver}]; }
   const Batch* find_batch(int point, int solver) const {

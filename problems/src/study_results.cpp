@@ -18,7 +18,8 @@ namespace landergait::problems {
 namespace fs = std::filesystem;
 
 std::string study_csv_header() {
-  return "sweep_point,point,gravity[m/s^2],step_length[m],obstacle_height[m],duration[s],label," + optim::csv_header();
+  return "sweep_point,point,gravity[m/s^2],step_length[m],obstacle_height[m],duration[s],label," + optim::csv_header() +
+         ",via_points,active_bounds,active_constraints";
 }
 
 namespace detail {
@@ -76,7 +77,46 @@ nlohmann::json point_json(const SweepPoint& p) {
 
 const char* status_text(optim::Status s) { return optim::to_string(s).data(); }
 
+Eigen::VectorXd flat(const std::vector<double>& x) {
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string o;
+  for (std::size_t i = 0; i < v.size(); ++i) o += (i ? "; " : "") + v[i];
+  return o;
+}
+
+/// "t1[s]=39.2;...;z1[m]=0.01;...;T[s]=100" (full precision).
+std::string via_text(const SwingPointReport& r) {
+  std::string o;
+  for (std::size_t i = 0; i < r.via.size(); ++i)
+    o += (i ? ";" : "") + r.via[i].name + "[" + r.via[i].unit + "]=" + full(r.via[i].value);
+  return o;
+}
+
+nlohmann::json report_json(const SwingPointReport& r) {
+  nlohmann::json via = nlohmann::json::array();
+  for (const NamedQuantity& q : r.via) via.push_back({{"name", q.name}, {"unit", q.unit}, {"value", number_json(q.value)}});
+  return {{"via_points", via},
+          {"best_x_names", r.raw_names},
+          {"active_bounds", r.active_bounds},
+          {"active_constraints", r.active_constraints}};
+}
+
 }  // namespace
+
+const SwingPointReport& StudyState::point_report(const StudyRun& run) const {
+  const auto key = std::make_tuple(run.point, run.solver, run.record.run_index);
+  auto it = point_reports.find(key);
+  if (it == point_reports.end()) {
+    SwingPointReport r;
+    if (optim::has_point(run.record))
+      r = describe_swing_point(*setups[static_cast<std::size_t>(run.point)], flat(run.record.best_x));
+    it = point_reports.emplace(key, std::move(r)).first;
+  }
+  return it->second;
+}
 
 std::string format_number(double v, int precision) {
   if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
@@ -126,7 +166,9 @@ void write_runs(const StudyState& s) {
     const SweepPoint& p = s.points[static_cast<std::size_t>(r.point)];
     csv << p.index + 1 << ',' << quote(p.label) << ',' << full(p.gravity.vector.norm()) << ',' << full(p.step_length) << ','
         << full(p.obstacle_height) << ',' << full(p.duration) << ',' << quote(study.solvers[static_cast<std::size_t>(r.solver)].label)
-        << ',' << optim::csv_row(r.record) << '\n';
+        << ',' << optim::csv_row(r.record);
+    const SwingPointReport& d = s.point_report(r);
+    csv << ',' << quote(via_text(d)) << ',' << quote(joined(d.active_bounds)) << ',' << quote(joined(d.active_constraints)) << '\n';
   }
   write_atomically(s.out / "runs.csv", csv.str());
 
@@ -154,7 +196,8 @@ void write_runs(const StudyState& s) {
   for (const StudyRun& r : runs)
     j["runs"].push_back({{"sweep_point", r.point + 1},
                          {"label", study.solvers[static_cast<std::size_t>(r.solver)].label},
-                         {"record", optim::to_json(r.record)}});
+                         {"record", optim::to_json(r.record)},
+                         {"best_point", report_json(s.point_report(r))}});
   write_atomically(s.out / "runs.json", j.dump(1) + "\n");
 }
 
@@ -332,6 +375,19 @@ void write_summary(const StudyState& s) {
           << format_number(study.agreement_tolerance) << ")\n";
     }
   }
+
+  out << "\n## Active set at the best points\n\n";
+  out << "Bounds and constraint rows within " << format_number(kActiveTolerance)
+      << " of their nominal scale at each best point, checked at every sample (docs/studies.md).\n\n";
+  for (const SweepPoint& p : s.points)
+    for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+      const detail::Batch* b = s.find_batch(p.index, static_cast<int>(si));
+      if (!b || b->best < 0) continue;
+      const SwingPointReport& d = s.point_report(s.runs[static_cast<std::size_t>(b->best)]);
+      out << "- point " << p.index + 1 << " (" << p.label << "), `" << study.solvers[si].label << "`:\n";
+      out << "  - active bounds: " << (d.active_bounds.empty() ? std::string("none") : joined(d.active_bounds)) << "\n";
+      out << "  - active constraints: " << (d.active_constraints.empty() ? std::string("none") : joined(d.active_constraints)) << "\n";
+    }
 
   out << "\n## Seed reference (the seed's own via points)\n\n";
   out << "| point | energy [J] | exact [J] | feasible | max violation |\n|---|---|---|---|---|\n";

@@ -123,6 +123,15 @@ TEST(StudyRun, ResultsFolder) {
   EXPECT_EQ(rec.run_index, 1);
   EXPECT_EQ(rec.solver, "ipopt");
   EXPECT_EQ(j["seed_reference"][0]["feasible"], true);
+  // the best point in the user's terms next to the raw vector, and its active set
+  const nlohmann::json& bp = j["runs"][1]["best_point"];
+  ASSERT_EQ(bp["best_x_names"].size(), rec.best_x.size());
+  EXPECT_EQ(bp["best_x_names"][0], "via_time_gaps.dt0");
+  EXPECT_EQ(bp["via_points"][0]["name"], "t1");
+  EXPECT_DOUBLE_EQ(bp["via_points"][0]["value"].get<double>(), rec.best_x[0]);  // t1 is the first gap
+  EXPECT_TRUE(bp["active_bounds"].is_array());
+  EXPECT_TRUE(bp["active_constraints"].is_array());
+  EXPECT_NE(csv[1].find(",t1[s]="), std::string::npos) << csv[1];
 
   // trajectories: header and one row per sample
   const std::vector<std::string> traj = lines(out / "trajectories/p1_ipopt.csv");
@@ -139,6 +148,8 @@ TEST(StudyRun, ResultsFolder) {
   EXPECT_NE(md.find("seed energy [J] | saving [%]"), std::string::npos);
   EXPECT_NE(md.find("- point 1 (base): solvers agree: "), std::string::npos) << md;
   EXPECT_NE(md.find("relative tolerance 0.0001"), std::string::npos);
+  EXPECT_NE(md.find("## Active set at the best points"), std::string::npos) << md;
+  EXPECT_NE(md.find("`ipopt`:\n  - active bounds: "), std::string::npos) << md;
   EXPECT_EQ(md.find("nterrupted"), std::string::npos);
 
   // progress: started, one event per run, finished, counts in order
