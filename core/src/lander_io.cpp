@@ -110,6 +110,21 @@ ActuatorModel read_actuator(YamlReader r) {
     check_range(f, "viscous", m.viscous, 0.0, inf, false, "N s/m");
     m.load_coefficient = f.number("load_coefficient");
     check_range(f, "load_coefficient", m.load_coefficient, 0.0, 1.0, false, "");
+    if (f.has("retraction")) {
+      // Optional: the values for v < 0 when they differ from extension's (docs/lander-file.md).
+      YamlReader rf = f.child("retraction");
+      FrictionSide<double>& s = m.retraction;
+      m.asymmetric = true;
+      s.coulomb = rf.number("coulomb");
+      check_range(rf, "coulomb", s.coulomb, 0.0, inf, false, "N");
+      s.static_force = rf.number("static_force");
+      check_range(rf, "static_force", s.static_force, s.coulomb, inf, false, "N (at least the retraction Coulomb force)");
+      s.stribeck_velocity = rf.number("stribeck_velocity");
+      check_range(rf, "stribeck_velocity", s.stribeck_velocity, 0.0, inf, true, "m/s");
+      s.viscous = rf.number("viscous");
+      check_range(rf, "viscous", s.viscous, 0.0, inf, false, "N s/m");
+      rf.reject_unknown_keys();
+    }
     f.reject_unknown_keys();
   }
   {

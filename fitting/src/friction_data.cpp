@@ -198,7 +198,14 @@ std::string friction_flow_map(const FrictionModel& m) {
   std::snprintf(buf, sizeof buf,
                 "{coulomb: %.17g, static_force: %.17g, stribeck_velocity: %.17g, stribeck_exponent: %.17g, viscous: %.17g, load_coefficient: %.17g}",
                 m.coulomb, m.static_force, m.stribeck_velocity, m.stribeck_exponent, m.viscous, m.load_coefficient);
-  return buf;
+  std::string out = buf;
+  if (m.asymmetric) {  // the retraction block, inside the map (docs/lander-file.md)
+    std::snprintf(buf, sizeof buf, ", retraction: {coulomb: %.17g, static_force: %.17g, stribeck_velocity: %.17g, viscous: %.17g}}",
+                  m.retraction.coulomb, m.retraction.static_force, m.retraction.stribeck_velocity, m.retraction.viscous);
+    out.pop_back();
+    out += buf;
+  }
+  return out;
 }
 
 FrictionTruth read_friction_truth(const std::string& path) {
@@ -215,6 +222,15 @@ FrictionTruth read_friction_truth(const std::string& path) {
     m.stribeck_exponent = f.number("stribeck_exponent");
     m.viscous = f.number("viscous");
     m.load_coefficient = f.number("load_coefficient");
+    if (f.has("retraction")) {
+      YamlReader rf = f.child("retraction");
+      m.asymmetric = true;
+      m.retraction.coulomb = rf.number("coulomb");
+      m.retraction.static_force = rf.number("static_force");
+      m.retraction.stribeck_velocity = rf.number("stribeck_velocity");
+      m.retraction.viscous = rf.number("viscous");
+      rf.reject_unknown_keys();
+    }
     f.reject_unknown_keys();
     truth[j] = m;
   }

@@ -207,6 +207,9 @@ void write_fitted_lander(const std::string& lander_path, const std::string& out_
   for (const ActuatorFrictionFit& a : summary.actuators)
     for (const LegModel& leg : check.legs) {
       const FrictionModel& m = leg.struts[static_cast<std::size_t>(a.actuator - 1)].actuator.friction;
+      if (m.asymmetric && !a.parameters.asymmetric)
+        throw InputError(lander_path + ": the friction of actuator " + std::to_string(a.actuator) +
+                         " has a retraction block, which the (symmetric) fit would leave stale: remove it and fit again");
       if (m.coulomb != a.parameters.coulomb || m.static_force != a.parameters.static_force || m.viscous != a.parameters.viscous ||
           m.stribeck_velocity != a.parameters.stribeck_velocity || m.stribeck_exponent != a.parameters.stribeck_exponent ||
           m.load_coefficient != a.parameters.load_coefficient)

@@ -3,8 +3,10 @@
 // the file, the key path and what is wrong.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
+#include "landergait/energy_model.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/lander_io.hpp"
 #include "landergait/leg_limits.hpp"
@@ -202,4 +204,46 @@ TEST(LanderFileErrors, ActuatorParameterOutOfRange) {
                {"'legs.leg.main.actuator.friction.static_force'", "at least the Coulomb force"});
   expect_error(replace_once(ref(), "stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 150.0", "stribeck_velocity: 0.0, stribeck_exponent: 2.0, viscous: 150.0"),
                {"'legs.leg.main.actuator.friction.stribeck_velocity'", "out of range"});
+}
+
+namespace {
+const std::string kMainFriction = "viscous: 150.0, load_coefficient: 0.05}";
+std::string with_main_retraction(const std::string& block) {
+  return replace_once(ref(), kMainFriction, "viscous: 150.0, load_coefficient: 0.05, retraction: " + block + "}");
+}
+}  // namespace
+
+TEST(LanderFile, OptionalRetractionFrictionIsReadAndDefaultsToSymmetric) {
+  const LanderModel sym = parse_lander(ref(), "ref.yaml");
+  for (const LegModel& leg : sym.legs)
+    for (const StrutModel& s : leg.struts) EXPECT_FALSE(s.actuator.friction.asymmetric);
+  const LanderModel m =
+      parse_lander(with_main_retraction("{coulomb: 9.5, static_force: 30.25, stribeck_velocity: 0.004, viscous: 80.0}"), "asym.yaml");
+  const FrictionModel& f = m.legs[0].struts[0].actuator.friction;
+  ASSERT_TRUE(f.asymmetric);
+  EXPECT_EQ(f.coulomb, 15.0);  // extension unchanged
+  EXPECT_EQ(f.viscous, 150.0);
+  EXPECT_EQ(f.retraction.coulomb, 9.5);
+  EXPECT_EQ(f.retraction.static_force, 30.25);
+  EXPECT_EQ(f.retraction.stribeck_velocity, 0.004);
+  EXPECT_EQ(f.retraction.viscous, 80.0);
+  EXPECT_FALSE(m.legs[0].struts[1].actuator.friction.asymmetric);
+  // Retraction (v < 0) uses the retraction values, extension the others (exact form).
+  Smoothing exact;
+  exact.enabled = false;
+  const double v = -0.003;  // inside the retraction Stribeck range
+  const double expected = -(9.5 + (30.25 - 9.5) * std::exp(-std::pow(v / 0.004, 2.0))) + 80.0 * v;
+  EXPECT_NEAR(friction_force(f, v, 0.0, exact), expected, 1e-14 * std::abs(expected));
+  EXPECT_EQ(friction_force(f, 2.0, 0.0, exact), friction_force(sym.legs[0].struts[0].actuator.friction, 2.0, 0.0, exact));
+}
+
+TEST(LanderFileErrors, RetractionFrictionIsStrict) {
+  expect_error(with_main_retraction("{coulomb: 9.5, static_force: 5.0, stribeck_velocity: 0.004, viscous: 80.0}"),
+               {"'legs.leg.main.actuator.friction.retraction.static_force'", "at least the retraction Coulomb force"});
+  expect_error(with_main_retraction("{coulomb: 9.5, static_force: 30.0, viscous: 80.0}"),
+               {"legs.leg.main.actuator.friction.retraction", "stribeck_velocity"});
+  expect_error(with_main_retraction("{coulomb: 9.5, static_force: 30.0, stribeck_velocity: 0.004, viscous: 80.0, stribeck_exponent: 2.0}"),
+               {"legs.leg.main.actuator.friction.retraction", "stribeck_exponent"});
+  expect_error(with_main_retraction("{coulomb: -1.0, static_force: 30.0, stribeck_velocity: 0.004, viscous: 80.0}"),
+               {"'legs.leg.main.actuator.friction.retraction.coulomb'", "out of range"});
 }

@@ -190,6 +190,22 @@ LanderModel full_friction(LanderModel m, bool brake) {
   return m;
 }
 
+/// full_friction with different retraction values for every side term
+/// (Coulomb, Stribeck peak and velocity, viscous).
+LanderModel asymmetric_friction(LanderModel m, bool brake) {
+  m = full_friction(m, brake);
+  for (auto& leg : m.legs)
+    for (auto& s : leg.struts) {
+      FrictionModel& f = s.actuator.friction;
+      f.asymmetric = true;
+      f.retraction.coulomb = 7.0;
+      f.retraction.static_force = 25.0;
+      f.retraction.stribeck_velocity = 5e-3;
+      f.retraction.viscous = 60.0;
+    }
+  return m;
+}
+
 LanderModel with_brake(LanderModel m, bool brake) {
   for (auto& leg : m.legs)
     for (auto& s : leg.struts) s.actuator.drive.holding_brake = brake;
@@ -355,6 +371,53 @@ TEST(SampleCostAdjoint, MatchesForwardModeOnTheAsymmetricLeg) {
   });
   std::cout << stats.samples << " samples: worst gradient difference " << stats.worst_gradient
             << " of the largest component\n";
+}
+
+TEST(SampleCostAdjoint, MatchesForwardModeWithAsymmetricFriction) {
+  Stats stats;
+  for (bool brake : {false, true}) {
+    const LanderModel m = asymmetric_friction(reference_lander(), brake);
+    for (int leg_index = 0; leg_index < 4; ++leg_index) {
+      const Leg leg(m, leg_index);
+      const StepFrame frame = step_frame(m, leg_index);
+      const std::string what = std::string("asymmetric friction") + (brake ? ", brake" : "") + ", leg " + std::to_string(leg_index);
+      compare_along(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what + ", seed step", stats);
+      compare_along(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 81), what + ", fast step", stats);
+      compare_along(leg, exactly_at_rest(m.legs[static_cast<std::size_t>(leg_index)].home_foot), what + ", at rest", stats);
+    }
+  }
+  std::cout << stats.samples << " samples: worst gradient difference " << stats.worst_gradient
+            << " of the largest component, worst value difference " << stats.worst_value << " relative\n";
+}
+
+TEST(SampleCostAdjoint, MatchesCentralFiniteDifferencesWithAsymmetricFriction) {
+  const LanderModel m = asymmetric_friction(reference_lander(), false);
+  Smoothing sm;  // scaled so the integrand is smooth on the difference steps
+  sm.velocity = 1e-3;
+  sm.power = 1e-2;
+  const Leg leg(m, 1);
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), 13);
+  for (EnergyMetric metric : kMetrics) {
+    for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
+      Vec9 g;
+      adjoint_gradient(leg, metric, sm, tr[i], g);
+      Vec9 fd;
+      for (int k = 0; k < 9; ++k) {
+        const double h = k < 6 ? 1e-6 : 1e-4;
+        auto at = [&](double t) {
+          FootSample<double> f = tr[i];
+          if (k < 3) f.position(k) += t;
+          else if (k < 6) f.velocity(k - 3) += t;
+          else f.acceleration(k - 6) += t;
+          return primal_value(leg, metric, sm, f);
+        };
+        fd(k) = (8.0 * (at(h) - at(-h)) - (at(2 * h) - at(-2 * h))) / (12.0 * h);
+      }
+      const double scale = g.cwiseAbs().maxCoeff();
+      EXPECT_LE((g - fd).cwiseAbs().maxCoeff(), 1e-6 * scale) << metric_name(metric) << ", t = " << tr[i].time
+                                                              << "\n adjoint " << g.transpose() << "\n fd      " << fd.transpose();
+    }
+  }
 }
 
 TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {

@@ -47,6 +47,51 @@ FrictionFitOptions stribeck_with_load() {
 
 double relative_error(const fitting::ParameterEstimate& e) { return std::abs(e.value - e.truth) / std::abs(e.truth); }
 
+/// The default lander with different retraction friction on every strut.
+LanderModel asymmetric_lander() {
+  LanderModel m = default_lander();
+  for (LegModel& leg : m.legs)
+    for (StrutModel& s : leg.struts) {
+      FrictionModel& f = s.actuator.friction;
+      f.asymmetric = true;
+      f.retraction.coulomb = 0.6 * f.coulomb;
+      f.retraction.static_force = 1.8 * f.static_force;
+      f.retraction.stribeck_velocity = 2.0 * f.stribeck_velocity;
+      f.retraction.viscous = 0.5 * f.viscous;
+    }
+  return m;
+}
+
+TEST(FrictionRig, AsymmetricElementAgreesWithTheProjectFrictionModel) {
+  // Two independent implementations of the asymmetric truth: the rig's
+  // Simbody element and core's friction_terms (exact form).
+  const LanderModel m = asymmetric_lander();
+  const FrictionData d = run_friction_rig(m, 0, standard_rig_motions(m, 0));
+  const fitting::FrictionTruth truth = rig_truth(m, 0);
+  Smoothing exact;
+  exact.enabled = false;
+  int retracting = 0, extending = 0;
+  double largest_asymmetry = 0.0;
+  for (const fitting::FrictionSample& s : d.samples) {
+    const FrictionModel& t = *truth[static_cast<std::size_t>(s.actuator - 1)];
+    const double measured = s.force - s.model_force;
+    const double expected = friction_force(t, s.velocity, s.transverse_force, exact);
+    EXPECT_NEAR(measured, expected, 1e-9 * (std::abs(expected) + 1.0)) << s.motion << ", t = " << s.time;
+    FrictionModel symmetric = t;
+    symmetric.asymmetric = false;
+    if (s.velocity < 0.0) {
+      ++retracting;
+      largest_asymmetry = std::max(largest_asymmetry, std::abs(expected - friction_force(symmetric, s.velocity, s.transverse_force, exact)));
+    } else if (s.velocity > 0.0) {
+      ++extending;
+      EXPECT_EQ(expected, friction_force(symmetric, s.velocity, s.transverse_force, exact));
+    }
+  }
+  EXPECT_GT(retracting, 100);
+  EXPECT_GT(extending, 100);
+  EXPECT_GT(largest_asymmetry, 5.0);  // N: the retraction side really differs
+}
+
 TEST(FrictionRig, ElementAddsItsFrictionToTheDriveForceAndDissipatesIt) {
   PrototypeOptions with;
   with.joint_friction = true;

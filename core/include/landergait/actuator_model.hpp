@@ -4,9 +4,21 @@
 
 namespace landergait {
 
+/// The friction terms that may differ between extension (v > 0) and
+/// retraction (v < 0): seal and screw friction depend on the direction, the
+/// Stribeck exponent (a shape) and the load coefficient mu (a contact
+/// property of the guide) do not. docs/energy.md, eq. F1a.
+template <class P> struct FrictionSide {
+  P coulomb = P(0.0);             ///< N, Fc
+  P static_force = P(0.0);        ///< N, Fs (>= Fc)
+  P stribeck_velocity = P(1e-3);  ///< m/s, vs
+  P viscous = P(0.0);             ///< N s/m, c
+};
+
 /// Friction in a prismatic joint, added to the Newton-Euler drive force
 /// along the joint's motion:
 ///   F = [Fc + (Fs - Fc) exp(-|v/vs|^delta) + mu |F_perp|] sgn(v) + c v.
+/// Asymmetric: the fields below hold extension, `retraction` the values for v < 0.
 /// Templated on the parameter scalar P so that a fit (landergait/fitting)
 /// runs ceres::Jet parameters through the same friction_force the energy
 /// evaluator uses; the lander model holds FrictionModel = P double.
@@ -17,6 +29,10 @@ template <class P> struct FrictionParameters {
   P stribeck_exponent = P(2.0);   ///< delta
   P viscous = P(0.0);             ///< N s/m, c
   P load_coefficient = P(0.0);    ///< mu, on the joint's transverse force |F_perp|
+  bool asymmetric = false;        ///< true: retraction (v < 0) uses `retraction`
+  FrictionSide<P> retraction{};   ///< used only when asymmetric
+  /// The extension side (all of it when symmetric).
+  FrictionSide<P> extension() const { return {coulomb, static_force, stribeck_velocity, viscous}; }
 };
 using FrictionModel = FrictionParameters<double>;
 

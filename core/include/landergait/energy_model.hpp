@@ -68,41 +68,80 @@ template <class S> struct ActuatorSample {
   S integrand{0};    ///< W, the metric's integrand
 };
 
+/// One side's Stribeck and force-magnitude intermediates (friction_terms).
+template <class S> struct FrictionSideTerms {
+  S x2{0};        ///< v^2 / vs^2 (+ a tiny offset)
+  S q{0};         ///< x2^(delta/2) = |v/vs|^delta
+  S stribeck{0};  ///< (Fs - Fc) exp(-q)
+  S load{0};      ///< Fc + stribeck + mu F_perp, the force magnitude that sgn(v) multiplies
+};
+
 /// The friction force and the intermediates its reverse sweep needs
-/// (sample_cost_adjoint.hpp): the one friction implementation.
+/// (sample_cost_adjoint.hpp): the one friction implementation. x2, q,
+/// stribeck, load are the extension side's (all of it when symmetric).
 template <class S> struct FrictionTerms {
   S sgn{0};       ///< sgn(v), smoothed or exact
   S x2{0};        ///< v^2 / vs^2 (+ a tiny offset)
   S q{0};         ///< x2^(delta/2) = |v/vs|^delta
   S stribeck{0};  ///< (Fs - Fc) exp(-q)
   S load{0};      ///< Fc + stribeck + mu F_perp, the force magnitude that sgn(v) multiplies
-  S force{0};     ///< load sgn(v) + c v
+  S force{0};     ///< load sgn(v) + c v; asymmetric: w F_ext + (1 - w) F_ret
+  // Asymmetric only:
+  S extension_weight{1};            ///< w = step(v), smoothed or exact
+  S extension_force{0};             ///< F_ext = load sgn + c_ext v
+  S retraction_force{0};            ///< F_ret = retraction.load sgn + c_ret v
+  FrictionSideTerms<S> retraction;  ///< the retraction side's intermediates
 };
 
-/// Friction in the direction of motion (docs/energy.md, eq. F1) with its
-/// intermediates. S is the value scalar (double, Jet, Batch), P the parameter
-/// scalar: double for the lander model, a Jet (P = S) when fitting.
+namespace detail {
+/// One side of eq. F1 without its sign: Fc + (Fs - Fc) exp(-|v/vs|^delta) + mu F_perp.
 template <class S, class P>
-FrictionTerms<S> friction_terms(const FrictionParameters<P>& m, const S& v, const S& f_perp, const Smoothing& sm) {
+FrictionSideTerms<S> friction_side(const FrictionSide<P>& m, const P& exponent, const P& load_coefficient, const S& v,
+                                   const S& f_perp) {
   using std::exp;
   using std::pow;
   // Model-data shortcuts (same values), only for plain-double parameters: no
   // Stribeck peak, or the common Gaussian exponent 2 (pow(x, 1) = x exactly).
   // A fit keeps every term so that each parameter has its derivative.
   constexpr bool data = std::is_same<P, double>::value;
-  FrictionTerms<S> t;
-  t.sgn = smooth::sign(v, sm.velocity, sm.enabled);
+  FrictionSideTerms<S> t;
   if (!data || m.static_force != m.coulomb) {
     // |v/vs|^delta as (v^2/vs^2)^(delta/2); the tiny offset keeps the derivative finite at v = 0.
     t.x2 = v * v / (S(m.stribeck_velocity) * S(m.stribeck_velocity)) + S(1e-300);
-    if (data && m.stribeck_exponent == 2.0)
+    if (data && exponent == 2.0)
       t.q = t.x2;
     else
-      t.q = S(pow(t.x2, S(0.5) * S(m.stribeck_exponent)));
+      t.q = S(pow(t.x2, S(0.5) * S(exponent)));
     t.stribeck = (S(m.static_force) - S(m.coulomb)) * exp(-t.q);
   }
-  t.load = S(m.coulomb) + t.stribeck + S(m.load_coefficient) * f_perp;
+  t.load = S(m.coulomb) + t.stribeck + S(load_coefficient) * f_perp;
+  return t;
+}
+}  // namespace detail
+
+/// Friction in the direction of motion (docs/energy.md, eqs. F1, F1a) with its
+/// intermediates. S is the value scalar (double, Jet, Batch), P the parameter
+/// scalar: double for the lander model, a Jet (P = S) when fitting.
+/// Asymmetric: the two sides blended by the step w = step(v) (smooth: tanh
+/// with the sign's own width, so the gradient stays smooth; exact: select()).
+template <class S, class P>
+FrictionTerms<S> friction_terms(const FrictionParameters<P>& m, const S& v, const S& f_perp, const Smoothing& sm) {
+  FrictionTerms<S> t;
+  t.sgn = smooth::sign(v, sm.velocity, sm.enabled);
+  const FrictionSideTerms<S> e =
+      detail::friction_side(m.extension(), m.stribeck_exponent, m.load_coefficient, v, f_perp);
+  t.x2 = e.x2;
+  t.q = e.q;
+  t.stribeck = e.stribeck;
+  t.load = e.load;
   t.force = t.load * t.sgn + S(m.viscous) * v;
+  if (m.asymmetric) {
+    t.retraction = detail::friction_side(m.retraction, m.stribeck_exponent, m.load_coefficient, v, f_perp);
+    t.extension_weight = smooth::step(v, sm.velocity, sm.enabled);
+    t.extension_force = t.force;
+    t.retraction_force = t.retraction.load * t.sgn + S(m.retraction.viscous) * v;
+    t.force = t.extension_weight * t.extension_force + (S(1) - t.extension_weight) * t.retraction_force;
+  }
   return t;
 }
 

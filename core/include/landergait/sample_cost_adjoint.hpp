@@ -139,22 +139,37 @@ void actuator_force_adjoint(const FrictionModel& fm, const Smoothing& sm, const 
   // P = F v
   force_bar += power_bar * v;
   v_bar += power_bar * t.force;
-  // F = f + F_friction, F_friction = load sgn + c v
+  // F = f + F_friction
   f_bar += force_bar;
-  v_bar += S(fm.viscous) * force_bar;
   const FrictionTerms<S>& fr = t.friction;
-  const S load_bar = force_bar * fr.sgn;
-  // sgn = tanh(v / eps_v) (exact: constant)
-  if (sm.enabled) v_bar += force_bar * fr.load * S(1.0 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
-  // stribeck = (Fs - Fc) exp(-q), q = x2^(delta/2), x2 = v^2 / vs^2 + tiny
-  if (fm.static_force != fm.coulomb) {
-    const S q_bar = -fr.stribeck * load_bar;
-    const S x2_bar = q_bar * S(0.5 * fm.stribeck_exponent) * fr.q / fr.x2;  // q / x2 = x2^(delta/2 - 1)
-    v_bar += x2_bar * S(2.0 / (fm.stribeck_velocity * fm.stribeck_velocity)) * v;
+  // Asymmetric: F_friction = w F_ext + (1 - w) F_ret, w = step(v) = (1 + sgn) / 2 when smooth.
+  S extension_bar = force_bar, retraction_bar{0};
+  if (fm.asymmetric) {
+    extension_bar = force_bar * fr.extension_weight;
+    retraction_bar = force_bar * (S(1) - fr.extension_weight);
+    if (sm.enabled)
+      v_bar += force_bar * (fr.extension_force - fr.retraction_force) * S(0.5 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
   }
+  // One side: F_side = load sgn + c v, load = Fc + stribeck + mu f_perp.
+  S fp_bar{0};
+  auto side = [&](const FrictionSide<double>& m, const FrictionSideTerms<S>& st, const S& side_bar) {
+    v_bar += S(m.viscous) * side_bar;
+    const S load_bar = side_bar * fr.sgn;
+    // sgn = tanh(v / eps_v) (exact: constant)
+    if (sm.enabled) v_bar += side_bar * st.load * S(1.0 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
+    // stribeck = (Fs - Fc) exp(-q), q = x2^(delta/2), x2 = v^2 / vs^2 + tiny
+    if (m.static_force != m.coulomb) {
+      const S q_bar = -st.stribeck * load_bar;
+      const S x2_bar = q_bar * S(0.5 * fm.stribeck_exponent) * st.q / st.x2;  // q / x2 = x2^(delta/2 - 1)
+      v_bar += x2_bar * S(2.0 / (m.stribeck_velocity * m.stribeck_velocity)) * v;
+    }
+    fp_bar += S(fm.load_coefficient) * load_bar;
+  };
+  side(fm.extension(), {fr.x2, fr.q, fr.stribeck, fr.load}, extension_bar);
+  if (fm.asymmetric) side(fm.retraction, fr.retraction, retraction_bar);
   // f_perp = sqrt(fy^2 + fz^2 (+ eps_F^2)) (- eps_F)
   if (fm.load_coefficient != 0.0) {
-    const S fp_bar = S(fm.load_coefficient) * load_bar / t.root;
+    fp_bar = fp_bar / t.root;
     fy_bar += fp_bar * fy;
     fz_bar += fp_bar * fz;
   }

@@ -112,8 +112,14 @@ class PrismaticFriction : public SimTK::Force::Custom::Implementation {
 
   static double force(const FrictionModel& p, double v, double transverse) {
     if (v == 0.0) return 0.0;  // at rest friction is static: whatever holds the joint
-    const double peak = (p.static_force - p.coulomb) * std::exp(-std::pow(std::abs(v) / p.stribeck_velocity, p.stribeck_exponent));
-    return std::copysign(p.coulomb + peak + p.load_coefficient * transverse, v) + p.viscous * v;
+    // Asymmetric friction: a retracting slider (v < 0) has its own Fc, Fs, vs, c.
+    const bool retracting = p.asymmetric && v < 0.0;
+    const double fc = retracting ? p.retraction.coulomb : p.coulomb;
+    const double fs = retracting ? p.retraction.static_force : p.static_force;
+    const double vs = retracting ? p.retraction.stribeck_velocity : p.stribeck_velocity;
+    const double c = retracting ? p.retraction.viscous : p.viscous;
+    const double peak = (fs - fc) * std::exp(-std::pow(std::abs(v) / vs, p.stribeck_exponent));
+    return std::copysign(fc + peak + p.load_coefficient * transverse, v) + c * v;
   }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
