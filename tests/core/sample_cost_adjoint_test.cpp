@@ -390,45 +390,17 @@ TEST(SampleCostAdjoint, MatchesForwardModeWithAsymmetricFriction) {
             << " of the largest component, worst value difference " << stats.worst_value << " relative\n";
 }
 
-TEST(SampleCostAdjoint, MatchesCentralFiniteDifferencesWithAsymmetricFriction) {
-  const LanderModel m = asymmetric_friction(reference_lander(), false);
-  Smoothing sm;  // scaled so the integrand is smooth on the difference steps
-  sm.velocity = 1e-3;
-  sm.power = 1e-2;
-  const Leg leg(m, 1);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), 13);
-  for (EnergyMetric metric : kMetrics) {
-    for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
-      Vec9 g;
-      adjoint_gradient(leg, metric, sm, tr[i], g);
-      Vec9 fd;
-      for (int k = 0; k < 9; ++k) {
-        const double h = k < 6 ? 1e-6 : 1e-4;
-        auto at = [&](double t) {
-          FootSample<double> f = tr[i];
-          if (k < 3) f.position(k) += t;
-          else if (k < 6) f.velocity(k - 3) += t;
-          else f.acceleration(k - 6) += t;
-          return primal_value(leg, metric, sm, f);
-        };
-        fd(k) = (8.0 * (at(h) - at(-h)) - (at(2 * h) - at(-2 * h))) / (12.0 * h);
-      }
-      const double scale = g.cwiseAbs().maxCoeff();
-      EXPECT_LE((g - fd).cwiseAbs().maxCoeff(), 1e-6 * scale) << metric_name(metric) << ", t = " << tr[i].time
-                                                              << "\n adjoint " << g.transpose() << "\n fd      " << fd.transpose();
-    }
-  }
-}
-
 TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
   const LanderModel m = full_friction(reference_lander(), true);
   // Smoothing scaled so the integrand is smooth on the difference steps.
   Smoothing sm;
   sm.velocity = 1e-3;
   sm.power = 1e-2;
+  const LanderModel asym = asymmetric_friction(reference_lander(), true);
   double worst = 0.0;
-  for (int variant = 0; variant < 2; ++variant) {
-    const Leg leg = variant == 0 ? Leg(m, 1) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
+  for (int variant = 0; variant < 3; ++variant) {
+    // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
+    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
     const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 13);
     for (EnergyMetric metric : kMetrics) {
       for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
@@ -586,9 +558,11 @@ const std::array<double StrutSeed<double>::*, 7> kSeedFields{
 
 TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
   const LanderModel m = full_friction(reference_lander(), true);
+  const LanderModel asym = asymmetric_friction(reference_lander(), true);
   double worst = 0.0;
-  for (int variant = 0; variant < 2; ++variant) {
-    const Leg leg = variant == 0 ? Leg(m, 1) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
+  for (int variant = 0; variant < 3; ++variant) {
+    // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
+    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
     const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
     for (bool smooth : {true, false}) {
       Smoothing sm;
