@@ -116,6 +116,21 @@ ActuatorModel read_actuator(YamlReader r) {
     f.check_range("viscous", m.viscous, 0.0, 1e7, "N s/m");
     m.load_coefficient = f.number("load_coefficient");
     f.check_range("load_coefficient", m.load_coefficient, 0.0, 1.0, "");
+    if (f.has("retraction")) {
+      // Optional: the values for v < 0 when they differ from extension's (docs/lander-file.md).
+      YamlReader rf = f.child("retraction");
+      FrictionSide<double>& s = m.retraction;
+      m.asymmetric = true;
+      s.coulomb = rf.number("coulomb");
+      rf.check_range("coulomb", s.coulomb, 0.0, kMaxForce, "N");
+      s.static_force = rf.number("static_force");
+      rf.check_range("static_force", s.static_force, s.coulomb, kMaxForce, "N (at least the retraction Coulomb force)");
+      s.stribeck_velocity = rf.number("stribeck_velocity");
+      rf.check_range("stribeck_velocity", s.stribeck_velocity, 0.0, kMaxSpeed, "m/s", true);
+      s.viscous = rf.number("viscous");
+      rf.check_range("viscous", s.viscous, 0.0, 1e7, "N s/m");
+      rf.reject_unknown_keys();
+    }
     f.reject_unknown_keys();
   }
   {

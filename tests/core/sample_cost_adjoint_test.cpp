@@ -190,6 +190,22 @@ LanderModel full_friction(LanderModel m, bool brake) {
   return m;
 }
 
+/// full_friction with different retraction values for every side term
+/// (Coulomb, Stribeck peak and velocity, viscous).
+LanderModel asymmetric_friction(LanderModel m, bool brake) {
+  m = full_friction(m, brake);
+  for (auto& leg : m.legs)
+    for (auto& s : leg.struts) {
+      FrictionModel& f = s.actuator.friction;
+      f.asymmetric = true;
+      f.retraction.coulomb = 7.0;
+      f.retraction.static_force = 25.0;
+      f.retraction.stribeck_velocity = 5e-3;
+      f.retraction.viscous = 60.0;
+    }
+  return m;
+}
+
 LanderModel with_brake(LanderModel m, bool brake) {
   for (auto& leg : m.legs)
     for (auto& s : leg.struts) s.actuator.drive.holding_brake = brake;
@@ -357,15 +373,34 @@ TEST(SampleCostAdjoint, MatchesForwardModeOnTheAsymmetricLeg) {
             << " of the largest component\n";
 }
 
+TEST(SampleCostAdjoint, MatchesForwardModeWithAsymmetricFriction) {
+  Stats stats;
+  for (bool brake : {false, true}) {
+    const LanderModel m = asymmetric_friction(reference_lander(), brake);
+    for (int leg_index = 0; leg_index < 4; ++leg_index) {
+      const Leg leg(m, leg_index);
+      const StepFrame frame = step_frame(m, leg_index);
+      const std::string what = std::string("asymmetric friction") + (brake ? ", brake" : "") + ", leg " + std::to_string(leg_index);
+      compare_along(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what + ", seed step", stats);
+      compare_along(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 81), what + ", fast step", stats);
+      compare_along(leg, exactly_at_rest(m.legs[static_cast<std::size_t>(leg_index)].home_foot), what + ", at rest", stats);
+    }
+  }
+  std::cout << stats.samples << " samples: worst gradient difference " << stats.worst_gradient
+            << " of the largest component, worst value difference " << stats.worst_value << " relative\n";
+}
+
 TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
   const LanderModel m = full_friction(reference_lander(), true);
   // Smoothing scaled so the integrand is smooth on the difference steps.
   Smoothing sm;
   sm.velocity = 1e-3;
   sm.power = 1e-2;
+  const LanderModel asym = asymmetric_friction(reference_lander(), true);
   double worst = 0.0;
-  for (int variant = 0; variant < 2; ++variant) {
-    const Leg leg = variant == 0 ? Leg(m, 1) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
+  for (int variant = 0; variant < 3; ++variant) {
+    // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
+    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
     const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 13);
     for (EnergyMetric metric : kMetrics) {
       for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
@@ -523,9 +558,11 @@ const std::array<double StrutSeed<double>::*, 7> kSeedFields{
 
 TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
   const LanderModel m = full_friction(reference_lander(), true);
+  const LanderModel asym = asymmetric_friction(reference_lander(), true);
   double worst = 0.0;
-  for (int variant = 0; variant < 2; ++variant) {
-    const Leg leg = variant == 0 ? Leg(m, 1) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
+  for (int variant = 0; variant < 3; ++variant) {
+    // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
+    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
     const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
     for (bool smooth : {true, false}) {
       Smoothing sm;
