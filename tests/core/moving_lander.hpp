@@ -3,6 +3,8 @@
 // turns on all six coordinates while one leg swings, and the 37 bodies'
 // momentum, angular momentum and energy computed from positions and
 // velocities only (independent of the accelerations the model uses).
+#include <ceres/jet.h>
+
 #include <cmath>
 
 #include "landergait/lander_dynamics.hpp"
