@@ -99,21 +99,28 @@ void read_hooke(YamlReader r, HookeJointModel& h, bool is_main) {
   r.reject_unknown_keys();
 }
 
+/// The friction values one direction of motion has (extension, or an
+/// asymmetric joint's retraction), each checked as it is read.
+void read_friction_side(YamlReader& f, double& coulomb, double& static_force, double& stribeck_velocity, double& viscous,
+                        const std::string& coulomb_name) {
+  coulomb = f.number("coulomb");
+  f.check_range("coulomb", coulomb, 0.0, kMaxForce, "N");
+  static_force = f.number("static_force");
+  f.check_range("static_force", static_force, coulomb, kMaxForce, "N (at least " + coulomb_name + ")");
+  stribeck_velocity = f.number("stribeck_velocity");
+  f.check_range("stribeck_velocity", stribeck_velocity, 0.0, kMaxSpeed, "m/s", true);
+  viscous = f.number("viscous");
+  f.check_range("viscous", viscous, 0.0, 1e7, "N s/m");
+}
+
 ActuatorModel read_actuator(YamlReader r) {
   ActuatorModel a;
   {
     YamlReader f = r.child("friction");
     FrictionModel& m = a.friction;
-    m.coulomb = f.number("coulomb");
-    f.check_range("coulomb", m.coulomb, 0.0, kMaxForce, "N");
-    m.static_force = f.number("static_force");
-    f.check_range("static_force", m.static_force, m.coulomb, kMaxForce, "N (at least the Coulomb force)");
-    m.stribeck_velocity = f.number("stribeck_velocity");
-    f.check_range("stribeck_velocity", m.stribeck_velocity, 0.0, kMaxSpeed, "m/s", true);
+    read_friction_side(f, m.coulomb, m.static_force, m.stribeck_velocity, m.viscous, "the Coulomb force");
     m.stribeck_exponent = f.number("stribeck_exponent");
     f.check_range("stribeck_exponent", m.stribeck_exponent, 0.0, 10.0, "", true);
-    m.viscous = f.number("viscous");
-    f.check_range("viscous", m.viscous, 0.0, 1e7, "N s/m");
     m.load_coefficient = f.number("load_coefficient");
     f.check_range("load_coefficient", m.load_coefficient, 0.0, 1.0, "");
     if (f.has("retraction")) {
@@ -121,14 +128,7 @@ ActuatorModel read_actuator(YamlReader r) {
       YamlReader rf = f.child("retraction");
       FrictionSide<double>& s = m.retraction;
       m.asymmetric = true;
-      s.coulomb = rf.number("coulomb");
-      rf.check_range("coulomb", s.coulomb, 0.0, kMaxForce, "N");
-      s.static_force = rf.number("static_force");
-      rf.check_range("static_force", s.static_force, s.coulomb, kMaxForce, "N (at least the retraction Coulomb force)");
-      s.stribeck_velocity = rf.number("stribeck_velocity");
-      rf.check_range("stribeck_velocity", s.stribeck_velocity, 0.0, kMaxSpeed, "m/s", true);
-      s.viscous = rf.number("viscous");
-      rf.check_range("viscous", s.viscous, 0.0, 1e7, "N s/m");
+      read_friction_side(rf, s.coulomb, s.static_force, s.stribeck_velocity, s.viscous, "the retraction Coulomb force");
       rf.reject_unknown_keys();
     }
     f.reject_unknown_keys();
