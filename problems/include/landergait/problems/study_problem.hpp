@@ -1,0 +1,94 @@
+#pragma once
+// Problem types that studies and benchmarks share. A study (or benchmark)
+// file names its problem in 'problem.type'; the type reads its own
+// 'problem' section with the strict YAML reader and builds, at each sweep
+// point, a StudyProblem: the immutable description that solvers run on,
+// that results are compared against (its reference point) and that writes
+// its own solution files. Registered types: "swing_via_points" and
+// "gait_timing"; users register more from C++ (register_study_problem_type).
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "landergait/energy_evaluator.hpp"
+#include "landergait/lander_model.hpp"
+#include "landergait/optim/problem.hpp"
+#include "landergait/problems/swing_point_report.hpp"
+
+namespace landergait {
+class YamlReader;
+}
+
+namespace landergait::problems {
+
+/// A point in the user's terms (NamedQuantity list, active bounds and rows).
+using PointReport = SwingPointReport;
+
+/// A problem at one sweep point. Immutable: shared by parallel runs.
+class StudyProblem {
+ public:
+  virtual ~StudyProblem() = default;
+
+  /// The type's name ('problem.type').
+  virtual std::string type() const = 0;
+  /// A fresh, independent optim::Problem (one per run or worker process).
+  virtual std::unique_ptr<optim::Problem> make_problem() const = 0;
+  /// Checks that make the problem meaningless before any solver runs: the
+  /// reference point must give a finite objective, smoothing widths must be
+  /// small against the reference's own actuator speeds and powers. Throws
+  /// InputError, its message prefixed by `context` (file, sweep point).
+  virtual void check(const std::string& context) const = 0;
+
+  /// The point solutions are compared with, in make_problem()'s layout:
+  /// the seed's via points (swing), the hand-written baseline gait (gait timing).
+  virtual Eigen::VectorXd reference_point() const = 0;
+  virtual std::string reference_name() const = 0;  ///< "seed", "baseline"
+  /// Unit of the objective as reported ("J", "J/m").
+  virtual std::string objective_unit() const = 0;
+  /// The objective at x without smoothing: what summaries and tables report.
+  virtual double exact_objective(const Eigen::VectorXd& x) const = 0;
+
+  /// x in the user's terms: the variables by name and unit (not the
+  /// solver's internal parametrisation), derived figures (e.g. the energy
+  /// split), and the bounds and constraint rows active at x, each named by
+  /// what it limits and where (phase, leg, time).
+  virtual PointReport describe(const Eigen::VectorXd& x) const = 0;
+
+  /// The solution's time series at x as CSV, in a form the command line
+  /// reads back; returns exact_objective(x). Throws OutputError on a write
+  /// failure, InputError when x cannot be evaluated.
+  virtual double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const = 0;
+};
+
+/// What every problem type builds from, besides its own section.
+struct StudyProblemInputs {
+  LanderModel lander;        ///< the study's lander at the sweep point (gravity applied)
+  EnergyOptions energy;      ///< the study's 'energy' section
+  std::string base_dir;      ///< resolves files the section names (e.g. a gait file)
+  std::string context;       ///< "study.yaml: sweep point 2 (gravity=mars)", for messages
+};
+
+class StudyProblemType {
+ public:
+  virtual ~StudyProblemType() = default;
+  /// 'problem.type' in study and benchmark files, e.g. "swing_via_points".
+  virtual std::string name() const = 0;
+  /// One line for `lander-gait` listings and error messages.
+  virtual std::string description() const = 0;
+  /// Read the 'problem' section (`section` is at 'problem'; every key is
+  /// read or rejected as unknown, 'type' included) and build the problem.
+  /// Throws InputError naming the file, line and key path.
+  virtual std::shared_ptr<const StudyProblem> build(YamlReader& section, const StudyProblemInputs& inputs) const = 0;
+};
+
+/// Add a type. Throws std::invalid_argument when the name is taken.
+void register_study_problem_type(std::shared_ptr<const StudyProblemType> type);
+/// The registered type of that name. Throws InputError listing the known names.
+const StudyProblemType& study_problem_type(const std::string& name);
+/// Registered names, sorted.
+std::vector<std::string> study_problem_types();
+
+}  // namespace landergait::problems
