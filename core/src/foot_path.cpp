@@ -13,7 +13,7 @@ FootPath<double> seed_swing_step() { return fast_seed_swing_step(kSeedStepDurati
 FootPath<double> fast_seed_swing_step(double duration) {
   if (!std::isfinite(duration) || !(duration > 0.0)) {
     throw InputError(
-        "fast_seed_swing_step: duration = " + trajectory_detail::format_number(duration) +
+        "fast_seed_swing_step: duration = " + format_number(duration) +
         " s must be finite and positive");
   }
   return FootPath<double>(duration, Vec3(kSeedStepLength, 0.0, 0.0),

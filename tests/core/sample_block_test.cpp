@@ -3,6 +3,9 @@
 // on the CPU a study runs on.
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <string>
+
 #include "landergait/energy_evaluator.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/sample_block.hpp"
@@ -14,6 +17,14 @@ using namespace landergait::detail;
 using landergait::test::reference_lander;
 
 namespace {
+constexpr const char* kAvx2NotBuiltReason = "a Debug build or a non-x86-64 compiler";
+
+bool avx2_kernel_built() {
+  for (const SampleKernelInfo& k : sample_kernels())
+    if (k.name == "avx2") return true;
+  return false;
+}
+
 double worst_relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
 }  // namespace
 
@@ -23,8 +34,13 @@ TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
   const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 37);
   ASSERT_FALSE(sample_kernels().empty());
   EXPECT_EQ(sample_kernels().front().name, "baseline");
+  std::string tested, skipped;
   for (const SampleKernelInfo& k : sample_kernels()) {
-    if (!k.supported) continue;
+    if (!k.supported) {
+      skipped += " " + k.name + " (this CPU lacks it)";
+      continue;
+    }
+    tested += " " + k.name;
     for (EnergyMetric metric : {EnergyMetric::PositiveWork, EnergyMetric::Electrical}) {
       SampleBlockRequest rq;
       rq.leg = &leg;
@@ -70,6 +86,26 @@ TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
       EXPECT_LT(worst, 1e-13) << k.name << ", " << metric_name(metric);
     }
   }
+  if (!avx2_kernel_built()) skipped += " avx2 (not built: " + std::string(kAvx2NotBuiltReason) + ")";
+  // In the test's output and its XML record, so a run that checked fewer
+  // kernels than the machine could says so.
+  std::cout << "[ kernels  ] tested:" << tested << (skipped.empty() ? "" : "; skipped:" + skipped) << "\n";
+  ::testing::Test::RecordProperty("kernels_tested", tested);
+  ::testing::Test::RecordProperty("kernels_skipped", skipped);
+}
+
+TEST(SampleBlock, OptimisedBuildsTestTheAvx2KernelWhereTheCpuHasIt) {
+  // Debug builds compile the AVX2 kernel out (core/CMakeLists.txt: without
+  // inlining, its AVX2 copies of shared inline code could be linked into
+  // other files); optimised builds on an AVX2 + FMA CPU must have it.
+#if defined(NDEBUG) && (defined(__x86_64__) || defined(__i386__))
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    ASSERT_TRUE(avx2_kernel_built()) << "an optimised x86-64 build must compile the AVX2 kernel";
+    EXPECT_TRUE(sample_kernel("avx2").supported);
+    return;
+  }
+#endif
+  GTEST_SKIP() << "the AVX2 kernel is " << (avx2_kernel_built() ? "built, but this CPU lacks AVX2 + FMA" : std::string("not built: ") + kAvx2NotBuiltReason);
 }
 
 TEST(SampleBlock, UnknownOrUnsupportedInstructionSetIsAnError) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include "test_problems.hpp"
@@ -115,12 +117,26 @@ TEST(StopFlag, AlreadyRaisedMeansNoEvaluation) {
 TEST(StopFlag, FromAnotherThread) {
   std::atomic<bool> stop{false};
   auto p = lo::testing::make_bracken(lo::Bounds::between(-3, 3));
-  p->add_cost_term(lo::testing::make_hook_cost([](long) { std::this_thread::sleep_for(std::chrono::milliseconds(1)); }));
+  // The stopper raises the flag once the solver has made 5 evaluations (it
+  // is told so, not guessed with a sleep), and the solver never runs out of
+  // budget first: the outcome does not depend on the machine's load.
+  std::mutex m;
+  std::condition_variable cv;
+  bool five_done = false;
+  p->add_cost_term(lo::testing::make_hook_cost([&](long n) {
+    if (n == 5) {
+      const std::lock_guard<std::mutex> lock(m);
+      five_done = true;
+      cv.notify_one();
+    }
+    if (n > 5) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // keeps it running until the flag lands
+  }));
   lo::SolverOptions o;
   o.run.stop = &stop;
   o.run.max_evaluations = 1000000;
-  std::thread stopper([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  std::thread stopper([&] {
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [&] { return five_done; });
     stop = true;
   });
   const lo::RunRecord r = lo::solve("nlopt:isres", *p, o);

@@ -248,7 +248,6 @@ class FootPath {
 
   static void check_inputs(const Scalar& duration, const Vec3T<Scalar>& end_position,
                            const std::vector<ViaPoint>& points) {
-    using trajectory_detail::format_number;
     using trajectory_detail::primal;
     const double T = primal(duration);
     if (!std::isfinite(T) || !(T > 0.0)) {

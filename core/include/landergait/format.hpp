@@ -1,13 +1,17 @@
 #pragma once
-// Numbers in messages and reports: shortest readable form, 10 significant digits.
+// Numbers in messages and reports: the one place that says how they print.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 namespace landergait {
 
-inline std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+/// The shortest readable form with `significant` digits (10 in messages,
+/// 6 in tables); "nan", "inf" and "-inf" as such.
+inline std::string format_number(double v, int significant = 10) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
   return buf;
 }
 

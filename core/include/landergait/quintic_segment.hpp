@@ -12,6 +12,7 @@
 #include <string>
 #include <type_traits>
 
+#include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
 
 namespace landergait {
@@ -27,17 +28,6 @@ double primal(const S& x) {
 template <class S>
 auto primal(const S& x) -> decltype(static_cast<double>(x.a)) {
   return static_cast<double>(x.a);
-}
-
-/// Shortest of 15 or 17 significant digits that reads back as x (so 0.1 prints as 0.1).
-inline std::string format_number(double x) {
-  for (int digits : {15, 17}) {
-    std::ostringstream out;
-    out.precision(digits);
-    out << x;
-    if (digits == 17 || std::strtod(out.str().c_str(), nullptr) == x) return out.str();
-  }
-  return std::string();
 }
 
 /// Falling factorial j (j-1) ... (j-d+1): the factor d^d/du^d u^j brings down.
@@ -156,7 +146,7 @@ class QuinticSegment {
     const double T = trajectory_detail::primal(duration);
     if (!std::isfinite(T) || !(T > 0.0)) {
       throw InputError(
-          "QuinticSegment: duration T = " + trajectory_detail::format_number(T) +
+          "QuinticSegment: duration T = " + format_number(T) +
           " must be finite and positive");
     }
   }
@@ -169,7 +159,7 @@ class QuinticSegment {
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(values[i])) {
         throw InputError(std::string("QuinticSegment: ") + which + " " + names[i] +
-                                    " = " + trajectory_detail::format_number(values[i]) +
+                                    " = " + format_number(values[i]) +
                                     " is not finite");
       }
     }
@@ -180,8 +170,8 @@ class QuinticSegment {
     const double T = trajectory_detail::primal(duration_);
     const double slack = trajectory_detail::time_slack(0.0, T);
     if (!(time >= -slack && time <= T + slack)) {
-      throw InputError("QuinticSegment: t = " + trajectory_detail::format_number(time) +
-                              " lies outside [0, " + trajectory_detail::format_number(T) + "]");
+      throw InputError("QuinticSegment: t = " + format_number(time) +
+                              " lies outside [0, " + format_number(T) + "]");
     }
   }
 

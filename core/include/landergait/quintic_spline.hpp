@@ -508,7 +508,7 @@ class QuinticSpline {
       const double t = trajectory_detail::primal(times[k]);
       if (!std::isfinite(t)) {
         throw InputError("QuinticSpline: via time t[" + std::to_string(k) + "] = " +
-                                    trajectory_detail::format_number(t) + " is not finite");
+                                    format_number(t) + " is not finite");
       }
     }
     for (std::size_t k = 1; k < times.size(); ++k) {
@@ -516,9 +516,9 @@ class QuinticSpline {
       const double t = trajectory_detail::primal(times[k]);
       if (!(t > previous)) {
         throw InputError("QuinticSpline: via time t[" + std::to_string(k) +
-                                    "] = " + trajectory_detail::format_number(t) +
+                                    "] = " + format_number(t) +
                                     " is not greater than t[" + std::to_string(k - 1) +
-                                    "] = " + trajectory_detail::format_number(previous) +
+                                    "] = " + format_number(previous) +
                                     " (times must be strictly increasing)");
       }
     }
@@ -531,9 +531,9 @@ class QuinticSpline {
       const double t = trajectory_detail::primal(times[k]);
       if (std::isfinite(t) && !(t > begin && t < end)) {
         throw InputError("QuinticSpline: interior via time t[" + std::to_string(k) +
-                                    "] = " + trajectory_detail::format_number(t) +
-                                    " lies outside (" + trajectory_detail::format_number(begin) +
-                                    ", " + trajectory_detail::format_number(end) + ")");
+                                    "] = " + format_number(t) +
+                                    " lies outside (" + format_number(begin) +
+                                    ", " + format_number(end) + ")");
       }
     }
   }
@@ -547,7 +547,7 @@ class QuinticSpline {
       const double y = trajectory_detail::primal(values[k]);
       if (!std::isfinite(y)) {
         throw InputError("QuinticSpline: via value y[" + std::to_string(k) + "] = " +
-                                    trajectory_detail::format_number(y) + " is not finite");
+                                    format_number(y) + " is not finite");
       }
     }
   }
@@ -562,7 +562,7 @@ class QuinticSpline {
     for (int i = 0; i < 4; ++i) {
       if (!std::isfinite(values[i])) {
         throw InputError(std::string("QuinticSpline: ") + names[i] + " = " +
-                                    trajectory_detail::format_number(values[i]) + " is not finite");
+                                    format_number(values[i]) + " is not finite");
       }
     }
   }
@@ -587,9 +587,9 @@ class QuinticSpline {
     const double end = trajectory_detail::primal(end_time());
     const double slack = trajectory_detail::time_slack(begin, end);
     if (!(time >= begin - slack && time <= end + slack)) {
-      throw InputError("QuinticSpline: t = " + trajectory_detail::format_number(time) +
-                              " lies outside [" + trajectory_detail::format_number(begin) + ", " +
-                              trajectory_detail::format_number(end) + "]");
+      throw InputError("QuinticSpline: t = " + format_number(time) +
+                              " lies outside [" + format_number(begin) + ", " +
+                              format_number(end) + "]");
     }
   }
 
