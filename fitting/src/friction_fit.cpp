@@ -25,39 +25,45 @@ Smoothing exact_terms() {
   return sm;
 }
 
-/// Ceres' variables: Fs enters as Fc + (Fs - Fc) with Fs - Fc >= 0, so the
-/// physical bound Fs >= Fc holds by construction. Each is divided by a scale
-/// (its starting magnitude) so that the Jacobian's columns, and with them the
-/// trust region and ceres::Covariance's conditioning, are balanced.
-using Scales = std::array<double, 6>;
-enum Variable { kVarCoulomb, kVarStribeckPeak, kVarStribeckVelocity, kVarStribeckExponent, kVarViscous, kVarLoad };
+/// Ceres' variables, one per parameter of the set (friction_parameter_set):
+/// Fs enters as Fc + (Fs - Fc) with Fs - Fc >= 0, so the physical bound
+/// Fs >= Fc holds by construction (per direction). Each is divided by a
+/// scale (its starting magnitude) so that the Jacobian's columns, and with
+/// them the trust region and ceres::Covariance's conditioning, are balanced.
+struct VariableLayout {
+  std::vector<FrictionParameterInfo> set;
+  std::vector<double> scale;
+  bool asymmetric = false;
+  std::size_t size() const { return set.size(); }
+};
 
-template <class T> FrictionParameters<T> physical(const T* const* x, const Scales& k) {
+template <class T> FrictionParameters<T> physical(const T* const* x, const VariableLayout& v) {
   FrictionParameters<T> m;
-  m.coulomb = x[kVarCoulomb][0] * k[kVarCoulomb];
-  m.static_force = m.coulomb + x[kVarStribeckPeak][0] * k[kVarStribeckPeak];
-  m.stribeck_velocity = x[kVarStribeckVelocity][0] * k[kVarStribeckVelocity];
-  m.stribeck_exponent = x[kVarStribeckExponent][0] * k[kVarStribeckExponent];
-  m.viscous = x[kVarViscous][0] * k[kVarViscous];
-  m.load_coefficient = x[kVarLoad][0] * k[kVarLoad];
+  m.asymmetric = v.asymmetric;
+  for (std::size_t i = 0; i < v.size(); ++i) friction_parameter(m, v.set[i].term, v.set[i].direction) = x[i][0] * v.scale[i];
+  m.static_force += m.coulomb;  // the peaks Fs - Fc
+  if (v.asymmetric) m.retraction.static_force += m.retraction.coulomb;
   return m;
 }
 
-/// measured force - frictionless model force - friction(v, |F_perp|).
+/// measured force - frictionless model force - friction(v, |F_perp|), for
+/// ceres::DynamicAutoDiffCostFunction (one parameter block per variable).
 struct FrictionResidual {
   double velocity, transverse, target;
-  Scales scale;
-  template <class T>
-  bool operator()(const T* fc, const T* peak, const T* vs, const T* delta, const T* c, const T* mu, T* r) const {
-    const T* const x[6] = {fc, peak, vs, delta, c, mu};
-    r[0] = T(target) - friction_force(physical(x, scale), T(velocity), T(transverse), exact_terms());
+  const VariableLayout* layout;
+  template <class T> bool operator()(T const* const* x, T* r) const {
+    r[0] = T(target) - friction_force(physical(x, *layout), T(velocity), T(transverse), exact_terms());
     return true;
   }
 };
 
-std::array<bool, 6> estimated_variables(const FrictionFitOptions& o) {
-  const bool stribeck = o.form != FrictionForm::CoulombViscous;
-  return {true, stribeck, stribeck, o.form == FrictionForm::StribeckFreeExponent, true, o.load_dependent};
+bool per_direction(FrictionTerm t) { return t != FrictionTerm::StribeckExponent && t != FrictionTerm::LoadCoefficient; }
+
+/// The index in `set` of (term, direction), or -1.
+int find(const std::vector<FrictionParameterInfo>& set, FrictionTerm term, FrictionDirection direction) {
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set[i].term == term && set[i].direction == direction) return static_cast<int>(i);
+  return -1;
 }
 
 /// rho(s) of Ceres' loss at s = r^2, and its derivative (the IRLS weight).
@@ -80,16 +86,21 @@ double loss_rho(const FrictionFitOptions& o, double s, double* weight) {
   return s;
 }
 
-/// Starting point by variable projection: for fixed vs and delta the model is
-/// linear in (Fc, Fs - Fc, c, mu); solve that on a grid of vs (by
+/// One direction's start: the linear terms for one Stribeck velocity.
+struct SideStart {
+  double cost = 0.0, coulomb = 0.0, peak = 0.0, stribeck_velocity = 1e-3, viscous = 0.0, load = 0.0;
+};
+
+/// Starting points by variable projection: for fixed vs and delta the model
+/// is linear in (Fc, Fs - Fc, c, mu); solve that on a grid of vs (by
 /// iteratively reweighted least squares under the robust loss, so outliers
 /// do not pick the start). Returns the grid's local minima of the robust
-/// cost, best first (at most `count`): the starts of the minimiser.
-std::vector<std::array<double, 6>> initial_guesses(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o,
-                                                   const std::array<bool, 6>& est, std::size_t count) {
+/// cost, best first (at most `count`).
+std::vector<SideStart> grid_minima(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o, bool stribeck, bool load,
+                                   std::size_t count) {
   const auto n = static_cast<Eigen::Index>(s.size());
-  std::vector<std::pair<double, std::array<double, 6>>> grid_points;
-  const int grid = est[kVarStribeckVelocity] ? 41 : 1;
+  std::vector<SideStart> grid_points;
+  const int grid = stribeck ? 41 : 1;
   const int reweightings = o.loss == RobustLoss::Squared ? 1 : 8;
   const double lo = std::log(std::max(o.min_stribeck_velocity, 1e-4)), hi = std::log(std::min(o.max_stribeck_velocity, 0.5));
   Eigen::MatrixXd A(n, 4);
@@ -101,9 +112,9 @@ std::vector<std::array<double, 6>> initial_guesses(const std::vector<const Frict
       const FrictionSample& x = *s[static_cast<std::size_t>(i)];
       const double sgn = x.velocity > 0 ? 1.0 : (x.velocity < 0 ? -1.0 : 0.0);
       A(i, 0) = sgn;
-      if (est[kVarStribeckPeak]) A(i, 1) = sgn * std::exp(-std::pow(std::abs(x.velocity) / vs, o.stribeck_exponent));
+      if (stribeck) A(i, 1) = sgn * std::exp(-std::pow(std::abs(x.velocity) / vs, o.stribeck_exponent));
       A(i, 2) = x.velocity;
-      if (est[kVarLoad]) A(i, 3) = sgn * x.transverse_force;
+      if (load) A(i, 3) = sgn * x.transverse_force;
       b(i) = x.force - x.model_force;
     }
     w.setOnes();
@@ -118,27 +129,57 @@ std::vector<std::array<double, 6>> initial_guesses(const std::vector<const Frict
       cost = 0.0;
       for (Eigen::Index i = 0; i < n; ++i) cost += loss_rho(o, r(i) * r(i), &w(i));
     }
-    grid_points.push_back({cost, {y(0), y(1), vs, o.stribeck_exponent, y(2), y(3)}});
+    grid_points.push_back({cost, y(0), y(1), vs, y(2), y(3)});
   }
-  std::vector<std::pair<double, std::array<double, 6>>> minima;
+  std::vector<SideStart> minima;
   for (std::size_t g = 0; g < grid_points.size(); ++g) {
-    const double c = grid_points[g].first;
-    if ((g == 0 || c <= grid_points[g - 1].first) && (g + 1 == grid_points.size() || c <= grid_points[g + 1].first))
+    const double c = grid_points[g].cost;
+    if ((g == 0 || c <= grid_points[g - 1].cost) && (g + 1 == grid_points.size() || c <= grid_points[g + 1].cost))
       minima.push_back(grid_points[g]);
   }
-  std::sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::array<double, 6>> out;
-  for (std::size_t i = 0; i < minima.size() && i < count; ++i) out.push_back(minima[i].second);
-  return out;
+  std::sort(minima.begin(), minima.end(), [](const SideStart& x, const SideStart& y) { return x.cost < y.cost; });
+  if (minima.size() > count) minima.resize(count);
+  return minima;
 }
 
-struct Bounds {
-  std::array<double, 6> lower, upper;
-};
-Bounds bounds(const FrictionFitOptions& o) {
-  const double inf = std::numeric_limits<double>::infinity();
-  return {{0.0, 0.0, o.min_stribeck_velocity, o.min_stribeck_exponent, 0.0, 0.0},
-          {inf, inf, o.max_stribeck_velocity, o.max_stribeck_exponent, inf, o.max_load_coefficient}};
+/// The starts of the minimiser (unscaled Ceres variables, best first, at
+/// most `count`). Asymmetric: each direction's samples get their own grid
+/// (the directions share only mu, started at the mean of theirs), and the
+/// pairs of their minima are ranked by their summed cost.
+std::vector<std::vector<double>> initial_guesses(const std::vector<const FrictionSample*>& s, const FrictionFitOptions& o,
+                                                 const VariableLayout& layout, std::size_t count) {
+  const bool stribeck = o.form != FrictionForm::CoulombViscous;
+  std::vector<std::pair<SideStart, SideStart>> pairs;  // (extension, retraction)
+  if (!layout.asymmetric) {
+    for (const SideStart& x : grid_minima(s, o, stribeck, o.load_dependent, count)) pairs.push_back({x, x});
+  } else {
+    std::vector<const FrictionSample*> ext, ret;
+    for (const FrictionSample* x : s) (x->velocity > 0.0 ? ext : ret).push_back(x);
+    const std::vector<SideStart> e = grid_minima(ext, o, stribeck, o.load_dependent, count);
+    const std::vector<SideStart> r = grid_minima(ret, o, stribeck, o.load_dependent, count);
+    for (const SideStart& x : e)
+      for (const SideStart& y : r) pairs.push_back({x, y});
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [](const auto& p, const auto& q) { return p.first.cost + p.second.cost < q.first.cost + q.second.cost; });
+    if (pairs.size() > count) pairs.resize(count);
+  }
+  std::vector<std::vector<double>> out;
+  for (const auto& [e, r] : pairs) {
+    std::vector<double> x(layout.size());
+    for (std::size_t i = 0; i < layout.size(); ++i) {
+      const SideStart& side = layout.set[i].direction == FrictionDirection::Retraction ? r : e;
+      switch (layout.set[i].term) {
+        case FrictionTerm::Coulomb: x[i] = side.coulomb; break;
+        case FrictionTerm::StaticForce: x[i] = side.peak; break;
+        case FrictionTerm::StribeckVelocity: x[i] = side.stribeck_velocity; break;
+        case FrictionTerm::StribeckExponent: x[i] = o.stribeck_exponent; break;
+        case FrictionTerm::Viscous: x[i] = side.viscous; break;
+        case FrictionTerm::LoadCoefficient: x[i] = 0.5 * (e.load + r.load); break;
+      }
+    }
+    out.push_back(std::move(x));
+  }
+  return out;
 }
 
 double rms(const std::vector<double>& r) {
@@ -152,33 +193,54 @@ double max_abs(const std::vector<double>& r) {
   return m;
 }
 
-const char* const kParameterNames[6] = {"coulomb", "static_force", "stribeck_velocity", "stribeck_exponent", "viscous", "load_coefficient"};
-const char* const kParameterUnits[6] = {"N", "N", "m/s", "-", "N s/m", "-"};
+/// Scale floors of the Ceres variables (where a term starts at zero).
+double scale_floor(FrictionTerm t) {
+  switch (t) {
+    case FrictionTerm::StribeckVelocity: return 1e-3;
+    case FrictionTerm::LoadCoefficient: return 0.01;
+    default: return 1.0;
+  }
+}
 
-double parameter(const FrictionModel& m, int k) {
-  const double v[6] = {m.coulomb, m.static_force, m.stribeck_velocity, m.stribeck_exponent, m.viscous, m.load_coefficient};
-  return v[k];
+const char* direction_word(FrictionDirection d) { return d == FrictionDirection::Retraction ? "retraction" : "extension"; }
+
+/// Data that cannot be fitted: too few samples, one sign of velocity only,
+/// a load-dependent model without transverse forces.
+void check_fittable(const std::string& who, const std::vector<const FrictionSample*>& fit, const FrictionFitOptions& o,
+                    const std::vector<FrictionParameterInfo>& set) {
+  const int p = static_cast<int>(std::count_if(set.begin(), set.end(), [](const FrictionParameterInfo& x) { return x.estimated; }));
+  if (static_cast<int>(fit.size()) < 3 * p)
+    throw InputError(who + ": too few samples for the model: " + std::to_string(fit.size()) + " to fit " + std::to_string(p) +
+                     " parameters (need at least " + std::to_string(3 * p) + ")");
+  const auto positive = std::count_if(fit.begin(), fit.end(), [](const FrictionSample* s) { return s->velocity > 0.0; });
+  const auto negative = std::count_if(fit.begin(), fit.end(), [](const FrictionSample* s) { return s->velocity < 0.0; });
+  if (!positive || !negative)
+    throw InputError(who + ": the stroke velocity never changes sign (all " + (positive ? "positive" : "non-positive") +
+                     "), so friction cannot be told from a force offset: add motions in both directions");
+  if (o.asymmetric)
+    for (FrictionDirection d : {FrictionDirection::Extension, FrictionDirection::Retraction}) {
+      const int pd = static_cast<int>(std::count_if(set.begin(), set.end(), [d](const FrictionParameterInfo& x) { return x.estimated && x.direction == d; }));
+      const auto nd = d == FrictionDirection::Extension ? positive : negative;
+      if (nd < 3 * pd)
+        throw InputError(who + ": too few " + direction_word(d) + " samples for the asymmetric model: " + std::to_string(nd) + " to fit " +
+                         std::to_string(pd) + " " + direction_word(d) + " parameters (need at least " + std::to_string(3 * pd) + ")");
+    }
+  if (o.load_dependent && std::none_of(fit.begin(), fit.end(), [](const FrictionSample* s) { return s->transverse_force != 0.0; }))
+    throw InputError(who + ": the load-dependent model needs a transverse_force column with non-zero values");
 }
 
 ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionSample*>& fit,
                                  const std::vector<const FrictionSample*>& holdout, const FrictionFitOptions& o,
                                  const std::string& source) {
   const std::string who = source + ": actuator " + std::to_string(actuator);
-  const std::array<bool, 6> est = estimated_variables(o);
-  const int p = static_cast<int>(std::count(est.begin(), est.end(), true));
-  if (static_cast<int>(fit.size()) < 3 * p)
-    throw InputError(who + ": too few samples for the model: " + std::to_string(fit.size()) + " to fit " + std::to_string(p) +
-                     " parameters (need at least " + std::to_string(3 * p) + ")");
-  bool positive = false, negative = false;
-  for (const FrictionSample* s : fit) {
-    positive = positive || s->velocity > 0.0;
-    negative = negative || s->velocity < 0.0;
-  }
-  if (!positive || !negative)
-    throw InputError(who + ": the stroke velocity never changes sign (all " + (positive ? "positive" : "non-positive") +
-                     "), so friction cannot be told from a force offset: add motions in both directions");
-  if (o.load_dependent && std::none_of(fit.begin(), fit.end(), [](const FrictionSample* s) { return s->transverse_force != 0.0; }))
-    throw InputError(who + ": the load-dependent model needs a transverse_force column with non-zero values");
+  VariableLayout layout;
+  layout.set = friction_parameter_set(o);
+  layout.asymmetric = o.asymmetric;
+  const std::vector<FrictionParameterInfo>& set = layout.set;
+  const std::size_t n = set.size();
+  const auto N = static_cast<Eigen::Index>(n);
+  check_fittable(who, fit, o, set);
+  const int p = static_cast<int>(std::count_if(set.begin(), set.end(), [](const FrictionParameterInfo& x) { return x.estimated; }));
 
   ActuatorFrictionFit out;
   out.actuator = actuator;
@@ -187,37 +249,40 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   out.estimated_count = p;
   // Starts: the best local minima of the variable-projection grid (the
   // Stribeck velocity makes the cost multi-modal); the best result is kept.
-  std::vector<std::array<double, 6>> starts = initial_guesses(fit, o, est, 3);
-  const Bounds b = bounds(o);
-  for (std::array<double, 6>& x0 : starts)
-    for (std::size_t k = 0; k < 6; ++k) x0[k] = std::clamp(x0[k], b.lower[k], b.upper[k]);
-  // Scales from the best start (floors where a term starts at zero); x is the scaled variable.
-  const Scales floor{1.0, 1.0, 1e-3, 1.0, 1.0, 0.01};
-  Scales scale;
-  std::array<double, 6> x;
-  for (std::size_t k = 0; k < 6; ++k) {
-    scale[k] = std::max(std::abs(starts[0][k]), floor[k]);
-    x[k] = starts[0][k] / scale[k];
+  std::vector<std::vector<double>> starts = initial_guesses(fit, o, layout, 3);
+  for (std::vector<double>& x0 : starts)
+    for (std::size_t k = 0; k < n; ++k) x0[k] = std::clamp(x0[k], set[k].lower, set[k].upper);
+  // Scales from the best start; x is the scaled variable.
+  layout.scale.resize(n);
+  std::vector<double> x(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    layout.scale[k] = std::max(std::abs(starts[0][k]), scale_floor(set[k].term));
+    x[k] = starts[0][k] / layout.scale[k];
   }
+  const std::vector<double>& scale = layout.scale;
+  std::vector<double*> blocks(n);
+  for (std::size_t k = 0; k < n; ++k) blocks[k] = &x[k];
 
   ceres::Problem problem;
   for (const FrictionSample* s : fit) {
-    auto* cost = new ceres::AutoDiffCostFunction<FrictionResidual, 1, 1, 1, 1, 1, 1, 1>(
-        new FrictionResidual{s->velocity, s->transverse_force, s->force - s->model_force, scale});
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<FrictionResidual, kAsymmetricParameterCount>(
+        new FrictionResidual{s->velocity, s->transverse_force, s->force - s->model_force, &layout});
+    for (std::size_t k = 0; k < n; ++k) cost->AddParameterBlock(1);
+    cost->SetNumResiduals(1);
     ceres::LossFunction* loss = nullptr;
     if (o.loss == RobustLoss::Huber) loss = new ceres::HuberLoss(o.loss_scale);
     if (o.loss == RobustLoss::Cauchy) loss = new ceres::CauchyLoss(o.loss_scale);
-    problem.AddResidualBlock(cost, loss, &x[0], &x[1], &x[2], &x[3], &x[4], &x[5]);
+    problem.AddResidualBlock(cost, loss, blocks);
   }
   std::vector<double*> free_blocks;
-  for (std::size_t k = 0; k < 6; ++k) {
-    if (!est[k]) {
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!set[k].estimated) {
       problem.SetParameterBlockConstant(&x[k]);
       continue;
     }
     free_blocks.push_back(&x[k]);
-    problem.SetParameterLowerBound(&x[k], 0, b.lower[k] / scale[k]);
-    if (std::isfinite(b.upper[k])) problem.SetParameterUpperBound(&x[k], 0, b.upper[k] / scale[k]);
+    problem.SetParameterLowerBound(&x[k], 0, set[k].lower / scale[k]);
+    if (std::isfinite(set[k].upper)) problem.SetParameterUpperBound(&x[k], 0, set[k].upper / scale[k]);
   }
 
   ceres::Solver::Options so;
@@ -231,9 +296,9 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
   ceres::Solver::Summary summary;
-  std::array<double, 6> best_x = x;
+  std::vector<double> best_x = x;
   for (std::size_t start = 0; start < starts.size(); ++start) {
-    for (std::size_t k = 0; k < 6; ++k) x[k] = starts[start][k] / scale[k];
+    for (std::size_t k = 0; k < n; ++k) x[k] = starts[start][k] / scale[k];
     ceres::Solver::Summary trial;
     ceres::Solve(so, &problem, &trial);
     if (start == 0 || (trial.IsSolutionUsable() && trial.final_cost < summary.final_cost)) {
@@ -249,8 +314,9 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
   out.final_cost = summary.final_cost;
   out.ceres_report = summary.FullReport();
   {
-    const double* const xp[6] = {&x[0], &x[1], &x[2], &x[3], &x[4], &x[5]};
-    out.parameters = physical(xp, scale);
+    std::vector<const double*> xp(n);
+    for (std::size_t k = 0; k < n; ++k) xp[k] = &x[k];
+    out.parameters = physical(xp.data(), layout);
   }
 
   // Residuals, plain (not robustified).
@@ -268,7 +334,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     // A robust loss: the outliers must not inflate the scale either, so the
     // normal-consistent median absolute deviation, with the same dof factor.
     std::vector<double> a(r_fit.size());
-    std::transform(r_fit.begin(), r_fit.end(), a.begin(), [](double x) { return std::abs(x); });
+    std::transform(r_fit.begin(), r_fit.end(), a.begin(), [](double v) { return std::abs(v); });
     std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(a.size() / 2), a.end());
     out.residual_std = 1.482602218505602 * a[a.size() / 2] * std::sqrt(static_cast<double>(fit.size()) / dof);
   }
@@ -286,7 +352,7 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
       for (int i = crs.rows[static_cast<std::size_t>(row)]; i < crs.rows[static_cast<std::size_t>(row) + 1]; ++i)
         J(row, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
   }
-  std::array<bool, 6> null_space{};
+  std::vector<bool> null_space(n, false);
   {
     Eigen::MatrixXd Js = J;
     for (Eigen::Index c = 0; c < p; ++c) {
@@ -299,31 +365,29 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     for (Eigen::Index i = 0; i < sv.size(); ++i)
       if (sv(i) > o.rank_tolerance * sv(0)) ++rank;
     out.jacobian_rank = rank;
-    for (Eigen::Index c = 0, k = 0; k < 6; ++k) {
-      if (!est[static_cast<std::size_t>(k)]) continue;
-      const bool zero_column = J.col(c).norm() == 0.0;
+    for (Eigen::Index c = 0; static_cast<std::size_t>(c) < free_blocks.size(); ++c) {
+      const std::size_t k = static_cast<std::size_t>(free_blocks[static_cast<std::size_t>(c)] - x.data());
       for (Eigen::Index i = rank; i < p; ++i)
-        if (std::abs(svd.matrixV()(c, i)) > 0.1) null_space[static_cast<std::size_t>(k)] = true;
-      if (zero_column) null_space[static_cast<std::size_t>(k)] = true;
-      ++c;
+        if (std::abs(svd.matrixV()(c, i)) > 0.1) null_space[k] = true;
+      if (J.col(c).norm() == 0.0) null_space[k] = true;
     }
   }
 
   // Covariance of the free variables, scaled by the residual variance, then
-  // mapped to the physical parameters (Fs = Fc + (Fs - Fc)). With a
-  // rank-deficient Jacobian the variables in its null space are held fixed
-  // and the others get their covariance (exact when the held ones have no
-  // effect, as Stribeck terms on fast data).
-  Eigen::MatrixXd Cv = Eigen::MatrixXd::Constant(6, 6, kNaN);
-  std::array<bool, 6> in_covariance{};
+  // mapped to the physical parameters (Fs = Fc + (Fs - Fc) per direction).
+  // With a rank-deficient Jacobian the variables in its null space are held
+  // fixed and the others get their covariance (exact when the held ones have
+  // no effect, as Stribeck terms on fast data).
+  Eigen::MatrixXd Cv = Eigen::MatrixXd::Constant(N, N, kNaN);
+  std::vector<bool> in_covariance(n, false);
   {
-    std::vector<double*> blocks;
-    for (std::size_t k = 0; k < 6; ++k) {
-      if (!est[k]) continue;
+    std::vector<double*> cov_blocks;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!set[k].estimated) continue;
       if (null_space[k]) {
         problem.SetParameterBlockConstant(&x[k]);
       } else {
-        blocks.push_back(&x[k]);
+        cov_blocks.push_back(&x[k]);
         in_covariance[k] = true;
       }
     }
@@ -338,18 +402,18 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
     co.num_threads = 1;
     ceres::Covariance cov(co);
     std::vector<std::pair<const double*, const double*>> pairs;
-    for (double* a : blocks)
-      for (double* c : blocks) pairs.emplace_back(a, c);
-    if (blocks.empty()) {
+    for (double* a : cov_blocks)
+      for (double* c : cov_blocks) pairs.emplace_back(a, c);
+    if (cov_blocks.empty()) {
       out.covariance_message += out.covariance_message.empty() ? "no parameter left to estimate" : "";
     } else if (!cov.Compute(pairs, &problem)) {
       out.covariance_message = "ceres::Covariance::Compute failed (the Jacobian is numerically rank-deficient)";
-      in_covariance.fill(false);
+      std::fill(in_covariance.begin(), in_covariance.end(), false);
     } else {
       out.covariance_available = true;
       const double variance = out.residual_std * out.residual_std;
-      for (std::size_t i = 0; i < 6; ++i)
-        for (std::size_t j = 0; j < 6; ++j) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
           if (!in_covariance[i] || !in_covariance[j]) continue;
           double c = 0.0;
           cov.GetCovarianceBlock(&x[i], &x[j], &c);
@@ -357,54 +421,100 @@ ActuatorFrictionFit fit_actuator(int actuator, const std::vector<const FrictionS
         }
     }
   }
-  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(6, 6);
-  T(kStaticForce, kVarStribeckPeak) = 1.0;  // Fs = Fc + peak
-  T(kStaticForce, kVarCoulomb) = 1.0;
+  // Fs = Fc + peak: the static force's row adds its direction's Coulomb variable.
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(N, N);
+  std::vector<int> coulomb_of(n, -1);  // for each static force, its direction's Coulomb index
+  for (std::size_t k = 0; k < n; ++k)
+    if (set[k].term == FrictionTerm::StaticForce) {
+      coulomb_of[k] = find(set, FrictionTerm::Coulomb, set[k].direction);
+      T(static_cast<Eigen::Index>(k), coulomb_of[k]) = 1.0;
+    }
   // Fixed variables carry no uncertainty: zero them for the product, NaN after.
-  Eigen::MatrixXd Cz = Cv.unaryExpr([](double v) { return std::isnan(v) ? 0.0 : v; });
+  const Eigen::MatrixXd Cz = Cv.unaryExpr([](double v) { return std::isnan(v) ? 0.0 : v; });
   const Eigen::MatrixXd C = T * Cz * T.transpose();
-  std::array<bool, 6> phys_est = est;  // Fs is estimated when the peak is
-  std::array<bool, 6> phys_cov{};       // has a variance
-  out.correlation = Eigen::MatrixXd::Constant(6, 6, kNaN);
-  for (int k = 0; k < 6; ++k) {
-    ParameterEstimate& e = out.estimates[static_cast<std::size_t>(k)];
-    e.name = kParameterNames[k];
-    e.unit = kParameterUnits[k];
-    e.estimated = phys_est[static_cast<std::size_t>(k)];
-    e.value = parameter(out.parameters, k);
+  std::vector<bool> phys_cov(n, false);  // has a variance
+  out.correlation = Eigen::MatrixXd::Constant(N, N, kNaN);
+  out.estimates.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto K = static_cast<Eigen::Index>(k);
+    ParameterEstimate& e = out.estimates[k];
+    e.info = set[k];
+    e.name = set[k].name;
+    e.unit = set[k].unit;
+    e.estimated = set[k].estimated;
+    e.value = friction_parameter(out.parameters, set[k]);
     e.truth = kNaN;
     if (!e.estimated) {
       e.std_error = 0.0;
       e.lower_95 = e.upper_95 = e.value;
       continue;
     }
-    // Fs has a variance when both Fc and the peak have one.
-    const bool has_var = k == kStaticForce ? in_covariance[kVarCoulomb] && in_covariance[kVarStribeckPeak] : in_covariance[static_cast<std::size_t>(k)];
-    phys_cov[static_cast<std::size_t>(k)] = has_var;
+    // Fs has a variance when both its Fc and its peak have one.
+    const bool has_var = in_covariance[k] && (coulomb_of[k] < 0 || in_covariance[static_cast<std::size_t>(coulomb_of[k])]);
+    phys_cov[k] = has_var;
     e.no_covariance = !has_var;
-    e.std_error = has_var ? std::sqrt(std::max(C(k, k), 0.0)) : kNaN;
+    e.std_error = has_var ? std::sqrt(std::max(C(K, K), 0.0)) : kNaN;
     e.lower_95 = e.value - o.confidence_z * e.std_error;
     e.upper_95 = e.value + o.confidence_z * e.std_error;
-    const double var = x[static_cast<std::size_t>(k)] * scale[static_cast<std::size_t>(k)];  // the unscaled Ceres variable
-    const double lo = b.lower[static_cast<std::size_t>(k)], hi = b.upper[static_cast<std::size_t>(k)];
+    const double var = x[k] * scale[k];  // the unscaled Ceres variable
+    const double lo = set[k].lower, hi = set[k].upper;
     e.on_bound = std::abs(var - lo) <= o.bound_tolerance * std::max(1.0, std::abs(lo)) ||
                  (std::isfinite(hi) && std::abs(var - hi) <= o.bound_tolerance * std::max(1.0, std::abs(hi)));
-    e.rank_deficient = null_space[static_cast<std::size_t>(k)];
+    e.rank_deficient = null_space[k];
     e.large_error = has_var && e.std_error > o.max_relative_std_error * std::abs(e.value);
   }
-  for (int k = 0; k < 6; ++k)
-    for (int j = 0; j < 6; ++j)
-      if (phys_cov[static_cast<std::size_t>(k)] && phys_cov[static_cast<std::size_t>(j)])
-        out.correlation(k, j) = C(k, j) / std::sqrt(C(k, k) * C(j, j));
-  // Without a Stribeck peak, vs and delta have no effect on the force.
-  if (est[kVarStribeckPeak] && out.estimates[kStaticForce].on_bound) {
-    out.estimates[kStribeckVelocity].rank_deficient = true;
-    if (est[kVarStribeckExponent]) out.estimates[kStribeckExponent].rank_deficient = true;
+  for (Eigen::Index k = 0; k < N; ++k)
+    for (Eigen::Index j = 0; j < N; ++j)
+      if (phys_cov[static_cast<std::size_t>(k)] && phys_cov[static_cast<std::size_t>(j)]) out.correlation(k, j) = C(k, j) / std::sqrt(C(k, k) * C(j, j));
+  // Without a Stribeck peak, vs has no effect on the force, and delta none
+  // when no direction has a peak.
+  bool any_peak = false, peaks = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (set[k].term != FrictionTerm::StaticForce || !set[k].estimated) continue;
+    peaks = true;
+    if (!out.estimates[k].on_bound) {
+      any_peak = true;
+      continue;
+    }
+    const int v = find(set, FrictionTerm::StribeckVelocity, set[k].direction);
+    if (v >= 0) out.estimates[static_cast<std::size_t>(v)].rank_deficient = true;
   }
+  const int delta = find(set, FrictionTerm::StribeckExponent, FrictionDirection::Both);
+  if (peaks && !any_peak && set[static_cast<std::size_t>(delta)].estimated) out.estimates[static_cast<std::size_t>(delta)].rank_deficient = true;
   return out;
 }
 
 }  // namespace
+
+std::vector<FrictionParameterInfo> friction_parameter_set(const FrictionFitOptions& o) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool stribeck = o.form != FrictionForm::CoulombViscous;
+  const FrictionDirection side = o.asymmetric ? FrictionDirection::Extension : FrictionDirection::Both;
+  auto direction_set = [&](FrictionDirection d, const std::string& prefix) {
+    return std::vector<FrictionParameterInfo>{
+        {FrictionTerm::Coulomb, d, prefix + "coulomb", "N", 0.0, inf, true},
+        {FrictionTerm::StaticForce, d, prefix + "static_force", "N", 0.0, inf, stribeck},
+        {FrictionTerm::StribeckVelocity, d, prefix + "stribeck_velocity", "m/s", o.min_stribeck_velocity, o.max_stribeck_velocity, stribeck},
+        {FrictionTerm::Viscous, d, prefix + "viscous", "N s/m", 0.0, inf, true},
+    };
+  };
+  const std::vector<FrictionParameterInfo> e = direction_set(side, "");
+  std::vector<FrictionParameterInfo> set = {
+      e[0], e[1], e[2],
+      {FrictionTerm::StribeckExponent, FrictionDirection::Both, "stribeck_exponent", "-", o.min_stribeck_exponent, o.max_stribeck_exponent,
+       o.form == FrictionForm::StribeckFreeExponent},
+      e[3],
+      {FrictionTerm::LoadCoefficient, FrictionDirection::Both, "load_coefficient", "-", 0.0, o.max_load_coefficient, o.load_dependent},
+  };
+  if (o.asymmetric)
+    for (const FrictionParameterInfo& r : direction_set(FrictionDirection::Retraction, "retraction.")) set.push_back(r);
+  return set;
+}
+
+double friction_parameter(const FrictionModel& m, const FrictionParameterInfo& p) {
+  FrictionModel copy = m;
+  return friction_parameter(copy, p.term, p.direction);
+}
 
 std::string ParameterEstimate::flags() const {
   std::string f;
@@ -421,6 +531,12 @@ bool ActuatorFrictionFit::identifiable() const {
   return std::all_of(estimates.begin(), estimates.end(), [](const ParameterEstimate& e) { return e.identifiable(); });
 }
 
+const ParameterEstimate& ActuatorFrictionFit::estimate(const std::string& name) const {
+  for (const ParameterEstimate& e : estimates)
+    if (e.name == name) return e;
+  throw InputError("friction fit of actuator " + std::to_string(actuator) + ": no parameter '" + name + "'");
+}
+
 bool FrictionFitSummary::identifiable() const {
   return std::all_of(actuators.begin(), actuators.end(), [](const ActuatorFrictionFit& a) { return a.identifiable(); });
 }
@@ -429,7 +545,13 @@ void FrictionFitSummary::set_truth(const FrictionTruth& truth) {
   for (ActuatorFrictionFit& a : actuators) {
     const auto& t = truth[static_cast<std::size_t>(a.actuator - 1)];
     if (!t) continue;
-    for (int k = 0; k < kFrictionParameterCount; ++k) a.estimates[static_cast<std::size_t>(k)].truth = parameter(*t, k);
+    for (ParameterEstimate& e : a.estimates) {
+      // A symmetric fit of an asymmetric truth: its per-direction terms have no single true value.
+      const bool undefined = t->asymmetric && e.info.direction == FrictionDirection::Both && per_direction(e.info.term);
+      FrictionModel m = *t;
+      if (!m.asymmetric) m.retraction = m.extension();  // a symmetric truth's retraction is its extension
+      e.truth = undefined ? kNaN : friction_parameter(m, e.info);
+    }
   }
 }
 

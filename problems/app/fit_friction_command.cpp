@@ -2,11 +2,11 @@
 // measured forces (docs/friction-fit.md): a report, plots and a copy of the
 // lander file with the fitted friction.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "landergait/file_output.hpp"
 #include "landergait/fitting/friction_fit.hpp"
 #include "landergait/fitting/friction_report.hpp"
 #include "landergait/format.hpp"
@@ -19,7 +19,7 @@ namespace {
 struct FitFrictionOptions {
   std::string lander, data, output, model = "stribeck", loss = "squared", truth;
   std::vector<std::string> holdout;
-  bool load_dependent = false;
+  bool load_dependent = false, asymmetric = false;
   double exponent = 2.0;
 };
 
@@ -30,6 +30,7 @@ void run_fit_friction(const FitFrictionOptions& o) {
   options.form = fitting::parse_friction_form(o.model);
   fitting::parse_robust_loss(o.loss, options);
   options.load_dependent = o.load_dependent;
+  options.asymmetric = o.asymmetric;
   options.stribeck_exponent = o.exponent;
   options.holdout = o.holdout;
   if (!(o.exponent >= options.min_stribeck_exponent && o.exponent <= options.max_stribeck_exponent))
@@ -43,13 +44,9 @@ void run_fit_friction(const FitFrictionOptions& o) {
 
   std::error_code ec;
   fs::create_directories(o.output, ec);
-  if (ec) throw InputError(o.output + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(o.output + ": cannot create the output folder: " + ec.message());
   const fs::path report = fs::path(o.output) / "friction_report.md";
-  {
-    std::ofstream out(report);
-    if (!out) throw InputError(report.string() + ": cannot write file");
-    fitting::write_friction_report(out, summary);
-  }
+  write_file_atomically(report.string(), [&summary](std::ostream& out) { fitting::write_friction_report(out, summary); });
   const fs::path lander_copy = fs::path(o.output) / "fitted_lander.yaml";
   fitting::write_fitted_lander(o.lander, lander_copy.string(), summary);
   const std::vector<std::string> plots = fitting::write_friction_plots(o.output, data, summary, truth);
@@ -81,6 +78,8 @@ void add_fit_friction_command(CLI::App& app) {
   c->add_option("--model", o->model, "coulomb-viscous, stribeck or stribeck-free-exponent")->capture_default_str();
   c->add_option("--exponent", o->exponent, "Stribeck exponent delta when it is not fitted")->capture_default_str();
   c->add_flag("--load-dependent", o->load_dependent, "Also fit mu of mu |F_perp| (needs the transverse_force column)");
+  c->add_flag("--asymmetric", o->asymmetric,
+              "Fit separate extension and retraction Fc, Fs, vs, c (delta and mu shared); the lander copy gets a retraction block");
   c->add_option("--loss", o->loss, "squared, huber:SCALE or cauchy:SCALE (SCALE in N)")->capture_default_str();
   c->add_option("--holdout", o->holdout, "Motions left out of the fit and reported separately");
   c->add_option("--truth", o->truth, "True parameters (YAML, as the rig generator writes) for the report and plots");

@@ -28,6 +28,14 @@ set_tests_properties(cli_error_fit_friction_nan PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli_error_fit_friction_one_sign COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
          --data ${DATA}/friction_small.csv --holdout back -o ${CMAKE_CURRENT_BINARY_DIR}/friction_one_sign)
 set_tests_properties(cli_error_fit_friction_one_sign PROPERTIES PASS_REGULAR_EXPRESSION "actuator 1: the stroke velocity never changes sign")
+# --asymmetric: separate extension and retraction parameters; the lander copy gets a retraction block and loads.
+add_test(NAME cli_fit_friction_asymmetric COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+         --data ${DATA}/friction_asymmetric.csv --model coulomb-viscous --asymmetric -o ${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric)
+set_tests_properties(cli_fit_friction_asymmetric PROPERTIES PASS_REGULAR_EXPRESSION
+  "  coulomb = 12 \\+- [^\n]*\n  viscous = 80 \\+- [^\n]*\n  retraction.coulomb = 6 \\+- [^\n]*\n  retraction.viscous = 40 \\+-.*wrote .*fitted_lander.yaml")
+add_test(NAME cli_fit_friction_asymmetric_lander_loads COMMAND sh -c
+         "grep -q 'retraction: {coulomb: ' '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/fitted_lander.yaml' && '$<TARGET_FILE:lander-gait>' forces --lander '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/fitted_lander.yaml' -o '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/forces.csv'")
+set_tests_properties(cli_fit_friction_asymmetric_lander_loads PROPERTIES DEPENDS cli_fit_friction_asymmetric PASS_REGULAR_EXPRESSION "wrote 400 samples")
 # The crawl-gait cycle of the default gait, and a bad gait (exit code 2, names the leg).
 add_test(NAME cli_gait_default COMMAND ${LG} gait ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/gait)

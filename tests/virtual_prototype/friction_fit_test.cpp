@@ -216,21 +216,19 @@ TEST(FrictionFit, RobustLossShrugsOffFivePercentOutliers) {
   EXPECT_LT(worst[2], 0.25 * worst[0]);
 }
 
-TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
-  FrictionData d = rig_data();
-  add_rig_noise(d, {2.0, 0.0, 0.0, 11});
-  FrictionFitOptions o = stribeck_with_load();
-  o.holdout = {"seed", "fast-seed"};
-  const FrictionFitSummary s = fitting::fit_friction(d, o);
-  LanderModel fitted = lander();
+/// The held-out seed steps' energy: the evaluator's absolute work with the
+/// fitted friction (on `lander`) against the trapezoid of the data's own
+/// sum |F v|. Returns the relative error per motion (seed, fast-seed).
+std::vector<double> held_out_energy_errors(const LanderModel& lander, const FrictionData& d, const FrictionFitSummary& s) {
+  LanderModel fitted = lander;
   for (LegModel& leg : fitted.legs)
     for (const fitting::ActuatorFrictionFit& a : s.actuators) leg.struts[static_cast<std::size_t>(a.actuator - 1)].actuator.friction = a.parameters;
   EnergyOptions eo;
   eo.metric = EnergyMetric::AbsoluteWork;
   const LegEnergyEvaluator evaluator(fitted, 0, eo);
+  std::vector<double> errors;
   for (const auto& [name, path] : {std::make_pair(std::string("seed"), seed_swing_step()), std::make_pair(std::string("fast-seed"), fast_seed_swing_step(2.0))}) {
-    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander(), 0), kSeedSampleCount));
-    // The data's own energy: trapezoid of |F v| over each actuator's samples of the motion.
+    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kSeedSampleCount));
     double reference = 0.0;
     for (int j = 1; j <= 3; ++j) {
       std::vector<const fitting::FrictionSample*> x;
@@ -241,8 +239,17 @@ TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
     }
     std::printf("  %s: evaluator with fitted friction %.6g J, held-out data %.6g J (%.3f %%)\n", name.c_str(), r.total_exact, reference,
                 100 * (r.total_exact - reference) / reference);
-    EXPECT_NEAR(r.total_exact, reference, 0.01 * reference) << name;
+    errors.push_back((r.total_exact - reference) / reference);
   }
+  return errors;
+}
+
+TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
+  FrictionData d = rig_data();
+  add_rig_noise(d, {2.0, 0.0, 0.0, 11});
+  FrictionFitOptions o = stribeck_with_load();
+  o.holdout = {"seed", "fast-seed"};
+  for (double e : held_out_energy_errors(lander(), d, fitting::fit_friction(d, o))) EXPECT_LT(std::abs(e), 0.01);
 }
 
 TEST(FrictionFit, SweepsAloneGetTheStribeckTermsFlagged) {
@@ -290,6 +297,169 @@ TEST(FrictionFit, FittedLanderIsTheOldFileWithNewFrictionNumbers) {
   EXPECT_FALSE(static_cast<bool>(std::getline(y, ly)));
   EXPECT_EQ(changed, 3);
   fs::remove(out);
+}
+
+// ---- the asymmetric fit (separate extension and retraction Fc, Fs, vs, c) ----
+
+const LanderModel& asymmetric() {
+  static const LanderModel m = asymmetric_lander();
+  return m;
+}
+const FrictionData& asymmetric_rig_data() {
+  static const FrictionData d = run_friction_rig(asymmetric(), 0, standard_rig_motions(asymmetric(), 0));
+  return d;
+}
+FrictionFitOptions asymmetric_fit() {
+  FrictionFitOptions o = stribeck_with_load();
+  o.asymmetric = true;
+  return o;
+}
+
+TEST(FrictionFit, AsymmetricParameterSetDescribesTenParameters) {
+  const std::vector<fitting::FrictionParameterInfo> sym = fitting::friction_parameter_set(stribeck_with_load());
+  const std::vector<fitting::FrictionParameterInfo> asym = fitting::friction_parameter_set(asymmetric_fit());
+  ASSERT_EQ(sym.size(), static_cast<std::size_t>(fitting::kSymmetricParameterCount));
+  ASSERT_EQ(asym.size(), static_cast<std::size_t>(fitting::kAsymmetricParameterCount));
+  EXPECT_EQ(asym[fitting::kRetractionStaticForce].name, "retraction.static_force");
+  EXPECT_EQ(asym[fitting::kRetractionStaticForce].direction, fitting::FrictionDirection::Retraction);
+  EXPECT_EQ(asym[fitting::kCoulomb].direction, fitting::FrictionDirection::Extension);
+  EXPECT_EQ(asym[fitting::kStribeckExponent].direction, fitting::FrictionDirection::Both);  // shared
+  EXPECT_FALSE(asym[fitting::kStribeckExponent].estimated);  // fixed at 2 by the Stribeck form
+  EXPECT_EQ(sym[fitting::kCoulomb].direction, fitting::FrictionDirection::Both);
+}
+
+TEST(FrictionFit, AsymmetricNoiseFreeRigDataGiveEveryParameterToOneMillionth) {
+  for (fitting::FrictionForm form : {fitting::FrictionForm::Stribeck, fitting::FrictionForm::StribeckFreeExponent}) {
+    FrictionFitOptions o = asymmetric_fit();
+    o.form = form;
+    FrictionFitSummary s = fitting::fit_friction(asymmetric_rig_data(), o);
+    s.set_truth(rig_truth(asymmetric(), 0));
+    ASSERT_EQ(s.actuators.size(), 3u);
+    for (const fitting::ActuatorFrictionFit& a : s.actuators) {
+      EXPECT_TRUE(a.usable) << a.ceres_report;
+      EXPECT_TRUE(a.parameters.asymmetric);
+      ASSERT_EQ(a.estimates.size(), static_cast<std::size_t>(fitting::kAsymmetricParameterCount));
+      EXPECT_EQ(a.correlation.rows(), fitting::kAsymmetricParameterCount);
+      EXPECT_LT(a.rms_fit, 1e-6) << "actuator " << a.actuator;
+      for (const fitting::ParameterEstimate& e : a.estimates) {
+        if (!e.estimated) continue;
+        EXPECT_LT(relative_error(e), 1e-6) << to_string(form) << ", actuator " << a.actuator << ", " << e.name << " = " << e.value
+                                           << ", truth " << e.truth;
+      }
+      // The retraction side really differs from extension, and the fit sees it.
+      EXPECT_GT(std::abs(a.estimate("retraction.static_force").value - a.estimate("static_force").value), 1.0);
+    }
+  }
+}
+
+TEST(FrictionFit, SymmetricFitOfAsymmetricDataShowsTheMisfit) {
+  // The seed steps held out. The asymmetric fit explains the data (to the
+  // noise) and predicts the held-out energy; a symmetric fit of the same
+  // data cannot. Noise-free first (tolerances from numerics), then with
+  // sigma = 2 N (the seed of EnergyWithFittedParametersMatchesTheHeldOutData:
+  // the held-out data's own noisy |F v| moves their energy by up to about 1 %
+  // between noise seeds, so the 1 % bound is for one realisation).
+  FrictionFitOptions asym = asymmetric_fit(), sym = stribeck_with_load();
+  asym.holdout = sym.holdout = {"seed", "fast-seed"};
+  for (const double sigma : {0.0, 2.0}) {
+    FrictionData d = asymmetric_rig_data();
+    add_rig_noise(d, {sigma, 0.0, 0.0, 11});
+    FrictionFitSummary a = fitting::fit_friction(d, asym), s = fitting::fit_friction(d, sym);
+    a.set_truth(rig_truth(asymmetric(), 0));
+    s.set_truth(rig_truth(asymmetric(), 0));
+    std::printf("  noise sigma = %g N\n", sigma);
+    for (std::size_t j = 0; j < 3; ++j) {
+      std::printf("  actuator %zu: RMS residual fit / held out: asymmetric %.3g / %.3g N, symmetric %.3g / %.3g N\n", j + 1, a.actuators[j].rms_fit,
+                  a.actuators[j].rms_holdout, s.actuators[j].rms_fit, s.actuators[j].rms_holdout);
+      if (sigma == 0.0) {
+        EXPECT_LT(a.actuators[j].rms_fit, 1e-6) << "actuator " << j + 1;
+        EXPECT_LT(a.actuators[j].rms_holdout, 1e-6) << "actuator " << j + 1;
+        EXPECT_GT(s.actuators[j].rms_fit, 2.0) << "actuator " << j + 1;  // N
+      } else {
+        EXPECT_NEAR(a.actuators[j].rms_fit, sigma, 0.1 * sigma) << "actuator " << j + 1;
+        EXPECT_GT(s.actuators[j].rms_fit, 2.0 * sigma) << "actuator " << j + 1;
+        EXPECT_GT(s.actuators[j].rms_holdout, 2.0 * a.actuators[j].rms_holdout) << "actuator " << j + 1;
+      }
+      // A symmetric fit of asymmetric truth has no true per-direction values.
+      EXPECT_TRUE(std::isnan(s.actuators[j].estimate("coulomb").truth));
+      EXPECT_TRUE(std::isfinite(s.actuators[j].estimate("load_coefficient").truth));
+      EXPECT_TRUE(std::isfinite(a.actuators[j].estimate("retraction.coulomb").truth));
+    }
+    std::printf("  held-out energy, asymmetric fit:\n");
+    const std::vector<double> ea = held_out_energy_errors(asymmetric(), d, a);
+    std::printf("  held-out energy, symmetric fit:\n");
+    const std::vector<double> es = held_out_energy_errors(asymmetric(), d, s);
+    for (std::size_t m = 0; m < ea.size(); ++m) {
+      EXPECT_LT(std::abs(ea[m]), sigma == 0.0 ? 1e-4 : 0.01) << "motion " << m;  // noise-free: the trapezoid against the evaluator
+      EXPECT_GT(std::abs(es[m]), 0.05) << "motion " << m;
+    }
+  }
+}
+
+/// A lander file's text with every strut's friction as read by load_lander.
+std::vector<FrictionModel> frictions(const std::string& path) {
+  std::vector<FrictionModel> out;
+  for (const LegModel& leg : load_lander(path).legs)
+    for (const StrutModel& s : leg.struts) out.push_back(s.actuator.friction);
+  return out;
+}
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+void expect_same(const FrictionModel& x, const FrictionModel& y, const std::string& what) {
+  EXPECT_EQ(x.asymmetric, y.asymmetric) << what;
+  for (const fitting::FrictionParameterInfo& p : fitting::friction_parameter_set(asymmetric_fit())) {
+    if (!x.asymmetric && p.direction == fitting::FrictionDirection::Retraction) continue;
+    EXPECT_EQ(fitting::friction_parameter(x, p), fitting::friction_parameter(y, p)) << what << ": " << p.name;
+  }
+}
+
+TEST(FrictionFit, FittedLanderRoundTripsAsymmetricAndSymmetricFits) {
+  namespace fs = std::filesystem;
+  const FrictionFitSummary asym = fitting::fit_friction(asymmetric_rig_data(), asymmetric_fit());
+  const FrictionFitSummary sym = fitting::fit_friction(rig_data(), stribeck_with_load());
+  const fs::path dir = fs::temp_directory_path() / "landergait_fitted_lander_round_trip";
+  fs::create_directories(dir);
+  const std::string reference = std::string(LANDERGAIT_DATA_DIR) + "/reference_lander.yaml";
+  // The reference lander with the main strut's friction as a block map (the others stay flow maps).
+  const std::string block = (dir / "block.yaml").string();
+  {
+    std::string text = slurp(reference);
+    const std::string flow = "friction: {coulomb: 15.0, static_force: 22.0, stribeck_velocity: 0.002, stribeck_exponent: 2.0, viscous: 150.0, load_coefficient: 0.05}";
+    const std::size_t at = text.find(flow);
+    ASSERT_NE(at, std::string::npos);
+    const std::string indent(at - text.rfind('\n', at) - 1 + 2, ' ');
+    text.replace(at, flow.size(), "friction:   # block style\n" + indent + "coulomb: 15.0\n" + indent + "static_force: 22.0\n" + indent +
+                                      "stribeck_velocity: 0.002\n" + indent + "stribeck_exponent: 2.0  # shared\n" + indent + "viscous: 150.0\n" +
+                                      indent + "load_coefficient: 0.05");
+    std::ofstream(block) << text;
+    ASSERT_NO_THROW(load_lander(block));
+  }
+  for (const std::string& start : {reference, block}) {
+    const std::string stem = (dir / fs::path(start).stem()).string();
+    auto check = [](const std::string& path, const FrictionFitSummary& s) {
+      const std::vector<FrictionModel> back = frictions(path);
+      for (std::size_t i = 0; i < back.size(); ++i) expect_same(back[i], s.actuators[i % 3].parameters, path + ", strut " + std::to_string(i));
+    };
+    // Asymmetric into a symmetric lander: a retraction block is added.
+    fitting::write_fitted_lander(start, stem + "_asym.yaml", asym);
+    check(stem + "_asym.yaml", asym);
+    // Asymmetric into an asymmetric lander: its retraction numbers are replaced in place.
+    fitting::write_fitted_lander(stem + "_asym.yaml", stem + "_asym2.yaml", asym);
+    check(stem + "_asym2.yaml", asym);
+    EXPECT_EQ(slurp(stem + "_asym.yaml"), slurp(stem + "_asym2.yaml"));
+    // Symmetric into the asymmetric lander: the retraction block goes, and
+    // the file is byte for byte the symmetric fit written into the start.
+    fitting::write_fitted_lander(stem + "_asym.yaml", stem + "_sym_from_asym.yaml", sym);
+    check(stem + "_sym_from_asym.yaml", sym);
+    fitting::write_fitted_lander(start, stem + "_sym.yaml", sym);
+    check(stem + "_sym.yaml", sym);
+    EXPECT_EQ(slurp(stem + "_sym_from_asym.yaml"), slurp(stem + "_sym.yaml")) << start;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

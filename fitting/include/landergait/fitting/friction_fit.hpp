@@ -4,7 +4,6 @@
 // with their uncertainty and identifiability flags. The residual runs
 // ceres::Jet parameters through core's friction_force (energy_model.hpp),
 // the same code the energy evaluator uses. docs/friction-fit.md.
-#include <array>
 #include <string>
 #include <vector>
 
@@ -27,6 +26,9 @@ enum class RobustLoss { Squared, Huber, Cauchy };
 struct FrictionFitOptions {
   FrictionForm form = FrictionForm::Stribeck;
   bool load_dependent = false;       ///< also fit mu (needs the transverse_force column)
+  /// Separate extension (v > 0) and retraction (v < 0) values of Fc, Fs, vs
+  /// and c (docs/energy.md, eq. F1a); delta and mu stay shared, as in the model.
+  bool asymmetric = false;
   double stribeck_exponent = 2.0;    ///< delta when the form does not fit it
   RobustLoss loss = RobustLoss::Squared;
   double loss_scale = 20.0;          ///< N: residuals beyond it count less (Huber: linearly, Cauchy: logarithmically)
@@ -50,12 +52,52 @@ struct FrictionFitOptions {
   double confidence_z = 1.959963984540054;  ///< 95 % two-sided, normal
 };
 
-/// The six physical parameters, in FrictionModel's order.
-enum FrictionParameterIndex { kCoulomb, kStaticForce, kStribeckVelocity, kStribeckExponent, kViscous, kLoadCoefficient };
-inline constexpr int kFrictionParameterCount = 6;
+/// A friction parameter is one term of one direction of motion.
+enum class FrictionTerm { Coulomb, StaticForce, StribeckVelocity, StribeckExponent, Viscous, LoadCoefficient };
+enum class FrictionDirection {
+  Both,        ///< a symmetric fit's term, or delta and mu (shared by the two directions)
+  Extension,   ///< v > 0 (the friction map's own keys)
+  Retraction,  ///< v < 0 (the friction map's retraction block)
+};
+
+/// One parameter of the fit, as the fit describes it to its users.
+struct FrictionParameterInfo {
+  FrictionTerm term = FrictionTerm::Coulomb;
+  FrictionDirection direction = FrictionDirection::Both;
+  std::string name;          ///< key path in the lander file's friction map: "coulomb", "retraction.coulomb"
+  std::string unit;
+  /// Physical bounds; for static_force those of Fs - Fc (so Fs >= Fc by parametrisation).
+  double lower = 0.0, upper = 0.0;
+  bool estimated = false;    ///< false: held at its fixed value by the form
+};
+
+/// The parameter set of a fit: the six of FrictionModel's order (symmetric),
+/// then, asymmetric, the retraction Fc, Fs, vs, c (10 in all). Indices below.
+std::vector<FrictionParameterInfo> friction_parameter_set(const FrictionFitOptions& options);
+enum FrictionParameterIndex {
+  kCoulomb, kStaticForce, kStribeckVelocity, kStribeckExponent, kViscous, kLoadCoefficient,
+  kRetractionCoulomb, kRetractionStaticForce, kRetractionStribeckVelocity, kRetractionViscous,
+};
+inline constexpr int kSymmetricParameterCount = 6, kAsymmetricParameterCount = 10;
+
+/// The model's value of one parameter (a symmetric model's retraction is its extension).
+template <class P> P& friction_parameter(FrictionParameters<P>& m, FrictionTerm term, FrictionDirection direction) {
+  const bool retraction = direction == FrictionDirection::Retraction;
+  switch (term) {
+    case FrictionTerm::Coulomb: return retraction ? m.retraction.coulomb : m.coulomb;
+    case FrictionTerm::StaticForce: return retraction ? m.retraction.static_force : m.static_force;
+    case FrictionTerm::StribeckVelocity: return retraction ? m.retraction.stribeck_velocity : m.stribeck_velocity;
+    case FrictionTerm::Viscous: return retraction ? m.retraction.viscous : m.viscous;
+    case FrictionTerm::StribeckExponent: return m.stribeck_exponent;
+    case FrictionTerm::LoadCoefficient: break;
+  }
+  return m.load_coefficient;
+}
+double friction_parameter(const FrictionModel& m, const FrictionParameterInfo& p);
 
 struct ParameterEstimate {
-  std::string name, unit;
+  FrictionParameterInfo info;
+  std::string name, unit;       ///< info.name, info.unit
   bool estimated = false;       ///< false: held fixed by the form
   double value = 0.0;
   double std_error = 0.0;       ///< 1 sigma; NaN when no covariance
@@ -72,9 +114,9 @@ struct ParameterEstimate {
 struct ActuatorFrictionFit {
   int actuator = 1;                      ///< 1 main, 2 aux left, 3 aux right (all legs pooled)
   std::size_t fit_samples = 0, holdout_samples = 0;
-  FrictionModel parameters;              ///< the fitted model
-  std::array<ParameterEstimate, kFrictionParameterCount> estimates;
-  Eigen::MatrixXd correlation;           ///< 6 x 6 over the physical parameters, NaN where not estimated
+  FrictionModel parameters;              ///< the fitted model (asymmetric when the fit is)
+  std::vector<ParameterEstimate> estimates;  ///< in friction_parameter_set's order (6 or 10)
+  Eigen::MatrixXd correlation;           ///< n x n over the estimates, NaN where not estimated
   bool covariance_available = false;     ///< for the parameters not flagged no_covariance
   std::string covariance_message;        ///< why not, or why only in part
   int estimated_count = 0, jacobian_rank = 0;
@@ -88,6 +130,8 @@ struct ActuatorFrictionFit {
   double initial_cost = 0.0, final_cost = 0.0;
   std::string ceres_report;              ///< Ceres' FullReport()
   bool identifiable() const;
+  /// The estimate named `name` (FrictionParameterInfo::name); InputError if the fit has none.
+  const ParameterEstimate& estimate(const std::string& name) const;
 };
 
 struct FrictionFitSummary {
@@ -96,7 +140,8 @@ struct FrictionFitSummary {
   std::vector<ActuatorFrictionFit> actuators;  ///< those the data have, ascending
   std::vector<std::string> notes;              ///< what the reader should know (e.g. no model_force column)
   bool identifiable() const;
-  /// Fills ParameterEstimate::truth.
+  /// Fills ParameterEstimate::truth (NaN for a symmetric fit's per-direction
+  /// terms when the truth is asymmetric: no single true value exists).
   void set_truth(const FrictionTruth& truth);
 };
 
