@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <sstream>
 
 #include "landergait/energy_evaluator.hpp"
+#include "landergait/file_output.hpp"
 #include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
 
@@ -64,11 +64,8 @@ const std::vector<Column>& columns() {
   return c;
 }
 
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(file.string() + ": cannot write file");
-  out << text;
-}
+/// Checked and atomic (file_output.hpp): a full disk is an OutputError, never a partial file.
+void write_file(const fs::path& file, const std::string& text) { write_file_atomically(file.string(), text); }
 
 /// Column number (1-based, for gnuplot) of a CSV column.
 int col(const std::string& name) {
@@ -195,7 +192,7 @@ GaitReportFiles write_gait_report(const GaitCycleResult& r, const LanderModel& l
   const fs::path out(folder);
   std::error_code ec;
   fs::create_directories(out / "plots", ec);
-  if (ec) throw InputError(folder + ": cannot create folder: " + ec.message());
+  if (ec) throw OutputError(folder + ": cannot create folder: " + ec.message());
   {
     std::ostringstream csv;
     const auto& c = columns();

@@ -87,6 +87,19 @@ cli_run(cli_forces_numerical_tiny_steps 2 "numerical differentiation: sample 1 \
 cli_run(cli_forces_lander_is_folder 2 "error: /tmp: is a folder, expected a YAML file" ARGS forces --lander /tmp)
 cli_run(cli_forces_trajectory_with_bom 0 "wrote 2 samples" ARGS forces --trajectory ${CLI_DATA}/with_bom.csv -o ${OUT}/bom.csv)
 
+# Write errors of the gait and fit-friction commands (issue 16: 2): a full disk
+# gives exit 4 naming the file, and leaves neither a partial nor a temporary file.
+set(FULL_DISK sh ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh)
+cli_run(cli_gait_full_disk 4 "error: .*full_gait/series.csv: write failed"
+        PREFIX ${FULL_DISK} ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/full_gait CLEAN ${OUT}/full_gait
+        ABSENT ${OUT}/full_gait/series.csv ${OUT}/full_gait/summary.md ${OUT}/full_gait/*.tmp* ${OUT}/full_gait/plots/*)
+cli_run(cli_fit_friction_full_disk 4 "error: .*full_fit/friction_report.md: write failed"
+        PREFIX ${FULL_DISK} ARGS fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv
+        --model coulomb-viscous -o ${OUT}/full_fit CLEAN ${OUT}/full_fit ABSENT ${OUT}/full_fit/*)
+cli_run(cli_gait_output_not_a_folder 4 "error: .*not_a_folder.*cannot create folder"
+        ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/not_a_folder/gait CLEAN ${OUT}/not_a_folder
+        SETUP ${CMAKE_COMMAND} -E touch ${OUT}/not_a_folder)
+
 # Studies: the folder (issue 16: 5-7, issue 15: 4).
 cli_run(cli_study_validation_before_folder 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
         ARGS study ${CLI_DATA}/huge_step.yaml -o ${OUT}/huge_step CLEAN ${OUT}/huge_step ABSENT ${OUT}/huge_step)
