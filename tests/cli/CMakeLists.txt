@@ -96,6 +96,9 @@ cli_run(cli_gait_full_disk 4 "error: .*full_gait/series.csv: write failed"
 cli_run(cli_fit_friction_full_disk 4 "error: .*full_fit/friction_report.md: write failed"
         PREFIX ${FULL_DISK} ARGS fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv
         --model coulomb-viscous -o ${OUT}/full_fit CLEAN ${OUT}/full_fit ABSENT ${OUT}/full_fit/*)
+cli_run(cli_study_full_disk 4 "error: .*full_study/.lander-gait-study: write failed"
+        PREFIX ${FULL_DISK} ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/full_study CLEAN ${OUT}/full_study
+        ABSENT ${OUT}/full_study/*.tmp* ${OUT}/full_study/.*.tmp* ${OUT}/full_study/runs.csv ${OUT}/full_study/summary.md)
 cli_run(cli_gait_output_not_a_folder 4 "error: .*not_a_folder.*cannot create folder"
         ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/not_a_folder/gait CLEAN ${OUT}/not_a_folder
         SETUP ${CMAKE_COMMAND} -E touch ${OUT}/not_a_folder)
