@@ -96,9 +96,9 @@ template <class P> P& friction_parameter(FrictionParameters<P>& m, FrictionTerm 
 double friction_parameter(const FrictionModel& m, const FrictionParameterInfo& p);
 
 struct ParameterEstimate {
-  FrictionParameterInfo info;
-  std::string name, unit;       ///< info.name, info.unit
-  bool estimated = false;       ///< false: held fixed by the form
+  FrictionParameterInfo info;   ///< what the parameter is (name, unit, bounds, direction)
+  std::string name, unit;       ///< copies of info's, the common look-ups
+  bool estimated = false;       ///< = info.estimated; false: held fixed by the form
   double value = 0.0;
   double std_error = 0.0;       ///< 1 sigma; NaN when no covariance
   double lower_95 = 0.0, upper_95 = 0.0;
