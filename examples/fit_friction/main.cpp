@@ -3,8 +3,9 @@
 // with their 95 % intervals, and write the report.
 //   build/examples/fit_friction LANDER.yaml DATA.csv
 #include <cstdio>
-#include <fstream>
+#include <ostream>
 
+#include "landergait/file_output.hpp"
 #include "landergait/fitting/friction_fit.hpp"
 #include "landergait/fitting/friction_report.hpp"
 #include "landergait/lander_io.hpp"
@@ -30,8 +31,7 @@ int main(int argc, char** argv) {
         if (e.estimated)
           std::printf("  %-18s %12.6g  95 %% [%.6g, %.6g] %s  %s\n", e.name.c_str(), e.value, e.lower_95, e.upper_95, e.unit.c_str(), e.flags().c_str());
     }
-    std::ofstream report("friction_report.md");
-    fitting::write_friction_report(report, fit);
+    write_file_atomically("friction_report.md", [&fit](std::ostream& out) { fitting::write_friction_report(out, fit); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fit_friction: error: %s\n", e.what());
     return 2;

@@ -7,9 +7,9 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "landergait/file_output.hpp"
 #include "landergait/friction_rig.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/lander_io.hpp"
@@ -34,16 +34,13 @@ int main(int argc, char** argv) {
     add_rig_noise(data, noise);
     std::filesystem::create_directories(out_dir);
     const std::string csv = out_dir + "/friction_data.csv", truth = out_dir + "/friction_truth.yaml";
-    std::ofstream(csv) << "# friction rig: leg 1 of " << lander.name << ", noise " << noise.force_std << " N, outliers " << noise.outlier_share
-                       << " of +-" << noise.outlier_size << "..2x N, seed " << noise.seed << "\n";
-    {
-      std::ofstream out(csv, std::ios::app);
+    // Checked and atomic writes (a full disk is an error, never a partial file).
+    write_file_atomically(csv, [&](std::ostream& out) {
+      out << "# friction rig: leg 1 of " << lander.name << ", noise " << noise.force_std << " N, outliers " << noise.outlier_share << " of +-"
+          << noise.outlier_size << "..2x N, seed " << noise.seed << "\n";
       fitting::write_friction_csv(out, data);
-    }
-    {
-      std::ofstream out(truth);
-      fitting::write_friction_truth(out, rig_truth(lander, 0));
-    }
+    });
+    write_file_atomically(truth, [&](std::ostream& out) { fitting::write_friction_truth(out, rig_truth(lander, 0)); });
     std::cout << "wrote " << data.samples.size() << " samples of " << data.motions().size() << " motions to " << csv << ", the truth to " << truth << "\n";
   } catch (const std::exception& e) {
     std::cerr << "friction_rig: error: " << e.what() << "\n";
