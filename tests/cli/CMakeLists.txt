@@ -28,6 +28,14 @@ set_tests_properties(cli_error_fit_friction_nan PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME cli_error_fit_friction_one_sign COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
          --data ${DATA}/friction_small.csv --holdout back -o ${CMAKE_CURRENT_BINARY_DIR}/friction_one_sign)
 set_tests_properties(cli_error_fit_friction_one_sign PROPERTIES PASS_REGULAR_EXPRESSION "actuator 1: the stroke velocity never changes sign")
+# --asymmetric: separate extension and retraction parameters; the lander copy gets a retraction block and loads.
+add_test(NAME cli_fit_friction_asymmetric COMMAND ${LG} fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+         --data ${DATA}/friction_asymmetric.csv --model coulomb-viscous --asymmetric -o ${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric)
+set_tests_properties(cli_fit_friction_asymmetric PROPERTIES PASS_REGULAR_EXPRESSION
+  "  coulomb = 12 \\+- [^\n]*\n  viscous = 80 \\+- [^\n]*\n  retraction.coulomb = 6 \\+- [^\n]*\n  retraction.viscous = 40 \\+-.*wrote .*fitted_lander.yaml")
+add_test(NAME cli_fit_friction_asymmetric_lander_loads COMMAND sh -c
+         "grep -q 'retraction: {coulomb: ' '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/fitted_lander.yaml' && '$<TARGET_FILE:lander-gait>' forces --lander '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/fitted_lander.yaml' -o '${CMAKE_CURRENT_BINARY_DIR}/friction_asymmetric/forces.csv'")
+set_tests_properties(cli_fit_friction_asymmetric_lander_loads PROPERTIES DEPENDS cli_fit_friction_asymmetric PASS_REGULAR_EXPRESSION "wrote 400 samples")
 # The crawl-gait cycle of the default gait, and a bad gait (exit code 2, names the leg).
 add_test(NAME cli_gait_default COMMAND ${LG} gait ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml
          -o ${CMAKE_CURRENT_BINARY_DIR}/gait)
@@ -78,6 +86,22 @@ cli_run(cli_forces_numerical_tiny_steps 2 "numerical differentiation: sample 1 \
         ARGS forces --trajectory ${CLI_DATA}/tiny_steps.csv --differentiation numerical --strict -o ${OUT}/tiny_steps.csv CLEAN ${OUT}/tiny_steps.csv ABSENT ${OUT}/tiny_steps.csv)
 cli_run(cli_forces_lander_is_folder 2 "error: /tmp: is a folder, expected a YAML file" ARGS forces --lander /tmp)
 cli_run(cli_forces_trajectory_with_bom 0 "wrote 2 samples" ARGS forces --trajectory ${CLI_DATA}/with_bom.csv -o ${OUT}/bom.csv)
+
+# Write errors of the gait and fit-friction commands (issue 16: 2): a full disk
+# gives exit 4 naming the file, and leaves neither a partial nor a temporary file.
+set(FULL_DISK sh ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh)
+cli_run(cli_gait_full_disk 4 "error: .*full_gait/series.csv: write failed"
+        PREFIX ${FULL_DISK} ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/full_gait CLEAN ${OUT}/full_gait
+        ABSENT ${OUT}/full_gait/series.csv ${OUT}/full_gait/summary.md ${OUT}/full_gait/*.tmp* ${OUT}/full_gait/plots/*)
+cli_run(cli_fit_friction_full_disk 4 "error: .*full_fit/friction_report.md: write failed"
+        PREFIX ${FULL_DISK} ARGS fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv
+        --model coulomb-viscous -o ${OUT}/full_fit CLEAN ${OUT}/full_fit ABSENT ${OUT}/full_fit/*)
+cli_run(cli_study_full_disk 4 "error: .*full_study/.lander-gait-study: write failed"
+        PREFIX ${FULL_DISK} ARGS study ${CLI_DATA}/quick.yaml -o ${OUT}/full_study CLEAN ${OUT}/full_study
+        ABSENT ${OUT}/full_study/*.tmp* ${OUT}/full_study/.*.tmp* ${OUT}/full_study/runs.csv ${OUT}/full_study/summary.md)
+cli_run(cli_gait_output_not_a_folder 4 "error: .*not_a_folder.*cannot create folder"
+        ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/not_a_folder/gait CLEAN ${OUT}/not_a_folder
+        SETUP ${CMAKE_COMMAND} -E touch ${OUT}/not_a_folder)
 
 # Studies: the folder (issue 16: 5-7, issue 15: 4).
 cli_run(cli_study_validation_before_folder 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
