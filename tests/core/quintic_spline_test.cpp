@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace landergait {
@@ -461,6 +462,50 @@ TEST(QuinticSpline, JacobianOfTheSeedScaleSplineMatchesCentralDifferences) {
     ASSERT_GT(scale, 0.0);
     EXPECT_LT((analytic.dy.col(j) - fd.dy.col(j)).cwiseAbs().maxCoeff() / scale, 1e-6)
         << spline.parameter_names()[static_cast<std::size_t>(j)];
+  }
+}
+
+TEST(QuinticSpline, JetThroughZeroValuedCoordinatesMatchesCentralDifferences) {
+  // Coordinates whose value is 0 but which carry derivatives: the first, a
+  // middle and the last via value, the end velocity and the start
+  // acceleration (a body shift of zero sideways is one). Eigen's triangular
+  // solves skip a right-hand-side entry that compares equal to 0, and for a
+  // Jet that compares the value only: the derivative part was dropped.
+  constexpr int P = 6;
+  using J = Jet<P>;
+  // theta = (y_0, y_2, y_4, end velocity, start acceleration, t_2), all but t_2 zero.
+  const std::vector<double> theta{0.0, 0.0, 0.0, 0.0, 0.0, 2.1};
+  auto build = [](const auto& th) {
+    using S = std::decay_t<decltype(th[0])>;
+    const std::vector<S> times{S(0.0), S(1.3), th[5], S(3.7), S(5.0)};
+    const std::vector<S> values{th[0], S(1.0), th[1], S(0.7), th[2]};
+    SplineEndConditions<S> ends;
+    ends.start_velocity = S(0.4);
+    ends.start_acceleration = th[4];
+    ends.end_velocity = th[3];
+    ends.end_acceleration = S(0.6);
+    return QuinticSpline<S>(times, values, ends);
+  };
+  std::vector<J> jet_theta;
+  for (int k = 0; k < P; ++k) jet_theta.emplace_back(theta[static_cast<std::size_t>(k)], k);
+  const auto samples = build(jet_theta).sample(kSampleCount);
+  const Matrix dy = jet_derivatives<P>(samples.y), dydot = jet_derivatives<P>(samples.ydot),
+               dyddot = jet_derivatives<P>(samples.yddot);
+  const double h = 1e-5;
+  for (int k = 0; k < P; ++k) {
+    std::vector<double> plus = theta, minus = theta;
+    plus[static_cast<std::size_t>(k)] += h;
+    minus[static_cast<std::size_t>(k)] -= h;
+    const auto a = build(plus).sample(kSampleCount), b = build(minus).sample(kSampleCount);
+    const Vector fd_y = (a.y - b.y) / (2 * h), fd_ydot = (a.ydot - b.ydot) / (2 * h),
+                 fd_yddot = (a.yddot - b.yddot) / (2 * h);
+    const Vector* fd[3] = {&fd_y, &fd_ydot, &fd_yddot};
+    const Matrix* jet[3] = {&dy, &dydot, &dyddot};
+    for (int d = 0; d < 3; ++d) {
+      const double scale = fd[d]->cwiseAbs().maxCoeff();
+      ASSERT_GT(scale, 1e-3) << "parameter " << k << " order " << d;
+      EXPECT_LT((jet[d]->col(k) - *fd[d]).cwiseAbs().maxCoeff(), 1e-7 * scale) << "parameter " << k << ", derivative order " << d;
+    }
   }
 }
 

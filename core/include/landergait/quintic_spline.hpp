@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "landergait/lu_solve.hpp"
 #include "landergait/quintic_segment.hpp"
 
 namespace landergait {
@@ -350,7 +351,7 @@ class QuinticSpline {
       if (j >= 1) rhs(end_value_row(j - 1), knots + j) = Scalar(1.0);
       if (j <= n - 1) rhs(start_value_row(j), knots + j) = Scalar(1.0);
     }
-    return lu_.solve(rhs);
+    return lu_solve(lu_, rhs);
   }
 
  private:
@@ -427,7 +428,7 @@ class QuinticSpline {
   }
 
   void solve() {
-    const Vector a = lu_.solve(right_hand_side());
+    const Vector a = lu_solve(lu_, right_hand_side());  // not lu_.solve: see lu_solve.hpp
     const int n = segment_count();
     coefficients_.resize(6, n);
     for (int k = 0; k < n; ++k) coefficients_.col(k) = a.segment(6 * k, 6);

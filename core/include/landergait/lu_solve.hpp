@@ -1,0 +1,30 @@
+#pragma once
+// Solving with an Eigen LU factorisation by substitution written out, for
+// scalars that carry derivatives (ceres::Jet). Eigen's own triangular solve
+// of a vector (TriangularSolverVector.h) skips every right-hand-side entry
+// that compares equal to zero; a Jet compares its value only, so an entry
+// whose value is 0 but whose derivative is not loses its derivative, and the
+// solution's derivatives are wrong. Here every entry takes part: the result
+// is exact for double and for Jet alike. docs/trajectories.md.
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+namespace landergait {
+
+/// x with A x = b for the factorisation lu = PartialPivLU(A) (P A = L U);
+/// b a vector or a matrix of right-hand sides. No allocation beyond the result's.
+template <class Matrix, class Rhs>
+typename Rhs::PlainObject lu_solve(const Eigen::PartialPivLU<Matrix>& lu, const Rhs& b) {
+  const auto& m = lu.matrixLU();
+  const Eigen::Index n = m.rows();
+  typename Rhs::PlainObject x = lu.permutationP() * b;
+  for (Eigen::Index i = 1; i < n; ++i)  // L: unit lower triangle
+    for (Eigen::Index k = 0; k < i; ++k) x.row(i) -= m(i, k) * x.row(k);
+  for (Eigen::Index i = n - 1; i >= 0; --i) {  // U: upper triangle
+    for (Eigen::Index k = i + 1; k < n; ++k) x.row(i) -= m(i, k) * x.row(k);
+    x.row(i) /= m(i, i);
+  }
+  return x;
+}
+
+}  // namespace landergait
