@@ -58,6 +58,20 @@ const std::vector<Column>& columns() {
         c.push_back({L + "I" + std::to_string(j + 1) + "[A]", [l, j](const CycleSample& s) { return s.terms[l].actuators[j].current; }});
         c.push_back({L + "Pel" + std::to_string(j + 1) + "[W]", [l, j](const CycleSample& s) { return s.terms[l].actuators[j].electrical; }});
       }
+      // Hooke reactions (docs/conventions.md, "Forces") in W: the cross of U_j on
+      // fixed part j, moment about the bearing point; the body on the cross of
+      // U_j, moment about U_j. The leg model holds them in its O0.
+      using Reaction = std::array<Vec3, 3> LegDynamics<double>::*;
+      const struct { const char* name; const char* unit; Reaction part; } reactions[] = {
+          {"FJ", "N", &LegDynamics<double>::hooke_force}, {"MJ", "N*m", &LegDynamics<double>::hooke_moment},
+          {"Fbody_U", "N", &LegDynamics<double>::base_force}, {"Mbody_U", "N*m", &LegDynamics<double>::base_moment}};
+      for (std::size_t j = 0; j < 3; ++j)
+        for (const auto& r : reactions)
+          for (int i = 0; i < 3; ++i)
+            c.push_back({L + r.name + std::to_string(j + 1) + "_" + axis[i] + "@W[" + r.unit + "]",
+                         [l, j, i, part = r.part](const CycleSample& s) {
+                           return (s.lander.bases[l].rotation * (s.lander.legs[l].dynamics.*part)[j])(i);
+                         }});
     }
     return c;
   }();

@@ -124,3 +124,7 @@ set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_version_commit_without_git
   COMMAND sh -c "\"${CMAKE_COMMAND}\" -DSOURCE_DIR=/ -DOUTPUT=\"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\" -P \"${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake\" && cat \"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\"")
 set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPRESSION "kGitCommit = \"unknown\";")
+# The gait CSV holds every leg's Hooke reactions, named with frame and unit, finite.
+add_test(NAME cli_gait_hooke_reaction_columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gait_hooke_columns_test.sh
+         $<TARGET_FILE:lander-gait> ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml ${OUT}/gait_hooke)
+set_tests_properties(cli_gait_hooke_reaction_columns PROPERTIES PASS_REGULAR_EXPRESSION "ok: 144 Hooke reaction columns")
