@@ -5,6 +5,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -269,6 +270,34 @@ TEST(FootPath, JacobianMatchesJet) {
   EXPECT_LT(column_relative_error(analytic.acceleration, da), 1e-10);
   // The Jet path evaluates like the double one.
   EXPECT_NEAR(jet_path.evaluate(J(0.9)).position.z().a, path.evaluate(0.9).position.z(), 1e-15);
+}
+
+TEST(FootPath, JetShiftWithZeroComponentsIsTheClosedFormMinimumJerkPath) {
+  // A body shift's path: no via points, the end (0.025, 0, 0) m after 3 s, every
+  // coordinate and the duration carrying a derivative. The zero-valued ones
+  // used to lose theirs in the spline's solve (see lu_solve.hpp); the closed
+  // form s(u) = 10u^3 - 15u^4 + 6u^5 carries them exactly.
+  using J = ceres::Jet<double, 4>;
+  const J T(3.0, 0);
+  const Vec3T<J> end(J(0.025, 1), J(0.0, 2), J(0.0, 3));
+  const FootPath<J> path(T, end, {});
+  double worst = 0.0;
+  for (double time : {0.0, 0.4, 1.1, 1.5, 2.2, 2.9, 3.0}) {
+    const J t(time);
+    const FootState<J> s = path.evaluate(t);
+    const J u = t / T;
+    const J rate = 30.0 * u * u * (1.0 - u) * (1.0 - u) / T;
+    const J curvature = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T);
+    for (int a = 0; a < 3; ++a) {
+      const J expected[3] = {minimum_jerk_progress(u) * end(a), rate * end(a), curvature * end(a)};
+      const J got[3] = {s.position(a), s.velocity(a), s.acceleration(a)};
+      for (int d = 0; d < 3; ++d) {
+        EXPECT_NEAR(got[d].a, expected[d].a, 1e-14) << "t = " << time << ", axis " << a << ", order " << d;
+        worst = std::max(worst, (got[d].v - expected[d].v).cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 // ---- bad input ---------------------------------------------------------------------------
