@@ -27,7 +27,7 @@ if(SHARED)
   endif()
   run("configuring the shared build" ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${BUILD_DIR} -DCMAKE_BUILD_TYPE=Release
       -DBUILD_SHARED_LIBS=ON -DLANDERGAIT_BUILD_TESTS=OFF -DLANDERGAIT_BUILD_BENCHMARKS=OFF
-      -DLANDERGAIT_BUILD_EXAMPLES=OFF -DLANDERGAIT_BUILD_PYTHON=OFF ${launcher})
+      -DLANDERGAIT_BUILD_EXAMPLES=OFF -DLANDERGAIT_BUILD_PYTHON=OFF -DLANDERGAIT_BUILD_FUZZERS=OFF ${launcher})
   run("building the shared libraries" ${CMAKE_COMMAND} --build ${BUILD_DIR} -j2)
 endif()
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})

@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "test_problems.hpp"
@@ -106,9 +110,18 @@ TEST(MultiStart, IpoptThreadsModeIsSerialisedAndStillIdentical) {
 
 TEST(MultiStart, StopFlagReachesWorkerProcesses) {
   std::atomic<bool> stop{false};
-  const lo::ProblemFactory factory = [] {
+  // A worker announces its second evaluation by creating a file; the flag is
+  // raised only then, so the runs are known to be under way whatever the
+  // machine's load (a fixed 120 ms sleep raced the workers' start).
+  const std::filesystem::path started =
+      std::filesystem::temp_directory_path() / ("landergait_stop_flag_" + std::to_string(::getpid()));
+  std::filesystem::remove(started);
+  const lo::ProblemFactory factory = [started] {
     auto p = lo::testing::make_bracken(lo::Bounds::between(-3, 3));
-    p->add_cost_term(lo::testing::make_hook_cost([](long) { std::this_thread::sleep_for(std::chrono::milliseconds(50)); }));
+    p->add_cost_term(lo::testing::make_hook_cost([started](long n) {
+      if (n == 2) std::ofstream(started) << "running\n";
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }));
     return p;
   };
   lo::SolverOptions o;
@@ -116,12 +129,15 @@ TEST(MultiStart, StopFlagReachesWorkerProcesses) {
   lo::MultiStartOptions ms;
   ms.runs = 4;
   ms.jobs = 2;
-  std::thread stopper([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  std::thread stopper([&stop, started] {
+    for (int waited = 0; !std::filesystem::exists(started) && waited < 600000; waited += 2)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     stop = true;
   });
   const lo::MultiStartResult r = lo::run_multistart(factory, "ipopt", o, ms);
   stopper.join();
+  ASSERT_TRUE(std::filesystem::exists(started)) << "no worker reached its second evaluation";
+  std::filesystem::remove(started);
   // Stopped early, counted in evaluations rather than seconds: fewer than the
   // same run takes to its end without the flag.
   const long to_the_end = lo::solve("ipopt", *factory(), {}).objective_evaluations;
