@@ -61,9 +61,6 @@ void sort_runs(std::vector<StudyRun>& runs);
 /// runs.csv and runs.json, each written to a temporary file and renamed.
 void write_runs(const StudyState& s);
 
-/// t, foot (step frame), ground, actuator forces, power, current along x; returns the exact energy.
-double write_trajectory(const std::filesystem::path& file, const SwingSetup& setup, const Eigen::VectorXd& x);
-
 void write_summary(const StudyState& s);
 
 /// gnuplot scripts and PNGs; adds written files and warnings to s.

@@ -8,6 +8,7 @@
 
 #include "landergait/input_error.hpp"
 #include "landergait/problems/study_problem.hpp"
+#include "swing_study_problem.hpp"
 
 namespace landergait::problems {
 
@@ -20,7 +21,8 @@ struct Registry {
 
 /// The built-in types (one line each as they land).
 void register_builtin(Registry& r) {
-  (void)r;
+  const auto add = [&r](std::shared_ptr<const StudyProblemType> t) { r.types.emplace(t->name(), std::move(t)); };
+  add(swing_study_problem_type());
 }
 
 Registry& registry() {

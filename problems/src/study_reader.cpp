@@ -10,14 +10,14 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "landergait/energy_evaluator.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/lander_io.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/yaml_reader.hpp"
 #include "landergait/format.hpp"
+#include "study_reading.hpp"
+#include "swing_study_problem.hpp"
 
 namespace landergait::problems {
 
@@ -25,13 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Physically meaningful ranges (docs/studies.md, "Ranges"): a walking
-// lander's step, not a mistyped exponent.
-constexpr double kMaxDuration = 3600.0;  // s, one swing step
-constexpr double kMaxDistance = 10.0;    // m: step length, heights, obstacle positions, margins
-constexpr double kMaxGravity = 100.0;    // m/s^2
-constexpr int kMaxSamples = 1000000;
-constexpr int kMaxStarts = 100000;
+using namespace detail;  // the shared checked reads and ranges (study_reading.hpp)
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -42,48 +36,6 @@ std::string join(const std::vector<std::string>& items, const std::string& sep) 
 std::string where(const YamlReader& r) {
   const YAML::Mark m = r.node().Mark();
   return r.file() + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) + ": '" + r.path() + "'";
-}
-
-double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit,
-                double most = std::numeric_limits<double>::max()) {
-  const double v = r.number_or(key, fallback);
-  if (!(v > 0.0)) r.fail_at(key, "must be positive, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
-  r.check_range(key, v, 0.0, most, unit, true);
-  return v;
-}
-
-double non_negative(YamlReader& r, const std::string& key, double fallback, const std::string& unit,
-                    double most = std::numeric_limits<double>::max()) {
-  const double v = r.number_or(key, fallback);
-  if (!(v >= 0.0)) r.fail_at(key, "must not be negative, got " + format_number(v) + (unit.empty() ? "" : " " + unit));
-  r.check_range(key, v, 0.0, most, unit);
-  return v;
-}
-
-/// Refuses a count whose memory would not fit: the message says how much it needs.
-void check_memory(YamlReader& r, const std::string& key, double count, double bytes_each, const std::string& what) {
-  const double pages = static_cast<double>(::sysconf(_SC_PHYS_PAGES)), page = static_cast<double>(::sysconf(_SC_PAGESIZE));
-  const double budget = pages > 0 && page > 0 ? 0.5 * pages * page : 4e9;  // half the machine's memory
-  const double need = count * bytes_each;
-  if (need > budget)
-    r.fail_at(key, format_number(count) + " " + what + " would need about " + format_bytes(need) + " of memory (" +
-                       format_bytes(bytes_each) + " each); the limit is half this machine's memory, " + format_bytes(budget));
-}
-
-int int_at_least(YamlReader& r, const std::string& key, int fallback, int lowest) {
-  const int v = r.integer_or(key, fallback);
-  if (v < lowest) r.fail_at(key, "must be at least " + std::to_string(lowest) + ", got " + std::to_string(v));
-  return v;
-}
-
-/// A key that must hold a list: null, a scalar or an empty list are errors.
-/// `what` names one element, e.g. "value (m)".
-YamlReader list(YamlReader& r, const std::string& key, const std::string& what) {
-  if (r.has(key) && r.node()[key].IsNull()) r.fail_at(key, "empty: give a list with at least one " + what);
-  YamlReader c = r.child(key);
-  if (!c.is_sequence()) c.fail("expected a list, each element a " + what);
-  if (c.size() == 0) c.fail("empty list: give at least one " + what);
-  return c;
 }
 
 // ---- lander -----------------------------------------------------------------
@@ -118,135 +70,37 @@ void read_lander_entry(YamlReader& r, const std::string& base_dir, Study& s) {
 
 // ---- problem ----------------------------------------------------------------
 
-Obstacle read_obstacle(YamlReader o) {
-  if (!o.is_map() || o.size() != 1) o.fail("expected one of {box: [x_start, x_end, height]} or {profile: {x: [...], h: [...]}}");
-  try {
-    if (o.has("box")) {
-      const std::vector<double> b = o.numbers("box");
-      if (b.size() != 3) o.fail_at("box", "expected [x_start, x_end, height] (m), got " + std::to_string(b.size()) + " numbers");
-      if (!(b[1] > b[0])) o.fail_at("box", "x_end " + format_number(b[1]) + " m must exceed x_start " + format_number(b[0]) + " m");
-      if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + format_number(b[2]) + " m");
-      for (double v : b) o.check_range("box", v, -kMaxDistance, kMaxDistance, "m");
-      o.reject_unknown_keys();
-      return Obstacle::box(b[0], b[1], b[2]);
-    }
-    if (o.has("profile")) {
-      YamlReader p = o.child("profile");
-      if (!p.is_map()) p.fail("expected {x: [...], h: [...]} (m)");
-      const std::vector<double> x = p.numbers("x"), h = p.numbers("h");
-      if (x.size() < 2) p.fail_at("x", "need at least 2 points, got " + std::to_string(x.size()));
-      if (h.size() != x.size())
-        p.fail_at("h", "has " + std::to_string(h.size()) + " heights for " + std::to_string(x.size()) + " x values");
-      for (std::size_t i = 1; i < x.size(); ++i)
-        if (!(x[i] > x[i - 1]))
-          p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + format_number(x[i]) + " m after " + format_number(x[i - 1]) + " m");
-      for (std::size_t i = 0; i < h.size(); ++i)
-        if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + format_number(h[i]) + " m is below the ground (0)");
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        p.check_range("x", x[i], -kMaxDistance, kMaxDistance, "m");
-        p.check_range("h", h[i], 0.0, kMaxDistance, "m");
-      }
-      p.reject_unknown_keys();
-      o.reject_unknown_keys();
-      return Obstacle::profile(x, h);
-    }
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (what.rfind(o.file(), 0) == 0) throw;  // already located
-    o.fail(what);
-  }
-  const std::string key = o.node().begin()->first.as<std::string>();
-  o.fail("unknown obstacle kind '" + key + "' (box or profile)");
-}
-
-std::vector<FootViaPoint<double>> read_start(YamlReader& p) {
-  YamlReader l = list(p, "start", "via point {time: s, forward: m, height: m}");
-  std::vector<FootViaPoint<double>> v;
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    YamlReader e = l.at(i);
-    if (!e.is_map()) e.fail("expected {time: s, forward: m, height: m}");
-    // The problem keeps the via points in the step's vertical plane: a
-    // lateral start value would be dropped by the first candidate.
-    if (e.has("lateral"))
-      e.fail_at("lateral", "not supported: the swing problem's via points lie in the step's vertical plane (lateral 0); remove the key");
-    FootViaPoint<double> q;
-    q.time = e.number_in("time", 0.0, kMaxDuration, "s");
-    q.forward = e.number_in("forward", -kMaxDistance, kMaxDistance, "m");
-    q.height = e.number_in("height", -kMaxDistance, kMaxDistance, "m");
-    e.reject_unknown_keys();
-    v.push_back(q);
-  }
-  return v;
-}
-
-void read_problem(YamlReader& r, Study& s) {
-  SwingProblemOptions& o = s.problem;
+/// The section goes to its type, which reads it strictly and checks it
+/// against the lander (study_problem.hpp).
+void read_problem(YamlReader& r, const std::string& base_dir, Study& s) {
   if (!r.has("problem")) return;
   YamlReader p = r.child("problem");
+  std::string type;
   if (p.is_scalar()) {
-    if (p.as_text() != "swing_via_points") p.fail("unknown problem '" + p.as_text() + "' (known: swing_via_points)");
-    return;
+    type = p.as_text();
+  } else if (p.is_map()) {
+    type = p.text("type");
+  } else {
+    p.fail("expected a problem type (e.g. swing_via_points) or a map with 'type' and the problem's options");
   }
-  if (!p.is_map()) p.fail("expected a map with 'type: swing_via_points' and the problem's options");
-  const std::string type = p.text("type");
-  if (type != "swing_via_points") p.fail_at("type", "unknown problem '" + type + "' (known: swing_via_points)");
-
-  const int leg = p.integer_or("leg", o.leg + 1);
-  if (leg < 1 || leg > 4) p.fail_at("leg", "must be 1..4, got " + std::to_string(leg));
-  o.leg = leg - 1;
-  o.via_points = p.integer_or("via_points", o.via_points);
-  if (o.via_points < 1 || o.via_points > 20) p.fail_at("via_points", "must be 1..20, got " + std::to_string(o.via_points));
-  o.duration = positive(p, "duration", o.duration, "s", kMaxDuration);
-  o.optimise_duration = p.flag_or("optimise_duration", o.optimise_duration);
-  if (p.has("duration_bounds")) {
-    const std::vector<double> b = p.numbers("duration_bounds");
-    if (b.size() != 2) p.fail_at("duration_bounds", "expected [min, max] (s)");
-    if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
-    p.check_range("duration_bounds", b[1], 0.0, kMaxDuration, "s (max)", true);
-    o.duration_min = b[0];
-    o.duration_max = b[1];
-  }
-  o.optimise_forward = p.flag_or("optimise_forward", o.optimise_forward);
-  o.step_length = positive(p, "step_length", o.step_length, "m", kMaxDistance);
-  o.samples = int_at_least(p, "samples", o.samples, 3);
-  // Per sample: the trajectory and its derivatives with respect to every
-  // variable (10 numbers each), the kinematics, forces and report rows.
-  const double variables = 3.0 * o.via_points + 1.0;
-  check_memory(p, "samples", o.samples, 8.0 * (10.0 * variables + 400.0), "samples");
-  if (o.samples > kMaxSamples) p.check_range("samples", o.samples, 3, kMaxSamples, "");
-  o.min_time_gap = positive(p, "min_time_gap", o.min_time_gap, "");
-  if (!(o.min_time_gap * (o.via_points + 1) < 1.0))
-    p.fail_at("min_time_gap", "must be below 1/(K+1) = " + format_number(1.0 / (o.via_points + 1)) + " of the duration, got " + format_number(o.min_time_gap));
-  o.max_height = positive(p, "max_height", o.max_height, "m", kMaxDistance);
-  if (p.has("obstacles")) {
-    YamlReader l = p.child("obstacles");
-    if (!l.is_sequence()) l.fail("expected a list of {box: [...]} or {profile: {...}}");
-    std::vector<Obstacle> obstacles;
-    for (std::size_t i = 0; i < l.size(); ++i) obstacles.push_back(read_obstacle(l.at(i)));
-    o.ground = GroundProfile(std::move(obstacles));
-  }
-  o.clearance = non_negative(p, "clearance", o.clearance, "m", kMaxDistance);
-  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m", kMaxDistance);
-  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad", M_PI / 2);
-  o.force_limits = p.flag_or("force_limits", o.force_limits);
-  o.power_limits = p.flag_or("power_limits", o.power_limits);
-  o.limit_samples = p.integer_or("limit_samples", o.limit_samples);
-  if (o.limit_samples > o.samples)
-    p.fail_at("limit_samples", "must not exceed samples (" + std::to_string(o.samples) + "), got " + std::to_string(o.limit_samples));
-  if (o.limit_samples < 0 || o.limit_samples == 1)
-    p.fail_at("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
-  if (p.has("start")) {
-    o.start = read_start(p);
-    if (static_cast<int>(o.start.size()) != o.via_points)
-      p.fail_at("start", "has " + std::to_string(o.start.size()) + " via points, but via_points is " + std::to_string(o.via_points));
-  }
-  p.reject_unknown_keys();
-  // Whatever is left (the start path itself, limits that need the lander):
+  const StudyProblemType* t = nullptr;
   try {
-    SwingSetup check(s.lander, o);
+    t = &study_problem_type(type);
   } catch (const InputError& e) {
-    p.fail(e.what());
+    if (p.is_scalar()) p.fail(e.what());
+    p.fail_at("type", e.what());
   }
+  StudyProblemInputs inputs;
+  inputs.lander = s.lander;
+  inputs.energy = s.problem.energy;
+  inputs.base_dir = base_dir;
+  inputs.source = s.source;
+  inputs.context = s.source;
+  inputs.smoothing_location = s.smoothing_location;
+  const std::shared_ptr<const StudyProblem> problem = t->build(p, inputs);
+  const auto* swing = dynamic_cast<const SwingStudyProblem*>(problem.get());
+  if (!swing) p.fail("problem type '" + type + "': studies run only swing_via_points so far");
+  s.problem = swing->setup()->options();
 }
 
 void read_energy(YamlReader& r, EnergyOptions& e, std::string& smoothing_location) {
@@ -464,7 +318,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   read_lander_entry(r, base_dir, s);
   // The energy model first: the problem check below builds an evaluator with it.
   read_energy(r, s.problem.energy, s.smoothing_location);
-  read_problem(r, s);
+  read_problem(r, base_dir, s);
   const int seed = int_at_least(r, "seed", 0, 0);
   read_solvers(r, s, seed);
   s.jobs = int_at_least(r, "jobs", 1, 1);

@@ -190,34 +190,6 @@ void write_runs(const StudyState& s) {
   write_atomically(s.out / "runs.json", j.dump(1) + "\n");
 }
 
-double write_trajectory(const fs::path& file, const SwingSetup& setup, const Eigen::VectorXd& x) {
-  const EnergyReport report = evaluate_swing(setup, x, true);
-  const SwingCandidate c = setup.decode(x);
-  const int n = setup.options().samples;
-  const FootSamples<double> samples = c.path.sample(n);
-  const EnergySeries& e = report.series;
-  if (static_cast<int>(e.time.size()) != n) throw InputError("trajectory: the energy report has " + std::to_string(e.time.size()) + " samples, expected " + std::to_string(n));
-  std::ostringstream out;
-  out << "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],"
-         "f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A]\n";
-  char buf[64];
-  const auto put = [&](double v, bool last = false) {
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    out << buf << (last ? '\n' : ',');
-  };
-  for (int i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    put(samples.t(i));
-    for (int a = 0; a < 3; ++a) put(samples.position(a, i));
-    put(setup.options().ground.height(samples.position(0, i)));
-    for (int a = 0; a < 3; ++a) put(e.force[k][static_cast<std::size_t>(a)]);
-    for (int a = 0; a < 3; ++a) put(e.power[k][static_cast<std::size_t>(a)]);
-    for (int a = 0; a < 3; ++a) put(e.current[k][static_cast<std::size_t>(a)], a == 2);
-  }
-  write_atomically(file, out.str());
-  return report.total_exact;
-}
-
 void write_summary(const StudyState& s) {
   const Study& study = *s.study;
   const SwingProblemOptions& o = study.problem;

@@ -13,10 +13,10 @@
 
 #include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
-#include "landergait/leg_kinematics.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "results_folder.hpp"
 #include "study_detail.hpp"
+#include "swing_study_problem.hpp"
 
 namespace landergait::problems {
 
@@ -37,38 +37,9 @@ std::shared_ptr<const SwingSetup> make_setup(const Study& study, const SweepPoin
   }
 }
 
-/// The start path at a sweep point must give a finite energy, and the
-/// smoothing widths must be well below the path's own actuator speeds and
-/// powers: a wider one smooths the friction or the power rectifier away.
-void check_start_and_smoothing(const Study& study, const SweepPoint& p, const SwingSetup& setup) {
-  EnergyReport report;
-  try {
-    report = evaluate_swing(setup, setup.start(), false);
-  } catch (const InputError& e) {
-    throw InputError(point_context(study, p) + ": the start via points ('problem.start', or the seed's scaled): " + e.what());
-  }
-  if (!std::isfinite(report.total) || !std::isfinite(report.total_exact))
-    throw InputError(point_context(study, p) + ": the start via points give a non-finite energy");
-  const Smoothing& sm = setup.evaluator().options().smoothing;
-  if (!sm.enabled) return;
-  double peak_power = 0.0, peak_speed = 0.0;
-  for (const ActuatorEnergyReport& a : report.actuators) peak_power = std::max(peak_power, a.peak_power);
-  const ParametrizedTrajectory path = setup.trajectory(setup.start());
-  LegKinematics<double> k;
-  for (const FootSample<double>& f : path.samples) {
-    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
-    for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
-  }
-  const std::string where = study.smoothing_location.empty() ? study.source : study.smoothing_location;
-  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
-    if (width > 0.5 * peak)
-      throw InputError(where + ": 'energy.smoothing." + key + "'" + (study.smoothing_location.empty() ? " (default)" : "") + ": " + format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
-                       (std::string(key) == "power" ? "power " : "speed ") + format_number(peak) + " " + unit + " at sweep point " +
-                       std::to_string(p.index + 1) + " (" + p.label + "): it would smooth the " +
-                       (std::string(key) == "power" ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);
-  };
-  too_wide("velocity", sm.velocity, peak_speed, "m/s");
-  too_wide("power", sm.power, peak_power, "W");
+/// The setup as a study problem (checks, solution files).
+SwingStudyProblem as_problem(const Study& study, std::shared_ptr<const SwingSetup> setup) {
+  return SwingStudyProblem(std::move(setup), study.source, study.smoothing_location);
 }
 
 bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
@@ -122,7 +93,7 @@ void validate_study(const Study& study) {
   std::vector<std::shared_ptr<const SwingSetup>> setups;
   for (const SweepPoint& p : points) {
     setups.push_back(make_setup(study, p));
-    check_start_and_smoothing(study, p, *setups.back());
+    as_problem(study, setups.back()).check(point_context(study, p));
   }
   // Each solver once, with the stop flag already raised: configuration
   // errors (a bad Ipopt option, a global algorithm without a budget) come
@@ -217,7 +188,6 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
 
   for (std::size_t pi = 0; pi < s.points.size() && !stopped(); ++pi) {
     const int point = static_cast<int>(pi);
-    const SwingSetup& setup = *s.setups[pi];
     progress.point = point;
     progress.point_label = s.points[pi].label;
     progress.best_energy = std::numeric_limits<double>::quiet_NaN();
@@ -225,7 +195,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
     {
       const std::string file = "trajectories/p" + std::to_string(point + 1) + "_seed.csv";
       const SeedReference& seed = s.seeds.back();
-      detail::write_trajectory(s.out / file, setup, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
+      as_problem(study, s.setups[pi]).write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
       s.seed_files.push_back(file);
     }
     for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
@@ -265,8 +235,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
         const std::vector<double>& bx = s.runs[static_cast<std::size_t>(b.best)].record.best_x;
         b.trajectory = "trajectories/p" + std::to_string(point + 1) + "_" + s.solver_files[si] + ".csv";
         try {
-          b.best_exact = detail::write_trajectory(s.out / b.trajectory, setup,
-                                                  Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
+          b.best_exact = as_problem(study, s.setups[pi]).write_solution(
+              s.out / b.trajectory, Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
         } catch (const std::exception& e) {
           s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": no trajectory: " + e.what());
           b.trajectory.clear();

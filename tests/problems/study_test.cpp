@@ -293,8 +293,8 @@ TEST(StudyFileErrors, Lander) {
 
 TEST(StudyFileErrors, Problem) {
   const std::string solvers = "solvers: [ipopt]\n";
-  expect_error("problem: walking\n" + solvers, {"'problem'", "unknown problem 'walking' (known: swing_via_points)"});
-  expect_error("problem:\n  type: stance\n" + solvers, {"study.yaml:2:", "'problem.type': unknown problem 'stance'"});
+  expect_error("problem: walking\n" + solvers, {"'problem'", "unknown problem type 'walking' (known: ", "swing_via_points"});
+  expect_error("problem:\n  type: stance\n" + solvers, {"study.yaml:2:", "'problem.type': unknown problem type 'stance'"});
   expect_error("problem:\n  leg: 1\n" + solvers, {"'problem.type': missing key"});
   expect_error("problem:\n  type: swing_via_points\n  duraton: 50\n" + solvers, {"study.yaml:3:", "'problem.duraton': unknown key"});
   expect_error("problem:\n  type: swing_via_points\n  leg: 5\n" + solvers, {"study.yaml:3:", "'problem.leg': must be 1..4, got 5"});

@@ -69,6 +69,8 @@ struct StudyProblemInputs {
   EnergyOptions energy;      ///< the study's 'energy' section
   std::string base_dir;      ///< resolves files the section names (e.g. a gait file)
   std::string context;       ///< "study.yaml: sweep point 2 (gravity=mars)", for messages
+  std::string source;        ///< the study (or benchmark) file, for messages
+  std::string smoothing_location;  ///< "file:line" of 'energy.smoothing'; empty: the defaults apply
 };
 
 class StudyProblemType {

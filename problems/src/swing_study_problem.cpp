@@ -1,0 +1,250 @@
+// The "swing_via_points" study problem type: its 'problem' section, read
+// strictly (docs/studies.md), and the adapter of SwingSetup to StudyProblem.
+#include "swing_study_problem.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "landergait/file_output.hpp"
+#include "landergait/format.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/leg_kinematics.hpp"
+#include "landergait/problems/swing_point_report.hpp"
+#include "landergait/yaml_reader.hpp"
+#include "study_reading.hpp"
+
+namespace landergait::problems {
+
+namespace {
+
+using namespace detail;  // the shared checked reads and ranges
+
+constexpr const char* kName = "swing_via_points";
+
+Obstacle read_obstacle(YamlReader o) {
+  if (!o.is_map() || o.size() != 1) o.fail("expected one of {box: [x_start, x_end, height]} or {profile: {x: [...], h: [...]}}");
+  try {
+    if (o.has("box")) {
+      const std::vector<double> b = o.numbers("box");
+      if (b.size() != 3) o.fail_at("box", "expected [x_start, x_end, height] (m), got " + std::to_string(b.size()) + " numbers");
+      if (!(b[1] > b[0])) o.fail_at("box", "x_end " + format_number(b[1]) + " m must exceed x_start " + format_number(b[0]) + " m");
+      if (!(b[2] > 0.0)) o.fail_at("box", "height must be positive, got " + format_number(b[2]) + " m");
+      for (double v : b) o.check_range("box", v, -kMaxDistance, kMaxDistance, "m");
+      o.reject_unknown_keys();
+      return Obstacle::box(b[0], b[1], b[2]);
+    }
+    if (o.has("profile")) {
+      YamlReader p = o.child("profile");
+      if (!p.is_map()) p.fail("expected {x: [...], h: [...]} (m)");
+      const std::vector<double> x = p.numbers("x"), h = p.numbers("h");
+      if (x.size() < 2) p.fail_at("x", "need at least 2 points, got " + std::to_string(x.size()));
+      if (h.size() != x.size())
+        p.fail_at("h", "has " + std::to_string(h.size()) + " heights for " + std::to_string(x.size()) + " x values");
+      for (std::size_t i = 1; i < x.size(); ++i)
+        if (!(x[i] > x[i - 1]))
+          p.fail_at("x", "must increase strictly: x[" + std::to_string(i) + "] = " + format_number(x[i]) + " m after " + format_number(x[i - 1]) + " m");
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (h[i] < 0.0) p.fail_at("h", "h[" + std::to_string(i) + "] = " + format_number(h[i]) + " m is below the ground (0)");
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        p.check_range("x", x[i], -kMaxDistance, kMaxDistance, "m");
+        p.check_range("h", h[i], 0.0, kMaxDistance, "m");
+      }
+      p.reject_unknown_keys();
+      o.reject_unknown_keys();
+      return Obstacle::profile(x, h);
+    }
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(o.file(), 0) == 0) throw;  // already located
+    o.fail(what);
+  }
+  const std::string key = o.node().begin()->first.as<std::string>();
+  o.fail("unknown obstacle kind '" + key + "' (box or profile)");
+}
+
+std::vector<FootViaPoint<double>> read_start(YamlReader& p) {
+  YamlReader l = list(p, "start", "via point {time: s, forward: m, height: m}");
+  std::vector<FootViaPoint<double>> v;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    YamlReader e = l.at(i);
+    if (!e.is_map()) e.fail("expected {time: s, forward: m, height: m}");
+    // The problem keeps the via points in the step's vertical plane: a
+    // lateral start value would be dropped by the first candidate.
+    if (e.has("lateral"))
+      e.fail_at("lateral", "not supported: the swing problem's via points lie in the step's vertical plane (lateral 0); remove the key");
+    FootViaPoint<double> q;
+    q.time = e.number_in("time", 0.0, kMaxDuration, "s");
+    q.forward = e.number_in("forward", -kMaxDistance, kMaxDistance, "m");
+    q.height = e.number_in("height", -kMaxDistance, kMaxDistance, "m");
+    e.reject_unknown_keys();
+    v.push_back(q);
+  }
+  return v;
+}
+
+/// The map form of the section onto the defaults in `o`.
+void read_options(YamlReader& p, SwingProblemOptions& o) {
+  const int leg = p.integer_or("leg", o.leg + 1);
+  if (leg < 1 || leg > 4) p.fail_at("leg", "must be 1..4, got " + std::to_string(leg));
+  o.leg = leg - 1;
+  o.via_points = p.integer_or("via_points", o.via_points);
+  if (o.via_points < 1 || o.via_points > 20) p.fail_at("via_points", "must be 1..20, got " + std::to_string(o.via_points));
+  o.duration = positive(p, "duration", o.duration, "s", kMaxDuration);
+  o.optimise_duration = p.flag_or("optimise_duration", o.optimise_duration);
+  if (p.has("duration_bounds")) {
+    const std::vector<double> b = p.numbers("duration_bounds");
+    if (b.size() != 2) p.fail_at("duration_bounds", "expected [min, max] (s)");
+    if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at("duration_bounds", "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
+    p.check_range("duration_bounds", b[1], 0.0, kMaxDuration, "s (max)", true);
+    o.duration_min = b[0];
+    o.duration_max = b[1];
+  }
+  o.optimise_forward = p.flag_or("optimise_forward", o.optimise_forward);
+  o.step_length = positive(p, "step_length", o.step_length, "m", kMaxDistance);
+  o.samples = int_at_least(p, "samples", o.samples, 3);
+  // Per sample: the trajectory and its derivatives with respect to every
+  // variable (10 numbers each), the kinematics, forces and report rows.
+  const double variables = 3.0 * o.via_points + 1.0;
+  check_memory(p, "samples", o.samples, 8.0 * (10.0 * variables + 400.0), "samples");
+  if (o.samples > kMaxSamples) p.check_range("samples", o.samples, 3, kMaxSamples, "");
+  o.min_time_gap = positive(p, "min_time_gap", o.min_time_gap, "");
+  if (!(o.min_time_gap * (o.via_points + 1) < 1.0))
+    p.fail_at("min_time_gap", "must be below 1/(K+1) = " + format_number(1.0 / (o.via_points + 1)) + " of the duration, got " + format_number(o.min_time_gap));
+  o.max_height = positive(p, "max_height", o.max_height, "m", kMaxDistance);
+  if (p.has("obstacles")) {
+    YamlReader l = p.child("obstacles");
+    if (!l.is_sequence()) l.fail("expected a list of {box: [...]} or {profile: {...}}");
+    std::vector<Obstacle> obstacles;
+    for (std::size_t i = 0; i < l.size(); ++i) obstacles.push_back(read_obstacle(l.at(i)));
+    o.ground = GroundProfile(std::move(obstacles));
+  }
+  o.clearance = non_negative(p, "clearance", o.clearance, "m", kMaxDistance);
+  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m", kMaxDistance);
+  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad", M_PI / 2);
+  o.force_limits = p.flag_or("force_limits", o.force_limits);
+  o.power_limits = p.flag_or("power_limits", o.power_limits);
+  o.limit_samples = p.integer_or("limit_samples", o.limit_samples);
+  if (o.limit_samples > o.samples)
+    p.fail_at("limit_samples", "must not exceed samples (" + std::to_string(o.samples) + "), got " + std::to_string(o.limit_samples));
+  if (o.limit_samples < 0 || o.limit_samples == 1)
+    p.fail_at("limit_samples", "must be 0 (every sample) or at least 2, got " + std::to_string(o.limit_samples));
+  if (p.has("start")) {
+    o.start = read_start(p);
+    if (static_cast<int>(o.start.size()) != o.via_points)
+      p.fail_at("start", "has " + std::to_string(o.start.size()) + " via points, but via_points is " + std::to_string(o.via_points));
+  }
+}
+
+class SwingType final : public StudyProblemType {
+ public:
+  std::string name() const override { return kName; }
+  std::string description() const override {
+    return "one swing step of one leg, body at rest: via-point times and heights (optionally forward positions and the "
+           "duration) for the least actuator energy";
+  }
+  std::shared_ptr<const StudyProblem> build(YamlReader& p, const StudyProblemInputs& inputs) const override {
+    SwingProblemOptions o;
+    o.energy = inputs.energy;
+    if (p.is_scalar()) {  // 'problem: swing_via_points': the defaults
+      if (p.as_text() != kName) p.fail("expected the problem type '" + std::string(kName) + "', got '" + p.as_text() + "'");
+    } else {
+      if (!p.is_map()) p.fail("expected a map with 'type: swing_via_points' and the problem's options");
+      const std::string type = p.text("type");
+      if (type != kName) p.fail_at("type", "expected the problem type '" + std::string(kName) + "', got '" + type + "'");
+      read_options(p, o);
+      p.reject_unknown_keys();
+    }
+    // Whatever is left (the start path itself, limits that need the lander):
+    std::shared_ptr<const SwingSetup> setup;
+    try {
+      setup = std::make_shared<const SwingSetup>(inputs.lander, o);
+    } catch (const InputError& e) {
+      p.fail(e.what());
+    }
+    return std::make_shared<const SwingStudyProblem>(std::move(setup), inputs.source, inputs.smoothing_location);
+  }
+};
+
+}  // namespace
+
+SwingStudyProblem::SwingStudyProblem(std::shared_ptr<const SwingSetup> setup, std::string source, std::string smoothing_location)
+    : setup_(std::move(setup)), source_(std::move(source)), smoothing_location_(std::move(smoothing_location)) {}
+
+std::string SwingStudyProblem::type() const { return kName; }
+
+std::unique_ptr<optim::Problem> SwingStudyProblem::make_problem() const { return make_swing_problem(setup_); }
+
+Eigen::VectorXd SwingStudyProblem::reference_point() const { return setup_->start(); }
+
+double SwingStudyProblem::exact_objective(const Eigen::VectorXd& x) const { return evaluate_swing(*setup_, x, false).total_exact; }
+
+PointReport SwingStudyProblem::describe(const Eigen::VectorXd& x) const { return describe_swing_point(*setup_, x); }
+
+void SwingStudyProblem::check(const std::string& context) const {
+  const SwingSetup& setup = *setup_;
+  EnergyReport report;
+  try {
+    report = evaluate_swing(setup, setup.start(), false);
+  } catch (const InputError& e) {
+    throw InputError(context + ": the start via points ('problem.start', or the seed's scaled): " + e.what());
+  }
+  if (!std::isfinite(report.total) || !std::isfinite(report.total_exact))
+    throw InputError(context + ": the start via points give a non-finite energy");
+  const Smoothing& sm = setup.evaluator().options().smoothing;
+  if (!sm.enabled) return;
+  double peak_power = 0.0, peak_speed = 0.0;
+  for (const ActuatorEnergyReport& a : report.actuators) peak_power = std::max(peak_power, a.peak_power);
+  const ParametrizedTrajectory path = setup.trajectory(setup.start());
+  LegKinematics<double> k;
+  for (const FootSample<double>& f : path.samples) {
+    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
+    for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
+  }
+  const std::string where = smoothing_location_.empty() ? source_ : smoothing_location_;
+  // "study.yaml: sweep point 2 (...)" -> "sweep point 2 (...)": the file is named first already.
+  const std::string point = !source_.empty() && context.rfind(source_ + ": ", 0) == 0 ? context.substr(source_.size() + 2) : context;
+  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
+    const bool power = std::string(key) == "power";
+    if (width > 0.5 * peak)
+      throw InputError(where + ": 'energy.smoothing." + key + "'" + (smoothing_location_.empty() ? " (default)" : "") + ": " +
+                       format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
+                       (power ? "power " : "speed ") + format_number(peak) + " " + unit + " at " + point + ": it would smooth the " +
+                       (power ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);
+  };
+  too_wide("velocity", sm.velocity, peak_speed, "m/s");
+  too_wide("power", sm.power, peak_power, "W");
+}
+
+double SwingStudyProblem::write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const {
+  const SwingSetup& setup = *setup_;
+  const EnergyReport report = evaluate_swing(setup, x, true);
+  const SwingCandidate c = setup.decode(x);
+  const int n = setup.options().samples;
+  const FootSamples<double> samples = c.path.sample(n);
+  const EnergySeries& e = report.series;
+  if (static_cast<int>(e.time.size()) != n) throw InputError("trajectory: the energy report has " + std::to_string(e.time.size()) + " samples, expected " + std::to_string(n));
+  std::ostringstream out;
+  out << "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],"
+         "f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A]\n";
+  char buf[64];
+  const auto put = [&](double v, bool last = false) {
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    out << buf << (last ? '\n' : ',');
+  };
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    put(samples.t(i));
+    for (int a = 0; a < 3; ++a) put(samples.position(a, i));
+    put(setup.options().ground.height(samples.position(0, i)));
+    for (int a = 0; a < 3; ++a) put(e.force[k][static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 3; ++a) put(e.power[k][static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 3; ++a) put(e.current[k][static_cast<std::size_t>(a)], a == 2);
+  }
+  write_file_atomically(file.string(), out.str());
+  return report.total_exact;
+}
+
+std::shared_ptr<const StudyProblemType> swing_study_problem_type() { return std::make_shared<const SwingType>(); }
+
+}  // namespace landergait::problems

@@ -1,0 +1,44 @@
+#pragma once
+// The swing via-point problem (swing_problem.hpp) as the study problem type
+// "swing_via_points": it reads its 'problem' section (docs/studies.md) and
+// adapts a SwingSetup to StudyProblem, with the seed's own via points as the
+// reference.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "landergait/problems/study_problem.hpp"
+#include "landergait/problems/swing_problem.hpp"
+
+namespace landergait::problems {
+
+class SwingStudyProblem final : public StudyProblem {
+ public:
+  /// `source` and `smoothing_location` ("file:line" of 'energy.smoothing',
+  /// empty when the defaults apply) locate the smoothing errors of check().
+  SwingStudyProblem(std::shared_ptr<const SwingSetup> setup, std::string source, std::string smoothing_location);
+
+  const std::shared_ptr<const SwingSetup>& setup() const { return setup_; }
+
+  std::string type() const override;
+  std::unique_ptr<optim::Problem> make_problem() const override;
+  /// The start path gives a finite energy; each smoothing width is at most
+  /// half the start path's own peak actuator speed (velocity) or power.
+  void check(const std::string& context) const override;
+  Eigen::VectorXd reference_point() const override;
+  std::string reference_name() const override { return "seed"; }
+  std::string objective_unit() const override { return "J"; }
+  double exact_objective(const Eigen::VectorXd& x) const override;
+  PointReport describe(const Eigen::VectorXd& x) const override;
+  /// t, foot (step frame), ground, and per actuator force, power, current.
+  double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const override;
+
+ private:
+  std::shared_ptr<const SwingSetup> setup_;
+  std::string source_, smoothing_location_;
+};
+
+/// The "swing_via_points" type (registered built in).
+std::shared_ptr<const StudyProblemType> swing_study_problem_type();
+
+}  // namespace landergait::problems
