@@ -188,6 +188,7 @@ void run_study_command(const StudyOptions& o) {
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
 
   std::cout << "\n";
+  const std::string unit = study.problem->objective_unit();
   for (const lp::StudyBatch& b : result.batches) {
     const lp::SeedReference* seed = nullptr;
     for (const auto& s : result.seeds)
@@ -197,9 +198,9 @@ void run_study_command(const StudyOptions& o) {
     line << study.solvers[static_cast<std::size_t>(b.solver)].label << ": ";
     const optim::RunRecord* r = b.best >= 0 ? &result.runs[static_cast<std::size_t>(b.best)].record : nullptr;
     if (r && r->feasible) {
-      line << std::setprecision(6) << r->best_objective << " J (" << optim::to_string(r->status) << ", run " << r->run_index << ")";
+      line << std::setprecision(6) << r->best_objective << " " << unit << " (" << optim::to_string(r->status) << ", run " << r->run_index << ")";
       if (seed && seed->objective > 0.0)
-        line << ", seed " << seed->objective << " J, saving " << std::fixed << std::setprecision(2)
+        line << ", " << study.problem->reference_name() << " " << seed->objective << " " << unit << ", saving " << std::fixed << std::setprecision(2)
              << 100.0 * (seed->objective - r->best_objective) / seed->objective << " %";
     } else {
       line << "no feasible result";

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "landergait/problems/study.hpp"
-#include "landergait/problems/swing_point_report.hpp"
+#include "landergait/problems/study_problem.hpp"
 
 namespace landergait::problems::detail {
 
@@ -18,18 +18,18 @@ namespace landergait::problems::detail {
 struct Batch {
   bool started = false;
   int best = -1;                 ///< index into StudyState::runs, -1: no usable run
-  double best_exact = 0.0;       ///< J, exact energy at the best point
-  std::string trajectory;        ///< file of the best run's trajectory, relative to the folder
+  double best_exact = 0.0;       ///< exact objective at the best point
+  std::string trajectory;        ///< the best run's solution file, relative to the folder
 };
 
 struct StudyState {
   const Study* study = nullptr;
   std::filesystem::path out;
   std::vector<SweepPoint> points;
-  std::vector<std::shared_ptr<const SwingSetup>> setups;
+  std::vector<std::shared_ptr<const StudyProblem>> problems;  ///< one per sweep point
   std::vector<std::string> solver_files;   ///< file-safe, unique per solver
-  std::vector<SeedReference> seeds;        ///< in point order, as evaluated
-  std::vector<std::string> seed_files;     ///< seed trajectory per point
+  std::vector<SeedReference> seeds;        ///< the reference point's, in point order, as evaluated
+  std::vector<std::string> seed_files;     ///< the reference's solution file per point
   std::vector<StudyRun> runs;              ///< finished runs, completion order until sorted
   std::map<std::pair<int, int>, Batch> batches;
   int jobs = 1;
@@ -41,8 +41,8 @@ struct StudyState {
   std::vector<std::string> warnings;
   /// Each finished run's point described once (runs.json is rewritten after
   /// every run), keyed by (point, solver, run_index); a cache of derived text.
-  mutable std::map<std::tuple<int, int, int>, SwingPointReport> point_reports;
-  const SwingPointReport& point_report(const StudyRun& run) const;
+  mutable std::map<std::tuple<int, int, int>, PointReport> point_reports;
+  const PointReport& point_report(const StudyRun& run) const;
 
   Batch& batch(int point, int solver) { return batches[{point, solver}]; }
   const Batch* find_batch(int point, int solver) const {
@@ -54,6 +54,11 @@ struct StudyState {
 /// Feasible first, then the lowest objective (or violation), ties to the lower run index
 /// (optim's rule for MultiStartResult::best_run). -1 when no run has a point.
 int best_run(const std::vector<StudyRun>& runs, int point, int solver);
+
+/// The best run's record of a (point, solver) batch, or nullptr.
+const optim::RunRecord* best_record(const StudyState& s, int point, int solver);
+/// The reference point's evaluation at a point, or nullptr when the point was not reached.
+const SeedReference* reference_of(const StudyState& s, int point);
 
 /// Sort runs by (point, solver, run index).
 void sort_runs(std::vector<StudyRun>& runs);

@@ -11,6 +11,7 @@
 
 #include "landergait/file_output.hpp"
 #include "landergait/input_error.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 #include "study_detail.hpp"
 #include "landergait/format.hpp"
 
@@ -70,12 +71,70 @@ SwingCandidate decode(const SwingSetup& setup, const std::vector<double>& x) {
 }
 
 /// The longest step duration among the seed and the best runs at a point (s).
-double c_duration_max(const StudyState& s, int point) {
-  const SwingSetup& setup = *s.setups[static_cast<std::size_t>(point)];
+double c_duration_max(const StudyState& s, int point, const SwingSetup& setup) {
   double T = setup.options().duration;
   for (const auto& [key, b] : s.batches)
     if (key.first == point && b.best >= 0) T = std::max(T, decode(setup, s.runs[static_cast<std::size_t>(b.best)].record.best_x).duration);
   return T;
+}
+
+/// The sweep plot: each solver's best feasible objective and the reference
+/// point's against the first axis's value, one line per combination of the
+/// other axes (docs/studies.md, "The sweep plot").
+void sweep_plot(StudyState& s, const std::string& terminal, std::vector<std::string>& scripts) {
+  const Study& study = *s.study;
+  const std::vector<SweepAxis>& axes = study.sweeps.axes;
+  if (axes.empty() || s.points.size() < 2 || s.seeds.empty()) return;
+  const SweepAxis& first = axes.front();
+  const std::size_t lines = s.points.size() / first.size();  // combinations of the other axes
+  const std::string unit = study.problem->objective_unit(), ref = study.problem->reference_name();
+  // Block c: the points of combination c, in the first axis's order;
+  // columns x, reference, then one per solver ("NaN": no feasible result).
+  std::ostringstream data;
+  for (std::size_t c = 0; c < lines; ++c) {
+    if (c) data << "\n\n";
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      const int point = static_cast<int>(i * lines + c);
+      const SweepPoint& p = s.points[static_cast<std::size_t>(point)];
+      data << format_number(p.values.front().value, 10);
+      const SeedReference* seed = reference_of(s, point);
+      data << "," << (seed && seed->feasible ? format_number(seed->objective, 10) : std::string("NaN"));
+      for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+        const optim::RunRecord* best = best_record(s, point, static_cast<int>(si));
+        data << "," << (best && best->feasible ? format_number(best->best_objective, 10) : std::string("NaN"));
+      }
+      data << "\n";
+    }
+  }
+  write_file(s.out / "plots/data/sweep.csv", data.str());
+
+  const auto rest = [&](std::size_t c) {  // "duration=50 s, lander.x=3" for combination c
+    const SweepPoint& p = s.points[c];
+    std::string t;
+    for (std::size_t k = 1; k < p.values.size(); ++k) t += (k > 1 ? ", " : "") + p.values[k].axis + "=" + p.values[k].text;
+    return t;
+  };
+  std::ostringstream g;
+  const std::string png = "plots/sweep.png";
+  g << preamble(terminal, 1200, 650, png);
+  g << "set key outside right top vertical box opaque\n";
+  g << "set datafile missing 'NaN'\n";
+  g << "set title " << gp_text("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
+  g << "set xlabel " << gp_text(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
+  g << "set ylabel " << gp_text("energy, " + metric_name(study.energy.metric) + " [" + unit + "]") << "\n";
+  g << "plot ";
+  for (std::size_t c = 0; c < lines; ++c) {
+    const std::string suffix = lines > 1 ? " (" + rest(c) + ")" : "";
+    const int dash = static_cast<int>(c % 5) + 1;
+    g << (c ? ", \\\n     " : "") << gp_text("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt 2 lw 1.5 pt 6 lc rgb 'black' title "
+      << gp_text(ref + suffix);
+    for (std::size_t si = 0; si < study.solvers.size(); ++si)
+      g << ", \\\n     '' index " << c << " using 1:" << 3 + si << " with linespoints dt " << dash << " lw 2 pt 7 lc rgb '"
+        << colour(static_cast<int>(si)) << "' title " << gp_text(study.solvers[si].label + suffix);
+  }
+  g << "\n";
+  write_file(s.out / "plots/sweep.gp", g.str());
+  scripts.push_back("plots/sweep.gp");
 }
 
 }  // namespace
@@ -97,8 +156,8 @@ void write_plots(StudyState& s) {
   for (const SeedReference& seed : s.seeds) {
     const int point = seed.point;
     const SweepPoint& sp = s.points[static_cast<std::size_t>(point)];
-    const SwingSetup& setup = *s.setups[static_cast<std::size_t>(point)];
-    const SwingProblemOptions& o = setup.options();
+    const StudyProblem& problem = *s.problems[static_cast<std::size_t>(point)];
+    const std::string unit = problem.objective_unit(), ref = problem.reference_name();
     const std::string tag = "p" + std::to_string(point + 1);
     const std::string title_point = s.points.size() > 1 ? " - point " + std::to_string(point + 1) + ": " + sp.label : "";
 
@@ -163,7 +222,7 @@ void write_plots(StudyState& s) {
         g << "set key outside right top vertical box opaque\n";
         g << "set title " << gp_text("Best feasible energy so far" + title_point) << ".\"\\n\"."
           << gp_text("thick: each solver's best run; dotted: its other starts") << "\n";
-        g << "set xlabel 'objective evaluations [-]'\nset ylabel 'energy, " << metric_name(o.energy.metric) << " [J]'\n";
+        g << "set xlabel 'objective evaluations [-]'\nset ylabel 'energy, " << metric_name(study.energy.metric) << " [" << unit << "]'\n";
         g << "set logscale x\nset xrange [1:" << std::max<long>(10, static_cast<long>(max_eval * 1.2)) << "]\n";
         // Random starts can begin far above the optimum: show up to about twice the seed's energy.
         double top = std::max(hi_best, seed.feasible ? 1.15 * seed.objective : hi_best);
@@ -175,12 +234,18 @@ void write_plots(StudyState& s) {
         g << "plot " << plot.str();
         if (seed.feasible)
           g << ", \\\n     " << format_number(seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
-            << gp_text("seed via points " + format_number(seed.objective, 5) + " J");
+            << gp_text(ref + (ref == "seed" ? " via points " : " ") + format_number(seed.objective, 5) + " " + unit);
         g << "\n";
         write_file(s.out / ("plots/" + tag + "_energy.gp"), g.str());
         scripts.push_back("plots/" + tag + "_energy.gp");
       }
     }
+
+    // The swing problem's own plots: its foot path and actuator forces.
+    const auto* swing = dynamic_cast<const SwingStudyProblem*>(&problem);
+    if (!swing) continue;
+    const SwingSetup& setup = *swing->setup();
+    const SwingProblemOptions& o = setup.options();
 
     // ---- foot path over the obstacle ------------------------------------------
     {
@@ -247,7 +312,7 @@ void write_plots(StudyState& s) {
       g << preamble(terminal, 1000, 1050, png);
       g << "set multiplot layout 3,1 title " << gp_text("Actuator forces along the foot path, leg " + std::to_string(o.leg + 1) + title_point)
         << " font ',14' margins 0.09,0.97,0.06,0.87 spacing 0,0.07\n";
-      g << "set xrange [0:" << format_number(c_duration_max(s, point)) << "]\n";
+      g << "set xrange [0:" << format_number(c_duration_max(s, point, setup)) << "]\n";
       const char* names[3] = {"main strut f1", "auxiliary strut (left) f2", "auxiliary strut (right) f3"};
       const std::string seed_file = s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())];
       for (int a = 0; a < 3; ++a) {
@@ -272,6 +337,7 @@ void write_plots(StudyState& s) {
     }
   }
 
+  sweep_plot(s, terminal, scripts);
   for (const std::string& script : scripts) s.files.push_back(script);
   if (terminal.empty()) return;
   for (const std::string& script : scripts) {

@@ -8,7 +8,7 @@
 
 #include "landergait/input_error.hpp"
 #include "landergait/problems/study_problem.hpp"
-#include "swing_study_problem.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 
 namespace landergait::problems {
 

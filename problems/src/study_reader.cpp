@@ -16,8 +16,8 @@
 #include "landergait/problems/study.hpp"
 #include "landergait/yaml_reader.hpp"
 #include "landergait/format.hpp"
+#include "study_documents.hpp"
 #include "study_reading.hpp"
-#include "swing_study_problem.hpp"
 
 namespace landergait::problems {
 
@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using namespace detail;  // the shared checked reads and ranges (study_reading.hpp)
+using detail::PointDocuments;
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -38,69 +39,78 @@ std::string where(const YamlReader& r) {
   return r.file() + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) + ": '" + r.path() + "'";
 }
 
-// ---- lander -----------------------------------------------------------------
+// ---- lander, energy, problem: what a sweep point re-reads ---------------------
 
-void read_lander_entry(YamlReader& r, const std::string& base_dir, Study& s) {
+void read_lander_entry(YamlReader& r, PointDocuments& docs, detail::PointModel& m) {
   if (!r.has("lander")) {
-    s.lander = default_lander();
-    s.lander_source = "embedded";
+    m.lander = default_lander();
+    m.lander_source = "embedded";
     return;
   }
   YamlReader l = r.child("lander");
   if (l.is_map()) {
-    s.lander = read_lander(l);  // errors name 'lander.<key>' in the study file
-    s.lander_source = "inline";
+    m.lander = read_lander(l);  // errors name 'lander.<key>' in the study file
+    m.lander_source = "inline";
     return;
   }
   if (!l.is_scalar()) l.fail("expected 'embedded', a lander file path (relative to the study file) or a lander map");
   const std::string name = l.as_text();
   if (name == "embedded") {
-    s.lander = default_lander();
-    s.lander_source = "embedded";
+    YamlReader e = docs.open(name);
+    m.lander = read_lander(e);
+    m.lander_source = "embedded";
     return;
   }
   fs::path p(name);
-  if (p.is_relative()) p = fs::path(base_dir) / p;
+  if (p.is_relative()) p = fs::path(docs.base_dir()) / p;
   p = p.lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) l.fail("lander file '" + name + "' not found (looked for " + p.string() + ")");
-  s.lander = load_lander(p.string());  // errors name the lander file, line and key
-  s.lander_source = p.string();
+  YamlReader f = docs.open(name);  // errors name the lander file, line and key
+  m.lander = read_lander(f);
+  m.lander_source = p.string();
 }
-
-// ---- problem ----------------------------------------------------------------
 
 /// The section goes to its type, which reads it strictly and checks it
 /// against the lander (study_problem.hpp).
-void read_problem(YamlReader& r, const std::string& base_dir, Study& s) {
-  if (!r.has("problem")) return;
+void read_problem(YamlReader& r, PointDocuments& docs, const std::string& source, const std::string& context,
+                  const std::vector<std::pair<std::string, double>>& axis_values, detail::PointModel& m) {
+  StudyProblemInputs inputs;
+  inputs.lander = m.lander;
+  inputs.energy = m.energy;
+  inputs.base_dir = docs.base_dir();
+  inputs.source = source;
+  inputs.context = context;
+  inputs.smoothing_location = m.smoothing_location;
+  inputs.axis_values = axis_values;
+  inputs.open_yaml = [&docs](const std::string& path) { return docs.open(path); };
+  if (!r.has("problem")) {
+    // No section: the default type with its defaults, as 'problem: TYPE'.
+    YamlReader section(YAML::Node(std::string(kDefaultProblemType)), source, "problem");
+    m.problem_type = kDefaultProblemType;
+    m.problem = study_problem_type(m.problem_type).build(section, inputs);
+    return;
+  }
   YamlReader p = r.child("problem");
-  std::string type;
   if (p.is_scalar()) {
-    type = p.as_text();
+    m.problem_type = p.as_text();
   } else if (p.is_map()) {
-    type = p.text("type");
+    m.problem_type = p.text("type");
   } else {
     p.fail("expected a problem type (e.g. swing_via_points) or a map with 'type' and the problem's options");
   }
   const StudyProblemType* t = nullptr;
   try {
-    t = &study_problem_type(type);
+    t = &study_problem_type(m.problem_type);
   } catch (const InputError& e) {
     if (p.is_scalar()) p.fail(e.what());
     p.fail_at("type", e.what());
   }
-  StudyProblemInputs inputs;
-  inputs.lander = s.lander;
-  inputs.energy = s.problem.energy;
-  inputs.base_dir = base_dir;
-  inputs.source = s.source;
-  inputs.context = s.source;
-  inputs.smoothing_location = s.smoothing_location;
-  const std::shared_ptr<const StudyProblem> problem = t->build(p, inputs);
-  const auto* swing = dynamic_cast<const SwingStudyProblem*>(problem.get());
-  if (!swing) p.fail("problem type '" + type + "': studies run only swing_via_points so far");
-  s.problem = swing->setup()->options();
+  m.problem = t->build(p, inputs);
+  // A key path that led into a file the type read otherwise would be lost.
+  for (const std::string& f : docs.unread())
+    throw InputError(context + ": a sweep's key path leads into " + f + ", but the problem type '" + m.problem_type +
+                     "' does not read that file through StudyProblemInputs::open_yaml");
 }
 
 void read_energy(YamlReader& r, EnergyOptions& e, std::string& smoothing_location) {
@@ -195,6 +205,8 @@ void check_solver_name(const YamlReader& at, const std::string& key, const std::
 }
 
 void read_solvers(YamlReader& r, Study& s, int default_seed) {
+  // Per start: its record (best point, history) and the solver's own copies of x.
+  const double variables = static_cast<double>(s.problem->make_problem()->num_variables());
   YamlReader l = list(r, "solvers", "solver (a name such as ipopt or nlopt:slsqp, or a map with 'name')");
   std::set<std::string> labels;
   for (std::size_t i = 0; i < l.size(); ++i) {
@@ -210,7 +222,7 @@ void read_solvers(YamlReader& r, Study& s, int default_seed) {
       check_solver_name(e, "name", v.name);
       v.label = e.text_or("label", v.name);
       v.starts = int_at_least(e, "starts", v.starts, 1);
-      check_memory(e, "starts", v.starts, 8.0 * (2.0 * s.problem.via_points * 3.0 + 200.0), "starts");
+      check_memory(e, "starts", v.starts, 8.0 * (3.0 * variables + 200.0), "starts");
       e.check_range("starts", v.starts, 1, kMaxStarts, "");
       v.seed = static_cast<std::uint64_t>(int_at_least(e, "seed", default_seed, 0));
       optim::RunOptions& run = v.options.run;
@@ -253,58 +265,127 @@ std::vector<double> positive_list(YamlReader& w, const std::string& key, const s
   return v;
 }
 
+std::vector<GravityValue> gravity_list(YamlReader& w) {
+  YamlReader l = list(w, "gravity", "value (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
+  std::vector<GravityValue> out;
+  for (std::size_t i = 0; i < l.size(); ++i) {
+    const YamlReader e = l.at(i);
+    GravityValue g;
+    if (e.is_sequence()) {
+      g.vector = e.as_vec3();
+      if (!(g.vector.norm() <= kMaxGravity))
+        e.fail("gravity " + format_number(g.vector.norm()) + " m/s^2 is out of range: must lie in [0, " + format_number(kMaxGravity) + "]");
+      g.label = format_number(g.vector.norm());
+    } else if (e.is_scalar() && gravity_preset(e.as_text(), g.vector)) {
+      g.label = e.as_text();
+    } else if (e.is_scalar()) {
+      double m = 0.0;
+      try {
+        m = e.as_number();
+      } catch (const InputError&) {
+        e.fail("unknown gravity '" + e.as_text() + "' (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
+      }
+      if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + format_number(m) + " m/s^2");
+      if (!(m <= kMaxGravity)) e.fail(format_number(m) + " m/s^2 is out of range: must lie in (0, " + format_number(kMaxGravity) + "]");
+      g.vector = Vec3(0.0, 0.0, -m);
+      g.label = format_number(m);
+    } else {
+      e.fail("expected moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz]");
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
+bool is_key_path(const std::string& key) { return key.find_first_of(".[") != std::string::npos; }
+
+/// Axes in nesting order: gravity, the problem type's own axes in its order,
+/// then key paths in file order.
 void read_sweeps(YamlReader& r, Study& s) {
   if (!r.has("sweeps")) return;
   YamlReader w = r.child("sweeps");
-  if (!w.is_map()) w.fail("expected a map of sweep axes (gravity, step_length, obstacle_height, duration)");
-  if (w.size() == 0) w.fail("no sweep axes: give gravity, step_length, obstacle_height or duration (or drop 'sweeps')");
+  const std::vector<StudySweepAxis> own = study_problem_type(s.problem_type).sweep_axes();
+  std::string names = "gravity";
+  for (const StudySweepAxis& a : own) names += ", " + a.name;
+  if (!w.is_map()) w.fail("expected a map of sweep axes (" + names + ") or key paths (e.g. lander.body.mass_properties.mass)");
+  if (w.size() == 0) w.fail("no sweep axes: give " + names + " or a key path (or drop 'sweeps')");
+  const auto location = [&w](const std::string& key) {
+    const YAML::Mark m = w.node()[key].Mark();
+    return w.file() + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string()) + ": 'sweeps." + key + "'";
+  };
   if (w.has("gravity")) {
-    YamlReader l = list(w, "gravity", "value (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      const YamlReader e = l.at(i);
-      GravityValue g;
-      if (e.is_sequence()) {
-        g.vector = e.as_vec3();
-        if (!(g.vector.norm() <= kMaxGravity))
-          e.fail("gravity " + format_number(g.vector.norm()) + " m/s^2 is out of range: must lie in [0, " + format_number(kMaxGravity) + "]");
-        g.label = format_number(g.vector.norm());
-      } else if (e.is_scalar() && gravity_preset(e.as_text(), g.vector)) {
-        g.label = e.as_text();
-      } else if (e.is_scalar()) {
-        double m = 0.0;
-        try {
-          m = e.as_number();
-        } catch (const InputError&) {
-          e.fail("unknown gravity '" + e.as_text() + "' (moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz])");
-        }
-        if (!(m > 0.0)) e.fail("gravity magnitude must be positive, got " + format_number(m) + " m/s^2");
-        if (!(m <= kMaxGravity)) e.fail(format_number(m) + " m/s^2 is out of range: must lie in (0, " + format_number(kMaxGravity) + "]");
-        g.vector = Vec3(0.0, 0.0, -m);
-        g.label = format_number(m);
-      } else {
-        e.fail("expected moon, mars, earth, a magnitude in m/s^2, or [gx, gy, gz]");
-      }
-      s.sweeps.gravity.push_back(g);
-    }
+    SweepAxis a;
+    a.kind = SweepAxis::Kind::Gravity;
+    a.name = "gravity";
+    a.unit = "m/s^2";
+    a.gravity = gravity_list(w);
+    a.location = location("gravity");
+    s.sweeps.axes.push_back(std::move(a));
   }
-  if (w.has("step_length")) s.sweeps.step_length = positive_list(w, "step_length", "m", kMaxDistance);
-  if (w.has("obstacle_height")) {
-    s.sweeps.obstacle_height = positive_list(w, "obstacle_height", "m", kMaxDistance);
-    double tallest = 0.0;
-    for (const Obstacle& o : s.problem.ground.obstacles())
-      for (double h : o.h) tallest = std::max(tallest, h);
-    if (!(tallest > 0.0)) w.fail_at("obstacle_height", "sweeps the obstacles' height, but the problem has no obstacle above the ground");
+  for (const StudySweepAxis& t : own) {
+    if (!w.has(t.name)) continue;
+    SweepAxis a;
+    a.kind = SweepAxis::Kind::ProblemAxis;
+    a.name = t.name;
+    a.unit = t.unit;
+    a.values = positive_list(w, t.name, t.unit, t.highest);
+    a.location = location(t.name);
+    s.sweeps.axes.push_back(std::move(a));
   }
-  if (w.has("duration")) s.sweeps.duration = positive_list(w, "duration", "s", kMaxDuration);
-  w.reject_unknown_keys();
+  for (const auto& kv : w.node()) {
+    const std::string key = kv.first.as<std::string>();
+    if (!is_key_path(key)) continue;
+    SweepAxis a;
+    a.kind = SweepAxis::Kind::KeyPath;
+    a.name = key;
+    YamlReader l = list(w, key, "number (the value of '" + key + "' at a sweep point)");
+    for (std::size_t i = 0; i < l.size(); ++i) a.values.push_back(l.at(i).as_number());
+    a.location = location(key);
+    s.sweeps.axes.push_back(std::move(a));
+  }
+  for (const auto& kv : w.node()) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "gravity" || is_key_path(key)) continue;
+    bool known = false;
+    for (const StudySweepAxis& t : own) known = known || t.name == key;
+    if (!known)
+      w.fail_at(key, "unknown key: not a sweep axis of " + s.problem_type + " (" + names +
+                         ") nor a key path such as lander.body.mass_properties.mass or problem.duration (under " + kKeyPathRoots + ")");
+  }
+  double count = 1.0;
+  for (const SweepAxis& a : s.sweeps.axes) count *= static_cast<double>(a.size());
+  if (count > static_cast<double>(kMaxSweepPoints))
+    w.fail(format_number(count) + " sweep points: at most " + std::to_string(kMaxSweepPoints) + " (each runs every solver's starts)");
 }
 
 }  // namespace
 
+namespace detail {
+
+PointModel read_point(PointDocuments& docs, const std::string& source, const std::string& context, const SweepPoint* point) {
+  YamlReader r = docs.study();
+  PointModel m;
+  read_lander_entry(r, docs, m);
+  if (point && point->find("gravity")) m.lander.gravity_world = point->gravity.vector;
+  // The energy model first: the problem's checks build an evaluator with it.
+  read_energy(r, m.energy, m.smoothing_location);
+  std::vector<std::pair<std::string, double>> axis_values;
+  if (point)
+    for (const SweepValue& v : point->values)
+      if (v.kind == SweepAxis::Kind::ProblemAxis) axis_values.emplace_back(v.axis, v.value);
+  read_problem(r, docs, source, context, axis_values, m);
+  return m;
+}
+
+}  // namespace detail
+
 Study parse_study(const std::string& text, const std::string& source, const std::string& base_dir) {
-  YamlReader r = YamlReader::from_string(text, source);
+  detail::PointDocuments docs(text, source, base_dir);
+  YamlReader r = docs.study();
   Study s;
   s.source = source;
+  s.base_dir = base_dir;
+  s.text = text;
   s.name = r.text_or("name", fs::path(source).stem().string());
   // The name is the default results folder: one safe path component.
   if (s.name.empty()) r.fail_at("name", "must not be empty");
@@ -315,10 +396,18 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   if (s.name == "." || s.name == ".." || s.name.front() == '-')
     r.fail_at("name", "names the results folder: must be one folder name, not '.', '..' or starting with '-', got '" + s.name + "'");
   s.description = r.text_or("description", "");
-  read_lander_entry(r, base_dir, s);
-  // The energy model first: the problem check below builds an evaluator with it.
-  read_energy(r, s.problem.energy, s.smoothing_location);
-  read_problem(r, base_dir, s);
+  {
+    detail::PointModel m = detail::read_point(docs, source, source, nullptr);
+    // The same reader marks the keys it read: read them here too, for reject_unknown_keys.
+    for (const char* key : {"lander", "energy", "problem"})
+      if (r.has(key)) (void)r.child(key);
+    s.lander = std::move(m.lander);
+    s.lander_source = std::move(m.lander_source);
+    s.energy = m.energy;
+    s.smoothing_location = std::move(m.smoothing_location);
+    s.problem_type = std::move(m.problem_type);
+    s.problem = std::move(m.problem);
+  }
   const int seed = int_at_least(r, "seed", 0, 0);
   read_solvers(r, s, seed);
   s.jobs = int_at_least(r, "jobs", 1, 1);
@@ -326,6 +415,20 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.plots = r.flag_or("plots", true);
   read_sweeps(r, s);
   r.reject_unknown_keys();
+  // Each key path once on the file as it is: one that leaves the study's
+  // sections, meets a value that is not a map or list, or ends at a value
+  // that is not a number is an error of the file itself. What the values do
+  // (ranges, keys the reader does not know) is checked per sweep point by
+  // validate_study, before anything runs.
+  for (const SweepAxis& a : s.sweeps.axes) {
+    if (a.kind != SweepAxis::Kind::KeyPath) continue;
+    try {
+      detail::PointDocuments trial(text, source, base_dir);
+      trial.apply(a.name, a.values.front());
+    } catch (const InputError& e) {
+      throw InputError(a.location + ": " + e.what());
+    }
+  }
   return s;
 }
 

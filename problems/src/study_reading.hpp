@@ -16,6 +16,9 @@ constexpr double kMaxGravity = 100.0;    // m/s^2
 constexpr int kMaxSamples = 1000000;
 constexpr int kMaxStarts = 100000;
 
+/// The problem type of a study without a 'problem' section.
+constexpr const char* kDefaultProblemType = "swing_via_points";
+
 /// A number > 0 (and at most `most`); `unit` for the message.
 double positive(YamlReader& r, const std::string& key, double fallback, const std::string& unit,
                 double most = std::numeric_limits<double>::max());

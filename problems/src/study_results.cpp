@@ -18,9 +18,18 @@ namespace landergait::problems {
 
 namespace fs = std::filesystem;
 
-std::string study_csv_header() {
-  return "sweep_point,point,gravity[m/s^2],step_length[m],obstacle_height[m],duration[s],label," + optim::csv_header() +
-         ",via_points,active_bounds,active_constraints";
+namespace {
+
+/// "duration[s]", "lander.body.mass_properties.mass" (a key path has no unit).
+std::string axis_column(const SweepAxis& a) { return a.unit.empty() ? a.name : a.name + "[" + a.unit + "]"; }
+
+}  // namespace
+
+std::string study_csv_header(const Study& study) {
+  std::string columns = "sweep_point,point,gravity[m/s^2],";
+  for (const SweepAxis& a : study.sweeps.axes)
+    if (a.kind != SweepAxis::Kind::Gravity) columns += (a.name.find(',') == std::string::npos ? axis_column(a) : "\"" + axis_column(a) + "\"") + ",";
+  return columns + "label," + optim::csv_header() + ",variables,active_bounds,active_constraints";
 }
 
 namespace detail {
@@ -55,13 +64,13 @@ std::string md(const std::string& s) {  // a Markdown table cell
 void write_atomically(const fs::path& file, const std::string& content) { write_file_atomically(file.string(), content); }
 
 nlohmann::json point_json(const SweepPoint& p) {
+  nlohmann::json values = nlohmann::json::array();
+  for (const SweepValue& v : p.values) values.push_back({{"axis", v.axis}, {"unit", v.unit}, {"value", v.value}, {"text", v.text}});
   return {{"sweep_point", p.index + 1},
           {"label", p.label},
           {"gravity", p.gravity.label},
           {"gravity_vector", {p.gravity.vector.x(), p.gravity.vector.y(), p.gravity.vector.z()}},
-          {"step_length", p.step_length},
-          {"obstacle_height", p.obstacle_height},
-          {"duration", p.duration}};
+          {"values", values}};
 }
 
 const char* status_text(optim::Status s) { return optim::to_string(s).data(); }
@@ -77,14 +86,14 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 /// "t1[s]=39.2;...;z1[m]=0.01;...;T[s]=100" (full precision).
-std::string via_text(const SwingPointReport& r) {
+std::string via_text(const PointReport& r) {
   std::string o;
   for (std::size_t i = 0; i < r.via.size(); ++i)
     o += (i ? ";" : "") + r.via[i].name + "[" + r.via[i].unit + "]=" + full(r.via[i].value);
   return o;
 }
 
-nlohmann::json report_json(const SwingPointReport& r) {
+nlohmann::json report_json(const PointReport& r) {
   nlohmann::json via = nlohmann::json::array();
   for (const NamedQuantity& q : r.via) via.push_back({{"name", q.name}, {"unit", q.unit}, {"value", number_json(q.value)}});
   return {{"via_points", via},
@@ -95,13 +104,12 @@ nlohmann::json report_json(const SwingPointReport& r) {
 
 }  // namespace
 
-const SwingPointReport& StudyState::point_report(const StudyRun& run) const {
+const PointReport& StudyState::point_report(const StudyRun& run) const {
   const auto key = std::make_tuple(run.point, run.solver, run.record.run_index);
   auto it = point_reports.find(key);
   if (it == point_reports.end()) {
-    SwingPointReport r;
-    if (optim::has_point(run.record))
-      r = describe_swing_point(*setups[static_cast<std::size_t>(run.point)], flat(run.record.best_x));
+    PointReport r;
+    if (optim::has_point(run.record)) r = problems[static_cast<std::size_t>(run.point)]->describe(flat(run.record.best_x));
     it = point_reports.emplace(key, std::move(r)).first;
   }
   return it->second;
@@ -136,6 +144,17 @@ int best_run(const std::vector<StudyRun>& runs, int point, int solver) {
   return best;
 }
 
+const optim::RunRecord* best_record(const StudyState& s, int point, int solver) {
+  const Batch* b = s.find_batch(point, solver);
+  return b && b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;
+}
+
+const SeedReference* reference_of(const StudyState& s, int point) {
+  for (const SeedReference& r : s.seeds)
+    if (r.point == point) return &r;
+  return nullptr;
+}
+
 void sort_runs(std::vector<StudyRun>& runs) {
   std::stable_sort(runs.begin(), runs.end(), [](const StudyRun& a, const StudyRun& b) {
     if (a.point != b.point) return a.point < b.point;
@@ -150,13 +169,14 @@ void write_runs(const StudyState& s) {
   const Study& study = *s.study;
 
   std::ostringstream csv;
-  csv << study_csv_header() << '\n';
+  csv << study_csv_header(study) << '\n';
   for (const StudyRun& r : runs) {
     const SweepPoint& p = s.points[static_cast<std::size_t>(r.point)];
-    csv << p.index + 1 << ',' << quote(p.label) << ',' << full(p.gravity.vector.norm()) << ',' << full(p.step_length) << ','
-        << full(p.obstacle_height) << ',' << full(p.duration) << ',' << quote(study.solvers[static_cast<std::size_t>(r.solver)].label)
-        << ',' << optim::csv_row(r.record);
-    const SwingPointReport& d = s.point_report(r);
+    csv << p.index + 1 << ',' << quote(p.label) << ',' << full(p.gravity.vector.norm()) << ',';
+    for (const SweepValue& v : p.values)
+      if (v.kind != SweepAxis::Kind::Gravity) csv << full(v.value) << ',';
+    csv << quote(study.solvers[static_cast<std::size_t>(r.solver)].label) << ',' << optim::csv_row(r.record);
+    const PointReport& d = s.point_report(r);
     csv << ',' << quote(via_text(d)) << ',' << quote(joined(d.active_bounds)) << ',' << quote(joined(d.active_constraints)) << '\n';
   }
   write_atomically(s.out / "runs.csv", csv.str());
@@ -164,6 +184,9 @@ void write_runs(const StudyState& s) {
   nlohmann::json j;
   j["study"] = study.source;
   j["name"] = study.name;
+  j["problem_type"] = study.problem_type;
+  j["objective_unit"] = study.problem->objective_unit();
+  j["reference_name"] = study.problem->reference_name();
   j["interrupted"] = s.interrupted;
   j["complete"] = s.complete;
   j["runs_total"] = s.runs_total;
@@ -192,7 +215,8 @@ void write_runs(const StudyState& s) {
 
 void write_summary(const StudyState& s) {
   const Study& study = *s.study;
-  const SwingProblemOptions& o = study.problem;
+  const EnergyOptions& energy = study.energy;
+  const std::string unit = study.problem->objective_unit(), ref = study.problem->reference_name();
   std::ostringstream md_out;
   auto& out = md_out;
   out << "# Study `" << study.name << "`" << (s.interrupted ? " (interrupted)" : "") << "\n\n";
@@ -205,13 +229,10 @@ void write_summary(const StudyState& s) {
   }
   out << "- study file: `" << study.source << "`\n";
   out << "- lander: " << study.lander.name << " (" << study.lander_source << ")\n";
-  out << "- problem: swing_via_points, leg " << o.leg + 1 << ", K = " << o.via_points << " via points, duration "
-      << format_number(o.duration) << " s" << (o.optimise_duration ? " (optimised)" : "") << ", step "
-      << format_number(o.step_length) << " m, " << o.samples << " samples, " << o.ground.obstacles().size()
-      << " obstacle(s), clearance " << format_number(o.clearance) << " m\n";
-  out << "- energy: " << metric_name(o.energy.metric) << ", smoothing "
-      << (o.energy.smoothing.enabled ? "power " + format_number(o.energy.smoothing.power) + " W, velocity " +
-                                           format_number(o.energy.smoothing.velocity) + " m/s"
+  out << "- problem: " << study.problem->summary() << "\n";
+  out << "- energy: " << metric_name(energy.metric) << ", smoothing "
+      << (energy.smoothing.enabled ? "power " + format_number(energy.smoothing.power) + " W, velocity " +
+                                           format_number(energy.smoothing.velocity) + " m/s"
                                      : std::string("off"))
       << "\n";
   out << "- solvers:";
@@ -224,13 +245,15 @@ void write_summary(const StudyState& s) {
   out << "- sweep points: " << s.points.size() << "; runs: " << finished << " of " << s.runs_total << " finished; jobs "
       << s.jobs << "; wall time " << format_number(s.wall_time_s, 3) << " s\n\n";
 
-  out << "Energies are the problem's objective (the " << metric_name(o.energy.metric)
-      << " metric, smoothed as above) in J; *exact* is the same without smoothing. The seed is the seed's own via points "
-         "(run 0 of every solver starts there); saving = (seed - best) / seed.\n\n";
+  out << "Energies are the problem's objective (the " << metric_name(energy.metric) << " metric, smoothed as above) in "
+      << unit << "; *exact* is the same without smoothing. The " << ref << " is the problem's reference point"
+      << (ref == "seed" ? " (the seed's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
+      << " - best) / " << ref << ".\n\n";
 
   out << "## Results\n\n";
-  out << "| point | solver | best energy [J] | exact [J] | seed energy [J] | saving [%] | status | converged | feasible | "
-         "evaluations (best run / all) | wall time [s] (all) | via points t [s] / x [mm] / z [mm] |\n";
+  out << "| point | solver | best energy [" << unit << "] | exact [" << unit << "] | " << ref << " energy [" << unit
+      << "] | saving [%] | status | converged | feasible | "
+         "evaluations (best run / all) | wall time [s] (all) | best point |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SweepPoint& p : s.points) {
     const SeedReference* seed = nullptr;
@@ -271,18 +294,37 @@ void write_summary(const StudyState& s) {
           << "/" << runs << " | " << (best ? std::to_string(best->objective_evaluations) : std::string("-")) << " / " << evals
           << " | " << format_number(wall, 3) << " | ";
       if (best) {
-        const SwingCandidate c = s.setups[static_cast<std::size_t>(p.index)]->decode(
-            Eigen::Map<const Eigen::VectorXd>(best->best_x.data(), static_cast<Eigen::Index>(best->best_x.size())));
-        for (std::size_t k = 0; k < c.times.size(); ++k) {
-          char buf[96];
-          std::snprintf(buf, sizeof buf, "%s%.4g / %.3g / %.3g", k ? "; " : "", c.times[k], 1e3 * c.forward[k], 1e3 * c.heights[k]);
-          out << buf;
-        }
-        if (o.optimise_duration) out << "; T = " << format_number(c.duration, 5) << " s";
+        const PointReport& d = s.point_report(s.runs[static_cast<std::size_t>(b->best)]);
+        for (std::size_t k = 0; k < d.via.size(); ++k)
+          out << (k ? "; " : "") << d.via[k].name << " = " << format_number(d.via[k].value, 5) << " " << d.via[k].unit;
       } else {
         out << "-";
       }
       out << " |\n";
+    }
+  }
+
+  if (s.points.size() > 1) {
+    out << "\n## Sweep\n\n";
+    out << "Best feasible objective [" << unit << "] of each solver and the " << ref << "'s at every sweep point"
+        << " (plotted in `plots/sweep.png` against " << study.sweeps.axes.front().name << ").\n\n";
+    out << "| point |";
+    for (const SweepAxis& a : study.sweeps.axes) out << " " << md(a.name) << (a.unit.empty() ? "" : " [" + a.unit + "]") << " |";
+    out << " " << ref << " |";
+    for (const StudySolver& v : study.solvers) out << " " << md(v.label) << " |";
+    out << "\n|---|";
+    for (std::size_t k = 0; k < study.sweeps.axes.size() + 1 + study.solvers.size(); ++k) out << "---|";
+    out << "\n";
+    for (const SweepPoint& p : s.points) {
+      out << "| " << p.index + 1 << " |";
+      for (const SweepValue& v : p.values) out << " " << md(v.kind == SweepAxis::Kind::Gravity ? v.text : format_number(v.value)) << " |";
+      const SeedReference* seed = reference_of(s, p.index);
+      out << " " << (seed ? format_number(seed->objective) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
+      for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+        const optim::RunRecord* best = best_record(s, p.index, static_cast<int>(si));
+        out << " " << (best && best->feasible ? format_number(best->best_objective) : best ? std::string("infeasible") : std::string("-")) << " |";
+      }
+      out << "\n";
     }
   }
 
@@ -307,7 +349,7 @@ void write_summary(const StudyState& s) {
     out << "- point " << p.index + 1 << " (" << p.label << "): ";
     std::string values;
     for (std::size_t i = 0; i < bests.size(); ++i)
-      values += (i ? ", " : "") + bests[i].first + " " + format_number(bests[i].second, 8) + " J";
+      values += (i ? ", " : "") + bests[i].first + " " + format_number(bests[i].second, 8) + " " + unit;
     if (bests.size() + missing.size() < 2) {
       out << "solvers agree: n/a (" << (study.solvers.size() < 2 ? "one solver" : "only one solver ran");
       if (!values.empty()) out << ": " << values;
@@ -350,8 +392,8 @@ void write_summary(const StudyState& s) {
       out << "  - active constraints: " << (d.active_constraints.empty() ? std::string("none") : joined(d.active_constraints)) << "\n";
     }
 
-  out << "\n## Seed reference (the seed's own via points)\n\n";
-  out << "| point | energy [J] | exact [J] | feasible | max violation |\n|---|---|---|---|---|\n";
+  out << "\n## Reference: the " << ref << (ref == "seed" ? " (the seed's own via points)" : "") << "\n\n";
+  out << "| point | energy [" << unit << "] | exact [" << unit << "] | feasible | max violation |\n|---|---|---|---|---|\n";
   for (const SeedReference& r : s.seeds)
     out << "| " << r.point + 1 << " " << md(s.points[static_cast<std::size_t>(r.point)].label) << " | " << format_number(r.objective)
         << " | " << format_number(r.exact_energy) << " | " << (r.feasible ? "yes" : "no") << " | "

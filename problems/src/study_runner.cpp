@@ -1,5 +1,5 @@
 // Running a study: validate everything first, then for every sweep point
-// evaluate the seed's via points and run each solver's multi-start, writing
+// evaluate the problem's reference point and run each solver's multi-start, writing
 // runs.csv/runs.json as runs finish; at the end (or on interruption) the
 // trajectories, summary and plots.
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include "landergait/optim/multistart.hpp"
 #include "results_folder.hpp"
 #include "study_detail.hpp"
-#include "swing_study_problem.hpp"
+#include "study_documents.hpp"
 
 namespace landergait::problems {
 
@@ -29,31 +29,22 @@ std::string point_context(const Study& study, const SweepPoint& p) {
   return study.source + ": sweep point " + std::to_string(p.index + 1) + " (" + p.label + ")";
 }
 
-std::shared_ptr<const SwingSetup> make_setup(const Study& study, const SweepPoint& p) {
-  try {
-    return std::make_shared<const SwingSetup>(lander_at(study, p), problem_at(study, p));
-  } catch (const InputError& e) {
-    throw InputError(point_context(study, p) + ": " + e.what());
-  }
-}
-
-/// The setup as a study problem (checks, solution files).
-SwingStudyProblem as_problem(const Study& study, std::shared_ptr<const SwingSetup> setup) {
-  return SwingStudyProblem(std::move(setup), study.source, study.smoothing_location);
+std::shared_ptr<const StudyProblem> make_problem_at(const Study& study, const SweepPoint& p) {
+  return detail::model_at(study, p).problem;
 }
 
 bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
 
-SeedReference evaluate_seed(const std::shared_ptr<const SwingSetup>& setup, int point) {
+SeedReference evaluate_reference(const StudyProblem& problem, int point) {
   SeedReference s;
   s.point = point;
-  const Eigen::VectorXd x = setup->start();
+  const Eigen::VectorXd x = problem.reference_point();
   s.x.assign(x.data(), x.data() + x.size());
-  const std::unique_ptr<optim::Problem> problem = make_swing_problem(setup);
-  s.objective = problem->objective(x);
-  s.max_violation = problem->max_violation(x, problem->constraints(x));
+  const std::unique_ptr<optim::Problem> p = problem.make_problem();
+  s.objective = p->objective(x);
+  s.max_violation = p->max_violation(x, p->constraints(x));
   s.feasible = s.max_violation <= optim::RunOptions{}.feasibility_tolerance;
-  s.exact_energy = evaluate_swing(*setup, x, false).total_exact;
+  s.exact_energy = problem.exact_objective(x);
   return s;
 }
 
@@ -90,10 +81,10 @@ class Estimator {
 void validate_study(const Study& study) {
   if (study.solvers.empty()) throw InputError(study.source + ": 'solvers': empty list: give at least one solver");
   const std::vector<SweepPoint> points = expand_sweeps(study);
-  std::vector<std::shared_ptr<const SwingSetup>> setups;
+  std::vector<std::shared_ptr<const StudyProblem>> problems;
   for (const SweepPoint& p : points) {
-    setups.push_back(make_setup(study, p));
-    as_problem(study, setups.back()).check(point_context(study, p));
+    problems.push_back(make_problem_at(study, p));
+    problems.back()->check(point_context(study, p));
   }
   // Each solver once, with the stop flag already raised: configuration
   // errors (a bad Ipopt option, a global algorithm without a budget) come
@@ -107,7 +98,7 @@ void validate_study(const Study& study) {
     }
     optim::SolverOptions o = s.options;
     o.run.stop = &raised;
-    const std::unique_ptr<optim::Problem> problem = make_swing_problem(setups.front());
+    const std::unique_ptr<optim::Problem> problem = problems.front()->make_problem();
     const optim::RunRecord r = optim::solve(s.name, *problem, o);
     if (r.status == optim::Status::InvalidInput) {
       std::string what = r.message;  // in study-file terms
@@ -127,7 +118,7 @@ std::string format_progress(const StudyProgress& p) {
       << "] " << p.runs_done << '/' << p.runs_total << " runs";
   if (p.points > 1) out << " | point " << p.point + 1 << '/' << p.points << ' ' << p.point_label;
   if (!p.solver.empty() && p.event != StudyProgress::Event::Finished) out << " | " << p.solver;
-  out << " | best " << (std::isnan(p.best_energy) ? std::string("-") : detail::format_number(p.best_energy) + " J");
+  out << " | best " << (std::isnan(p.best_energy) ? std::string("-") : detail::format_number(p.best_energy) + " " + p.unit);
   out << " | elapsed " << detail::format_duration(p.elapsed_s);
   if (p.event == StudyProgress::Event::Finished)
     out << (p.interrupted ? " | interrupted" : " | done");
@@ -147,7 +138,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   s.study = &study;
   s.out = options.output_dir.empty() ? fs::path("results") / study.name : fs::path(options.output_dir);
   s.points = expand_sweeps(study);
-  for (const SweepPoint& p : s.points) s.setups.push_back(make_setup(study, p));
+  for (const SweepPoint& p : s.points) s.problems.push_back(make_problem_at(study, p));
   s.jobs = options.jobs > 0 ? options.jobs : study.jobs;
   {
     std::set<std::string> used;
@@ -172,6 +163,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   progress.runs_total = s.runs_total;
   progress.points = static_cast<int>(s.points.size());
   progress.best_energy = std::numeric_limits<double>::quiet_NaN();
+  progress.unit = study.problem->objective_unit();
   Estimator estimator;
   std::map<int, int> runs_left;
   for (std::size_t i = 0; i < study.solvers.size(); ++i)
@@ -191,11 +183,12 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
     progress.point = point;
     progress.point_label = s.points[pi].label;
     progress.best_energy = std::numeric_limits<double>::quiet_NaN();
-    s.seeds.push_back(evaluate_seed(s.setups[pi], point));
+    const StudyProblem& problem = *s.problems[pi];
+    s.seeds.push_back(evaluate_reference(problem, point));
     {
-      const std::string file = "trajectories/p" + std::to_string(point + 1) + "_seed.csv";
+      const std::string file = "trajectories/p" + std::to_string(point + 1) + "_" + file_safe(problem.reference_name()) + ".csv";
       const SeedReference& seed = s.seeds.back();
-      as_problem(study, s.setups[pi]).write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
+      problem.write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
       s.seed_files.push_back(file);
     }
     for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
@@ -219,14 +212,14 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
           progress.best_energy = r.best_objective;
         detail::write_runs(s);  // a run that finished is on disk, whatever happens next
         progress.last_run = v.label + " run " + std::to_string(r.run_index) + ": " + std::string(optim::to_string(r.status)) + ", " +
-                            (r.feasible ? detail::format_number(r.best_objective) + " J" : std::string("infeasible")) + ", " +
+                            (r.feasible ? detail::format_number(r.best_objective) + " " + progress.unit : std::string("infeasible")) + ", " +
                             std::to_string(r.objective_evaluations) + " evaluations, " + detail::format_number(r.wall_time_s, 3) + " s";
         report(StudyProgress::Event::RunFinished);
       };
       optim::SolverOptions so = v.options;
       so.run.stop = stop;
-      const std::shared_ptr<const SwingSetup> shared = s.setups[pi];
-      const optim::ProblemFactory factory = [shared] { return make_swing_problem(shared); };
+      const std::shared_ptr<const StudyProblem> shared = s.problems[pi];
+      const optim::ProblemFactory factory = [shared] { return shared->make_problem(); };
       optim::run_multistart(factory, v.name, so, ms);
 
       detail::Batch& b = s.batch(point, solver);
@@ -235,7 +228,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
         const std::vector<double>& bx = s.runs[static_cast<std::size_t>(b.best)].record.best_x;
         b.trajectory = "trajectories/p" + std::to_string(point + 1) + "_" + s.solver_files[si] + ".csv";
         try {
-          b.best_exact = as_problem(study, s.setups[pi]).write_solution(
+          b.best_exact = problem.write_solution(
               s.out / b.trajectory, Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
         } catch (const std::exception& e) {
           s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": no trajectory: " + e.what());

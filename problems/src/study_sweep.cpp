@@ -1,5 +1,5 @@
 // Sweep expansion: the cartesian product of the sweep axes, and the lander
-// and problem options at one sweep point.
+// and problem at one sweep point.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -7,80 +7,82 @@
 
 #include "landergait/problems/study.hpp"
 #include "landergait/format.hpp"
+#include "landergait/input_error.hpp"
+#include "study_documents.hpp"
 
 namespace landergait::problems {
 
-namespace {
-
-
-double tallest_obstacle(const GroundProfile& g) {
-  double tallest = 0.0;
-  for (const Obstacle& o : g.obstacles())
-    for (double h : o.h) tallest = std::max(tallest, h);
-  return tallest;
-}
-
-}  // namespace
-
 std::vector<SweepPoint> expand_sweeps(const Study& study) {
-  const StudySweeps& w = study.sweeps;
   GravityValue base_gravity;
   base_gravity.vector = study.lander.gravity_world;
   base_gravity.label = format_number(study.lander.gravity_world.norm());
-  const std::vector<GravityValue> gravity = w.gravity.empty() ? std::vector<GravityValue>{base_gravity} : w.gravity;
-  const std::vector<double> step = w.step_length.empty() ? std::vector<double>{study.problem.step_length} : w.step_length;
-  const std::vector<double> height =
-      w.obstacle_height.empty() ? std::vector<double>{tallest_obstacle(study.problem.ground)} : w.obstacle_height;
-  const std::vector<double> duration = w.duration.empty() ? std::vector<double>{study.problem.duration} : w.duration;
-
-  std::vector<SweepPoint> points;
-  for (const GravityValue& g : gravity)
-    for (double l : step)
-      for (double h : height)
-        for (double T : duration) {
-          SweepPoint p;
-          p.index = static_cast<int>(points.size());
-          p.gravity = g;
-          p.step_length = l;
-          p.obstacle_height = h;
-          p.duration = T;
-          std::vector<std::string> parts;
-          if (!w.gravity.empty()) parts.push_back("gravity=" + g.label + (g.label == format_number(g.vector.norm()) ? " m/s^2" : ""));
-          if (!w.step_length.empty()) parts.push_back("step_length=" + format_number(l) + " m");
-          if (!w.obstacle_height.empty()) parts.push_back("obstacle_height=" + format_number(h) + " m");
-          if (!w.duration.empty()) parts.push_back("duration=" + format_number(T) + " s");
-          for (std::size_t i = 0; i < parts.size(); ++i) p.label += (i ? ", " : "") + parts[i];
-          if (p.label.empty()) p.label = "base";
-          points.push_back(p);
+  std::vector<SweepPoint> points(1);
+  points[0].gravity = base_gravity;
+  // Nested loops, the first axis slowest: each axis multiplies the points so far.
+  for (const SweepAxis& a : study.sweeps.axes) {
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : points)
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        SweepPoint q = p;
+        SweepValue v;
+        v.kind = a.kind;
+        v.axis = a.name;
+        v.unit = a.unit;
+        if (a.kind == SweepAxis::Kind::Gravity) {
+          const GravityValue& g = a.gravity[i];
+          q.gravity = g;
+          v.value = g.vector.norm();
+          v.text = g.label + (g.label == format_number(g.vector.norm()) ? " m/s^2" : "");
+        } else {
+          v.value = a.values[i];
+          v.text = format_number(v.value) + (a.unit.empty() ? "" : " " + a.unit);
         }
+        q.values.push_back(v);
+        next.push_back(q);
+      }
+    points = std::move(next);
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    SweepPoint& p = points[i];
+    p.index = static_cast<int>(i);
+    for (std::size_t k = 0; k < p.values.size(); ++k) p.label += (k ? ", " : "") + p.values[k].axis + "=" + p.values[k].text;
+    if (p.label.empty()) p.label = "base";
+  }
   return points;
 }
 
-LanderModel lander_at(const Study& study, const SweepPoint& point) {
-  LanderModel m = study.lander;
-  m.gravity_world = point.gravity.vector;
-  return m;
+namespace detail {
+
+PointModel model_at(const Study& study, const SweepPoint& point) {
+  const std::string context = study.source + ": sweep point " + std::to_string(point.index + 1) + " (" + point.label + ")";
+  if (point.values.empty()) {  // nothing swept: the study as read
+    PointModel m;
+    m.lander = study.lander;
+    m.lander_source = study.lander_source;
+    m.energy = study.energy;
+    m.smoothing_location = study.smoothing_location;
+    m.problem_type = study.problem_type;
+    m.problem = study.problem;
+    return m;
+  }
+  try {
+    PointDocuments docs(study.text, study.source, study.base_dir);
+    for (const SweepValue& v : point.values)
+      if (v.kind == SweepAxis::Kind::KeyPath) docs.apply(v.axis, v.value);
+    return read_point(docs, study.source, context, &point);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(context, 0) == 0) throw;
+    throw InputError(context + ": " + what);
+  }
 }
 
-SwingProblemOptions problem_at(const Study& study, const SweepPoint& point) {
-  SwingProblemOptions o = study.problem;
-  const double time_scale = point.duration / study.problem.duration;
-  const double length_scale = point.step_length / study.problem.step_length;
-  o.duration = point.duration;
-  o.step_length = point.step_length;
-  for (FootViaPoint<double>& v : o.start) {
-    v.time *= time_scale;
-    v.forward *= length_scale;
-  }
-  const double tallest = tallest_obstacle(study.problem.ground);
-  if (tallest > 0.0 && point.obstacle_height != tallest) {
-    const double k = point.obstacle_height / tallest;
-    std::vector<Obstacle> scaled = study.problem.ground.obstacles();
-    for (Obstacle& ob : scaled)
-      for (double& h : ob.h) h *= k;
-    o.ground = GroundProfile(std::move(scaled));
-  }
-  return o;
+}  // namespace detail
+
+LanderModel lander_at(const Study& study, const SweepPoint& point) { return detail::model_at(study, point).lander; }
+
+std::shared_ptr<const StudyProblem> problem_at(const Study& study, const SweepPoint& point) {
+  return detail::model_at(study, point).problem;
 }
 
 std::string file_safe(const std::string& label) {

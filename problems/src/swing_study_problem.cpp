@@ -1,8 +1,10 @@
 // The "swing_via_points" study problem type: its 'problem' section, read
 // strictly (docs/studies.md), and the adapter of SwingSetup to StudyProblem.
-#include "swing_study_problem.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <cstdio>
 #include <sstream>
 
@@ -136,6 +138,37 @@ void read_options(YamlReader& p, SwingProblemOptions& o) {
   }
 }
 
+double tallest_obstacle(const GroundProfile& g) {
+  double tallest = 0.0;
+  for (const Obstacle& o : g.obstacles())
+    for (double h : o.h) tallest = std::max(tallest, h);
+  return tallest;
+}
+
+/// A sweep point's axis values on the options read from the file.
+void apply_axes(const std::vector<std::pair<std::string, double>>& axes, SwingProblemOptions& o) {
+  const SwingProblemOptions file = o;
+  for (const auto& [axis, value] : axes) {
+    if (axis == "duration") {
+      o.duration = value;
+      for (std::size_t k = 0; k < o.start.size(); ++k) o.start[k].time = file.start[k].time * (value / file.duration);
+    } else if (axis == "step_length") {
+      o.step_length = value;
+      for (std::size_t k = 0; k < o.start.size(); ++k) o.start[k].forward = file.start[k].forward * (value / file.step_length);
+    } else if (axis == "obstacle_height") {
+      const double tallest = tallest_obstacle(file.ground);
+      if (!(tallest > 0.0)) throw InputError("'sweeps.obstacle_height': sweeps the obstacles' height, but the problem has no obstacle above the ground");
+      if (value == tallest) continue;
+      std::vector<Obstacle> scaled = file.ground.obstacles();
+      for (Obstacle& ob : scaled)
+        for (double& h : ob.h) h *= value / tallest;
+      o.ground = GroundProfile(std::move(scaled));
+    } else {
+      throw InputError("'sweeps." + axis + "': not a sweep axis of " + std::string(kName));
+    }
+  }
+}
+
 class SwingType final : public StudyProblemType {
  public:
   std::string name() const override { return kName; }
@@ -155,6 +188,7 @@ class SwingType final : public StudyProblemType {
       read_options(p, o);
       p.reject_unknown_keys();
     }
+    apply_axes(inputs.axis_values, o);
     // Whatever is left (the start path itself, limits that need the lander):
     std::shared_ptr<const SwingSetup> setup;
     try {
@@ -163,6 +197,9 @@ class SwingType final : public StudyProblemType {
       p.fail(e.what());
     }
     return std::make_shared<const SwingStudyProblem>(std::move(setup), inputs.source, inputs.smoothing_location);
+  }
+  std::vector<StudySweepAxis> sweep_axes() const override {
+    return {{"step_length", "m", 0.0, kMaxDistance}, {"obstacle_height", "m", 0.0, kMaxDistance}, {"duration", "s", 0.0, kMaxDuration}};
   }
 };
 
@@ -245,6 +282,20 @@ double SwingStudyProblem::write_solution(const std::filesystem::path& file, cons
   return report.total_exact;
 }
 
+std::string SwingStudyProblem::summary() const {
+  const SwingProblemOptions& o = setup_->options();
+  return std::string(kName) + ", leg " + std::to_string(o.leg + 1) + ", K = " + std::to_string(o.via_points) + " via points, duration " +
+         format_number(o.duration) + " s" + (o.optimise_duration ? " (optimised)" : "") + ", step " + format_number(o.step_length) +
+         " m, " + std::to_string(o.samples) + " samples, " + std::to_string(o.ground.obstacles().size()) + " obstacle(s), clearance " +
+         format_number(o.clearance) + " m";
+}
+
 std::shared_ptr<const StudyProblemType> swing_study_problem_type() { return std::make_shared<const SwingType>(); }
+
+const SwingProblemOptions& swing_options(const StudyProblem& problem) {
+  const auto* swing = dynamic_cast<const SwingStudyProblem*>(&problem);
+  if (!swing) throw std::invalid_argument("swing_options: the problem is of type '" + problem.type() + "', not " + kName);
+  return swing->setup()->options();
+}
 
 }  // namespace landergait::problems

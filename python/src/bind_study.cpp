@@ -5,7 +5,7 @@
 #include "bindings.hpp"
 #include "landergait/input_error.hpp"
 #include "landergait/problems/study.hpp"
-#include "landergait/problems/swing_problem.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 
 namespace py = pybind11;
 
@@ -26,9 +26,12 @@ void bind_study(py::module_& m) {
                                for (const problems::StudySolver& v : s.solvers) labels.push_back(v.label);
                                return labels;
                              })
-      .def_property_readonly("leg", [](const Study& s) { return s.problem.leg; }, "0..3 (the file says 1..4)")
-      .def_property_readonly("samples", [](const Study& s) { return s.problem.samples; })
-      .def_property_readonly("metric", [](const Study& s) { return metric_name(s.problem.energy.metric); })
+      .def_readonly("problem_type", &Study::problem_type)
+      .def_property_readonly("leg", [](const Study& s) { return problems::swing_options(*s.problem).leg; },
+                             "0..3 (the file says 1..4); swing_via_points only")
+      .def_property_readonly("samples", [](const Study& s) { return problems::swing_options(*s.problem).samples; },
+                             "swing_via_points only")
+      .def_property_readonly("metric", [](const Study& s) { return metric_name(s.energy.metric); })
       .def_property_readonly("sweep_points", [](const Study& s) {
         std::vector<std::string> labels;
         for (const problems::SweepPoint& p : problems::expand_sweeps(s)) labels.push_back(p.label);
@@ -42,7 +45,10 @@ void bind_study(py::module_& m) {
               throw InputError("sweep point " + std::to_string(sweep_point) + ": must be 1.." +
                                std::to_string(points.size()));
             const problems::SweepPoint& p = points[static_cast<std::size_t>(sweep_point - 1)];
-            const problems::SwingSetup setup(problems::lander_at(s, p), problems::problem_at(s, p));
+            const std::shared_ptr<const problems::StudyProblem> problem = problems::problem_at(s, p);
+            const auto* swing = dynamic_cast<const problems::SwingStudyProblem*>(problem.get());
+            if (!swing) throw InputError("path: the study's problem is " + s.problem_type + ", not swing_via_points");
+            const problems::SwingSetup& setup = *swing->setup();
             if (x.size() != setup.variable_count())
               throw InputError("x has " + std::to_string(x.size()) + " entries, the problem has " +
                                std::to_string(setup.variable_count()) + " variables");

@@ -18,6 +18,7 @@
 #include "landergait/lander_io.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "landergait/problems/study.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 
 namespace lp = landergait::problems;
 namespace lo = landergait::optim;
@@ -106,7 +107,7 @@ TEST(StudyRun, ResultsFolder) {
   // runs.csv: the header, one row per run, in (point, solver, run) order
   const std::vector<std::string> csv = lines(out / "runs.csv");
   ASSERT_EQ(csv.size(), 5u);
-  EXPECT_EQ(csv[0], lp::study_csv_header());
+  EXPECT_EQ(csv[0], lp::study_csv_header(study));
   EXPECT_EQ(csv[1].rfind("1,base,1.62", 0), 0u) << csv[1];
   EXPECT_NE(csv[1].find(",ipopt,ipopt,"), std::string::npos) << csv[1];
   EXPECT_NE(csv[3].find(",nlopt:slsqp,nlopt:slsqp,"), std::string::npos) << csv[3];
@@ -276,7 +277,7 @@ class MultiStartHook : public ::testing::TestWithParam<std::pair<std::string, in
 TEST_P(MultiStartHook, CalledOncePerRunWithTheFinalRecord) {
   const auto [solver, jobs] = GetParam();
   const lp::Study study = lp::parse_study(tiny_study(), "tiny.yaml");
-  auto setup = std::make_shared<const lp::SwingSetup>(study.lander, study.problem);
+  auto setup = std::make_shared<const lp::SwingSetup>(study.lander, lp::swing_options(*study.problem));
   const lo::ProblemFactory factory = [setup] { return lp::make_swing_problem(setup); };
   lo::SolverOptions so;
   so.run.max_evaluations = 15;
@@ -326,7 +327,7 @@ INSTANTIATE_TEST_SUITE_P(Paths, MultiStartHook,
 
 TEST(MultiStartHookErrors, ExceptionIsRethrownAfterAllRuns) {
   const lp::Study study = lp::parse_study(tiny_study(), "tiny.yaml");
-  auto setup = std::make_shared<const lp::SwingSetup>(study.lander, study.problem);
+  auto setup = std::make_shared<const lp::SwingSetup>(study.lander, lp::swing_options(*study.problem));
   const lo::ProblemFactory factory = [setup] { return lp::make_swing_problem(setup); };
   lo::SolverOptions so;
   so.run.max_evaluations = 5;

@@ -12,6 +12,7 @@
 #include "landergait/input_error.hpp"
 #include "landergait/lander_io.hpp"
 #include "landergait/problems/study.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 
 namespace lp = landergait::problems;
 namespace fs = std::filesystem;
@@ -36,7 +37,7 @@ problem:
   max_height: 0.1
   obstacles:
     - box: [0.03, 0.05, 0.02]
-    - profile: {x: [0.06, 0.08, 0.1], h: [0, 0.01, 0]}
+    - profile: {x: [0.06, 0.08, 0.095], h: [0, 0.01, 0]}  # inside the shorter swept step (0.1 m) too
   clearance: 0.004
   stroke_margin: 0.02
   angle_margin: 0.03
@@ -124,7 +125,8 @@ TEST(StudyFile, FullExample) {
   EXPECT_EQ(s.name, "full");
   EXPECT_EQ(s.description, "every key");
   EXPECT_EQ(s.lander_source, "embedded");
-  const lp::SwingProblemOptions& o = s.problem;
+  EXPECT_EQ(s.problem_type, "swing_via_points");
+  const lp::SwingProblemOptions& o = lp::swing_options(*s.problem);
   EXPECT_EQ(o.leg, 1);  // 0-based inside
   EXPECT_EQ(o.via_points, 3);
   EXPECT_EQ(o.duration, 80.0);
@@ -187,13 +189,15 @@ TEST(StudyFile, FullExample) {
   EXPECT_EQ(s.jobs, 2);
   EXPECT_EQ(s.agreement_tolerance, 1e-3);
   EXPECT_FALSE(s.plots);
-  ASSERT_EQ(s.sweeps.gravity.size(), 3u);
-  EXPECT_EQ(s.sweeps.gravity[0].label, "moon");
-  EXPECT_EQ(s.sweeps.gravity[1].vector.z(), -3.71);
-  EXPECT_EQ(s.sweeps.gravity[2].vector.z(), -9.81);
-  EXPECT_EQ(s.sweeps.step_length, (std::vector<double>{0.1, 0.12}));
-  EXPECT_EQ(s.sweeps.obstacle_height, (std::vector<double>{0.02, 0.03}));
-  EXPECT_EQ(s.sweeps.duration, (std::vector<double>{70, 80}));
+  ASSERT_EQ(s.sweeps.axes.size(), 4u);
+  const std::vector<lp::GravityValue>& gravity = s.sweeps.find("gravity")->gravity;
+  ASSERT_EQ(gravity.size(), 3u);
+  EXPECT_EQ(gravity[0].label, "moon");
+  EXPECT_EQ(gravity[1].vector.z(), -3.71);
+  EXPECT_EQ(gravity[2].vector.z(), -9.81);
+  EXPECT_EQ(s.sweeps.find("step_length")->values, (std::vector<double>{0.1, 0.12}));
+  EXPECT_EQ(s.sweeps.find("obstacle_height")->values, (std::vector<double>{0.02, 0.03}));
+  EXPECT_EQ(s.sweeps.find("duration")->values, (std::vector<double>{70, 80}));
 }
 
 TEST(StudyFile, Defaults) {
@@ -202,12 +206,15 @@ TEST(StudyFile, Defaults) {
   EXPECT_EQ(s.lander_source, "embedded");
   EXPECT_EQ(s.lander.name, landergait::default_lander().name);
   const lp::SwingProblemOptions d;
-  EXPECT_EQ(s.problem.leg, d.leg);
-  EXPECT_EQ(s.problem.via_points, d.via_points);
-  EXPECT_EQ(s.problem.duration, d.duration);
-  EXPECT_EQ(s.problem.samples, d.samples);
-  EXPECT_TRUE(s.problem.ground.empty());
-  EXPECT_EQ(s.problem.energy.metric, d.energy.metric);
+  EXPECT_EQ(s.problem_type, "swing_via_points");
+  const lp::SwingProblemOptions& o = lp::swing_options(*s.problem);
+  EXPECT_EQ(o.leg, d.leg);
+  EXPECT_EQ(o.via_points, d.via_points);
+  EXPECT_EQ(o.duration, d.duration);
+  EXPECT_EQ(o.samples, d.samples);
+  EXPECT_TRUE(o.ground.empty());
+  EXPECT_EQ(o.energy.metric, d.energy.metric);
+  EXPECT_EQ(s.energy.metric, d.energy.metric);
   ASSERT_EQ(s.solvers.size(), 1u);
   EXPECT_EQ(s.solvers[0].starts, 1);
   EXPECT_EQ(s.solvers[0].seed, 0u);
@@ -230,19 +237,20 @@ TEST(StudyFile, ShippedStudiesLoadAndValidate) {
     EXPECT_NO_THROW(lp::validate_study(s));
   }
   const lp::Study d = lp::load_study(std::string(LANDERGAIT_DATA_DIR) + "/studies/default.yaml");
-  EXPECT_EQ(d.problem.via_points, 3);
-  EXPECT_EQ(d.problem.duration, 100.0);
-  EXPECT_EQ(d.problem.samples, 400);
-  EXPECT_EQ(d.problem.clearance, 0.005);
-  EXPECT_NEAR(d.problem.ground.height(0.05), 0.030, 1e-15);
-  EXPECT_EQ(d.problem.energy.metric, landergait::EnergyMetric::PositiveWork);
+  const lp::SwingProblemOptions& o = lp::swing_options(*d.problem);
+  EXPECT_EQ(o.via_points, 3);
+  EXPECT_EQ(o.duration, 100.0);
+  EXPECT_EQ(o.samples, 400);
+  EXPECT_EQ(o.clearance, 0.005);
+  EXPECT_NEAR(o.ground.height(0.05), 0.030, 1e-15);
+  EXPECT_EQ(o.energy.metric, landergait::EnergyMetric::PositiveWork);
   ASSERT_EQ(d.solvers.size(), 2u);
   EXPECT_EQ(d.solvers[0].name, "ipopt");
   EXPECT_EQ(d.solvers[1].name, "nlopt:slsqp");
   EXPECT_EQ(d.solvers[0].starts, 3);
   EXPECT_EQ(d.solvers[1].seed, 1u);
   EXPECT_EQ(d.jobs, 2);
-  EXPECT_EQ(lp::load_study(std::string(LANDERGAIT_DATA_DIR) + "/studies/sweep_gravity.yaml").sweeps.gravity.size(), 3u);
+  EXPECT_EQ(lp::load_study(std::string(LANDERGAIT_DATA_DIR) + "/studies/sweep_gravity.yaml").sweeps.find("gravity")->gravity.size(), 3u);
 }
 
 TEST(StudyFileErrors, SyntaxAndStructure) {
@@ -374,7 +382,16 @@ TEST(StudyFileErrors, Sweeps) {
   expect_error(base + "sweeps:\n  gravity: [[0, 0]]\n", {"'sweeps.gravity[0]'", "expected a list of 3 numbers"});
   expect_error(base + "sweeps:\n  step_length: [0.1, 0]\n", {"'sweeps.step_length[1]': must be positive, got 0 m"});
   expect_error(base + "sweeps:\n  duration: [50, abc]\n", {"'sweeps.duration[1]': expected a number, got 'abc'"});
-  expect_error("solvers: [ipopt]\nsweeps:\n  obstacle_height: [0.01]\n", {"'sweeps.obstacle_height'", "no obstacle"});
+  // Found when the sweep point is built (validate_study), before anything runs.
+  try {
+    lp::validate_study(parse("solvers: [ipopt]\nsweeps:\n  obstacle_height: [0.01]\n"));
+    ADD_FAILURE() << "no error for an obstacle_height sweep without obstacles";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("study.yaml: sweep point 1 (obstacle_height=0.01 m)"), std::string::npos) << what;
+    EXPECT_NE(what.find("'sweeps.obstacle_height'"), std::string::npos) << what;
+    EXPECT_NE(what.find("no obstacle"), std::string::npos) << what;
+  }
 }
 
 TEST(StudyValidation, SolverConfigurationAndSweepPoints) {
@@ -409,39 +426,40 @@ TEST(StudySweeps, CartesianProductInFixedAxisOrder) {
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(p[static_cast<std::size_t>(i)].index, i);
     EXPECT_EQ(p[static_cast<std::size_t>(i)].gravity.label, gravity[i]);
-    EXPECT_EQ(p[static_cast<std::size_t>(i)].duration, duration[i]);
-    EXPECT_EQ(p[static_cast<std::size_t>(i)].step_length, 0.1);
-    EXPECT_EQ(p[static_cast<std::size_t>(i)].obstacle_height, 0.02);
+    EXPECT_EQ(p[static_cast<std::size_t>(i)].find("duration")->value, duration[i]);
+    EXPECT_EQ(p[static_cast<std::size_t>(i)].find("step_length"), nullptr);
   }
+  EXPECT_EQ(lp::swing_options(*lp::problem_at(s, p[1])).step_length, 0.1);
+  EXPECT_EQ(lp::swing_options(*lp::problem_at(s, p[1])).ground.height(0.04), 0.02);
   EXPECT_EQ(p[4].label, "gravity=mars, duration=100 s");
   EXPECT_EQ(lp::lander_at(s, p[4]).gravity_world.z(), -3.71);
-  EXPECT_EQ(lp::problem_at(s, p[0]).duration, 50.0);
+  EXPECT_EQ(lp::swing_options(*lp::problem_at(s, p[0])).duration, 50.0);
 
   const lp::Study all = parse(kFull);
   const std::vector<lp::SweepPoint> q = lp::expand_sweeps(all);
   ASSERT_EQ(q.size(), 3u * 2u * 2u * 2u);
   EXPECT_EQ(q[0].label, "gravity=moon, step_length=0.1 m, obstacle_height=0.02 m, duration=70 s");
-  EXPECT_EQ(q[1].duration, 80.0);
-  EXPECT_EQ(q[2].obstacle_height, 0.03);
-  EXPECT_EQ(q[4].step_length, 0.12);
+  EXPECT_EQ(q[1].find("duration")->value, 80.0);
+  EXPECT_EQ(q[2].find("obstacle_height")->value, 0.03);
+  EXPECT_EQ(q[4].find("step_length")->value, 0.12);
   EXPECT_EQ(q[8].gravity.label, "3.71");
   EXPECT_EQ(q[8].label.substr(0, 20), "gravity=3.71 m/s^2, ");
   // At a point: start times scale with the duration, forward positions with
   // the step length, obstacles so that the tallest has the point's height.
-  const lp::SwingProblemOptions o = lp::problem_at(all, q[7]);  // step 0.12, height 0.03, duration 80
+  const lp::SwingProblemOptions o = lp::swing_options(*lp::problem_at(all, q[7]));  // step 0.12, height 0.03, duration 80
   EXPECT_EQ(o.duration, 80.0);
   EXPECT_EQ(o.start[1].time, 40.0);
   EXPECT_NEAR(o.start[1].forward, 0.06, 1e-15);
   EXPECT_NEAR(o.ground.height(0.04), 0.03, 1e-15);
   EXPECT_NEAR(o.ground.height(0.08), 0.015, 1e-15);
-  const lp::SwingProblemOptions o0 = lp::problem_at(all, q[0]);  // step 0.1, duration 70
+  const lp::SwingProblemOptions o0 = lp::swing_options(*lp::problem_at(all, q[0]));  // step 0.1, duration 70
   EXPECT_NEAR(o0.start[1].time, 35.0, 1e-12);
   EXPECT_NEAR(o0.start[1].forward, 0.05, 1e-15);
 
   const std::vector<lp::SweepPoint> one = lp::expand_sweeps(parse("solvers: [ipopt]\n"));
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0].label, "base");
-  EXPECT_EQ(one[0].obstacle_height, 0.0);
+  EXPECT_TRUE(one[0].values.empty());
 }
 
 TEST(StudyProgressLine, ShowsRunsBestElapsedAndLeft) {

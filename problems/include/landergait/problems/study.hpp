@@ -1,19 +1,22 @@
 #pragma once
-// Studies: a YAML file naming a lander, the swing via-point problem, the
-// energy model, a list of solvers with their settings and optional sweeps;
+// Studies: a YAML file naming a lander, a problem type (study_problem.hpp)
+// and its options, the energy model, a list of solvers with their settings
+// and optional sweeps (named axes or key paths into the study, its lander or
+// the files its problem names);
 // run_study() runs every (sweep point, solver, start) and writes a results
 // folder (runs.csv/json, trajectories, summary.md, plots). The file format,
 // the folder and the interruption semantics: docs/studies.md.
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "landergait/lander_model.hpp"
 #include "landergait/optim/run_record.hpp"
 #include "landergait/optim/solver.hpp"
-#include "landergait/problems/swing_problem.hpp"
+#include "landergait/problems/study_problem.hpp"
 
 namespace landergait::problems {
 
@@ -21,7 +24,7 @@ namespace landergait::problems {
 struct StudySolver {
   std::string name;             ///< e.g. "ipopt", "nlopt:slsqp"
   std::string label;            ///< unique within the study (default: the name); names output files
-  int starts = 1;               ///< multi-start runs: run 0 from the seed's via points, then random starts
+  int starts = 1;               ///< multi-start runs: run 0 from the problem's start point, then random starts
   std::uint64_t seed = 0;       ///< base seed of the multi-start
   optim::SolverOptions options; ///< budgets, feasibility tolerance, Ipopt and NLopt settings
   std::string location;         ///< "file:line: 'solvers[i]'" for messages
@@ -33,22 +36,42 @@ struct GravityValue {
   Vec3 vector = Vec3(0.0, 0.0, -1.62);
 };
 
-/// Sweeps: each non-empty list is an axis; a sweep point is one combination.
+/// One sweep axis (docs/studies.md, "sweeps").
+struct SweepAxis {
+  enum class Kind { Gravity, ProblemAxis, KeyPath };
+  Kind kind = Kind::KeyPath;
+  std::string name;                   ///< "gravity", a problem type's axis ("duration"), or a key path
+  std::string unit;                   ///< "m/s^2", "s", "m"; empty for key paths
+  std::vector<GravityValue> gravity;  ///< Kind::Gravity
+  std::vector<double> values;         ///< the other kinds, in file order
+  std::string location;               ///< "file:line: 'sweeps.<name>'"
+  std::size_t size() const { return kind == Kind::Gravity ? gravity.size() : values.size(); }
+};
+
+/// Sweeps: each axis has a non-empty list; a sweep point is one combination.
+/// Axes nest as gravity (slowest), the problem type's axes in the type's
+/// order, then key paths in file order (fastest).
 struct StudySweeps {
-  std::vector<GravityValue> gravity;
-  std::vector<double> step_length;      ///< m
-  std::vector<double> obstacle_height;  ///< m, the tallest obstacle point (all obstacles scaled alike)
-  std::vector<double> duration;         ///< s
-  bool empty() const { return gravity.empty() && step_length.empty() && obstacle_height.empty() && duration.empty(); }
+  std::vector<SweepAxis> axes;
+  bool empty() const { return axes.empty(); }
+  const SweepAxis* find(const std::string& name) const {
+    for (const SweepAxis& a : axes)
+      if (a.name == name) return &a;
+    return nullptr;
+  }
 };
 
 struct Study {
   std::string source;           ///< the study file (or the name given to parse_study)
+  std::string base_dir = ".";   ///< resolves the files the study names
+  std::string text;             ///< the file's text: re-read at every sweep point with its values applied
   std::string name;             ///< default: the file's stem
   std::string description;
   std::string lander_source;    ///< "embedded", the resolved lander file path, or "inline"
-  LanderModel lander;
-  SwingProblemOptions problem;  ///< leg is 0-based here (the file says 1..4)
+  LanderModel lander;           ///< as the file says (no sweep values)
+  std::string problem_type;     ///< 'problem.type'
+  std::shared_ptr<const StudyProblem> problem;  ///< as the file says (no sweep values)
+  EnergyOptions energy;
   std::vector<StudySolver> solvers;
   int jobs = 1;
   StudySweeps sweeps;
@@ -57,38 +80,54 @@ struct Study {
   std::string smoothing_location;     ///< "file:line" of 'energy.smoothing' when the file sets it, for messages
 };
 
+/// At most this many sweep points: each runs every solver's starts.
+constexpr std::size_t kMaxSweepPoints = 10000;
+
 /// Read a study file; a lander path in it is relative to the file's folder.
 /// Throws InputError ("file:line: 'key.path': what") for every bad input.
 Study load_study(const std::string& path);
 /// Parse study text; `source` names it in messages, `base_dir` resolves a lander path.
 Study parse_study(const std::string& text, const std::string& source, const std::string& base_dir = ".");
 
-/// One combination of the sweep values (the base study when nothing is swept).
-struct SweepPoint {
-  int index = 0;                ///< 0-based, in expansion order
-  std::string label;            ///< "base", or e.g. "gravity=mars, duration=50 s"
-  GravityValue gravity;
-  double step_length = 0.0;     ///< m
-  double obstacle_height = 0.0; ///< m, tallest obstacle point (0: no obstacles)
-  double duration = 0.0;        ///< s
+/// An axis's value at a sweep point.
+struct SweepValue {
+  SweepAxis::Kind kind = SweepAxis::Kind::KeyPath;
+  std::string axis;   ///< SweepAxis::name
+  std::string unit;
+  double value = 0.0; ///< the number (gravity: the magnitude, m/s^2)
+  std::string text;   ///< as labelled: "mars", "50 s", "300"
 };
 
-/// The cartesian product of the sweep axes in the fixed order gravity,
-/// step_length, obstacle_height, duration; the first axis varies slowest
-/// (nested loops), values in file order. No sweeps: one point, "base".
+/// One combination of the sweep values (the base study when nothing is swept).
+struct SweepPoint {
+  int index = 0;                   ///< 0-based, in expansion order
+  std::string label;               ///< "base", or e.g. "gravity=mars, duration=50 s"
+  GravityValue gravity;            ///< the lander's gravity here (swept or as the lander says)
+  std::vector<SweepValue> values;  ///< one per axis, in nesting order (gravity included when swept)
+  /// The value of `axis` here; nullptr when it is not swept.
+  const SweepValue* find(const std::string& axis) const {
+    for (const SweepValue& v : values)
+      if (v.axis == axis) return &v;
+    return nullptr;
+  }
+};
+
+/// The cartesian product of the sweep axes in nesting order (the first
+/// varies slowest), values in file order. No sweeps: one point, "base".
 std::vector<SweepPoint> expand_sweeps(const Study& study);
 
-/// The lander and problem options at a sweep point. Via-point start times
-/// (and forward positions) given in the file scale with the duration (and
-/// the step length); obstacle heights scale so the tallest is the point's value.
+/// The lander and the problem at a sweep point: the study file re-read with
+/// the point's key-path values applied to it (and to the lander or problem
+/// files it names) before the strict read, then gravity and the problem
+/// type's own axes. Throws InputError naming the sweep point and key.
 LanderModel lander_at(const Study& study, const SweepPoint& point);
-SwingProblemOptions problem_at(const Study& study, const SweepPoint& point);
+std::shared_ptr<const StudyProblem> problem_at(const Study& study, const SweepPoint& point);
 
-/// The seed's own via points at a sweep point (SwingSetup::start()).
+/// The problem's reference point at a sweep point (StudyProblem::reference_point(): the seed's via points, a baseline gait).
 struct SeedReference {
   int point = 0;
-  double objective = 0.0;       ///< J, the problem's objective (as the solvers see it)
-  double exact_energy = 0.0;    ///< J, the same without smoothing
+  double objective = 0.0;       ///< the problem's objective (as the solvers see it), in the problem's unit
+  double exact_energy = 0.0;    ///< the same without smoothing (StudyProblem::exact_objective)
   double max_violation = 0.0;   ///< of the problem's bounds and constraints
   bool feasible = false;        ///< max_violation <= the feasibility tolerance (1e-6)
   std::vector<double> x;
@@ -107,7 +146,8 @@ struct StudyProgress {
   int runs_done = 0, runs_total = 0;
   int point = 0, points = 1;        ///< current sweep point (0-based) and their count
   std::string point_label, solver;  ///< what runs now (solver label)
-  double best_energy = 0.0;         ///< J, best feasible objective at the current point; NaN: none yet
+  double best_energy = 0.0;         ///< best feasible objective at the current point; NaN: none yet
+  std::string unit = "J";           ///< the objective's unit
   double elapsed_s = 0.0;
   double remaining_s = -1.0;        ///< estimate; < 0: unknown
   bool interrupted = false;
@@ -132,7 +172,7 @@ struct StudyRunOptions {
 struct StudyBatch {
   int point = 0, solver = 0;
   int best = -1;             ///< index into StudyResult::runs; -1: no run with a point
-  double best_exact = 0.0;   ///< J, exact energy at the best point
+  double best_exact = 0.0;   ///< exact objective at the best point
 };
 
 struct StudyResult {
@@ -161,8 +201,10 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options);
 
 // ---- writers (used by run_study; public for tests and own tools) ----------
 
-/// runs.csv: "sweep_point,point,gravity[m/s^2],step_length[m],obstacle_height[m],duration[s],label," + optim::csv_header().
-std::string study_csv_header();
+/// runs.csv: "sweep_point,point,gravity[m/s^2]," + one column per other sweep
+/// axis ("duration[s]", "lander.body.mass_properties.mass") + "label," +
+/// optim::csv_header() + ",variables,active_bounds,active_constraints".
+std::string study_csv_header(const Study& study);
 /// A file-name-safe form of a solver label: "nlopt:mlsl(slsqp)" -> "nlopt-mlsl-slsqp".
 std::string file_safe(const std::string& label);
 

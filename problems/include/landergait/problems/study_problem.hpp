@@ -7,8 +7,10 @@
 // its own solution files. Registered types: "swing_via_points" and
 // "gait_timing"; users register more from C++ (register_study_problem_type).
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,10 +19,7 @@
 #include "landergait/lander_model.hpp"
 #include "landergait/optim/problem.hpp"
 #include "landergait/problems/swing_point_report.hpp"
-
-namespace landergait {
-class YamlReader;
-}
+#include "landergait/yaml_reader.hpp"
 
 namespace landergait::problems {
 
@@ -61,6 +60,18 @@ class StudyProblem {
   /// reads back; returns exact_objective(x). Throws OutputError on a write
   /// failure, InputError when x cannot be evaluated.
   virtual double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const = 0;
+
+  /// One line for the summary's header (e.g. "swing_via_points, leg 1, K = 3 ...").
+  virtual std::string summary() const { return type(); }
+};
+
+/// A sweep axis a type offers by name besides key paths (docs/studies.md,
+/// "sweeps"), e.g. swing_via_points' "duration", which also scales the
+/// start times. Values lie in (lowest, highest].
+struct StudySweepAxis {
+  std::string name;   ///< the key under 'sweeps'
+  std::string unit;   ///< "s", "m"
+  double lowest = 0.0, highest = 0.0;
 };
 
 /// What every problem type builds from, besides its own section.
@@ -71,6 +82,12 @@ struct StudyProblemInputs {
   std::string context;       ///< "study.yaml: sweep point 2 (gravity=mars)", for messages
   std::string source;        ///< the study (or benchmark) file, for messages
   std::string smoothing_location;  ///< "file:line" of 'energy.smoothing'; empty: the defaults apply
+  /// Values of the type's own sweep axes at this point (sweep_axes() names), to apply after reading.
+  std::vector<std::pair<std::string, double>> axis_values;
+  /// Opens a YAML file that the section names (relative to base_dir) with
+  /// this sweep point's key-path values applied: types read their files
+  /// through it, so sweeps reach into them. Unset: YamlReader::from_file.
+  std::function<YamlReader(const std::string& path)> open_yaml;
 };
 
 class StudyProblemType {
@@ -84,6 +101,8 @@ class StudyProblemType {
   /// read or rejected as unknown, 'type' included) and build the problem.
   /// Throws InputError naming the file, line and key path.
   virtual std::shared_ptr<const StudyProblem> build(YamlReader& section, const StudyProblemInputs& inputs) const = 0;
+  /// The named sweep axes this type applies itself (inputs.axis_values), in nesting order.
+  virtual std::vector<StudySweepAxis> sweep_axes() const { return {}; }
 };
 
 /// Add a type. Throws std::invalid_argument when the name is taken.

@@ -32,13 +32,20 @@ class SwingStudyProblem final : public StudyProblem {
   PointReport describe(const Eigen::VectorXd& x) const override;
   /// t, foot (step frame), ground, and per actuator force, power, current.
   double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const override;
+  std::string summary() const override;
 
  private:
   std::shared_ptr<const SwingSetup> setup_;
   std::string source_, smoothing_location_;
 };
 
-/// The "swing_via_points" type (registered built in).
+/// The "swing_via_points" type (registered built in). Its sweep axes:
+/// step_length (start forward positions scale with it), obstacle_height
+/// (every obstacle scaled so the tallest point has it), duration (start
+/// times scale with it).
 std::shared_ptr<const StudyProblemType> swing_study_problem_type();
+
+/// The options of a swing_via_points problem; throws std::invalid_argument for another type.
+const SwingProblemOptions& swing_options(const StudyProblem& problem);
 
 }  // namespace landergait::problems
