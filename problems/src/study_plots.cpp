@@ -116,8 +116,8 @@ void sweep_plot(StudyState& s, const std::string& terminal, std::vector<std::str
   };
   std::ostringstream g;
   const std::string png = "plots/sweep.png";
-  g << preamble(terminal, 1200, 650, png);
-  g << "set key outside right top vertical box opaque\n";
+  g << preamble(terminal, 1200, 700 + 20 * static_cast<int>(lines * (study.solvers.size() + 1) / 2), png);
+  g << "set key below box opaque maxcols 2\n";  // below: the labels name the other axes' values and can be long
   g << "set datafile missing 'NaN'\n";
   g << "set title " << gp_text("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
   g << "set xlabel " << gp_text(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
@@ -125,8 +125,8 @@ void sweep_plot(StudyState& s, const std::string& terminal, std::vector<std::str
   g << "plot ";
   for (std::size_t c = 0; c < lines; ++c) {
     const std::string suffix = lines > 1 ? " (" + rest(c) + ")" : "";
-    const int dash = static_cast<int>(c % 5) + 1;
-    g << (c ? ", \\\n     " : "") << gp_text("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt 2 lw 1.5 pt 6 lc rgb 'black' title "
+    const int dash = static_cast<int>(c % 5) + 1;  // one dash pattern per combination of the other axes
+    g << (c ? ", \\\n     " : "") << gp_text("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt " << dash << " lw 1.5 pt 6 lc rgb 'black' title "
       << gp_text(ref + suffix);
     for (std::size_t si = 0; si < study.solvers.size(); ++si)
       g << ", \\\n     '' index " << c << " using 1:" << 3 + si << " with linespoints dt " << dash << " lw 2 pt 7 lc rgb '"

@@ -228,7 +228,7 @@ TEST(StudyFile, Defaults) {
 }
 
 TEST(StudyFile, ShippedStudiesLoadAndValidate) {
-  for (const char* name : {"default", "sweep_gravity", "compare_solvers"}) {
+  for (const char* name : {"default", "sweep_gravity", "compare_solvers", "sweep_key_paths"}) {
     SCOPED_TRACE(name);
     const std::string path = std::string(LANDERGAIT_DATA_DIR) + "/studies/" + name + ".yaml";
     lp::Study s;
