@@ -82,6 +82,14 @@ cli_run(cli_forces_trajectory_with_bom 0 "wrote 2 samples" ARGS forces --traject
 # Studies: the folder (issue 16: 5-7, issue 15: 4).
 cli_run(cli_study_validation_before_folder 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
         ARGS study ${CLI_DATA}/huge_step.yaml -o ${OUT}/huge_step CLEAN ${OUT}/huge_step ABSENT ${OUT}/huge_step)
+# Problem types and key-path sweeps (issue 12): errors before the folder exists, the sweep plot.
+cli_run(cli_study_unknown_problem_type 2 "unknown_problem_type.yaml:4: 'problem.type': unknown problem type 'walking' \\(known: .*swing_via_points"
+        ARGS study ${CLI_DATA}/unknown_problem_type.yaml -o ${OUT}/unknown_type CLEAN ${OUT}/unknown_type ABSENT ${OUT}/unknown_type)
+cli_run(cli_study_bad_key_path_value 2 "bad_key_path.yaml: sweep point 2 \\(problem.samples=2\\): .*'problem.samples': must be at least 3"
+        ARGS study ${CLI_DATA}/bad_key_path.yaml -o ${OUT}/bad_key_path CLEAN ${OUT}/bad_key_path ABSENT ${OUT}/bad_key_path)
+cli_run(cli_study_key_path_sweep 0 "point 2 \\(lander.legs.leg.main.sliding_part.mass=4\\) nlopt:slsqp"
+        ARGS study ${CLI_DATA}/quick_sweep.yaml -o ${OUT}/quick_sweep CLEAN ${OUT}/quick_sweep
+        PRESENT ${OUT}/quick_sweep/plots/sweep.gp ${OUT}/quick_sweep/plots/data/sweep.csv ${OUT}/quick_sweep/trajectories/p2_seed.csv)
 cli_run(cli_study_first_run 0 "wrote" ARGS study ${CLI_DATA}/quick_other.yaml -o ${OUT}/stale CLEAN ${OUT}/stale
         PRESENT ${OUT}/stale/trajectories/p1_other_label.csv)
 cli_run(cli_study_refuses_other_study 4 "holds the results of another study \\(quick_other.*use --force"

@@ -153,6 +153,9 @@ TEST(KeyPathSweeps, BadKeyPathsAreErrorsBeforeAnythingRuns) {
   expect_error(sweep("problem.samples", "[60, many]"), {"'sweeps.problem.samples[1]': expected a number, got 'many'"});
   expect_error(sweep("problem.samples", "[]"), {"'sweeps.problem.samples': empty list"});
   expect_error(kSmall + "sweeps:\n  mass: [1]\n", {"'sweeps.mass': unknown key", "nor a key path"});
+  const std::string eleven = "[60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70]";
+  expect_error(kSmall + "sweeps:\n  problem.samples: " + eleven + "\n  problem.limit_samples: [10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]\n"
+               "  duration: " + eleven + "\n", {"'sweeps': 1331 sweep points: at most 1000"});
   // Checked at each sweep point by the strict reader, naming the point:
   expect_error(sweep("problem.sampels", "[60]"), {"study.yaml: sweep point 1 (problem.sampels=60)", "'problem.sampels': unknown key"});
   expect_error(sweep("problem.samples", "[60, 2]"), {"study.yaml: sweep point 2 (problem.samples=2)", "'problem.samples': must be at least 3, got 2"});

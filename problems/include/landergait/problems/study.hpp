@@ -81,7 +81,7 @@ struct Study {
 };
 
 /// At most this many sweep points: each runs every solver's starts.
-constexpr std::size_t kMaxSweepPoints = 10000;
+constexpr std::size_t kMaxSweepPoints = 1000;
 
 /// Read a study file; a lander path in it is relative to the file's folder.
 /// Throws InputError ("file:line: 'key.path': what") for every bad input.
