@@ -252,14 +252,16 @@ void read_solvers(YamlReader& r, Study& s, int default_seed) {
 
 // ---- sweeps -----------------------------------------------------------------
 
-std::vector<double> positive_list(YamlReader& w, const std::string& key, const std::string& unit, double most) {
+/// Values in (least, most] (a problem type's named axis).
+std::vector<double> axis_list(YamlReader& w, const std::string& key, const std::string& unit, double least, double most) {
   YamlReader l = list(w, key, "value (" + unit + ")");
   std::vector<double> v;
   for (std::size_t i = 0; i < l.size(); ++i) {
     const YamlReader e = l.at(i);
     const double x = e.as_number();
-    if (!(x > 0.0)) e.fail("must be positive, got " + format_number(x) + " " + unit);
-    if (!(x <= most)) e.fail(format_number(x) + " " + unit + " is out of range: must lie in (0, " + format_number(most) + "]");
+    if (least == 0.0 && !(x > 0.0)) e.fail("must be positive, got " + format_number(x) + " " + unit);
+    if (!(x > least && x <= most))
+      e.fail(format_number(x) + " " + unit + " is out of range: must lie in (" + format_number(least) + ", " + format_number(most) + "]");
     v.push_back(x);
   }
   return v;
@@ -328,7 +330,7 @@ void read_sweeps(YamlReader& r, Study& s) {
     a.kind = SweepAxis::Kind::ProblemAxis;
     a.name = t.name;
     a.unit = t.unit;
-    a.values = positive_list(w, t.name, t.unit, t.highest);
+    a.values = axis_list(w, t.name, t.unit, t.lowest, t.highest);
     a.location = location(t.name);
     s.sweeps.axes.push_back(std::move(a));
   }

@@ -19,6 +19,7 @@
 #include "landergait/optim/multistart.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
+#include "study_test_files.hpp"
 
 namespace lp = landergait::problems;
 namespace lo = landergait::optim;
@@ -49,18 +50,8 @@ std::string tiny_study(int max_evaluations = 25, const std::string& extra = "") 
          "jobs: 1\n" + extra;
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("landergait_study_run_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path temp_dir(const std::string& name) { return study_test::temp_path("study_run_" + name); }
+using study_test::read;
 
 std::vector<std::string> lines(const fs::path& p) {
   std::ifstream in(p);

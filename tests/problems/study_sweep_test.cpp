@@ -18,6 +18,7 @@
 #include "landergait/lander_io.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
+#include "study_test_files.hpp"
 
 namespace lp = landergait::problems;
 namespace fs = std::filesystem;
@@ -38,18 +39,11 @@ const std::string kSmall =
     "plots: false\n";
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("landergait_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
+  const fs::path d = study_test::temp_path("sweep_" + name);
   fs::create_directories(d);
   return d;
 }
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using study_test::read;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -141,6 +135,16 @@ TEST(KeyPathSweeps, NestAfterTheNamedAxes) {
       << lp::study_csv_header(s);
 }
 
+TEST(KeyPathSweeps, IntoAProblemGivenByNameOrLeftOut) {
+  for (const std::string& problem : {std::string("problem: swing_via_points\n"), std::string()}) {
+    const lp::Study s = lp::parse_study(problem + "solvers: [nlopt:slsqp]\nsweeps:\n  problem.samples: [50]\n  energy.smoothing.velocity: [2e-5]\n", "study.yaml");
+    const std::shared_ptr<const lp::StudyProblem> p = lp::problem_at(s, lp::expand_sweeps(s).front());
+    EXPECT_EQ(lp::swing_options(*p).samples, 50) << problem;
+    EXPECT_EQ(lp::swing_options(*p).energy.smoothing.velocity, 2e-5) << problem;
+    EXPECT_EQ(lp::swing_options(*s.problem).samples, lp::SwingProblemOptions{}.samples);
+  }
+}
+
 TEST(KeyPathSweeps, BadKeyPathsAreErrorsBeforeAnythingRuns) {
   const auto sweep = [](const std::string& key, const std::string& values) { return kSmall + "sweeps:\n  \"" + key + "\": " + values + "\n"; };
   // Checked when the file is read:
@@ -204,7 +208,7 @@ class WrappedType final : public lp::StudyProblemType {
   std::shared_ptr<const lp::StudyProblem> build(landergait::YamlReader& p, const lp::StudyProblemInputs& in) const override {
     (void)p.text("type");
     const std::string gait = p.text("gait");
-    landergait::YamlReader file = direct_ ? landergait::YamlReader::from_file((fs::path(in.base_dir) / gait).string()) : in.open_yaml(gait);
+    landergait::YamlReader file = direct_ ? landergait::YamlReader::from_file((fs::path(in.base_dir) / gait).string()) : lp::open_problem_file(in, gait);
     const double scale = file.number_in("scale", 0.0, 10.0, "", true);
     file.reject_unknown_keys();
     p.reject_unknown_keys();

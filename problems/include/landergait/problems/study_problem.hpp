@@ -86,9 +86,18 @@ struct StudyProblemInputs {
   std::vector<std::pair<std::string, double>> axis_values;
   /// Opens a YAML file that the section names (relative to base_dir) with
   /// this sweep point's key-path values applied: types read their files
-  /// through it, so sweeps reach into them. Unset: YamlReader::from_file.
+  /// through it (open_problem_file), so sweeps reach into them. Valid during build() only.
   std::function<YamlReader(const std::string& path)> open_yaml;
 };
+
+/// A YAML file that a 'problem' section names (relative to inputs.base_dir):
+/// through inputs.open_yaml when it is set (studies: sweeps reach into the
+/// file), else read as it is on disk.
+inline YamlReader open_problem_file(const StudyProblemInputs& inputs, const std::string& path) {
+  if (inputs.open_yaml) return inputs.open_yaml(path);
+  const std::filesystem::path p(path);
+  return YamlReader::from_file(p.is_relative() ? (std::filesystem::path(inputs.base_dir) / p).string() : path);
+}
 
 class StudyProblemType {
  public:
