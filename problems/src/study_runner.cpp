@@ -1,5 +1,5 @@
 // Running a study: validate everything first, then for every sweep point
-// evaluate the seed's via points and run each solver's multi-start, writing
+// evaluate the problem's reference point and run each solver's multi-start, writing
 // runs.csv/runs.json as runs finish; at the end (or on interruption) the
 // trajectories, summary and plots.
 #include <algorithm>
@@ -13,10 +13,10 @@
 
 #include "landergait/format.hpp"
 #include "landergait/input_error.hpp"
-#include "landergait/leg_kinematics.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "results_folder.hpp"
 #include "study_detail.hpp"
+#include "study_documents.hpp"
 
 namespace landergait::problems {
 
@@ -29,60 +29,22 @@ std::string point_context(const Study& study, const SweepPoint& p) {
   return study.source + ": sweep point " + std::to_string(p.index + 1) + " (" + p.label + ")";
 }
 
-std::shared_ptr<const SwingSetup> make_setup(const Study& study, const SweepPoint& p) {
-  try {
-    return std::make_shared<const SwingSetup>(lander_at(study, p), problem_at(study, p));
-  } catch (const InputError& e) {
-    throw InputError(point_context(study, p) + ": " + e.what());
-  }
-}
-
-/// The start path at a sweep point must give a finite energy, and the
-/// smoothing widths must be well below the path's own actuator speeds and
-/// powers: a wider one smooths the friction or the power rectifier away.
-void check_start_and_smoothing(const Study& study, const SweepPoint& p, const SwingSetup& setup) {
-  EnergyReport report;
-  try {
-    report = evaluate_swing(setup, setup.start(), false);
-  } catch (const InputError& e) {
-    throw InputError(point_context(study, p) + ": the start via points ('problem.start', or the seed's scaled): " + e.what());
-  }
-  if (!std::isfinite(report.total) || !std::isfinite(report.total_exact))
-    throw InputError(point_context(study, p) + ": the start via points give a non-finite energy");
-  const Smoothing& sm = setup.evaluator().options().smoothing;
-  if (!sm.enabled) return;
-  double peak_power = 0.0, peak_speed = 0.0;
-  for (const ActuatorEnergyReport& a : report.actuators) peak_power = std::max(peak_power, a.peak_power);
-  const ParametrizedTrajectory path = setup.trajectory(setup.start());
-  LegKinematics<double> k;
-  for (const FootSample<double>& f : path.samples) {
-    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
-    for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
-  }
-  const std::string where = study.smoothing_location.empty() ? study.source : study.smoothing_location;
-  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
-    if (width > 0.5 * peak)
-      throw InputError(where + ": 'energy.smoothing." + key + "'" + (study.smoothing_location.empty() ? " (default)" : "") + ": " + format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
-                       (std::string(key) == "power" ? "power " : "speed ") + format_number(peak) + " " + unit + " at sweep point " +
-                       std::to_string(p.index + 1) + " (" + p.label + "): it would smooth the " +
-                       (std::string(key) == "power" ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);
-  };
-  too_wide("velocity", sm.velocity, peak_speed, "m/s");
-  too_wide("power", sm.power, peak_power, "W");
+std::shared_ptr<const StudyProblem> make_problem_at(const Study& study, const SweepPoint& p) {
+  return detail::model_at(study, p).problem;
 }
 
 bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
 
-SeedReference evaluate_seed(const std::shared_ptr<const SwingSetup>& setup, int point) {
+SeedReference evaluate_reference(const StudyProblem& problem, int point) {
   SeedReference s;
   s.point = point;
-  const Eigen::VectorXd x = setup->start();
+  const Eigen::VectorXd x = problem.reference_point();
   s.x.assign(x.data(), x.data() + x.size());
-  const std::unique_ptr<optim::Problem> problem = make_swing_problem(setup);
-  s.objective = problem->objective(x);
-  s.max_violation = problem->max_violation(x, problem->constraints(x));
+  const std::unique_ptr<optim::Problem> p = problem.make_problem();
+  s.objective = p->objective(x);
+  s.max_violation = p->max_violation(x, p->constraints(x));
   s.feasible = s.max_violation <= optim::RunOptions{}.feasibility_tolerance;
-  s.exact_energy = evaluate_swing(*setup, x, false).total_exact;
+  s.exact_energy = problem.exact_objective(x);
   return s;
 }
 
@@ -119,10 +81,10 @@ class Estimator {
 void validate_study(const Study& study) {
   if (study.solvers.empty()) throw InputError(study.source + ": 'solvers': empty list: give at least one solver");
   const std::vector<SweepPoint> points = expand_sweeps(study);
-  std::vector<std::shared_ptr<const SwingSetup>> setups;
+  std::vector<std::shared_ptr<const StudyProblem>> problems;
   for (const SweepPoint& p : points) {
-    setups.push_back(make_setup(study, p));
-    check_start_and_smoothing(study, p, *setups.back());
+    problems.push_back(make_problem_at(study, p));
+    problems.back()->check(point_context(study, p));
   }
   // Each solver once, with the stop flag already raised: configuration
   // errors (a bad Ipopt option, a global algorithm without a budget) come
@@ -136,7 +98,7 @@ void validate_study(const Study& study) {
     }
     optim::SolverOptions o = s.options;
     o.run.stop = &raised;
-    const std::unique_ptr<optim::Problem> problem = make_swing_problem(setups.front());
+    const std::unique_ptr<optim::Problem> problem = problems.front()->make_problem();
     const optim::RunRecord r = optim::solve(s.name, *problem, o);
     if (r.status == optim::Status::InvalidInput) {
       std::string what = r.message;  // in study-file terms
@@ -156,7 +118,7 @@ std::string format_progress(const StudyProgress& p) {
       << "] " << p.runs_done << '/' << p.runs_total << " runs";
   if (p.points > 1) out << " | point " << p.point + 1 << '/' << p.points << ' ' << p.point_label;
   if (!p.solver.empty() && p.event != StudyProgress::Event::Finished) out << " | " << p.solver;
-  out << " | best " << (std::isnan(p.best_energy) ? std::string("-") : detail::format_number(p.best_energy) + " J");
+  out << " | best " << (std::isnan(p.best_energy) ? std::string("-") : detail::format_number(p.best_energy) + " " + p.unit);
   out << " | elapsed " << detail::format_duration(p.elapsed_s);
   if (p.event == StudyProgress::Event::Finished)
     out << (p.interrupted ? " | interrupted" : " | done");
@@ -176,7 +138,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   s.study = &study;
   s.out = options.output_dir.empty() ? fs::path("results") / study.name : fs::path(options.output_dir);
   s.points = expand_sweeps(study);
-  for (const SweepPoint& p : s.points) s.setups.push_back(make_setup(study, p));
+  for (const SweepPoint& p : s.points) s.problems.push_back(make_problem_at(study, p));
   s.jobs = options.jobs > 0 ? options.jobs : study.jobs;
   {
     std::set<std::string> used;
@@ -201,6 +163,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   progress.runs_total = s.runs_total;
   progress.points = static_cast<int>(s.points.size());
   progress.best_energy = std::numeric_limits<double>::quiet_NaN();
+  progress.unit = study.problem->objective_unit();
   Estimator estimator;
   std::map<int, int> runs_left;
   for (std::size_t i = 0; i < study.solvers.size(); ++i)
@@ -217,15 +180,15 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
 
   for (std::size_t pi = 0; pi < s.points.size() && !stopped(); ++pi) {
     const int point = static_cast<int>(pi);
-    const SwingSetup& setup = *s.setups[pi];
     progress.point = point;
     progress.point_label = s.points[pi].label;
     progress.best_energy = std::numeric_limits<double>::quiet_NaN();
-    s.seeds.push_back(evaluate_seed(s.setups[pi], point));
+    const StudyProblem& problem = *s.problems[pi];
+    s.seeds.push_back(evaluate_reference(problem, point));
     {
-      const std::string file = "trajectories/p" + std::to_string(point + 1) + "_seed.csv";
+      const std::string file = "trajectories/p" + std::to_string(point + 1) + "_" + file_safe(problem.reference_name()) + ".csv";
       const SeedReference& seed = s.seeds.back();
-      detail::write_trajectory(s.out / file, setup, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
+      problem.write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
       s.seed_files.push_back(file);
     }
     for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
@@ -249,14 +212,14 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
           progress.best_energy = r.best_objective;
         detail::write_runs(s);  // a run that finished is on disk, whatever happens next
         progress.last_run = v.label + " run " + std::to_string(r.run_index) + ": " + std::string(optim::to_string(r.status)) + ", " +
-                            (r.feasible ? detail::format_number(r.best_objective) + " J" : std::string("infeasible")) + ", " +
+                            (r.feasible ? detail::format_number(r.best_objective) + " " + progress.unit : std::string("infeasible")) + ", " +
                             std::to_string(r.objective_evaluations) + " evaluations, " + detail::format_number(r.wall_time_s, 3) + " s";
         report(StudyProgress::Event::RunFinished);
       };
       optim::SolverOptions so = v.options;
       so.run.stop = stop;
-      const std::shared_ptr<const SwingSetup> shared = s.setups[pi];
-      const optim::ProblemFactory factory = [shared] { return make_swing_problem(shared); };
+      const std::shared_ptr<const StudyProblem> shared = s.problems[pi];
+      const optim::ProblemFactory factory = [shared] { return shared->make_problem(); };
       optim::run_multistart(factory, v.name, so, ms);
 
       detail::Batch& b = s.batch(point, solver);
@@ -265,8 +228,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
         const std::vector<double>& bx = s.runs[static_cast<std::size_t>(b.best)].record.best_x;
         b.trajectory = "trajectories/p" + std::to_string(point + 1) + "_" + s.solver_files[si] + ".csv";
         try {
-          b.best_exact = detail::write_trajectory(s.out / b.trajectory, setup,
-                                                  Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
+          b.best_exact = problem.write_solution(
+              s.out / b.trajectory, Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
         } catch (const std::exception& e) {
           s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": no trajectory: " + e.what());
           b.trajectory.clear();
