@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "landergait/format.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/study_problem.hpp"
 
@@ -71,7 +72,8 @@ void write_summary(const StudyState& s);
 /// gnuplot scripts and PNGs; adds written files and warnings to s.
 void write_plots(StudyState& s);
 
-std::string format_number(double v, int precision = 6);
+/// Tables and summaries print 6 significant digits (core's one formatter).
+inline std::string format_number(double v, int significant = 6) { return landergait::format_number(v, significant); }
 std::string format_duration(double seconds);
 
 }  // namespace landergait::problems::detail

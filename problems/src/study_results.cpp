@@ -115,14 +115,6 @@ const PointReport& StudyState::point_report(const StudyRun& run) const {
   return it->second;
 }
 
-std::string format_number(double v, int precision) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
 std::string format_duration(double seconds) {
   if (!(seconds >= 0.0) || !std::isfinite(seconds)) return "?";
   const long t = std::lround(seconds);
