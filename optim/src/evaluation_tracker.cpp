@@ -144,7 +144,8 @@ void EvaluationTracker::consider(const Eigen::VectorXd& x, double f, const Eigen
       best_x_ = x;
       best_f_ = f;
       best_v_ = v;
-      history_.push_back({n_obj_, f});
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0_;
+      history_.push_back({n_obj_, f, elapsed.count()});
     }
   } else if (!have_feasible_ && (!have_any_ || v < best_v_ || (v == best_v_ && f < best_f_))) {
     have_any_ = true;  // least-infeasible point, until a feasible one turns up

@@ -129,6 +129,30 @@ Status map_status(Ipopt::ApplicationReturnStatus s) {
   return Status::Failed;
 }
 
+// Sets every option on `opts`; empty when all were accepted, else the first rejected "key=value".
+std::string set_options(Ipopt::OptionsList& opts, const IpoptOptions& o) {
+  std::string rejected;
+  const auto str = [&](const std::string& k, const std::string& v) {
+    if (!opts.SetStringValue(k, v) && rejected.empty()) rejected = k + "=" + v;
+  };
+  const auto num = [&](const std::string& k, double v) {
+    if (!opts.SetNumericValue(k, v) && rejected.empty()) rejected = k + "=" + std::to_string(v);
+  };
+  const auto integer = [&](const std::string& k, int v) {
+    if (!opts.SetIntegerValue(k, v) && rejected.empty()) rejected = k + "=" + std::to_string(v);
+  };
+  str("sb", "yes");
+  for (const IpoptOptionField& f : ipopt_option_fields()) {
+    if (f.number) num(f.name, o.*f.number);
+    if (f.integer) integer(f.name, o.*f.integer);
+    if (f.text) str(f.name, o.*f.text);
+  }
+  for (const auto& [k, v] : o.string_options) str(k, v);
+  for (const auto& [k, v] : o.numeric_options) num(k, v);
+  for (const auto& [k, v] : o.integer_options) integer(k, v);
+  return rejected;
+}
+
 RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const RunOptions& run) {
   EvaluationTracker tracker(problem, run);
   RunRecord r;
@@ -147,28 +171,8 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
   try {
     // No console journal unless output was asked for; "sb" drops the banner.
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(o.print_level > 0);
-    Ipopt::OptionsList& opts = *app->Options();
-    bool ok = true;
-    std::string rejected;
-    const auto str = [&](const std::string& k, const std::string& v) {
-      if (!opts.SetStringValue(k, v) && ok) { ok = false; rejected = k + "=" + v; }
-    };
-    const auto num = [&](const std::string& k, double v) {
-      if (!opts.SetNumericValue(k, v) && ok) { ok = false; rejected = k + "=" + std::to_string(v); }
-    };
-    const auto integer = [&](const std::string& k, int v) {
-      if (!opts.SetIntegerValue(k, v) && ok) { ok = false; rejected = k + "=" + std::to_string(v); }
-    };
-    str("sb", "yes");
-    for (const IpoptOptionField& f : ipopt_option_fields()) {
-      if (f.number) num(f.name, o.*f.number);
-      if (f.integer) integer(f.name, o.*f.integer);
-      if (f.text) str(f.name, o.*f.text);
-    }
-    for (const auto& [k, v] : o.string_options) str(k, v);
-    for (const auto& [k, v] : o.numeric_options) num(k, v);
-    for (const auto& [k, v] : o.integer_options) integer(k, v);
-    if (!ok) return detail::invalid_input_record(tracker, r, "Ipopt rejected option " + rejected);
+    const std::string rejected = set_options(*app->Options(), o);
+    if (!rejected.empty()) return detail::invalid_input_record(tracker, r, "Ipopt rejected option " + rejected);
 
     // "" skips reading ./ipopt.opt, which would make runs depend on the cwd.
     Ipopt::ApplicationReturnStatus init = app->Initialize(std::string());
@@ -201,6 +205,21 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
 namespace detail {
 void mark_single_threaded_worker() { g_single_threaded_worker = true; }
 }  // namespace detail
+
+std::string check_ipopt_options(const IpoptOptions& o) {
+  for (const IpoptOptionField& f : ipopt_option_fields()) {
+    const std::string why = validate_ipopt_option(o, f);
+    if (!why.empty()) return std::string(f.name) + " " + why;
+  }
+  std::unique_lock<std::mutex> lock(ipopt_mutex(), std::defer_lock);
+  if (!g_single_threaded_worker) lock.lock();
+  try {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+    return set_options(*app->Options(), o);
+  } catch (const Ipopt::IpoptException& e) {
+    return "Ipopt threw: " + e.Message();
+  }
+}
 
 RunRecord solve_ipopt(const Problem& problem, const IpoptOptions& ipopt, const RunOptions& run) {
   std::unique_lock<std::mutex> lock(ipopt_mutex(), std::defer_lock);

@@ -37,7 +37,7 @@ int pick_best(const std::vector<RunRecord>& runs) {
 
 MultiStartResult run_multistart(const ProblemFactory& factory, const std::string& solver,
                                 const SolverOptions& options, const MultiStartOptions& ms) {
-  validate_solver_name(solver);  // a typo should fail before any run starts
+  const SolverTraits traits = make_solver(solver)->traits();  // a typo should fail before any run starts
   if (!factory) throw std::invalid_argument("run_multistart needs a problem factory");
   if (ms.runs < 0) throw std::invalid_argument("run_multistart: runs must be >= 0");
   const int jobs = std::max(1, std::min(ms.jobs, ms.runs));
@@ -84,7 +84,7 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
   };
 
   MultiStartResult result;
-  const bool ipopt = backend_of(solver) == Backend::Ipopt;
+  const bool ipopt = !traits.thread_safe;  // Ipopt: forked workers
   if (ipopt && jobs > 1 && ms.ipopt_parallelism == IpoptParallelism::Processes && !ms.on_run_finished) {
     result.runs = detail::run_in_worker_processes(ms.runs, jobs, task, options.run.stop);
     for (int k = 0; k < ms.runs; ++k) fill_crashed(result.runs[static_cast<std::size_t>(k)], k);

@@ -28,7 +28,7 @@ void to_json(nlohmann::json& j, const RunRecord& r) {
   nlohmann::json x = nlohmann::json::array();
   for (double v : r.best_x) x.push_back(number_to_json(v));
   nlohmann::json history = nlohmann::json::array();
-  for (const auto& h : r.history) history.push_back({h.evaluation, number_to_json(h.best_feasible_objective)});
+  for (const auto& h : r.history) history.push_back({h.evaluation, number_to_json(h.best_feasible_objective), number_to_json(h.wall_time_s)});
   j = nlohmann::json{
       {"solver", r.solver},
       {"algorithm", r.algorithm},
@@ -74,7 +74,7 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r.wall_time_s = number_from_json(j.at("wall_time_s"));
   r.history.clear();
   for (const auto& h : j.at("history"))
-    r.history.push_back({h.at(0).get<long>(), number_from_json(h.at(1))});
+    r.history.push_back({h.at(0).get<long>(), number_from_json(h.at(1)), h.size() > 2 ? number_from_json(h.at(2)) : 0.0});
 }
 
 nlohmann::json to_json(const RunRecord& record) {

@@ -143,10 +143,11 @@ RunRecord solve_screened(const Problem& full, const SolverOptions& options, cons
       const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - t0;
       o.run.max_wall_time = std::max(1e-3, run.max_wall_time - spent.count());
     }
+    const double round_start = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Problem nlp = view(full, rows);
     sizes.push_back(nlp.num_constraints());
     RunRecord r = solve(nlp, o);
-    for (HistoryPoint h : r.history) total.history.push_back({h.evaluation + used, h.best_feasible_objective});
+    for (HistoryPoint h : r.history) total.history.push_back({h.evaluation + used, h.best_feasible_objective, h.wall_time_s + round_start});
     used += r.objective_evaluations;
     total.gradient_evaluations += r.gradient_evaluations;
     total.constraint_evaluations += r.constraint_evaluations;

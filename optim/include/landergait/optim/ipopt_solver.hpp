@@ -56,6 +56,10 @@ std::string validate_ipopt_option(const IpoptOptions& options, const IpoptOption
 
 nlohmann::json to_json(const IpoptOptions& options);
 
+// Empty when Ipopt accepts every option (named and free-form), else what it
+// rejected, e.g. "max_iterations=5". Asks Ipopt itself, without solving.
+std::string check_ipopt_options(const IpoptOptions& options);
+
 // Never throws for problem or callback errors: they come back as the record's status.
 RunRecord solve_ipopt(const Problem& problem, const IpoptOptions& ipopt, const RunOptions& run);
 

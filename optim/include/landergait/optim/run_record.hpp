@@ -16,6 +16,7 @@ namespace landergait::optim {
 struct HistoryPoint {
   long evaluation = 0;  // objective evaluations so far
   double best_feasible_objective = kInfinity;
+  double wall_time_s = 0.0;  // since the run started (benchmarks: time to target)
 };
 
 struct RunRecord {
@@ -53,6 +54,7 @@ bool better_run(const RunRecord& a, const RunRecord& b);
 
 // ADL hooks so `nlohmann::json j = record;` and `j.get<RunRecord>()` work.
 // Non-finite doubles are written as the strings "inf", "-inf", "nan".
+// A history point is [evaluation, best feasible objective, wall time].
 void to_json(nlohmann::json& j, const RunRecord& record);
 void from_json(const nlohmann::json& j, RunRecord& record);
 nlohmann::json to_json(const RunRecord& record);

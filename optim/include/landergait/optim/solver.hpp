@@ -1,5 +1,6 @@
 #pragma once
-// One entry point for every backend, chosen by name:
+// One entry point for every solver, chosen by name from the registry
+// (solver_registry.hpp; users add their own there). Built in:
 //   "ipopt"
 //   "nlopt:slsqp" "nlopt:mma" "nlopt:ccsaq" "nlopt:lbfgs"            gradient-based local
 //   "nlopt:cobyla" "nlopt:bobyqa" "nlopt:neldermead" "nlopt:sbplx"   derivative-free local
@@ -17,6 +18,7 @@
 #include "landergait/optim/problem.hpp"
 #include "landergait/optim/run_options.hpp"
 #include "landergait/optim/run_record.hpp"
+#include "landergait/optim/solver_registry.hpp"
 
 namespace landergait::optim {
 
@@ -39,13 +41,14 @@ struct SolverOptions {
   ScreeningOptions screening;
 };
 
+// The built-in families (whose settings live in SolverOptions::ipopt / nlopt).
 enum class Backend { Ipopt, Nlopt };
 
-// Throws std::invalid_argument for an unknown or malformed name.
+// Throws std::invalid_argument for a name of neither family.
 Backend backend_of(const std::string& solver);
-// Checks a name without running anything (same exceptions as backend_of + algorithm check).
+// Checks a name against the registry without running anything (make_solver's exceptions).
 void validate_solver_name(const std::string& solver);
-// The names listed above (MLSL/AUGLAG shown with an example subsidiary).
+// One full name per registered solver (MLSL/AUGLAG shown with an example subsidiary).
 std::vector<std::string> available_solvers();
 
 // With screening enabled and screenable sets present, the record is the
@@ -53,5 +56,6 @@ std::vector<std::string> available_solvers();
 // the best point's violation and feasibility judged on every row, and
 // options["screening"] = {rounds, rows: NLP rows per round, of: all rows}.
 RunRecord solve(const std::string& solver, const Problem& problem, const SolverOptions& options);
+RunRecord solve(const Solver& solver, const Problem& problem, const SolverOptions& options);
 
 }  // namespace landergait::optim
