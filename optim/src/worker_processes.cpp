@@ -93,7 +93,8 @@ RunRecord collect(Worker& w) {
 }  // namespace
 
 std::vector<RunRecord> run_in_worker_processes(int count, int jobs, const RunTask& task,
-                                               const std::atomic<bool>* user_stop) {
+                                               const std::atomic<bool>* user_stop,
+                                               const std::function<void(int, const RunRecord&)>& on_finished) {
   std::vector<RunRecord> results(static_cast<std::size_t>(count));
   if (count <= 0) return results;
 
@@ -155,6 +156,7 @@ std::vector<RunRecord> run_in_worker_processes(int count, int jobs, const RunTas
       }
       ::close(w.fd);  // EOF (or error): the child is done
       results[static_cast<std::size_t>(w.run_index)] = collect(w);
+      if (on_finished) on_finished(w.run_index, results[static_cast<std::size_t>(w.run_index)]);
       active.erase(active.begin() + static_cast<std::ptrdiff_t>(i));
     }
   }
