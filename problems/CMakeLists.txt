@@ -19,5 +19,15 @@ file(GLOB LANDERGAIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/a
 add_executable(lander-gait ${LANDERGAIT_APP_SOURCES})
 target_link_libraries(lander-gait PRIVATE landergait_problems landergait_fitting CLI11::CLI11 Threads::Threads)
 landergait_warnings(lander-gait)
+# lander-gait bench splits a campaign across MPI ranks when OpenMPI is found (optional).
+find_package(MPI COMPONENTS CXX QUIET)  # the C API, through the C++ compiler
+# Open MPI is loaded at run time, privately: Ipopt's sequential MUMPS
+# defines fake MPI_* functions that must not meet it (problems/app/bench_ranks.cpp).
+if(MPI_CXX_FOUND AND MPI_mpi_LIBRARY)
+  target_include_directories(lander-gait SYSTEM PRIVATE ${MPI_CXX_INCLUDE_DIRS})
+  target_link_libraries(lander-gait PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(lander-gait PRIVATE LANDERGAIT_WITH_MPI LANDERGAIT_MPI_LIBRARY="${MPI_mpi_LIBRARY}")
+endif()
+target_compile_definitions(lander-gait PRIVATE LANDERGAIT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/landergait")
 set_target_properties(lander-gait PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")  # shared builds
 install(TARGETS lander-gait RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 namespace landergait::app {
+void add_bench_command(CLI::App& app);
 void add_fit_friction_command(CLI::App& app);
 void add_forces_command(CLI::App& app);
 void add_study_command(CLI::App& app);

@@ -242,6 +242,7 @@ CampaignResult run_campaign(BenchmarkSuite s, const CampaignOptions& o) {
   std::vector<std::unique_ptr<optim::Solver>> solvers;
   for (const BenchmarkSolver& b : s.solvers) solvers.push_back(optim::make_solver(b.name));
 
+  if (o.ranks > 1 && o.barrier) o.barrier();
   const fs::path dir(o.output_dir);
   std::error_code ec;
   fs::create_directories(dir / "runs", ec);

@@ -169,6 +169,7 @@ BenchmarkProblem load_benchmark_problem(const std::string& path) {
   }
   inputs.base_dir = base_dir;
   inputs.context = path;
+  inputs.source = path;
   YamlReader section = r.child("problem");
   if (!section.is_map()) section.fail("expected a map with 'type' and the problem type's own keys");
   p.type = section.text("type");

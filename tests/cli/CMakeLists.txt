@@ -124,3 +124,4 @@ set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_version_commit_without_git
   COMMAND sh -c "\"${CMAKE_COMMAND}\" -DSOURCE_DIR=/ -DOUTPUT=\"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\" -P \"${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake\" && cat \"${CMAKE_CURRENT_BINARY_DIR}/no_git_commit.cpp\"")
 set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPRESSION "kGitCommit = \"unknown\";")
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench

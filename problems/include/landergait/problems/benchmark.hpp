@@ -126,6 +126,9 @@ struct CampaignOptions {
   /// rank 0 writes the summary files.
   int rank = 0, ranks = 1;
   std::function<std::vector<std::string>(const std::string&)> gather;
+  /// Called by every process after its checks and before it writes
+  /// anything: no rank may write into a folder another rank is still checking.
+  std::function<void()> barrier;
 };
 
 struct CampaignResult {

@@ -1,0 +1,29 @@
+# Benchmark problem (docs/benchmarks.md): a fixed, versioned definition.
+# Raise 'version' whenever anything below changes: records of another
+# version no longer count on resume.
+name: swing_box_moon
+version: 1
+description: >-
+  The seed's swing step of leg 1 on the Moon over a 30 mm box obstacle between 30 and 70 mm of the step (5 mm clearance), K = 3 via points, 200 samples.
+lander: embedded
+gravity: moon
+energy: {metric: positive_work}
+problem:
+  type: swing_via_points
+  leg: 1
+  duration: 100          # s
+  step_length: 0.1       # m
+  via_points: 3
+  samples: 200
+  obstacles:
+    - box: [0.03, 0.07, 0.03]   # m: x_start, x_end, height (step frame)
+  clearance: 0.005       # m
+dimension: 7
+constraints: 1399
+best_known:
+  objective: -1e9
+  solver: none
+  seed: 0
+  budget: none
+  date: 2026-12-16
+  how: placeholder
