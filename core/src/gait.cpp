@@ -34,7 +34,31 @@ double positive(YamlReader& r, const std::string& key) {
   return v;
 }
 
+/// A list of {time, forward, height}: times strictly inside (0, 1) and increasing.
+std::vector<GaitViaPoint> read_via_points(YamlReader& via) {
+  if (!via.is_sequence()) via.fail("expected a list of via points");
+  std::vector<GaitViaPoint> out;
+  for (std::size_t k = 0; k < via.size(); ++k) {
+    YamlReader p = via.at(k);
+    GaitViaPoint v;
+    v.time_fraction = p.number("time");
+    v.forward_fraction = p.number("forward");
+    v.height = p.number("height");
+    if (!(v.time_fraction > 0.0 && v.time_fraction < 1.0))
+      p.fail_at("time", "must lie strictly inside (0, 1) (a fraction of the swing), got " + format_number(v.time_fraction));
+    if (k > 0 && !(v.time_fraction > out.back().time_fraction)) p.fail_at("time", "via point times must increase");
+    p.reject_unknown_keys();
+    out.push_back(v);
+  }
+  return out;
+}
+
 }  // namespace
+
+const std::vector<GaitViaPoint>& step_via_points(const GaitSpec& gait, int step) {
+  const GaitStep& s = gait.steps[static_cast<std::size_t>(step)];
+  return s.own_via_points ? s.via_points : gait.swing_via_points;
+}
 
 GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
   GaitSpec g;
@@ -74,20 +98,7 @@ GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
   {
     YamlReader sw = r.child("swing");
     YamlReader via = sw.child("via_points");
-    if (!via.is_sequence()) via.fail("expected a list of via points");
-    for (std::size_t k = 0; k < via.size(); ++k) {
-      YamlReader p = via.at(k);
-      GaitViaPoint v;
-      v.time_fraction = p.number("time");
-      v.forward_fraction = p.number("forward");
-      v.height = p.number("height");
-      if (!(v.time_fraction > 0.0 && v.time_fraction < 1.0))
-        p.fail_at("time", "must lie strictly inside (0, 1) (a fraction of the swing), got " + format_number(v.time_fraction));
-      if (k > 0 && !(v.time_fraction > g.swing_via_points.back().time_fraction))
-        p.fail_at("time", "via point times must increase");
-      p.reject_unknown_keys();
-      g.swing_via_points.push_back(v);
-    }
+    g.swing_via_points = read_via_points(via);
     sw.reject_unknown_keys();
   }
   {
@@ -107,6 +118,11 @@ GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
       st.shift_sideways = shift.at(1).as_number();
       st.shift_duration = positive(s, "shift_duration");
       st.swing_duration = positive(s, "swing_duration");
+      if (s.has("via_points")) {
+        YamlReader via = s.child("via_points");
+        st.own_via_points = true;
+        st.via_points = read_via_points(via);
+      }
       s.reject_unknown_keys();
     }
   }
@@ -142,6 +158,14 @@ void validate_gait(const GaitSpec& g, const LanderModel& lander) {
       throw InputError(phase + ": swing_duration must be positive, got " + format_number(s.swing_duration));
     forward += s.shift_forward;
     sideways += s.shift_sideways;
+    const std::vector<GaitViaPoint>& via = step_via_points(g, static_cast<int>(k));
+    for (std::size_t i = 0; i < via.size(); ++i) {
+      const double t = via[i].time_fraction;
+      if (!(t > 0.0 && t < 1.0) || (i > 0 && !(t > via[i - 1].time_fraction)) || !std::isfinite(via[i].forward_fraction) ||
+          !std::isfinite(via[i].height))
+        throw InputError(phase + ": via point " + std::to_string(i + 1) + ": times must increase strictly inside (0, 1) and values be finite, got time " +
+                         format_number(t));
+    }
   }
   for (std::size_t i = 0; i < count.size(); ++i)
     if (count[i] != 1)

@@ -36,8 +36,6 @@ GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait,
   // Body places (x, y) on the ground before each phase; z follows the plane.
   double x = gait_.start_forward, y = gait_.start_sideways;
   double t = 0.0;
-  std::vector<std::array<double, 3>> via;
-  for (const GaitViaPoint& v : gait_.swing_via_points) via.push_back({v.time_fraction, v.forward_fraction, v.height});
   for (std::size_t k = 0; k < gait_.steps.size(); ++k) {
     const GaitStep& s = gait_.steps[k];
     PhasePlan shift;
@@ -59,7 +57,8 @@ GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait,
     swing.motion.body_from = swing.motion.body_to = body_on_ground(ground, x, y);
     swing.motion.feet = feet;
     swing.motion.swing_step = Vec3(gait_.step_length, 0.0, ground.rise(gait_.step_length, 0.0));
-    swing.motion.via = via;
+    for (const GaitViaPoint& v : step_via_points(gait_, static_cast<int>(k)))
+      swing.motion.via.push_back({v.time_fraction, v.forward_fraction, v.height});
     feet[static_cast<std::size_t>(s.leg)] += swing.motion.swing_step;
     plan_.push_back(swing);
     t += s.swing_duration;

@@ -29,6 +29,10 @@ struct GaitStep {
   double shift_sideways = 0.0;    ///< m, body +y
   double shift_duration = 1.0;    ///< s
   double swing_duration = 1.0;    ///< s
+  /// This swing's own via points (the step's optional `via_points`); when
+  /// false the swing uses the gait's shared swing.via_points.
+  bool own_via_points = false;
+  std::vector<GaitViaPoint> via_points;
 };
 
 /// Level ground or a uniform slope: the plane through the home feet rises
@@ -52,7 +56,7 @@ struct GaitSpec {
   /// (forward, sideways): a crawl starts with the body off the diagonals.
   double start_forward = 0.0, start_sideways = 0.0;
   std::array<GaitStep, 4> steps;               ///< in swing order; each leg exactly once
-  std::vector<GaitViaPoint> swing_via_points;  ///< shared by every swing
+  std::vector<GaitViaPoint> swing_via_points;  ///< shared by every swing without its own
   GaitGround ground;
   bool has_gravity = false;                    ///< gravity overrides the lander's
   Vec3 gravity = Vec3(0, 0, -1.62);            ///< m/s^2, W
@@ -60,6 +64,9 @@ struct GaitSpec {
   bool require_static_stability = true;        ///< a centre of mass outside the support polygon is an error
   DistributionOptions distribution;            ///< actuator weights of the foot-force distribution
 };
+
+/// The via points of step k's swing: its own, or the shared ones.
+const std::vector<GaitViaPoint>& step_via_points(const GaitSpec& gait, int step);
 
 /// Load a gait file; leg names are looked up in `lander`. Throws InputError
 /// naming the file, key path and problem.

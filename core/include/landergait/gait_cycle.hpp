@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "landergait/gait.hpp"
+#include "landergait/gait_cycle_rows.hpp"
 #include "landergait/gait_motion.hpp"
 #include "landergait/lander_dynamics.hpp"
 #include "landergait/sample_terms.hpp"
@@ -76,8 +77,10 @@ struct GaitCycleResult {
 /// The gait's free parameters, in this order: start offset (forward,
 /// sideways), the shifts of steps 1..3 (forward 1..3, sideways 1..3; step 4's
 /// shift closes the cycle: forward step_length minus the others, sideways
-/// minus their sum), shift durations 1..4, swing durations 1..4, and the
-/// swing via points (time fractions, forward fractions, heights).
+/// minus their sum), shift durations 1..4, swing durations 1..4, the shared
+/// swing via points (time fractions, forward fractions, heights), then the
+/// own via points of every step that has them, step by step in the same
+/// grouping ("step2_via_height1").
 std::vector<std::string> gait_parameter_names(const GaitSpec& gait);
 Eigen::VectorXd gait_parameters(const GaitSpec& gait);
 /// The gait with parameters `theta` (step 4's shift recomputed).
@@ -116,8 +119,21 @@ class GaitCycleEvaluator {
   /// Its exact gradient w.r.t. gait_parameters() by forward-mode AD
   /// (ceres::Jet) through the motion, the legs on their moving bases, the
   /// distribution and the energy terms, phase by phase with the phase's own
-  /// parameters only. At most 3 swing via points. Throws InputError.
+  /// parameters only (several passes of 14 derivative lanes for a phase with
+  /// more than 3 via points). Throws InputError.
   CycleEnergyGradient energy_gradient(EnergyMetric metric, const Smoothing& smoothing) const;
+
+  /// The sampled constraint rows of this gait's cycle (gait_cycle_rows.hpp).
+  /// Throws InputError when a support polygon has fewer edges than feet
+  /// (a foot inside the others' hull, or feet on a line).
+  CycleRowLayout row_layout(const CycleRowOptions& options) const;
+  /// The smoothed energy and the rows of `layout` (made by row_layout of an
+  /// evaluator of a gait of the same structure), with exact derivatives
+  /// w.r.t. gait_parameters() when `derivatives`: one templated pass per
+  /// phase, run with double or ceres::Jet. No checks: a pose outside the
+  /// model gives non-finite values, which the caller reports.
+  CycleRowsResult evaluate_rows(EnergyMetric metric, const Smoothing& smoothing, const CycleRowLayout& layout,
+                                bool derivatives) const;
 
  private:
   struct PhasePlan {

@@ -1,0 +1,176 @@
+// The cycle's sampled constraint rows (support edges, contact, leg limits,
+// conditioning, clearance) and their exact derivatives: central differences
+// on every row and every gait parameter, per-leg via points (more than the
+// Jet's lanes: several passes), and the rows agree with evaluate()'s
+// margins (one source).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <algorithm>
+#include <limits>
+
+#include "landergait/gait_cycle.hpp"
+#include "landergait/input_error.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using landergait::test::reference_lander;
+
+namespace {
+
+std::string default_gait_text() {
+  std::ifstream in(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
+
+/// Central differences of every row and the energy against the exact
+/// derivatives on every parameter: |exact - fd| <= 1e-6 (|fd| + the row's
+/// largest derivative) + 64 eps (1 + |value|) / h, the last the differences'
+/// own round-off (for rows that barely depend on a parameter, e.g. a swing
+/// leg's force at lift-off on a via time).
+void expect_rows_match_differences(const GaitSpec& g, const CycleRowOptions& options, const Smoothing& sm) {
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const CycleRowLayout layout = cycle.row_layout(options);
+  const CycleRowsResult exact = cycle.evaluate_rows(EnergyMetric::Electrical, sm, layout, true);
+  const Eigen::MatrixXd J = exact.dense_jacobian();
+  const std::vector<std::string> names = gait_parameter_names(g);
+  const Eigen::VectorXd theta = gait_parameters(g);
+  ASSERT_EQ(J.cols(), theta.size());
+  // Values without derivatives are the same numbers.
+  const CycleRowsResult plain = cycle.evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
+  EXPECT_NEAR(plain.energy, exact.energy, 1e-12 * std::abs(exact.energy));
+  EXPECT_LE((plain.values - exact.values).cwiseAbs().maxCoeff(), 1e-9);
+  std::vector<std::string> legs;
+  for (const auto& l : reference_lander().legs) legs.push_back(l.name);
+  int failures = 0;
+  const double gscale = exact.energy_gradient.cwiseAbs().maxCoeff();
+  for (int k = 0; k < theta.size(); ++k) {
+    const double h = 1e-6 * (1.0 + std::abs(theta(k)));
+    Eigen::VectorXd plus = theta, minus = theta;
+    plus(k) += h;
+    minus(k) -= h;
+    const CycleRowsResult p = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, plus)).evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
+    const CycleRowsResult m = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, minus)).evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
+    const double fde = (p.energy - m.energy) / (2 * h);
+    EXPECT_NEAR(exact.energy_gradient(k), fde, 1e-6 * (gscale + std::abs(fde))) << "energy / " << names[static_cast<std::size_t>(k)];
+    for (Eigen::Index r = 0; r < J.rows(); ++r) {
+      const double fd = (p.values(r) - m.values(r)) / (2 * h);
+      const double tol = 1e-6 * (std::abs(fd) + J.row(r).cwiseAbs().maxCoeff()) +
+                        64 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(exact.values(r))) / h;
+      if (std::abs(J(r, k) - fd) > tol && ++failures <= 10)
+        ADD_FAILURE() << layout.row_what(static_cast<int>(r), legs) << " (phase " << layout.rows[static_cast<std::size_t>(r)].phase << ", sample "
+                      << layout.rows[static_cast<std::size_t>(r)].sample << ") / " << names[static_cast<std::size_t>(k)] << ": exact " << J(r, k)
+                      << ", differences " << fd;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+}  // namespace
+
+TEST(GaitCycleRows, MatchCentralDifferencesOnEveryRowAndParameter) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  CycleRowOptions o;
+  o.clearance_height = 0.02;
+  expect_rows_match_differences(g, o, Smoothing());
+}
+
+TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
+  // Step 2 has five own via points: its swing has 20 local variables, two passes of 14 lanes.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  g.steps[1].own_via_points = true;
+  g.steps[1].via_points = {{0.15, 0.03, 0.015}, {0.3, 0.2, 0.04}, {0.5, 0.5, 0.06}, {0.7, 0.8, 0.04}, {0.85, 0.97, 0.015}};
+  g.steps[3].own_via_points = true;
+  g.steps[3].via_points = {{0.5, 0.5, 0.05}};
+  const std::vector<std::string> names = gait_parameter_names(g);
+  ASSERT_EQ(names.size(), 25u + 15u + 3u);
+  EXPECT_EQ(names[25], "step2_via_time1");
+  EXPECT_EQ(names.back(), "step4_via_height1");
+  CycleRowOptions o;
+  o.leg_margins = {kStrokeLowerMargin, kForceMargin + 1, kPowerMargin, kHookeMargin + 3};  // a few of each kind, for speed
+  o.clearance_height = 0.02;
+  expect_rows_match_differences(g, o, Smoothing());
+  // The shared via points no longer move steps 2 and 4, and the own ones move only their swing.
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const CycleRowLayout layout = cycle.row_layout(o);
+  const auto has = [&](int phase, const std::string& name) {
+    const auto at = static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+    const auto& p = layout.phases[static_cast<std::size_t>(phase)].parameters;
+    return std::find(p.begin(), p.end(), at) != p.end();
+  };
+  EXPECT_TRUE(has(1, "via_height1"));
+  EXPECT_FALSE(has(3, "via_height1"));
+  EXPECT_TRUE(has(3, "step2_via_height5"));
+  EXPECT_FALSE(has(5, "step2_via_height5"));
+  EXPECT_TRUE(has(7, "step4_via_time1"));
+  EXPECT_FALSE(has(2, "swing_duration1"));
+}
+
+TEST(GaitCycleRows, AgreeWithTheEvaluatedCycle) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 6;
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const GaitCycleResult r = cycle.evaluate();
+  Smoothing exact;
+  exact.enabled = false;
+  CycleRowOptions o;
+  const CycleRowLayout layout = cycle.row_layout(o);
+  const CycleRowsResult rows = cycle.evaluate_rows(EnergyMetric::Electrical, exact, layout, false);
+  EXPECT_NEAR(rows.energy, r.energy_of(EnergyMetric::Electrical).total, 1e-12 * r.energy_of(EnergyMetric::Electrical).total);
+  const int N = g.samples_per_phase;
+  std::vector<double> least_edge(r.samples.size(), 1e300);
+  int checked = 0;
+  for (std::size_t i = 0; i < layout.rows.size(); ++i) {
+    const CycleRow& row = layout.rows[i];
+    const auto s = static_cast<std::size_t>(row.phase * (N + 1) + row.sample);
+    const CycleSample& cs = r.samples[s];
+    const double v = rows.values(static_cast<Eigen::Index>(i));
+    EXPECT_NEAR(rows.times(static_cast<Eigen::Index>(i)), cs.lander.time, 1e-12);
+    const auto leg = static_cast<std::size_t>(row.leg);
+    switch (row.kind) {
+      case CycleRowKind::SupportEdge: least_edge[s] = std::min(least_edge[s], v); break;
+      case CycleRowKind::NormalForce: EXPECT_NEAR(v, cs.contacts[leg].normal_force, 1e-9 * (1 + std::abs(v))); ++checked; break;
+      case CycleRowKind::FrictionMargin: EXPECT_NEAR(v, cs.contacts[leg].friction_margin, 1e-9 * (1 + std::abs(v))); ++checked; break;
+      case CycleRowKind::LegMargin:
+        EXPECT_NEAR(v, cs.terms[leg].margins[static_cast<std::size_t>(row.index)], 1e-9 * (1 + std::abs(v)));
+        ++checked;
+        break;
+      case CycleRowKind::Conditioning: EXPECT_GT(v, 0.0); break;
+      case CycleRowKind::Clearance: EXPECT_GT(v, 0.0); break;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  // Inside a convex polygon, the margin (distance to the nearest edge) is the least edge-line distance.
+  for (std::size_t s = 0; s < r.samples.size(); ++s) EXPECT_NEAR(least_edge[s], r.samples[s].stability_margin, 1e-12) << "sample " << s;
+}
+
+TEST(GaitCycleRows, PerLegViaPointsAreReadFromTheGaitFile) {
+  std::string t = default_gait_text();
+  const std::string from = "shift_duration: 2.0, swing_duration: 8.0}";
+  const std::size_t at = t.find(from);
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, from.size(), "shift_duration: 2.0, swing_duration: 8.0,\n     via_points: [{time: 0.5, forward: 0.5, height: 0.04}]}");
+  const GaitSpec g = parse_gait(t, "own.yaml", reference_lander());
+  EXPECT_FALSE(g.steps[0].own_via_points);
+  ASSERT_TRUE(g.steps[1].own_via_points);
+  ASSERT_EQ(step_via_points(g, 1).size(), 1u);
+  EXPECT_DOUBLE_EQ(step_via_points(g, 1)[0].height, 0.04);
+  EXPECT_EQ(step_via_points(g, 0).size(), 3u);
+  EXPECT_NO_THROW(GaitCycleEvaluator(reference_lander(), g).evaluate());
+  std::string bad = t;
+  bad.replace(bad.find("time: 0.5, forward: 0.5, height: 0.04"), 9, "time: 1.5");
+  try {
+    parse_gait(bad, "own.yaml", reference_lander());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sequence[1].via_points[0].time"), std::string::npos) << e.what();
+  }
+}
