@@ -32,3 +32,9 @@ add_executable(walk_cycle walk_cycle/main.cpp)
 target_link_libraries(walk_cycle PRIVATE landergait_core)
 target_compile_definitions(walk_cycle PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 landergait_warnings(walk_cycle)
+
+# optimise_gait: the gait timing problem from C++ (docs/gait-timing.md).
+add_executable(optimise_gait optimise_gait/main.cpp)
+target_link_libraries(optimise_gait PRIVATE landergait_problems CLI11::CLI11)
+target_compile_definitions(optimise_gait PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+landergait_warnings(optimise_gait)

@@ -190,6 +190,18 @@ std::string gait_summary_markdown(const GaitCycleResult& r, const LanderModel& l
   return md.str();
 }
 
+std::string gait_series_csv(const GaitCycleResult& r) {
+  std::ostringstream csv;
+  const auto& c = columns();
+  for (std::size_t i = 0; i < c.size(); ++i) csv << (i ? "," : "") << c[i].name;
+  csv << "\n";
+  for (const CycleSample& s : r.samples) {
+    for (std::size_t i = 0; i < c.size(); ++i) csv << (i ? "," : "") << format_number(c[i].value(s));
+    csv << "\n";
+  }
+  return csv.str();
+}
+
 GaitReportFiles write_gait_report(const GaitCycleResult& r, const LanderModel& lander, const std::string& folder) {
   GaitReportFiles files;
   const fs::path out(folder);
@@ -197,15 +209,7 @@ GaitReportFiles write_gait_report(const GaitCycleResult& r, const LanderModel& l
   fs::create_directories(out / "plots", ec);
   if (ec) throw InputError(folder + ": cannot create folder: " + ec.message());
   {
-    std::ostringstream csv;
-    const auto& c = columns();
-    for (std::size_t i = 0; i < c.size(); ++i) csv << (i ? "," : "") << c[i].name;
-    csv << "\n";
-    for (const CycleSample& s : r.samples) {
-      for (std::size_t i = 0; i < c.size(); ++i) csv << (i ? "," : "") << format_number(c[i].value(s));
-      csv << "\n";
-    }
-    write_file(out / "series.csv", csv.str());
+    write_file(out / "series.csv", gait_series_csv(r));
     files.written.push_back("series.csv");
   }
   write_file(out / "summary.md", gait_summary_markdown(r, lander));

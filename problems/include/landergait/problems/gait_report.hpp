@@ -14,6 +14,9 @@ namespace landergait::problems {
 /// Column names of the series CSV, in order.
 std::vector<std::string> gait_csv_columns();
 
+/// The series CSV (series.csv) of a cycle as text.
+std::string gait_series_csv(const GaitCycleResult& result);
+
 struct GaitReportFiles {
   std::vector<std::string> written;   ///< paths, relative to the output folder
   std::vector<std::string> warnings;  ///< e.g. no gnuplot: scripts only

@@ -1,0 +1,67 @@
+// The gait timing problem from C++: the reference lander's crawl on the
+// Moon, its phase durations and body shifts (optionally every leg's via
+// points) optimised for the least electrical energy per metre with Ipopt
+// and NLopt's SLSQP, against the baseline gait (equal phases, the gait
+// file's shifts). Prints the variables, which of them lie on a bound, the
+// energy split, and for a failed solve the most violated requirement
+// (docs/gait-timing.md).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/optim/solver.hpp"
+#include "landergait/problems/gait_timing_problem.hpp"
+
+int main(int argc, char** argv) {
+  using namespace landergait;
+  CLI::App app("Optimise the crawl gait's timing of the reference lander");
+  std::string gait_file = std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml";
+  std::vector<std::string> solvers{"ipopt", "nlopt:slsqp"};
+  problems::GaitTimingOptions o;
+  o.samples_per_phase = 20;
+  app.add_option("--gait", gait_file, "gait file");
+  app.add_option("--solvers", solvers, "solvers");
+  app.add_option("--samples", o.samples_per_phase, "samples per phase");
+  app.add_option("--max-cycle-time", o.max_cycle_time, "s, 0: none");
+  app.add_option("--baseline-duration", o.baseline_phase_duration, "s, every phase of the baseline");
+  app.add_flag("--via", o.optimise_via_points, "optimise every leg's via points too");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const LanderModel lander = default_lander();
+    const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, load_gait(gait_file, lander), o);
+    const auto problem = problems::make_gait_timing_problem(setup);
+    const Eigen::VectorXd x0 = setup->baseline();
+    const auto report = [&](const char* name, const Eigen::VectorXd& x) {
+      const GaitCycleResult r = GaitCycleEvaluator(setup->lander(), setup->decode(x)).evaluate();
+      const problems::GaitEnergySplit s = problems::gait_energy_split(r, setup->lander(), o.energy.metric);
+      std::printf("%-12s %9.2f J/m  cycle %7.2f s  %8.2f J = holding %8.2f + friction %7.2f + motion %7.2f; min stability %.4f m\n", name,
+                  s.total / r.distance, r.duration, s.total, s.holding, s.friction, s.motion, r.min_stability_margin);
+    };
+    std::printf("%d variables, %d rows (%s)\n", problem->num_variables(), problem->num_constraints(), problem->summary().c_str());
+    report("baseline", x0);
+    for (const std::string& solver : solvers) {
+      optim::SolverOptions so;
+      const optim::RunRecord r = optim::solve(solver, *problem, so);
+      const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+      std::printf("%s: %s (%s), %.6g %s, feasible %d, %ld f / %ld grad evaluations, %.1f s\n", solver.c_str(), std::string(to_string(r.status)).c_str(),
+                  r.solver_status.c_str(), r.best_objective, setup->objective_unit().c_str(), r.feasible, r.objective_evaluations, r.gradient_evaluations,
+                  r.wall_time_s);
+      report(solver.c_str(), x);
+      const auto lo = problem->lower_bounds(), hi = problem->upper_bounds();
+      for (Eigen::Index i = 0; i < x.size(); ++i) {
+        const double span = hi(i) - lo(i);
+        const char* at = x(i) - lo(i) < 1e-4 * span ? "  (at lower bound)" : hi(i) - x(i) < 1e-4 * span ? "  (at upper bound)" : "";
+        std::printf("  %-28s %10.5f %s%s\n", setup->variable_name(static_cast<int>(i)).c_str(), x(i), setup->variable_unit(static_cast<int>(i)).c_str(), at);
+      }
+      const problems::GaitViolation v = problems::most_violated(*setup, x);
+      if (v.any) std::printf("  most violated: %s\n", v.what.c_str());
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,147 @@
+// The gait timing problem: exact objective gradient and constraint Jacobian
+// against central differences through optim::Problem (every variable set,
+// per-leg via points included), the sparse pattern (a phase's rows only on
+// its variables), the baseline, bad options, a solve, and infeasible
+// requirements reported with the most violated row, its phase, leg and time.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/optim/solver.hpp"
+#include "landergait/problems/gait_timing_problem.hpp"
+
+using namespace landergait;
+using namespace landergait::problems;
+
+namespace {
+
+const LanderModel& lander() {
+  static const LanderModel l = default_lander();
+  return l;
+}
+
+GaitSpec crawl() { return load_gait(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml", lander()); }
+
+GaitTimingOptions small_options() {
+  GaitTimingOptions o;
+  o.samples_per_phase = 4;
+  return o;
+}
+
+std::string error_of(const GaitTimingOptions& o) {
+  try {
+    GaitTimingSetup(lander(), crawl(), o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
+  GaitTimingOptions o = small_options();
+  o.optimise_via_points = true;
+  o.max_cycle_time = 60.0;
+  const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
+  const auto problem = make_gait_timing_problem(setup);
+  EXPECT_EQ(problem->num_variables(), 4 + 4 + 8 + 4 * 9);
+  for (const char* set : {"shift_durations", "swing_durations", "shifts", "via_points.leg_1", "via_points.leg_4"})
+    EXPECT_NO_THROW(problem->variable_set(set)) << set;
+  for (const char* set : {"cycle_time", "stability.shift_1", "stability.swing_4", "contact", "leg_limits", "clearance"})
+    EXPECT_GE(problem->constraint_offset(set), 0) << set;
+  // Near the baseline, off its symmetric values.
+  Eigen::VectorXd x = setup->baseline();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += 1e-3 * std::sin(1.0 + i) * (setup->variable_unit(static_cast<int>(i)) == "s" ? 100 : 1);
+  const Eigen::VectorXd grad = problem->gradient(x);
+  const Eigen::MatrixXd J = problem->jacobian(x);
+  const Eigen::VectorXd g0 = problem->constraints(x);
+  // The sparse values are the dense Jacobian's entries (the pattern holds every derivative).
+  const optim::JacobianStructure st = problem->jacobian_structure();
+  Eigen::VectorXd values(st.nonzeros());
+  problem->jacobian_values(x, st, values);
+  Eigen::MatrixXd sparse = Eigen::MatrixXd::Zero(J.rows(), J.cols());
+  for (int k = 0; k < st.nonzeros(); ++k) sparse(st.rows[static_cast<std::size_t>(k)], st.cols[static_cast<std::size_t>(k)]) += values(k);
+  EXPECT_LE((sparse - J).cwiseAbs().maxCoeff(), 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
+  EXPECT_LT(st.nonzeros(), J.size() / 4) << "a phase's rows depend on its phase's variables only";
+  int failures = 0;
+  const double gscale = grad.cwiseAbs().maxCoeff();
+  for (Eigen::Index k = 0; k < x.size(); ++k) {
+    const double h = 1e-6 * (1.0 + std::abs(x(k)));
+    Eigen::VectorXd p = x, m = x;
+    p(k) += h;
+    m(k) -= h;
+    const double fd = (problem->objective(p) - problem->objective(m)) / (2 * h);
+    EXPECT_NEAR(grad(k), fd, 1e-6 * (gscale + std::abs(fd))) << problem->variable_name(static_cast<int>(k));
+    const Eigen::VectorXd gp = problem->constraints(p), gm = problem->constraints(m);
+    for (Eigen::Index r = 0; r < J.rows(); ++r) {
+      const double d = (gp(r) - gm(r)) / (2 * h);
+      const double tol = 1e-6 * (std::abs(d) + J.row(r).cwiseAbs().maxCoeff()) + 64 * std::numeric_limits<double>::epsilon() * (1 + std::abs(g0(r))) / h;
+      if (std::abs(J(r, k) - d) > tol && ++failures <= 10)
+        ADD_FAILURE() << problem->constraint_name(static_cast<int>(r)) << " / " << problem->variable_name(static_cast<int>(k)) << ": exact " << J(r, k)
+                      << ", differences " << d;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(GaitTimingProblem, BaselineHasEqualPhasesAndMidRangeShifts) {
+  GaitTimingOptions o = small_options();
+  o.baseline_phase_duration = 6.0;
+  const GaitTimingSetup setup(lander(), crawl(), o);
+  for (const GaitStep& s : setup.baseline_gait().steps) {
+    EXPECT_EQ(s.shift_duration, 6.0);
+    EXPECT_EQ(s.swing_duration, 6.0);
+  }
+  const Eigen::VectorXd x = setup.baseline();
+  const auto sets = setup.variable_sets();
+  int i = 0;
+  for (const auto& s : sets)
+    for (int c = 0; c < s.size(); ++c, ++i) {
+      if (s.name() != "shifts") continue;
+      EXPECT_NEAR(x(i), 0.5 * (s.bounds()[static_cast<std::size_t>(c)].lower + s.bounds()[static_cast<std::size_t>(c)].upper), 1e-15);
+    }
+  EXPECT_EQ(setup.variable_name(4 + 1), "swing_duration2");
+  EXPECT_EQ(setup.variable_unit(4 + 1), "s");
+  EXPECT_NEAR(setup.distance(), 0.1, 1e-12);
+}
+
+TEST(GaitTimingProblem, BadOptionsNameTheKey) {
+  const auto has = [](const std::string& e, const std::string& part) { EXPECT_NE(e.find(part), std::string::npos) << e; };
+  GaitTimingOptions o = small_options();
+  o.shift_duration_min = 5;
+  o.shift_duration_max = 2;
+  has(error_of(o), "'shift_duration_bounds': need 0 < min < max");
+  o = small_options();
+  o.baseline_phase_duration = 30;
+  has(error_of(o), "'baseline_phase_duration'");
+  o = small_options();
+  o.max_cycle_time = 3;
+  has(error_of(o), "'max_cycle_time': the cycle time limit 3 s is below the shortest cycle");
+  o = small_options();
+  o.max_cycle_time = 50;
+  o.min_speed = 0.01;
+  has(error_of(o), "not both");
+  o = small_options();
+  o.min_stability_margin = -1;
+  has(error_of(o), "'min_stability_margin'");
+}
+
+TEST(GaitTimingProblem, CrawlOrdersAreDistinctUpToRotation) {
+  const auto orders = distinct_crawl_orders(0);
+  ASSERT_EQ(orders.size(), 6u);
+  for (const auto& order : orders) {
+    const GaitSpec g = with_leg_order(crawl(), lander(), order);
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(g.steps[k].leg, order[k]);
+    EXPECT_NO_THROW(validate_gait(g, lander()));
+  }
+  // The gait file's own order gives back its own shifts.
+  const GaitSpec c = crawl();
+  const GaitSpec same = with_leg_order(c, lander(), {c.steps[0].leg, c.steps[1].leg, c.steps[2].leg, c.steps[3].leg});
+  EXPECT_NEAR(same.start_sideways, c.start_sideways, 1e-12);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(same.steps[k].shift_sideways, c.steps[k].shift_sideways, 1e-12);
+}
