@@ -27,8 +27,10 @@ int main(int argc, char** argv) {
   app.add_option("--samples", o.samples_per_phase, "samples per phase");
   app.add_option("--max-cycle-time", o.max_cycle_time, "s, 0: none");
   app.add_option("--baseline-duration", o.baseline_phase_duration, "s, every phase of the baseline");
+  app.add_option("--clearance", o.clearance, "m, swing foot above the ground at mid-swing");
   app.add_flag("--via", o.optimise_via_points, "optimise every leg's via points too");
   CLI11_PARSE(app, argc, argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
   try {
     const LanderModel lander = default_lander();
     const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, load_gait(gait_file, lander), o);
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
     };
     std::printf("%d variables, %d rows (%s)\n", problem->num_variables(), problem->num_constraints(), problem->summary().c_str());
     report("baseline", x0);
+    const problems::GaitViolation v0 = problems::most_violated(*setup, x0);
+    if (v0.any) std::printf("  the baseline violates: %s\n", v0.what.c_str());
     for (const std::string& solver : solvers) {
       optim::SolverOptions so;
       const optim::RunRecord r = optim::solve(solver, *problem, so);
@@ -59,7 +63,7 @@ int main(int argc, char** argv) {
       const problems::GaitViolation v = problems::most_violated(*setup, x);
       if (v.any) std::printf("  most violated: %s\n", v.what.c_str());
     }
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // bad input, an unknown solver name
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }

@@ -8,6 +8,7 @@
 
 #include "landergait/input_error.hpp"
 #include "landergait/problems/study_problem.hpp"
+#include "gait_timing_study_problem.hpp"
 #include "swing_study_problem.hpp"
 
 namespace landergait::problems {
@@ -23,6 +24,7 @@ struct Registry {
 void register_builtin(Registry& r) {
   const auto add = [&r](std::shared_ptr<const StudyProblemType> t) { r.types.emplace(t->name(), std::move(t)); };
   add(swing_study_problem_type());
+  add(gait_timing_study_problem_type());
 }
 
 Registry& registry() {

@@ -40,7 +40,7 @@ struct GaitTimingOptions {
   double stroke_margin = 0.005;                  ///< m, from every stroke limit
   double angle_margin = 0.02;                    ///< rad, from every Hooke angle limit
   bool force_limits = true, power_limits = true, conditioning = true;
-  double clearance = 0.02;                       ///< m, swing foot above the ground at mid-swing (envelope 4u(1-u) h)
+  double clearance = 0.01;                       ///< m, swing foot above the ground at mid-swing (envelope 4u(1-u) h)
   int samples_per_phase = 0;                     ///< 0: the gait file's
 };
 

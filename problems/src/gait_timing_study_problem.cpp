@@ -1,0 +1,219 @@
+// The "gait_timing" study problem type: its 'problem' section, read
+// strictly (docs/gait-timing.md), and the adapter of GaitTimingSetup to
+// StudyProblem.
+#include "gait_timing_study_problem.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "landergait/file_output.hpp"
+#include "landergait/format.hpp"
+#include "landergait/input_error.hpp"
+#include "landergait/problems/gait_report.hpp"
+#include "landergait/yaml_reader.hpp"
+#include "study_reading.hpp"
+
+namespace landergait::problems {
+
+namespace {
+
+using namespace detail;  // the shared checked reads and ranges
+
+constexpr const char* kName = "gait_timing";
+
+void read_bounds(YamlReader& p, const std::string& key, double& lo, double& hi) {
+  if (!p.has(key)) return;
+  const std::vector<double> b = p.numbers(key);
+  if (b.size() != 2) p.fail_at(key, "expected [min, max] (s)");
+  if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at(key, "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
+  p.check_range(key, b[1], 0.0, kMaxDuration, "s (max)", true);
+  lo = b[0];
+  hi = b[1];
+}
+
+/// The section onto the defaults in `o`; returns the gait file (as written) and the leg order (names, or empty).
+std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::string>& order) {
+  const std::string gait = p.text("gait");
+  const std::string objective = p.text_or("objective", "per_metre");
+  if (objective == "per_metre") o.objective = GaitObjective::PerMetre;
+  else if (objective == "per_cycle") o.objective = GaitObjective::PerCycle;
+  else p.fail_at("objective", "expected per_metre or per_cycle, got '" + objective + "'");
+  read_bounds(p, "shift_duration_bounds", o.shift_duration_min, o.shift_duration_max);
+  read_bounds(p, "swing_duration_bounds", o.swing_duration_min, o.swing_duration_max);
+  o.baseline_phase_duration = positive(p, "baseline_phase_duration", o.baseline_phase_duration, "s", kMaxDuration);
+  o.shift_forward_range = non_negative(p, "shift_forward_range", o.shift_forward_range, "m", kMaxDistance);
+  o.shift_sideways_range = non_negative(p, "shift_sideways_range", o.shift_sideways_range, "m", kMaxDistance);
+  o.optimise_via_points = p.flag_or("optimise_via_points", o.optimise_via_points);
+  o.via_time_gap = positive(p, "via_time_gap", o.via_time_gap, "", 0.5);
+  o.via_height_max = positive(p, "via_height_max", o.via_height_max, "m", kMaxDistance);
+  o.max_cycle_time = non_negative(p, "max_cycle_time", o.max_cycle_time, "s", 8 * kMaxDuration);
+  o.min_speed = non_negative(p, "min_speed", o.min_speed, "m/s", kMaxDistance);
+  if (p.has("max_cycle_time") && p.has("min_speed")) p.fail_at("min_speed", "give max_cycle_time or min_speed, not both");
+  o.min_stability_margin = non_negative(p, "min_stability_margin", o.min_stability_margin, "m", kMaxDistance);
+  o.min_normal_force = non_negative(p, "min_normal_force", o.min_normal_force, "N", 1e7);
+  if (p.has("min_friction_margin")) o.min_friction_margin = p.number_in("min_friction_margin", -1e7, 1e7, "N");
+  o.stroke_margin = non_negative(p, "stroke_margin", o.stroke_margin, "m", kMaxDistance);
+  o.angle_margin = non_negative(p, "angle_margin", o.angle_margin, "rad", M_PI / 2);
+  o.force_limits = p.flag_or("force_limits", o.force_limits);
+  o.power_limits = p.flag_or("power_limits", o.power_limits);
+  o.conditioning = p.flag_or("conditioning", o.conditioning);
+  o.clearance = non_negative(p, "clearance", o.clearance, "m", kMaxDistance);
+  if (p.has("samples_per_phase")) {
+    o.samples_per_phase = p.integer_or("samples_per_phase", 0);
+    p.check_range("samples_per_phase", o.samples_per_phase, 2, 1000, "");
+  }
+  if (p.has("leg_order")) {
+    YamlReader l = p.child("leg_order");
+    if (l.is_scalar()) {
+      if (l.as_text() == "all")
+        l.fail("'all' (every distinct crawl order) runs from C++ (solve_leg_orders) and `optimise_gait --all-orders`; a study "
+               "takes 'fixed' or one order as a list of four leg names");
+      if (l.as_text() != "fixed") l.fail("expected 'fixed' or a list of four leg names, got '" + l.as_text() + "'");
+    } else {
+      if (!l.is_sequence() || l.size() != 4) l.fail("expected 'fixed' or a list of four leg names");
+      for (std::size_t i = 0; i < 4; ++i) order.push_back(l.at(i).as_text());
+    }
+  }
+  return gait;
+}
+
+class GaitTimingType final : public StudyProblemType {
+ public:
+  std::string name() const override { return kName; }
+  std::string description() const override {
+    return "a whole crawl cycle of the walking lander: phase durations, body shifts (optionally every leg's via points) for the "
+           "least energy per metre or per cycle, statically stable, within the leg and contact limits";
+  }
+  std::shared_ptr<const StudyProblem> build(YamlReader& p, const StudyProblemInputs& inputs) const override {
+    GaitTimingOptions o;
+    o.energy = inputs.energy;
+    if (!p.is_map()) p.fail("expected a map with 'type: gait_timing', 'gait: FILE' and the problem's options");
+    const std::string type = p.text("type");
+    if (type != kName) p.fail_at("type", "expected the problem type '" + std::string(kName) + "', got '" + type + "'");
+    std::vector<std::string> order;
+    const std::string file = read_options(p, o, order);
+    p.reject_unknown_keys();
+    const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
+                                                                                  : std::filesystem::path(inputs.base_dir) / file;
+    std::shared_ptr<const GaitTimingSetup> setup;
+    try {
+      GaitSpec gait = load_gait(path.string(), inputs.lander);
+      gait.has_gravity = false;  // the study's lander (and its sweeps) sets gravity
+      if (!order.empty()) {
+        std::array<int, 4> legs{};
+        for (std::size_t i = 0; i < 4; ++i) {
+          const auto at = std::find_if(inputs.lander.legs.begin(), inputs.lander.legs.end(), [&](const LegModel& l) { return l.name == order[i]; });
+          if (at == inputs.lander.legs.end()) p.fail_at("leg_order", "unknown leg '" + order[i] + "'");
+          legs[i] = static_cast<int>(at - inputs.lander.legs.begin());
+        }
+        gait = with_leg_order(gait, inputs.lander, legs);
+      }
+      setup = std::make_shared<const GaitTimingSetup>(inputs.lander, gait, o);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind(p.file(), 0) == 0) throw;  // already located
+      p.fail(what);
+    }
+    return std::make_shared<const GaitTimingStudyProblem>(std::move(setup));
+  }
+};
+
+GaitCycleResult cycle_at(const GaitTimingSetup& setup, const Eigen::VectorXd& x) {
+  return GaitCycleEvaluator(setup.lander(), setup.decode(x)).evaluate();
+}
+
+}  // namespace
+
+GaitTimingStudyProblem::GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup) : setup_(std::move(setup)) {}
+
+std::string GaitTimingStudyProblem::type() const { return kName; }
+
+std::unique_ptr<optim::Problem> GaitTimingStudyProblem::make_problem() const { return make_gait_timing_problem(setup_); }
+
+double GaitTimingStudyProblem::exact_objective(const Eigen::VectorXd& x) const {
+  return setup_->objective_of(cycle_at(*setup_, x).energy_of(setup_->options().energy.metric).total);
+}
+
+void GaitTimingStudyProblem::check(const std::string& context) const {
+  GaitCycleResult r;
+  try {
+    r = cycle_at(*setup_, setup_->baseline());
+  } catch (const InputError& e) {
+    throw InputError(context + ": the baseline gait: " + e.what());
+  }
+  const double f = setup_->objective_of(r.energy_of(setup_->options().energy.metric).total);
+  if (!std::isfinite(f)) throw InputError(context + ": the baseline gait gives a non-finite energy");
+  const Smoothing& sm = setup_->options().energy.smoothing;
+  if (!sm.enabled) return;
+  double peak_speed = 0.0, peak_power = 0.0;
+  for (const CycleSample& s : r.samples)
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        peak_speed = std::max(peak_speed, std::abs(s.lander.legs[i].kinematics.struts[j].extension_rate));
+        peak_power = std::max(peak_power, std::abs(s.terms[i].actuators[j].power));
+      }
+  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
+    if (width > 0.5 * peak)
+      throw InputError(context + ": 'energy.smoothing." + key + "': " + format_number(width) + " " + unit +
+                       " is not small against the baseline gait's peak actuator " + (std::string(key) == "power" ? "power " : "speed ") +
+                       format_number(peak) + " " + unit + "; use at most " + format_number(0.5 * peak) + " " + unit);
+  };
+  too_wide("velocity", sm.velocity, peak_speed, "m/s");
+  too_wide("power", sm.power, peak_power, "W");
+}
+
+PointReport GaitTimingStudyProblem::describe(const Eigen::VectorXd& x) const {
+  const GaitTimingSetup& setup = *setup_;
+  PointReport rep;
+  const auto problem = make_problem();
+  for (int i = 0; i < problem->num_variables(); ++i) {
+    rep.raw_names.push_back(problem->variable_name(i));
+    rep.via.push_back({setup.variable_name(i), setup.variable_unit(i), x(i)});
+  }
+  const GaitCycleResult r = cycle_at(setup, x);
+  const GaitEnergySplit split = gait_energy_split(r, setup.lander(), setup.options().energy.metric);
+  rep.via.push_back({"cycle_time", "s", r.duration});
+  rep.via.push_back({"energy_per_metre", "J/m", split.total / r.distance});
+  rep.via.push_back({"energy", "J", split.total});
+  rep.via.push_back({"energy_holding", "J", split.holding});
+  rep.via.push_back({"energy_friction", "J", split.friction});
+  rep.via.push_back({"energy_motion", "J", split.motion});
+  rep.via.push_back({"min_stability_margin", "m", r.min_stability_margin});
+  // Active bounds.
+  const Eigen::VectorXd lo = problem->lower_bounds(), hi = problem->upper_bounds();
+  for (int i = 0; i < problem->num_variables(); ++i) {
+    const double span = hi(i) - lo(i), tol = kActiveTolerance * (span > 0 ? span : 1.0);
+    const std::string v = setup.variable_name(i) + " = " + format_number(x(i)) + " " + setup.variable_unit(i);
+    if (x(i) - lo(i) <= tol) rep.active_bounds.push_back(v + ": at its lower bound " + format_number(lo(i)));
+    if (hi(i) - x(i) <= tol) rep.active_bounds.push_back(v + ": at its upper bound " + format_number(hi(i)));
+  }
+  // Active rows, named by phase, leg and time.
+  if (std::isfinite(setup.max_cycle_time()) && setup.max_cycle_time() - r.duration <= kActiveTolerance * setup.max_cycle_time())
+    rep.active_constraints.push_back("cycle time " + format_number(r.duration) + " s: " +
+                                     (r.duration > setup.max_cycle_time() ? "violates its limit " : "at its limit ") +
+                                     format_number(setup.max_cycle_time()) + " s");
+  const GaitCycleEvaluator cycle(setup.lander(), setup.decode(x));
+  const EnergyOptions& e = setup.options().energy;
+  const CycleRowsResult rows = cycle.evaluate_rows(e.metric, e.smoothing, setup.layout(), false);
+  const std::vector<std::string> legs = setup.leg_names();
+  for (std::size_t k = 0; k < setup.layout().rows.size(); ++k) {
+    const CycleRow& row = setup.layout().rows[k];
+    const double v = rows.values(static_cast<Eigen::Index>(k)), b = setup.row_bounds(row).lower;
+    if (v - b > kActiveTolerance * setup.row_scales()[k]) continue;
+    rep.active_constraints.push_back(setup.layout().row_what(static_cast<int>(k), legs) + " in phase '" +
+                                     r.phases[static_cast<std::size_t>(row.phase)].name + "' at t = " +
+                                     format_number(rows.times(static_cast<Eigen::Index>(k))) + " s: " + format_number(v) +
+                                     (v < b ? " (violates its bound " : " (at its bound ") + format_number(b) + ")");
+  }
+  return rep;
+}
+
+double GaitTimingStudyProblem::write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const {
+  const GaitCycleResult r = cycle_at(*setup_, x);
+  write_file_atomically(file.string(), gait_series_csv(r));
+  return setup_->objective_of(r.energy_of(setup_->options().energy.metric).total);
+}
+
+std::shared_ptr<const StudyProblemType> gait_timing_study_problem_type() { return std::make_shared<const GaitTimingType>(); }
+
+}  // namespace landergait::problems

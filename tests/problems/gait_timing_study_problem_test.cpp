@@ -1,0 +1,159 @@
+// The "gait_timing" study problem type through the registry and the
+// StudyProblem interface: its section read strictly (unknown key, bad
+// ranges, the gait file relative to the study), a solve from the baseline
+// that beats it within every requirement, describe() naming variables, the
+// energy split and the active rows by phase, leg and time, the solution CSV
+// in `lander-gait gait`'s form; and infeasible requirements (a cycle too
+// short for the power limits) reported with the most violated row.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "landergait/input_error.hpp"
+#include "landergait/lander_io.hpp"
+#include "landergait/optim/solver.hpp"
+#include "landergait/problems/gait_report.hpp"
+#include "landergait/problems/gait_timing_problem.hpp"
+#include "landergait/problems/study_problem.hpp"
+#include "landergait/yaml_reader.hpp"
+
+using namespace landergait;
+using namespace landergait::problems;
+namespace fs = std::filesystem;
+
+namespace {
+
+StudyProblemInputs inputs() {
+  StudyProblemInputs in;
+  in.lander = default_lander();
+  in.energy.metric = EnergyMetric::Electrical;
+  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
+  in.source = "study.yaml";
+  in.context = "study.yaml: sweep point 1 (base)";
+  return in;
+}
+
+std::string section(const std::string& extra) {
+  return "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n" + extra;
+}
+
+std::shared_ptr<const StudyProblem> build(const std::string& text) {
+  YamlReader r = YamlReader::from_string(text, "study.yaml");
+  YamlReader p = r.child("problem");
+  return study_problem_type("gait_timing").build(p, inputs());
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    build(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+void has(const std::string& text, const std::vector<std::string>& parts) {
+  for (const auto& p : parts) EXPECT_NE(text.find(p), std::string::npos) << "'" << p << "' not in: " << text;
+}
+
+}  // namespace
+
+TEST(GaitTimingStudyProblem, IsRegistered) {
+  const auto names = study_problem_types();
+  EXPECT_NE(std::find(names.begin(), names.end(), "gait_timing"), names.end());
+}
+
+TEST(GaitTimingStudyProblem, BadSectionsNameFileLineAndKey) {
+  has(error_of(section("  max_cycle_tme: 40\n")), {"study.yaml:", "'problem.max_cycle_tme': unknown key"});
+  has(error_of(section("  objective: per_step\n")), {"'problem.objective'", "per_metre or per_cycle"});
+  has(error_of(section("  swing_duration_bounds: [5, 2]\n")), {"'problem.swing_duration_bounds': need 0 < min < max"});
+  has(error_of(section("  min_stability_margin: -0.1\n")), {"'problem.min_stability_margin'"});
+  has(error_of(section("  samples_per_phase: 1\n").replace(section("").find("  samples_per_phase: 4\n"), 23, "")), {"'problem.samples_per_phase'"});
+  has(error_of(section("  max_cycle_time: 40\n  min_speed: 0.01\n")), {"not both"});
+  has(error_of(section("  leg_order: all\n")), {"'problem.leg_order'", "solve_leg_orders"});
+  has(error_of(section("  leg_order: [rear_right, front_right, rear_left, front_leg]\n")), {"unknown leg 'front_leg'"});
+  has(error_of("problem:\n  type: gait_timing\n  gait: missing.yaml\n"), {"missing.yaml"});
+  has(error_of(section("  max_cycle_time: 3\n")), {"study.yaml:", "below the shortest cycle"});
+}
+
+TEST(GaitTimingStudyProblem, SolvesBelowTheBaselineAndDescribesThePoint) {
+  const auto p = build(section("  max_cycle_time: 60\n  leg_order: [rear_right, front_right, rear_left, front_left]\n"));
+  EXPECT_EQ(p->reference_name(), "baseline");
+  EXPECT_EQ(p->objective_unit(), "J/m");
+  EXPECT_NO_THROW(p->check("study.yaml: sweep point 1"));
+  const auto problem = p->make_problem();
+  const Eigen::VectorXd x0 = p->reference_point();
+  const double f0 = p->exact_objective(x0);
+  optim::SolverOptions so;
+  so.ipopt.max_iter = 40;
+  const optim::RunRecord r = optim::solve("ipopt", *problem, so);
+  ASSERT_TRUE(r.feasible) << r.message << " " << r.solver_status;
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+  const double f = p->exact_objective(x);
+  EXPECT_LT(f, 0.99 * f0) << "the optimum beats the baseline";
+  const PointReport d = p->describe(x);
+  const auto find = [&](const std::string& n) {
+    for (const NamedQuantity& q : d.via)
+      if (q.name == n) return q;
+    ADD_FAILURE() << "no " << n;
+    return NamedQuantity{};
+  };
+  EXPECT_EQ(find("swing_duration3").unit, "s");
+  EXPECT_EQ(find("shift_sideways2").unit, "m");
+  EXPECT_NEAR(find("energy_per_metre").value, f, 1e-9 * f);
+  EXPECT_NEAR(find("energy_holding").value + find("energy_friction").value + find("energy_motion").value, find("energy").value, 1e-9 * f);
+  EXPECT_GT(find("energy_holding").value, 0.0);
+  EXPECT_GT(find("energy_friction").value, 0.0);
+  EXPECT_FALSE(d.active_constraints.empty() && d.active_bounds.empty()) << "an optimum below the baseline is held by something";
+  for (const std::string& a : d.active_constraints)
+    if (a.rfind("cycle time", 0) != 0) has(a, {"in phase '", "' at t = ", " s: "});
+  // The solution file is the gait command's series CSV.
+  const fs::path file = fs::temp_directory_path() / "gait_timing_solution_test.csv";
+  EXPECT_NEAR(p->write_solution(file, x), f, 1e-12 * f);
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  std::ostringstream want;
+  for (const std::string& c : gait_csv_columns()) want << (want.tellp() > 0 ? "," : "") << c;
+  EXPECT_EQ(header, want.str());
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 8 * 5);
+  fs::remove(file);
+}
+
+TEST(GaitTimingStudyProblem, InfeasibleRequirementsNameTheMostViolatedRow) {
+  // A 4.2 s cycle (every phase about half a second): the body's accelerations need more
+  // friction than the regolith gives (mu = 0.8). No gait meets that: the solver must say
+  // infeasible, never report an "optimum".
+  const auto p = build(section("  max_cycle_time: 4.2\n  shift_duration_bounds: [0.5, 12]\n  swing_duration_bounds: [0.5, 24]\n  baseline_phase_duration: 0.5\n"));
+  const auto problem = p->make_problem();
+  optim::SolverOptions so;
+  so.ipopt.max_iter = 60;
+  const optim::RunRecord r = optim::solve("ipopt", *problem, so);
+  EXPECT_FALSE(r.feasible) << to_string(r.status) << " " << r.best_objective;
+  EXPECT_NE(r.status, optim::Status::Converged);
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+  // The same requirements built directly: the most violated row by name, phase, leg and time.
+  GaitTimingOptions o;
+  o.samples_per_phase = 4;
+  o.max_cycle_time = 4.2;
+  o.swing_duration_min = 0.5;
+  o.baseline_phase_duration = 0.5;
+  const LanderModel lander = default_lander();
+  GaitSpec gait = load_gait(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml", lander);
+  gait.has_gravity = false;
+  const GaitTimingSetup setup(lander, gait, o);
+  const GaitViolation v = most_violated(setup, x);
+  ASSERT_TRUE(v.any);
+  // The cycle time itself, or a sampled row named by phase, leg and time.
+  if (v.what.rfind("cycle time", 0) == 0) has(v.what, {"above its limit 4.2 s"});
+  else has(v.what, {"in phase '", "at t = ", "below its bound"});
+  std::cout << "most violated: " << v.what << " (" << to_string(r.status) << ")\n";
+  const PointReport d = p->describe(x);
+  bool named = false;
+  for (const std::string& a : d.active_constraints) named = named || a.find("violates its") != std::string::npos;
+  EXPECT_TRUE(named) << "describe() lists the violated rows";
+}
