@@ -20,10 +20,15 @@ problem:
   clearance: 0.005       # m
 dimension: 7
 constraints: 1399
-best_known:
-  objective: -1e9
-  solver: none
-  seed: 0
-  budget: none
+best_known:              # J, the objective as the solvers see it (smoothed positive work)
+  objective: 2.188273259643587
+  solver: ipopt
+  seed: 7                # instance k: start and seed from derive_run_seed(1, k)
+  budget: 1000 (n + 1) evaluations, 20 s per run
   date: 2026-12-16
-  how: placeholder
+  how: >-
+    best feasible run of a campaign of 10 seeded random starts each of ipopt,
+    nlopt:slsqp and nlopt:cobyla (lander-gait bench data/benchmarks/default
+    --solvers ipopt,nlopt:slsqp,nlopt:cobyla --runs 10 --budget 1000
+    --max-wall-time 20 --jobs 2; 143 of its 150 runs finished within the
+    10-minute limit, the last 7 COBYLA runs on swing_k3_earth did not)
