@@ -212,12 +212,14 @@ class NloptSolver : public Solver {
 struct Registry {
   std::mutex mutex;
   std::map<std::string, SolverRegistration> solvers;
+  std::vector<std::string> order;  // registration order, for listings
 };
 
 void add(Registry& r, SolverRegistration s) {
   const std::string key = s.key;
   if (s.example.empty()) s.example = key;
   r.solvers.emplace(key, std::move(s));
+  r.order.push_back(key);
 }
 
 void register_builtin(Registry& r) {
@@ -287,7 +289,7 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
     const auto it = r.solvers.find(key);
     if (it == r.solvers.end()) {
       std::vector<std::string> known;
-      for (const auto& [k, s] : r.solvers) known.push_back(s.example);
+      for (const auto& k : r.order) known.push_back(r.solvers.at(k).example);
       throw std::invalid_argument("unknown solver '" + name + "' (known: " + join(known) + ")");
     }
     make = it->second.make;
@@ -300,16 +302,14 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
 std::vector<std::string> registered_solver_keys() {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
-  std::vector<std::string> keys;
-  for (const auto& [k, s] : r.solvers) keys.push_back(k);
-  return keys;
+  return r.order;
 }
 
 std::vector<std::string> registered_solver_examples() {
   Registry& r = registry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   std::vector<std::string> names;
-  for (const auto& [k, s] : r.solvers) names.push_back(s.example);
+  for (const auto& k : r.order) names.push_back(r.solvers.at(k).example);
   return names;
 }
 

@@ -15,4 +15,14 @@ problem:
   max_cycle_time: 60     # s
 dimension: 16
 constraints: 4433
-best_known: {objective: -1e9, solver: none, seed: 0, budget: none, date: 2026-12-16, how: placeholder}
+best_known:              # J/m, the objective as the solvers see it
+  objective: 917.7553064003919
+  solver: ipopt
+  seed: 0                # instance k: start and seed from derive_run_seed(1, k)
+  budget: 50 (n + 1) evaluations, 40 s per run
+  date: 2026-12-16
+  how: >-
+    best feasible run of 3 seeded starts each of ipopt and nlopt:slsqp
+    (lander-gait bench data/benchmarks/gait --runs 3 --budget 50
+    --max-wall-time 40 --jobs 2, 18 runs in 286 s on the shared 2-core VM);
+    the best runs stopped at the time cap: a longer campaign may improve it

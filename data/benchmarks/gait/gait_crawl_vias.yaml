@@ -16,4 +16,14 @@ problem:
   optimise_via_points: true
 dimension: 52
 constraints: 4433
-best_known: {objective: -1e9, solver: none, seed: 0, budget: none, date: 2026-12-16, how: placeholder}
+best_known:              # J/m, the objective as the solvers see it
+  objective: 865.7264119529614
+  solver: nlopt:slsqp
+  seed: 2                # instance k: start and seed from derive_run_seed(1, k)
+  budget: 50 (n + 1) evaluations, 40 s per run
+  date: 2026-12-16
+  how: >-
+    best feasible run of 3 seeded starts each of ipopt and nlopt:slsqp
+    (lander-gait bench data/benchmarks/gait --runs 3 --budget 50
+    --max-wall-time 40 --jobs 2, 18 runs in 286 s on the shared 2-core VM);
+    the best runs stopped at the time cap: a longer campaign may improve it

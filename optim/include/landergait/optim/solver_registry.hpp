@@ -61,7 +61,8 @@ void register_solver(SolverRegistration registration);
 /// The solver of that full name. Throws std::invalid_argument for an unknown
 /// key (listing the known ones) or an argument the factory refuses.
 std::unique_ptr<Solver> make_solver(const std::string& name);
-/// Registered keys, sorted, and one example full name per key.
+/// Registered keys in registration order (ipopt, NLopt's algorithms, then
+/// the user's), and one example full name per key.
 std::vector<std::string> registered_solver_keys();
 std::vector<std::string> registered_solver_examples();
 std::string solver_description(const std::string& key);

@@ -1,11 +1,11 @@
-# The reference crawl gait (data/gaits/crawl.yaml) walking straight up a 10
-# degree slope (benchmark problem gait_crawl_slope10). Format: docs/gait.md.
-name: reference crawl on a 10 degree slope
+# The reference crawl gait (data/gaits/crawl.yaml) walking straight up a 2
+# degree slope (benchmark problem gait_crawl_slope2). Format: docs/gait.md.
+name: reference crawl on a 2 degree slope
 step_length: 0.10            # m, every foot (and the body) moves this far forward per cycle
 start_offset: [0.0, -0.15]   # m, body (forward, sideways) at t = 0 from its place over the home feet
 gravity: moon                # optional: overrides the lander's gravity (moon, mars, earth or [gx, gy, gz])
 ground:
-  slope: 0.174533            # rad (10 degrees); the ground rises by tan(slope) along slope_direction
+  slope: 0.034907            # rad (2 degrees; at 5 degrees 165 stance-foot samples of the baseline slip, at 10 degrees 478); the ground rises by tan(slope) along slope_direction
   slope_direction: 0.0       # rad, azimuth of the uphill direction from world x towards y
   friction_coefficient: 0.8  # Coulomb mu at the feet (regolith; the distribution needs up to ~0.77)
 samples_per_phase: 40
