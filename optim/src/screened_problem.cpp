@@ -184,6 +184,11 @@ RunRecord solve_screened(const Problem& full, const SolverOptions& options, cons
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
   total.wall_time_s = elapsed.count();
+  // The budgets as asked, not the last round's remainder (which depends on timing).
+  if (total.options.contains("run")) {
+    total.options["run"]["max_evaluations"] = run.max_evaluations;
+    total.options["run"]["max_wall_time"] = run.max_wall_time;
+  }
   total.options["screening"] = {{"rounds", static_cast<int>(sizes.size())}, {"rows", sizes}, {"of", full.num_constraints()},
                                 {"near", options.screening.near}};
   return total;
