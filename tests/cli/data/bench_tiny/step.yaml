@@ -14,4 +14,4 @@ problem:
   limit_samples: 10
 dimension: 5
 constraints: 279
-best_known: {objective: 1.0, solver: test, seed: 0, budget: none, date: 2026-12-16, how: placeholder for tests}
+best_known: {objective: 1.674529172, solver: nlopt:slsqp, seed: 1, budget: 10 (n + 1), date: 2026-12-16, how: the best of this suite's own 4 runs (lander-gait bench tests/cli/data/bench_tiny)}
