@@ -160,3 +160,4 @@ set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME cli_gait_hooke_reaction_columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gait_hooke_columns_test.sh
          $<TARGET_FILE:lander-gait> ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml ${OUT}/gait_hooke)
 set_tests_properties(cli_gait_hooke_reaction_columns PROPERTIES PASS_REGULAR_EXPRESSION "ok: 144 Hooke reaction columns")
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench
