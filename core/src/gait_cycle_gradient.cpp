@@ -21,8 +21,8 @@ namespace landergait {
 
 namespace {
 
-constexpr int kLanes = 14;  // body_from x, y; body_to x, y; duration; 3 via points x (time, forward, height)
-using Jet = ceres::Jet<double, kLanes>;
+constexpr int kLanes = 14;     // body_from x, y; body_to x, y; duration; 3 via points x (time, forward, height)
+constexpr int kFewLanes = 5;  // a shift phase, or a swing whose via points are not wanted
 
 /// Index of each gait parameter (gait_parameter_names order).
 struct ParameterIndex {
@@ -163,6 +163,46 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
     }
   }
   return energy * p.duration / S(N);
+}
+
+/// The phase's values and the derivatives w.r.t. the `seeded` locals (in
+/// passes of Lanes), into de (locals) and drows (rows x locals).
+template <int Lanes>
+void phase_derivatives(const RowContext& c, const PhaseMotion<double>& m, const GaitGround& ground, const CycleRow* rows, int row_count,
+                       const std::vector<int>& seeded, double& energy, double* values, Eigen::VectorXd& de, Eigen::MatrixXd& drows) {
+  using J = ceres::Jet<double, Lanes>;
+  std::vector<J> out(static_cast<std::size_t>(row_count));
+  const int n = static_cast<int>(seeded.size());
+  for (int first = 0; first == 0 || first < n; first += Lanes) {
+    // This pass seeds seeded[first .. first + Lanes - 1]; the others carry no derivative.
+    std::vector<int> lane(static_cast<std::size_t>(de.size()), -1);
+    for (int k = first; k < std::min(n, first + Lanes); ++k) lane[static_cast<std::size_t>(seeded[static_cast<std::size_t>(k)])] = k - first;
+    const auto jet = [&](double v, int local) {
+      const int l = lane[static_cast<std::size_t>(local)];
+      return l >= 0 ? J(v, l) : J(v);
+    };
+    PhaseMotion<J> j;
+    j.swing_leg = m.swing_leg;
+    j.feet = m.feet;
+    j.swing_step = m.swing_step;
+    j.duration = jet(m.duration, 4);
+    j.body_from = body_on_ground(ground, jet(m.body_from.x(), 0), jet(m.body_from.y(), 1));
+    j.body_to = body_on_ground(ground, jet(m.body_to.x(), 2), jet(m.body_to.y(), 3));
+    for (std::size_t i = 0; i < m.via.size(); ++i) {
+      const int l = 5 + 3 * static_cast<int>(i);
+      j.via.push_back({jet(m.via[i][0], l), jet(m.via[i][1], l + 1), jet(m.via[i][2], l + 2)});
+    }
+    const J e = phase_pass(c, j, rows, row_count, out.data());
+    if (first == 0) {
+      energy = e.a;
+      for (int r = 0; r < row_count; ++r) values[r] = out[static_cast<std::size_t>(r)].a;
+    }
+    for (int k = first; k < std::min(n, first + Lanes); ++k) {
+      const int local = seeded[static_cast<std::size_t>(k)];
+      de(local) = e.v(k - first);
+      for (int r = 0; r < row_count; ++r) drows(r, local) = out[static_cast<std::size_t>(r)].v(k - first);
+    }
+  }
 }
 
 }  // namespace
@@ -328,9 +368,10 @@ CycleRowLayout GaitCycleEvaluator::row_layout(const CycleRowOptions& o) const {
 }
 
 CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smoothing& sm, const CycleRowLayout& layout,
-                                                  bool derivatives) const {
+                                                  bool derivatives, const std::vector<bool>* wanted) const {
   const ParameterIndex ix(gait_);
-  if (layout.parameter_count != ix.count() || layout.phases.size() != plan_.size())
+  if (layout.parameter_count != ix.count() || layout.phases.size() != plan_.size() ||
+      (wanted && static_cast<int>(wanted->size()) != ix.count()))
     throw InputError("gait '" + gait_.name + "': the row layout was made for a gait of another structure");
   const std::array<Leg, kLegCount> legs{{Leg(lander_, 0), Leg(lander_, 1), Leg(lander_, 2), Leg(lander_, 3)}};
   GroundContact contact;
@@ -359,35 +400,22 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
     const LocalMap map = local_map(ix, static_cast<int>(ph));
     if (static_cast<int>(m.via.size()) * 3 + 5 != map.locals)
       throw InputError("gait '" + gait_.name + "': phase '" + plan_[ph].name + "' has via points unlike its parameters");
-    Eigen::VectorXd de(map.locals);
-    Eigen::MatrixXd drows(pr.row_count, map.locals);
-    std::vector<Jet> out(static_cast<std::size_t>(pr.row_count));
-    for (int first = 0; first < map.locals; first += kLanes) {
-      // This pass seeds locals first .. first + 13; the others carry no derivative.
-      const auto jet = [&](double v, int local) {
-        const int lane = local - first;
-        return lane >= 0 && lane < kLanes ? Jet(v, lane) : Jet(v);
-      };
-      PhaseMotion<Jet> j;
-      j.swing_leg = m.swing_leg;
-      j.feet = m.feet;
-      j.swing_step = m.swing_step;
-      j.duration = jet(m.duration, 4);
-      j.body_from = body_on_ground(ground, jet(m.body_from.x(), 0), jet(m.body_from.y(), 1));
-      j.body_to = body_on_ground(ground, jet(m.body_to.x(), 2), jet(m.body_to.y(), 3));
-      for (std::size_t i = 0; i < m.via.size(); ++i) {
-        const int l = 5 + 3 * static_cast<int>(i);
-        j.via.push_back({jet(m.via[i][0], l), jet(m.via[i][1], l + 1), jet(m.via[i][2], l + 2)});
-      }
-      const Jet e = phase_pass(c, j, rows, pr.row_count, out.data());
-      const int lanes = std::min(kLanes, map.locals - first);
-      if (first == 0) {
-        res.energy += e.a;
-        for (int r = 0; r < pr.row_count; ++r) res.values(pr.first_row + r) = out[static_cast<std::size_t>(r)].a;
-      }
-      de.segment(first, lanes) = e.v.head(lanes);
-      for (int r = 0; r < pr.row_count; ++r) drows.row(r).segment(first, lanes) = out[static_cast<std::size_t>(r)].v.head(lanes).transpose();
-    }
+    // Seed only the locals that move a wanted parameter; the others keep zero derivatives.
+    std::vector<int> seeded;
+    for (int l = 0; l < map.locals; ++l)
+      for (const auto& t : map.terms)
+        if (t[0] == l && (!wanted || (*wanted)[static_cast<std::size_t>(t[1])])) {
+          seeded.push_back(l);
+          break;
+        }
+    Eigen::VectorXd de = Eigen::VectorXd::Zero(map.locals);
+    Eigen::MatrixXd drows = Eigen::MatrixXd::Zero(pr.row_count, map.locals);
+    double e = 0.0;
+    if (seeded.size() <= static_cast<std::size_t>(kFewLanes))
+      phase_derivatives<kFewLanes>(c, m, ground, rows, pr.row_count, seeded, e, res.values.data() + pr.first_row, de, drows);
+    else
+      phase_derivatives<kLanes>(c, m, ground, rows, pr.row_count, seeded, e, res.values.data() + pr.first_row, de, drows);
+    res.energy += e;
     const Eigen::MatrixXd chain = map.chain();
     const Eigen::VectorXd g = chain.transpose() * de;
     for (std::size_t k = 0; k < map.parameters.size(); ++k) res.energy_gradient(map.parameters[k]) += g(static_cast<Eigen::Index>(k));

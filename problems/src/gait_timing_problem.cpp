@@ -133,7 +133,11 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
         add(v, "height" + std::to_string(i + 1), "m", step + "via_height" + std::to_string(i + 1), optim::Bounds::between(0.0, o.via_height_max));
       if (K) sets_.push_back(v);
     }
-  for (const auto& s : sets_) variable_count_ += static_cast<int>(s.components.size());
+  wanted_.assign(static_cast<std::size_t>(theta.size()), false);
+  for (const auto& s : sets_) {
+    variable_count_ += static_cast<int>(s.components.size());
+    for (int p : s.parameters) wanted_[static_cast<std::size_t>(p)] = true;
+  }
 
   // Distance per cycle and the cycle-time limit.
   const GaitCycleResult base = evaluator_->evaluate();  // checks the baseline (workspace, ground, stability)
@@ -253,7 +257,7 @@ struct GaitCache {
     if (x.size() == point.size() && x == point && (has_derivatives || !derivatives)) return;
     const GaitCycleEvaluator cycle(setup->lander(), setup->decode(point));
     const EnergyOptions& e = setup->options().energy;
-    rows = cycle.evaluate_rows(e.metric, e.smoothing, setup->layout(), derivatives);
+    rows = cycle.evaluate_rows(e.metric, e.smoothing, setup->layout(), derivatives, &setup->wanted_parameters());
     x.resize(0);  // invalid until checked
     if (!std::isfinite(rows.energy)) throw InputError("gait timing problem: the cycle's energy is not finite at this point");
     for (Eigen::Index r = 0; r < rows.values.size(); ++r)

@@ -174,3 +174,29 @@ TEST(GaitCycleRows, PerLegViaPointsAreReadFromTheGaitFile) {
     EXPECT_NE(std::string(e.what()).find("sequence[1].via_points[0].time"), std::string::npos) << e.what();
   }
 }
+
+TEST(GaitCycleRows, WantedParametersGiveTheSameDerivativesWithFewerLanes) {
+  // Durations and shifts only: every phase runs the 5-lane Jet; their columns equal the full pass's.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const CycleRowLayout layout = cycle.row_layout(CycleRowOptions());
+  const std::vector<std::string> names = gait_parameter_names(g);
+  std::vector<bool> wanted(names.size(), false);
+  for (std::size_t k = 0; k < names.size(); ++k) wanted[k] = names[k].rfind("via_", 0) != 0;
+  const CycleRowsResult all = cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, true);
+  const CycleRowsResult some = cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, true, &wanted);
+  const Eigen::MatrixXd Ja = all.dense_jacobian(), Js = some.dense_jacobian();
+  EXPECT_EQ(all.energy, some.energy);
+  EXPECT_EQ((all.values - some.values).cwiseAbs().maxCoeff(), 0.0);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(k);
+    if (wanted[k]) {
+      EXPECT_LE((Ja.col(c) - Js.col(c)).cwiseAbs().maxCoeff(), 1e-12 * (1 + Ja.col(c).cwiseAbs().maxCoeff())) << names[k];
+      EXPECT_NEAR(all.energy_gradient(c), some.energy_gradient(c), 1e-12 * (1 + std::abs(all.energy_gradient(c)))) << names[k];
+    } else {
+      EXPECT_EQ(Js.col(c).cwiseAbs().maxCoeff(), 0.0) << names[k];
+      EXPECT_EQ(some.energy_gradient(c), 0.0) << names[k];
+    }
+  }
+}

@@ -130,10 +130,13 @@ class GaitCycleEvaluator {
   /// The smoothed energy and the rows of `layout` (made by row_layout of an
   /// evaluator of a gait of the same structure), with exact derivatives
   /// w.r.t. gait_parameters() when `derivatives`: one templated pass per
-  /// phase, run with double or ceres::Jet. No checks: a pose outside the
-  /// model gives non-finite values, which the caller reports.
+  /// phase, run with double or ceres::Jet. `wanted` (one flag per gait
+  /// parameter, null: all) limits the derivatives to those parameters (the
+  /// others come back zero): a phase that needs 5 lanes or fewer runs a
+  /// 5-lane Jet. No checks: a pose outside the model gives non-finite
+  /// values, which the caller reports.
   CycleRowsResult evaluate_rows(EnergyMetric metric, const Smoothing& smoothing, const CycleRowLayout& layout,
-                                bool derivatives) const;
+                                bool derivatives, const std::vector<bool>* wanted = nullptr) const;
 
  private:
   struct PhasePlan {

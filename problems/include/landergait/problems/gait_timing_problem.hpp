@@ -85,6 +85,8 @@ class GaitTimingSetup {
   /// Nominal magnitude of each layout row (its kind's largest |value| on the baseline).
   const std::vector<double>& row_scales() const { return row_scales_; }
   optim::Bounds row_bounds(const CycleRow& row) const;
+  /// One flag per gait parameter: is it a variable (the derivatives the problem needs)?
+  const std::vector<bool>& wanted_parameters() const { return wanted_; }
 
  private:
   LanderModel lander_;
@@ -96,6 +98,7 @@ class GaitTimingSetup {
   int variable_count_ = 0;
   double distance_ = 0.0, max_cycle_time_ = 0.0;
   std::vector<double> row_scales_;
+  std::vector<bool> wanted_;
 };
 
 /// Build the problem: variable sets shift_durations, swing_durations,
