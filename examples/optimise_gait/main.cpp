@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-cycle-time", o.max_cycle_time, "s, 0: none");
   app.add_option("--baseline-duration", o.baseline_phase_duration, "s, every phase of the baseline");
   app.add_option("--clearance", o.clearance, "m, swing foot above the ground at mid-swing");
+  int print_level = 0, max_iter = 3000;
+  app.add_option("--print-level", print_level, "Ipopt's print level");
+  app.add_option("--max-iter", max_iter, "Ipopt's iteration limit");
   app.add_flag("--via", o.optimise_via_points, "optimise every leg's via points too");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
@@ -48,6 +51,8 @@ int main(int argc, char** argv) {
     if (v0.any) std::printf("  the baseline violates: %s\n", v0.what.c_str());
     for (const std::string& solver : solvers) {
       optim::SolverOptions so;
+      so.ipopt.print_level = print_level;
+      so.ipopt.max_iter = max_iter;
       const optim::RunRecord r = optim::solve(solver, *problem, so);
       const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
       std::printf("%s: %s (%s), %.6g %s, feasible %d, %ld f / %ld grad evaluations, %.1f s\n", solver.c_str(), std::string(to_string(r.status)).c_str(),

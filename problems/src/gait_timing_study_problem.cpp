@@ -97,7 +97,9 @@ class GaitTimingType final : public StudyProblemType {
                                                                                   : std::filesystem::path(inputs.base_dir) / file;
     std::shared_ptr<const GaitTimingSetup> setup;
     try {
-      GaitSpec gait = load_gait(path.string(), inputs.lander);
+      // Through open_yaml when the study gives it: key-path sweeps reach into the gait file.
+      YamlReader file_reader = inputs.open_yaml ? inputs.open_yaml(file) : YamlReader::from_file(path.string());
+      GaitSpec gait = read_gait(file_reader, inputs.lander);
       gait.has_gravity = false;  // the study's lander (and its sweeps) sets gravity
       if (!order.empty()) {
         std::array<int, 4> legs{};
@@ -127,6 +129,14 @@ GaitCycleResult cycle_at(const GaitTimingSetup& setup, const Eigen::VectorXd& x)
 GaitTimingStudyProblem::GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup) : setup_(std::move(setup)) {}
 
 std::string GaitTimingStudyProblem::type() const { return kName; }
+
+std::string GaitTimingStudyProblem::summary() const {
+  const GaitTimingSetup& s = *setup_;
+  return std::string(kName) + ", gait '" + s.baseline_gait().name + "', energy " + s.objective_unit() + ", " +
+         std::to_string(s.variable_count()) + " variables" + (s.options().optimise_via_points ? " (with every leg's via points)" : "") +
+         (std::isfinite(s.max_cycle_time()) ? ", cycle at most " + format_number(s.max_cycle_time()) + " s" : "") + ", " +
+         std::to_string(s.baseline_gait().samples_per_phase) + " samples per phase";
+}
 
 std::unique_ptr<optim::Problem> GaitTimingStudyProblem::make_problem() const { return make_gait_timing_problem(setup_); }
 

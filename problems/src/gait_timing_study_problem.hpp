@@ -19,6 +19,7 @@ class GaitTimingStudyProblem final : public StudyProblem {
   const std::shared_ptr<const GaitTimingSetup>& setup() const { return setup_; }
 
   std::string type() const override;
+  std::string summary() const override;
   std::unique_ptr<optim::Problem> make_problem() const override;
   /// The baseline gives a finite objective; each smoothing width is at most
   /// half the baseline's own peak actuator speed (velocity) or power.

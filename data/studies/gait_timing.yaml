@@ -1,0 +1,35 @@
+# The reference lander's crawl on the Moon, level ground: phase durations and
+# body shifts for the least electrical energy per metre, against the baseline
+# gait (every phase 5 s, the gait file's shifts). docs/gait-timing.md.
+name: gait_timing
+description: >-
+  Crawl-gait timing of the reference lander on the Moon: electrical energy per
+  metre, statically stable (margin 5 cm), no slipping or pulling foot, leg limits.
+
+lander: embedded
+
+problem:
+  type: gait_timing
+  gait: ../gaits/crawl.yaml        # relative to this file; its gravity gives way to the study's lander
+  objective: per_metre             # or per_cycle
+  samples_per_phase: 10            # per phase; the gait file's 40 for the final figures
+  shift_duration_bounds: [0.5, 12] # s
+  swing_duration_bounds: [1, 24]   # s
+  baseline_phase_duration: 5       # s, every phase of the baseline
+  max_cycle_time: 60               # s
+  min_stability_margin: 0.05       # m
+  min_normal_force: 5              # N
+  min_friction_margin: 0           # N
+  clearance: 0.01                  # m at mid-swing
+
+energy:
+  metric: electrical
+
+solvers:
+  - name: ipopt
+    starts: 1
+  - name: nlopt:slsqp
+    starts: 1
+
+seed: 1
+jobs: 2
