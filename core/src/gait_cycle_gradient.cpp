@@ -10,6 +10,7 @@
 
 #include <algorithm>
 
+#include "landergait/energy_evaluator.hpp"
 #include "landergait/foot_force_distribution.hpp"
 #include "landergait/gait_cycle.hpp"
 #include "landergait/ground_contact.hpp"
@@ -283,18 +284,7 @@ GaitSpec with_gait_parameters(GaitSpec g, const Eigen::VectorXd& theta) {
 }
 
 std::string CycleRowLayout::row_what(int row, const std::vector<std::string>& legs) const {
-  static const std::vector<std::string> margins = [] {
-    std::vector<std::string> n;
-    for (int j = 1; j <= 3; ++j) n.push_back("stroke_lower_b" + std::to_string(j));
-    for (int j = 1; j <= 3; ++j) n.push_back("stroke_upper_b" + std::to_string(j));
-    for (int j = 1; j <= 3; ++j) n.push_back("force_f" + std::to_string(j));
-    for (int j = 1; j <= 3; ++j) n.push_back("power_f" + std::to_string(j));
-    for (int a = 1; a <= 6; ++a) {
-      n.push_back("hooke_lower_theta" + std::to_string(a));
-      n.push_back("hooke_upper_theta" + std::to_string(a));
-    }
-    return n;
-  }();
+  static const std::vector<std::string> margins = margin_names();
   const CycleRow& r = rows.at(static_cast<std::size_t>(row));
   const auto leg = [&](int i) { return i >= 0 && i < static_cast<int>(legs.size()) ? legs[static_cast<std::size_t>(i)] : std::to_string(i); };
   switch (r.kind) {

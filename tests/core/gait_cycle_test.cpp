@@ -16,16 +16,10 @@
 #include "test_support.hpp"
 
 using namespace landergait;
+using landergait::test::default_gait_text;
 using landergait::test::reference_lander;
 
 namespace {
-
-std::string default_gait_text() {
-  std::ifstream in(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
 

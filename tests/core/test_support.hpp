@@ -2,6 +2,9 @@
 // Shared fixtures for the core tests: the reference lander and a smooth,
 // analytic foot trajectory (so tests do not depend on the spline code).
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "landergait/lander_io.hpp"
 #include "landergait/leg.hpp"
@@ -48,5 +51,13 @@ struct AnalyticStep {
     return f;
   }
 };
+
+/// The text of the reference lander's default gait (data/gaits/crawl.yaml).
+inline std::string default_gait_text() {
+  std::ifstream in(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 }  // namespace landergait::test
