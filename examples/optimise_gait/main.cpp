@@ -31,11 +31,38 @@ int main(int argc, char** argv) {
   int print_level = 0, max_iter = 3000;
   app.add_option("--print-level", print_level, "Ipopt's print level");
   app.add_option("--max-iter", max_iter, "Ipopt's iteration limit");
+  bool all_orders = false;
+  app.add_flag("--all-orders", all_orders, "solve every distinct crawl order (first solver) and print the table");
   app.add_flag("--via", o.optimise_via_points, "optimise every leg's via points too");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
   try {
     const LanderModel lander = default_lander();
+    if (all_orders) {
+      // Every crawl order distinct up to the cycle's rotation, each from its own baseline.
+      const GaitSpec gait = load_gait(gait_file, lander);
+      std::printf("%-24s %14s %14s %-14s\n", "order", "baseline J/m", "optimum J/m", "status");
+      for (const auto& order : problems::distinct_crawl_orders(gait.steps[0].leg)) {
+        std::string name;
+        for (int l : order) name += (name.empty() ? "" : ",") + lander.legs[static_cast<std::size_t>(l)].name;
+        try {
+          const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, problems::with_leg_order(gait, lander, order), o);
+          const auto problem = problems::make_gait_timing_problem(setup);
+          optim::SolverOptions so;
+          so.ipopt.max_iter = max_iter;
+          const optim::RunRecord r = optim::solve(solvers.front(), *problem, so);
+          const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+          const auto exact = [&](const Eigen::VectorXd& at) {
+            return GaitCycleEvaluator(setup->lander(), setup->decode(at)).evaluate().energy_of(o.energy.metric).total / setup->distance();
+          };
+          std::printf("%-24s %14.2f %14.2f %s%s\n", name.c_str(), exact(setup->baseline()), exact(x), std::string(to_string(r.status)).c_str(),
+                      r.feasible ? "" : " (infeasible)");
+        } catch (const InputError& e) {
+          std::printf("%-24s %s\n", name.c_str(), e.what());
+        }
+      }
+      return 0;
+    }
     const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, load_gait(gait_file, lander), o);
     const auto problem = problems::make_gait_timing_problem(setup);
     const Eigen::VectorXd x0 = setup->baseline();

@@ -3,6 +3,7 @@
 // StudyProblem.
 #include "gait_timing_study_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -66,8 +67,8 @@ std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::s
     YamlReader l = p.child("leg_order");
     if (l.is_scalar()) {
       if (l.as_text() == "all")
-        l.fail("'all' (every distinct crawl order) runs from C++ (solve_leg_orders) and `optimise_gait --all-orders`; a study "
-               "takes 'fixed' or one order as a list of four leg names");
+        l.fail("'all' (every distinct crawl order) runs from C++ (distinct_crawl_orders, with_leg_order), as "
+               "`optimise_gait --all-orders` does; a study takes 'fixed' or one order as a list of four leg names");
       if (l.as_text() != "fixed") l.fail("expected 'fixed' or a list of four leg names, got '" + l.as_text() + "'");
     } else {
       if (!l.is_sequence() || l.size() != 4) l.fail("expected 'fixed' or a list of four leg names");
