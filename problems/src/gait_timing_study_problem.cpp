@@ -3,6 +3,7 @@
 // StudyProblem.
 #include "gait_timing_study_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -66,8 +67,8 @@ std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::s
     YamlReader l = p.child("leg_order");
     if (l.is_scalar()) {
       if (l.as_text() == "all")
-        l.fail("'all' (every distinct crawl order) runs from C++ (solve_leg_orders) and `optimise_gait --all-orders`; a study "
-               "takes 'fixed' or one order as a list of four leg names");
+        l.fail("'all' (every distinct crawl order) runs from C++ (distinct_crawl_orders, with_leg_order), as "
+               "`optimise_gait --all-orders` does; a study takes 'fixed' or one order as a list of four leg names");
       if (l.as_text() != "fixed") l.fail("expected 'fixed' or a list of four leg names, got '" + l.as_text() + "'");
     } else {
       if (!l.is_sequence() || l.size() != 4) l.fail("expected 'fixed' or a list of four leg names");
@@ -97,7 +98,9 @@ class GaitTimingType final : public StudyProblemType {
                                                                                   : std::filesystem::path(inputs.base_dir) / file;
     std::shared_ptr<const GaitTimingSetup> setup;
     try {
-      GaitSpec gait = load_gait(path.string(), inputs.lander);
+      // Through open_yaml when the study gives it: key-path sweeps reach into the gait file.
+      YamlReader file_reader = inputs.open_yaml ? inputs.open_yaml(file) : YamlReader::from_file(path.string());
+      GaitSpec gait = read_gait(file_reader, inputs.lander);
       gait.has_gravity = false;  // the study's lander (and its sweeps) sets gravity
       if (!order.empty()) {
         std::array<int, 4> legs{};
@@ -127,6 +130,14 @@ GaitCycleResult cycle_at(const GaitTimingSetup& setup, const Eigen::VectorXd& x)
 GaitTimingStudyProblem::GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup) : setup_(std::move(setup)) {}
 
 std::string GaitTimingStudyProblem::type() const { return kName; }
+
+std::string GaitTimingStudyProblem::summary() const {
+  const GaitTimingSetup& s = *setup_;
+  return std::string(kName) + ", gait '" + s.baseline_gait().name + "', energy " + s.objective_unit() + ", " +
+         std::to_string(s.variable_count()) + " variables" + (s.options().optimise_via_points ? " (with every leg's via points)" : "") +
+         (std::isfinite(s.max_cycle_time()) ? ", cycle at most " + format_number(s.max_cycle_time()) + " s" : "") + ", " +
+         std::to_string(s.baseline_gait().samples_per_phase) + " samples per phase";
+}
 
 std::unique_ptr<optim::Problem> GaitTimingStudyProblem::make_problem() const { return make_gait_timing_problem(setup_); }
 
