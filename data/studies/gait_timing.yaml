@@ -26,10 +26,14 @@ energy:
   metric: electrical
 
 solvers:
-  - name: ipopt
-    starts: 1
   - name: nlopt:slsqp
     starts: 1
+  # Ipopt does not converge on this problem in minutes yet (docs/gait-timing.md,
+  # "Not reached"): the budget keeps the main job short, and the summary says
+  # where it stopped.
+  - name: ipopt
+    starts: 1
+    max_evaluations: 1000
 
 seed: 1
 jobs: 2
