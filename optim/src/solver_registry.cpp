@@ -93,8 +93,9 @@ class IpoptSolver : public Solver {
     IpoptOptions& ip = o.ipopt;
     for (const auto& [key, v] : settings.items()) {
       if (apply_common(name(), key, v, o)) continue;
+      const std::string& wanted = key;  // C++17 lambdas cannot capture a structured binding (clang)
       const auto field = std::find_if(ipopt_option_fields().begin(), ipopt_option_fields().end(),
-                                      [&](const IpoptOptionField& f) { return key == f.name; });
+                                      [&wanted](const IpoptOptionField& f) { return wanted == f.name; });
       if (field != ipopt_option_fields().end()) {
         if (field->number) ip.*field->number = number_of(name(), key, v);
         if (field->integer) ip.*field->integer = static_cast<int>(whole_at_least(name(), key, v, field->lowest));
