@@ -34,9 +34,8 @@ template <class S>
 void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, LanderSample<S>& s) {
   s = LanderSample<S>();
   s.time = start + tau;
-  // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form.
-  // (Not a FootPath: QuinticSpline's LU solve drops the derivative part of a
-  // ceres::Jet whose value is zero, e.g. of a shift that is zero sideways.)
+  // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form:
+  // the same curve as a FootPath without via points, at a fraction of the cost.
   const S u = tau / p.duration;
   const S progress = minimum_jerk_progress(u);
   const S rate = S(30) * u * u * (S(1) - u) * (S(1) - u) / p.duration;
