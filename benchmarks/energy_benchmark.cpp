@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/sample_block.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/simd/sample_block.hpp"
 
 using namespace landergait;
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "landergait/gait_cycle.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace {
 

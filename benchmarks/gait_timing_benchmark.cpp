@@ -6,7 +6,7 @@
 // every leg's via points as variables.
 #include <benchmark/benchmark.h>
 
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/gait_timing_problem.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "landergait/foot_path.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/virtual_prototype.hpp"
 #include "landergait/whole_lander_prototype.hpp"
 

@@ -8,7 +8,7 @@ endfunction()
 # component <export_name> (its targets file; its dependencies are listed in
 # cmake/components/<export_name>.cmake). Static or shared per BUILD_SHARED_LIBS.
 function(landergait_library target export_name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_library(${target} ${sources} ${ARGN})
   add_library(LanderGait::${export_name} ALIAS ${target})
   # No <target>_EXPORTS define: static and shared objects compile alike (ccache

@@ -16,7 +16,7 @@ target_link_libraries(landergait_core PUBLIC Eigen3::Eigen yaml-cpp)
 target_include_directories(landergait_core PRIVATE $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 # The SIMD kernels and the adjoint (internal/) are not installed: the library
 # and the tests and benchmarks (through landergait_core_internal) see them.
-target_include_directories(landergait_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_include_directories(landergait_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_SOURCE_DIR}/src)
 add_library(landergait_core_internal INTERFACE)
 target_include_directories(landergait_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(landergait_core_internal INTERFACE landergait_core)
@@ -32,7 +32,7 @@ check_cxx_compiler_flag("-mavx2 -mfma" LANDERGAIT_HAS_AVX2_FLAGS)
 set(LANDERGAIT_AVX2_KERNEL OFF CACHE INTERNAL "the AVX2 block kernel is compiled (optimised builds)")
 if(LANDERGAIT_HAS_AVX2_FLAGS AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(LANDERGAIT_AVX2_KERNEL ON CACHE INTERNAL "the AVX2 block kernel is compiled (optimised builds)")
-  set_source_files_properties(src/sample_block_avx2.cpp PROPERTIES
+  set_source_files_properties(src/simd/sample_block_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-mavx2;-mfma>")
 endif()
 

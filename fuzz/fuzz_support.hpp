@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace landergait::fuzz {
 

@@ -1,6 +1,6 @@
 // libFuzzer target: the lander file reader (parse + validate).
 #include "fuzz_support.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return landergait::fuzz::run_reader(data, size, [](const std::string& text) {

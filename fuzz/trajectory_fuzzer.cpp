@@ -2,7 +2,7 @@
 #include <sstream>
 
 #include "fuzz_support.hpp"
-#include "landergait/foot_trajectory.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   return landergait::fuzz::run_reader(data, size, [](const std::string& text) {

@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <ostream>
 
-#include "landergait/file_output.hpp"
+#include "landergait/common/file_output.hpp"
 #include "landergait/fitting/friction_fit.hpp"
 #include "landergait/fitting/friction_report.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 
 int main(int argc, char** argv) {
   using namespace landergait;

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "landergait/file_output.hpp"
+#include "landergait/common/file_output.hpp"
 #include "landergait/friction_rig.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 
 int main(int argc, char** argv) {
   using namespace landergait;

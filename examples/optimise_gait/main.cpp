@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <string>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/gait_timing_problem.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/swing_problem.hpp"
 

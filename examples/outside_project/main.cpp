@@ -2,9 +2,9 @@
 // of the reference lander's front-left leg along the seed's swing step, and
 // its exact gradient with respect to the step's via points; then a whole
 // crawl-gait cycle of the lander, its gait written in C++.
-#include <landergait/energy_evaluator.hpp>
-#include <landergait/gait_cycle.hpp>
-#include <landergait/lander_io.hpp>
+#include <landergait/energy/energy_evaluator.hpp>
+#include <landergait/gait/gait_cycle.hpp>
+#include <landergait/model/lander_io.hpp>
 
 #include <cstdio>
 

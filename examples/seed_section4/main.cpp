@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "landergait/foot_path.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/leg.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/model/leg.hpp"
 #include "landergait/virtual_prototype.hpp"
 
 using namespace landergait;

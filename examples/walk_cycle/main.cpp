@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <string>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/gait_cycle.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 
 int main(int argc, char** argv) {
   using namespace landergait;

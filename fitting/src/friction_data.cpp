@@ -9,9 +9,9 @@
 #include <sstream>
 #include <tuple>
 
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 namespace landergait::fitting {
 

@@ -8,9 +8,9 @@
 #include <limits>
 #include <memory>
 
-#include "landergait/energy_model.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/energy/energy_model.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace landergait::fitting {
 

@@ -11,10 +11,10 @@
 #include <ostream>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace landergait::fitting {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 
 #ifdef LANDERGAIT_WITH_MPI
 #include <dlfcn.h>

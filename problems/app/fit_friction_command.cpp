@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "landergait/file_output.hpp"
+#include "landergait/common/file_output.hpp"
 #include "landergait/fitting/friction_fit.hpp"
 #include "landergait/fitting/friction_report.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace landergait::app {
 

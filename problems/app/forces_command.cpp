@@ -5,14 +5,14 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "landergait/file_output.hpp"
-#include "landergait/foot_trajectory.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/leg.hpp"
-#include "landergait/leg_limits.hpp"
-#include "landergait/leg_report.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/model/leg.hpp"
+#include "landergait/kinematics/leg_limits.hpp"
+#include "landergait/energy/leg_report.hpp"
 
 namespace landergait::app {
 

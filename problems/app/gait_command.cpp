@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/format.hpp"
-#include "landergait/gait_cycle.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/gait_report.hpp"
 
 namespace landergait::app {

@@ -8,7 +8,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "landergait/build_info.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace {
 

@@ -19,7 +19,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/study.hpp"
 
 namespace landergait::app {

@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "landergait/optim/parallel_runs.hpp"
 #include "landergait/optim/solver.hpp"

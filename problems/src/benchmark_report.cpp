@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "gnuplot_script.hpp"
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
 #include "landergait/problems/benchmark.hpp"
 #include "landergait/problems/benchmark_profiles.hpp"
 #include "landergait/problems/study.hpp"

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "landergait/energy_evaluator.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
 
 // Defined in the source generated at build time from the checkout (cmake/GitCommit.cmake).
 namespace landergait::detail {

@@ -6,10 +6,10 @@
 #include <functional>
 #include <sstream>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace landergait::problems {
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <map>
 
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/optim/constraint_set.hpp"
 #include "landergait/optim/cost_term.hpp"
 

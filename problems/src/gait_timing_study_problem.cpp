@@ -7,11 +7,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/gait_report.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 #include "study_reading.hpp"
 
 namespace landergait::problems {

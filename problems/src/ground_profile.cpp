@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace landergait::problems {
 

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/input_error.hpp"
 
 namespace landergait::problems::detail {
 

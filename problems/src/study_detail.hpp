@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "landergait/format.hpp"
+#include "landergait/common/format.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/study_problem.hpp"
 

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "study_reading.hpp"
 
 namespace landergait::problems::detail {

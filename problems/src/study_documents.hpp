@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "landergait/problems/study.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 namespace landergait::problems::detail {
 

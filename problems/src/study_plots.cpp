@@ -9,11 +9,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 #include "study_detail.hpp"
-#include "landergait/format.hpp"
+#include "landergait/common/format.hpp"
 
 namespace landergait::problems::detail {
 

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 #include "gait_timing_study_problem.hpp"

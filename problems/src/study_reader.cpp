@@ -10,12 +10,12 @@
 #include <set>
 #include <sstream>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study.hpp"
-#include "landergait/yaml_reader.hpp"
-#include "landergait/format.hpp"
+#include "landergait/common/yaml_reader.hpp"
+#include "landergait/common/format.hpp"
 #include "study_documents.hpp"
 #include "study_reading.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <unistd.h>
 
-#include "landergait/format.hpp"
+#include "landergait/common/format.hpp"
 
 namespace landergait::problems::detail {
 

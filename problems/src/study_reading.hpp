@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 namespace landergait::problems::detail {
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/file_output.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/input_error.hpp"
 #include "study_detail.hpp"
 
 namespace landergait::problems {

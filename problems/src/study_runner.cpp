@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "results_folder.hpp"
 #include "study_detail.hpp"

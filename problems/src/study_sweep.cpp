@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "landergait/problems/study.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
 #include "study_documents.hpp"
 
 namespace landergait::problems {

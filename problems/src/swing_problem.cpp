@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/optim/constraint_set.hpp"
 #include "landergait/optim/cost_term.hpp"
-#include "landergait/format.hpp"
+#include "landergait/common/format.hpp"
 
 namespace landergait::problems {
 

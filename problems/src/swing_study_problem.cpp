@@ -8,12 +8,12 @@
 #include <cstdio>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/format.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/leg_kinematics.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/format.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/kinematics/leg_kinematics.hpp"
 #include "landergait/problems/swing_point_report.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 #include "study_reading.hpp"
 
 namespace landergait::problems {

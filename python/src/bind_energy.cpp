@@ -2,10 +2,10 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/foot_trajectory.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/step_frame.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 
 namespace py = pybind11;
 

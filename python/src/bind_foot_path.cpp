@@ -2,9 +2,9 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "landergait/foot_path.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/step_frame.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 
 namespace py = pybind11;
 

@@ -2,7 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace py = pybind11;
 

@@ -3,7 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 

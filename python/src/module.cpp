@@ -1,6 +1,6 @@
 // The compiled part of the `landergait` Python package (python/landergait/).
 #include "bindings.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 
 PYBIND11_MODULE(_landergait, m) {
   m.doc() = "LanderGait: gait and energy optimisation of a four-legged walking lander";

@@ -22,8 +22,8 @@ std::atomic<long> g_eigen_refusals{0};
 #include <cstdlib>
 #include <new>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "landergait/leg_limits.hpp"
+#include "landergait/kinematics/leg_limits.hpp"
 #include "asymmetric_leg.hpp"
 #include "test_support.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <thread>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

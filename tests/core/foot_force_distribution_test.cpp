@@ -8,10 +8,10 @@
 #include <Eigen/LU>
 #include <random>
 
-#include "landergait/foot_force_distribution.hpp"
-#include "landergait/ground_contact.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/support_polygon.hpp"
+#include "landergait/dynamics/foot_force_distribution.hpp"
+#include "landergait/dynamics/ground_contact.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/kinematics/support_polygon.hpp"
 #include "moving_lander.hpp"
 
 using namespace landergait;

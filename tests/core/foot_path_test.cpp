@@ -1,6 +1,6 @@
 // FootPath: the seed paper's swing step (section 4), its time-scaled fast
 // variant, the general constructor, parameter derivatives and bad input.
-#include "landergait/foot_path.hpp"
+#include "landergait/trajectory/foot_path.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>

@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "landergait/gait_cycle.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/common/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

@@ -10,9 +10,9 @@
 
 #include <algorithm>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/gait_cycle.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/common/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

@@ -11,10 +11,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "landergait/file_output.hpp"
-#include "landergait/foot_trajectory.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/foot_path.hpp"
+#include "landergait/common/file_output.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/trajectory/foot_path.hpp"
 
 using namespace landergait;
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <Eigen/SVD>
 #include <random>
 
-#include "landergait/leg_limits.hpp"
+#include "landergait/kinematics/leg_limits.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "landergait/sample_cost_adjoint.hpp"
+#include "landergait/energy/sample_cost_adjoint.hpp"
 #include "moving_lander.hpp"
 
 using namespace landergait;

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <fstream>
 
-#include "landergait/energy_model.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/leg_limits.hpp"
+#include "landergait/energy/energy_model.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/kinematics/leg_limits.hpp"
 
 using namespace landergait;
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "landergait/lander_dynamics.hpp"
+#include "landergait/dynamics/lander_dynamics.hpp"
 #include "test_support.hpp"
 
 namespace landergait::test {

@@ -1,7 +1,7 @@
 // QuinticSegment and QuinticSpline: end conditions, interpolation, C4
 // continuity, exactness on quintics, parameter derivatives (against central
 // differences and ceres::Jet) and the errors for bad input.
-#include "landergait/quintic_spline.hpp"
+#include "landergait/trajectory/quintic_spline.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <string>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/sample_block.hpp"
-#include "landergait/sample_cost_adjoint.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/simd/sample_block.hpp"
+#include "landergait/energy/sample_cost_adjoint.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

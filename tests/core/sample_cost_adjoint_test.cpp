@@ -13,9 +13,9 @@
 #include <type_traits>
 
 #include "asymmetric_leg.hpp"
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/sample_cost_adjoint.hpp"
-#include "landergait/simd_batch.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/sample_cost_adjoint.hpp"
+#include "landergait/simd/simd_batch.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;

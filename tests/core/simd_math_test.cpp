@@ -1,4 +1,4 @@
-// Accuracy and special values of landergait/simd_math.hpp, for 2, 4 and 8
+// Accuracy and special values of landergait/simd/simd_math.hpp, for 2, 4 and 8
 // lanes. Each function is compared with
 //  * glibc's double function (std::exp, ...): the ulp distance between the
 //    two results, counted on the integer representation, must be <= 2;
@@ -11,7 +11,7 @@
 // over a few hundred thousand arguments per function: log-uniform over the
 // whole double range plus dense sampling of the regions where these
 // functions are hard to get right.
-#include "landergait/simd_math.hpp"
+#include "landergait/simd/simd_math.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "landergait/lander_io.hpp"
-#include "landergait/leg.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/model/leg.hpp"
 
 namespace landergait::test {
 

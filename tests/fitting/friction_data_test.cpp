@@ -7,11 +7,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "landergait/energy_model.hpp"
+#include "landergait/energy/energy_model.hpp"
 #include "landergait/fitting/friction_data.hpp"
 #include "landergait/fitting/friction_fit.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace landergait::fitting {
 namespace {

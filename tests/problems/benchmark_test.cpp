@@ -7,10 +7,10 @@
 #include <fstream>
 
 #include "../optim/test_problems.hpp"
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/benchmark.hpp"
 #include "landergait/problems/benchmark_profiles.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 namespace lp = landergait::problems;
 namespace lo = landergait::optim;

@@ -9,8 +9,8 @@
 #include <limits>
 #include <sstream>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/gait_timing_problem.hpp"
 

@@ -11,13 +11,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/gait_report.hpp"
 #include "landergait/problems/gait_timing_problem.hpp"
 #include "landergait/problems/study_problem.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;

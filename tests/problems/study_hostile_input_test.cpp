@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "landergait/input_error.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/problems/study.hpp"
 
 namespace lp = landergait::problems;

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 #include "study_test_files.hpp"

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 

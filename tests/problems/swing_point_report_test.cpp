@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/swing_point_report.hpp"
 
 using namespace landergait;

@@ -5,8 +5,8 @@
 
 #include <map>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/optim/multistart.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/swing_problem.hpp"

@@ -10,11 +10,11 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_problem.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;

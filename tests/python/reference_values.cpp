@@ -5,10 +5,10 @@
 
 #include <iostream>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/foot_trajectory.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/step_frame.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 
 int main() {
   using namespace landergait;

@@ -3,7 +3,7 @@
 // inertia tensors, a moved auxiliary attachment and ball joint. The
 // reference leg is symmetric (centres of mass on the strut axes, diagonal
 // inertias) and would hide the terms these exercise.
-#include "landergait/lander_model.hpp"
+#include "landergait/model/lander_model.hpp"
 
 namespace landergait::test {
 

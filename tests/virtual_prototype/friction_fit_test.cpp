@@ -12,13 +12,13 @@
 #include <map>
 #include <sstream>
 
-#include "landergait/energy_evaluator.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/fitting/friction_fit.hpp"
 #include "landergait/fitting/friction_report.hpp"
-#include "landergait/foot_trajectory.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
 #include "landergait/friction_rig.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/step_frame.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 
 namespace landergait {
 namespace {

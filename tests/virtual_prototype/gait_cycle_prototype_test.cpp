@@ -21,8 +21,8 @@
 #include <ostream>
 #include <string>
 
-#include "landergait/gait_cycle.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "landergait/model/lander_io.hpp"
 #include "landergait/whole_lander_prototype.hpp"
 #include "whole_lander_test_support.hpp"
 

@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "landergait/foot_path.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/leg.hpp"
-#include "landergait/step_frame.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/model/leg.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 #include "landergait/virtual_prototype.hpp"
 
 namespace {

@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
-#include "landergait/foot_path.hpp"
-#include "landergait/input_error.hpp"
-#include "landergait/lander_io.hpp"
-#include "landergait/leg.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/model/leg.hpp"
 #include "landergait/virtual_prototype.hpp"
 #include "landergait/whole_lander_prototype.hpp"
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "asymmetric_leg.hpp"
-#include "landergait/lander_io.hpp"
+#include "landergait/model/lander_io.hpp"
 
 namespace landergait::test {
 

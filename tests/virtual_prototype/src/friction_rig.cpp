@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "landergait/foot_path.hpp"
+#include "landergait/trajectory/foot_path.hpp"
 
 namespace landergait {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "landergait/lander_model.hpp"
+#include "landergait/model/lander_model.hpp"
 
 namespace landergait::simbody_eigen {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <utility>
 
-#include "landergait/step_frame.hpp"
+#include "landergait/kinematics/step_frame.hpp"
 #include "simbody_eigen.hpp"
 
 namespace landergait {

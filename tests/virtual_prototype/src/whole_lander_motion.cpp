@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "landergait/leg_kinematics.hpp"
+#include "landergait/kinematics/leg_kinematics.hpp"
 
 namespace landergait {
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <utility>
 
-#include "landergait/input_error.hpp"
-#include "landergait/leg_kinematics.hpp"
+#include "landergait/common/input_error.hpp"
+#include "landergait/kinematics/leg_kinematics.hpp"
 #include "simbody_eigen.hpp"
 
 namespace landergait {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "landergait/lander_model.hpp"
+#include "landergait/model/lander_model.hpp"
 
 namespace landergait::fitting {
 

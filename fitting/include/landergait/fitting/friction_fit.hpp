@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "landergait/actuator_model.hpp"
+#include "landergait/model/actuator_model.hpp"
 #include "landergait/fitting/friction_data.hpp"
 
 namespace landergait::fitting {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "landergait/gait_cycle.hpp"
+#include "landergait/gait/gait_cycle.hpp"
 
 namespace landergait::problems {
 

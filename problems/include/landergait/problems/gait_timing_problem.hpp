@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/gait_cycle.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/gait/gait_cycle.hpp"
 #include "landergait/optim/problem.hpp"
 
 namespace landergait::problems {

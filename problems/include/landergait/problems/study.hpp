@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "landergait/lander_model.hpp"
+#include "landergait/model/lander_model.hpp"
 #include "landergait/optim/run_record.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/study_problem.hpp"

@@ -15,11 +15,11 @@
 
 #include <Eigen/Core>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/lander_model.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/model/lander_model.hpp"
 #include "landergait/optim/problem.hpp"
 #include "landergait/problems/swing_point_report.hpp"
-#include "landergait/yaml_reader.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 namespace landergait::problems {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "landergait/energy_evaluator.hpp"
-#include "landergait/foot_path.hpp"
-#include "landergait/lander_model.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/model/lander_model.hpp"
 #include "landergait/optim/problem.hpp"
 #include "landergait/problems/ground_profile.hpp"
 

@@ -14,9 +14,9 @@
 #include <memory>
 #include <vector>
 
-#include "landergait/foot_path.hpp"
-#include "landergait/lander_model.hpp"
-#include "landergait/leg_kinematics.hpp"
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/model/lander_model.hpp"
+#include "landergait/kinematics/leg_kinematics.hpp"
 
 namespace landergait {
 

@@ -7,8 +7,8 @@
 #include <array>
 #include <functional>
 
-#include "landergait/body_motion.hpp"
-#include "landergait/lander_model.hpp"
+#include "landergait/dynamics/body_motion.hpp"
+#include "landergait/model/lander_model.hpp"
 #include "landergait/virtual_prototype.hpp"
 
 namespace landergait {

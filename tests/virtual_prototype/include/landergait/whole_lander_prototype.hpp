@@ -19,7 +19,7 @@
 #include <memory>
 #include <vector>
 
-#include "landergait/lander_model.hpp"
+#include "landergait/model/lander_model.hpp"
 #include "landergait/whole_lander_motion.hpp"
 
 namespace landergait {

@@ -1,0 +1,153 @@
+#pragma once
+// Foot forces of a redundantly supported lander (three or four feet down):
+// the distribution that minimises the weighted sum of squared actuator drive
+// forces subject to the whole lander's wrench balance (docs/dynamics.md,
+// section 6). For a given motion the leg model is linear in the foot force,
+// so each stance leg's drive forces are exactly f_i = f0_i + J_i F_i; the
+// balance is A F = b. The equality-constrained least-squares problem is
+// solved in closed form from its KKT system. Templated on the scalar (the
+// cycle gradient runs it with ceres::Jet); the double entry point adds the
+// conditioning check.
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "landergait/dynamics/lander_dynamics.hpp"
+
+namespace landergait {
+
+struct DistributionOptions {
+  /// Weight of each actuator's squared drive force (1/N^2), per leg (lander
+  /// order) and strut (main, left, right). Default 1: the sum of squared forces.
+  std::array<std::array<double, 3>, kLegCount> weights{{{{1, 1, 1}}, {{1, 1, 1}}, {{1, 1, 1}}, {{1, 1, 1}}}};
+  /// Below this conditioning of the wrench balance (DistributionSummary) the
+  /// support cannot balance the lander (fewer than three feet, or feet on a line).
+  double min_conditioning = 1e-12;
+};
+
+/// The affine maps at one sample, for checks and for derivatives.
+/// Unknowns: the stance feet's forces (W), three per stance foot in leg order.
+template <class S> struct DistributionProblemT {
+  using Vector12 = Eigen::Matrix<S, 12, 1>;
+  int stance_count = 0;
+  std::array<int, kLegCount> stance_legs{{-1, -1, -1, -1}};  ///< leg of unknown block k
+  Vector12 drive_at_zero = Vector12::Zero();  ///< f0: drive forces with no foot force, per stance block
+  Eigen::Matrix<S, 12, 12> drive_jacobian = Eigen::Matrix<S, 12, 12>::Zero();  ///< block-diagonal J_i (N per N)
+  Eigen::Matrix<double, 12, 1> weights = Eigen::Matrix<double, 12, 1>::Zero();
+  Vec3T<S> moment_point = Vec3T<S>::Zero();  ///< m, W: the body's origin, about which A and b take moments
+  Eigen::Matrix<S, 6, 12> balance = Eigen::Matrix<S, 6, 12>::Zero();  ///< A: force and moment of the foot forces
+  Eigen::Matrix<S, 6, 1> required = Eigen::Matrix<S, 6, 1>::Zero();  ///< b: the body's required wrench with no foot force
+};
+using DistributionProblem = DistributionProblemT<double>;
+
+/// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
+template <class S>
+DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                             LanderSample<S> s) {
+  DistributionProblemT<S> p;
+  for (auto& f : s.feet) f.force.setZero();
+  solve_lander_dynamics(lander, s);
+  // Moments about the body's origin: lever arms of the order of the lander's
+  // size wherever it walks, so the balance rows are well scaled.
+  p.moment_point = s.pose.position;
+  p.required.template head<3>() = s.body_required.force;
+  p.required.template tail<3>() = s.body_required.moment - p.moment_point.cross(s.body_required.force);
+  for (int i = 0; i < kLegCount; ++i) {
+    const auto iu = static_cast<std::size_t>(i);
+    if (!s.feet[iu].stance) continue;
+    const int k = p.stance_count++;
+    p.stance_legs[static_cast<std::size_t>(k)] = i;
+    const LegSample<S>& ls = s.legs[iu];
+    // The leg is linear in its foot force for a given motion: unit forces give J_i exactly.
+    LegDynamics<S> d;
+    for (int c = 0; c < 3; ++c) {
+      solve_leg_dynamics(lander.legs[iu], ls.kinematics, s.bases[iu].motion,
+                         Vec3T<S>(s.bases[iu].rotation.row(c).transpose()), d);
+      for (int j = 0; j < 3; ++j)
+        p.drive_jacobian(3 * k + j, 3 * k + c) =
+            d.drive_force[static_cast<std::size_t>(j)] - ls.dynamics.drive_force[static_cast<std::size_t>(j)];
+    }
+    for (int j = 0; j < 3; ++j) {
+      p.drive_at_zero(3 * k + j) = ls.dynamics.drive_force[static_cast<std::size_t>(j)];
+      p.weights(3 * k + j) = options.weights[iu][static_cast<std::size_t>(j)];
+    }
+    const Vec3T<S> r = s.feet[iu].position - p.moment_point;
+    p.balance.template block<3, 3>(0, 3 * k).setIdentity();
+    Mat3T<S> rx;
+    rx << S(0), -r.z(), r.y(), r.z(), S(0), -r.x(), -r.y(), r.x(), S(0);
+    p.balance.template block<3, 3>(3, 3 * k) = rx;
+  }
+  return p;
+}
+
+namespace detail {
+/// Gaussian elimination with partial pivoting (on the values) for a small
+/// dense system. Written out because Eigen's triangular solves skip
+/// right-hand-side entries equal to zero, which for a ceres::Jet compares the
+/// value only and drops its derivative part.
+template <class S, int Max>
+Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1> solve_dense(Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max> A,
+                                                          Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1> b) {
+  using std::abs;
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    Eigen::Index pivot = c;
+    for (Eigen::Index r = c + 1; r < n; ++r)
+      if (abs(A(r, c)) > abs(A(pivot, c))) pivot = r;
+    A.row(c).swap(A.row(pivot));
+    std::swap(b(c), b(pivot));
+    for (Eigen::Index r = c + 1; r < n; ++r) {
+      const S f = A(r, c) / A(c, c);
+      A.row(r).tail(n - c) -= f * A.row(c).tail(n - c);
+      b(r) -= f * b(c);
+    }
+  }
+  for (Eigen::Index c = n - 1; c >= 0; --c) {
+    S sum = b(c);
+    for (Eigen::Index k = c + 1; k < n; ++k) sum -= A(c, k) * b(k);
+    b(c) = sum / A(c, c);
+  }
+  return b;
+}
+}  // namespace detail
+
+/// The KKT solution of min (f0 + J F)^T W (f0 + J F) s.t. A F = b:
+///   [H A^T; A 0] [F; lambda] = [-g; b],  H = 2 J^T W J,  g = 2 J^T W f0,
+/// with H and g scaled by the largest diagonal of H so both blocks are O(1).
+/// Returns F (3 per stance foot). No conditioning check: see distribute_foot_forces.
+template <class S> Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> solve_distribution(const DistributionProblemT<S>& p) {
+  using Kkt = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, 18, 18>;
+  using KktVector = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 18, 1>;
+  const int n = 3 * p.stance_count;
+  const auto J = p.drive_jacobian.topLeftCorner(n, n);
+  const Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> w = p.weights.head(n).template cast<S>();
+  const Kkt H = S(2) * J.transpose() * w.asDiagonal() * J;
+  const KktVector g = S(2) * J.transpose() * (w.asDiagonal() * p.drive_at_zero.head(n));
+  S scale(1);
+  for (int k = 0; k < n; ++k) scale = k == 0 ? H(0, 0) : max_of(scale, H(k, k));
+  Kkt K = Kkt::Zero(n + 6, n + 6);
+  K.topLeftCorner(n, n) = H / scale;
+  K.topRightCorner(n, 6) = p.balance.leftCols(n).transpose();
+  K.bottomLeftCorner(6, n) = p.balance.leftCols(n);
+  KktVector rhs(n + 6);
+  rhs.head(n) = -g / scale;
+  rhs.tail(6) = p.required;
+  const KktVector x = detail::solve_dense(K, rhs);
+  return x.head(n);
+}
+
+struct DistributionSummary {
+  int stance_count = 0;
+  double conditioning = 0.0;      ///< of the support: sigma_min / sigma_max of A (moment rows per largest lever arm), in [0, 1]
+  double cost = 0.0;              ///< N^2, sum of weighted squared drive forces of the stance legs
+  double wrench_residual = 0.0;   ///< |body_required| after the distribution (N and N m), ~round-off
+};
+
+/// Set the stance feet's forces of `sample` to the distribution and re-solve
+/// it. Throws InputError naming the time when the support cannot balance the
+/// lander.
+DistributionSummary distribute_foot_forces(const LanderModel& lander, const DistributionOptions& options,
+                                           LanderSample<double>& sample);
+
+}  // namespace landergait

@@ -1,0 +1,68 @@
+#pragma once
+// The lander's prescribed motion in one phase of a crawl gait, templated on
+// the scalar: the cycle evaluator runs it with double, the cycle gradient
+// with ceres::Jet (one source for both). Body: one rest-to-rest quintic per
+// axis (minimum jerk); swing foot: the quintic via-point spline
+// from lift-off to touch-down, via heights above the straight step line.
+#include <array>
+#include <vector>
+
+#include "landergait/trajectory/foot_path.hpp"
+#include "landergait/gait/gait.hpp"
+#include "landergait/dynamics/lander_dynamics.hpp"
+
+namespace landergait {
+
+template <class S> struct PhaseMotion {
+  int swing_leg = -1;                        ///< -1: four feet down (a body shift)
+  S duration{1};                             ///< s
+  Vec3T<S> body_from = Vec3T<S>::Zero();     ///< body origin at the start, W
+  Vec3T<S> body_to = Vec3T<S>::Zero();       ///< at the end (= body_from in a swing)
+  std::array<Vec3, kLegCount> feet;          ///< ground points at the start, W
+  Vec3 swing_step = Vec3::Zero();            ///< touch-down minus lift-off of the swing foot, W
+  std::vector<std::array<S, 3>> via;         ///< (time, forward) fractions and height (m) of the swing's via points
+};
+
+/// Body position for a horizontal place (x, y) on a gait's ground: it rises with the plane.
+template <class S> Vec3T<S> body_on_ground(const GaitGround& g, const S& x, const S& y) {
+  using std::tan;
+  return Vec3T<S>(x, y, S(tan(g.slope)) * (x * S(g.uphill().x()) + y * S(g.uphill().y())));
+}
+
+/// Pose and feet (forces zero) at time tau into the phase; s.time = start + tau.
+template <class S>
+void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, LanderSample<S>& s) {
+  s = LanderSample<S>();
+  s.time = start + tau;
+  // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form:
+  // the same curve as a FootPath without via points, at a fraction of the cost.
+  const S u = tau / p.duration;
+  const S progress = minimum_jerk_progress(u);
+  const S rate = S(30) * u * u * (S(1) - u) * (S(1) - u) / p.duration;
+  const S curvature = S(60) * u * (S(1) - u) * (S(1) - S(2) * u) / (p.duration * p.duration);
+  const Vec3T<S> shift = p.body_to - p.body_from;
+  s.pose.position = p.body_from + progress * shift;
+  s.pose.velocity = rate * shift;
+  s.pose.acceleration = curvature * shift;
+  for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    s.feet[i].position = p.feet[i].template cast<S>();
+    s.feet[i].stance = static_cast<int>(i) != p.swing_leg;
+  }
+  if (p.swing_leg < 0) return;
+  std::vector<FootViaPoint<S>> via;
+  for (const auto& v : p.via) {
+    FootViaPoint<S> q;
+    q.time = v[0] * p.duration;
+    q.forward = v[1] * S(p.swing_step.x());
+    q.height = v[2] + v[1] * S(p.swing_step.z());
+    via.push_back(q);
+  }
+  const FootPath<S> path(p.duration, Vec3T<S>(p.swing_step.template cast<S>()), via);
+  const auto q = path.evaluate(tau);
+  LanderFoot<S>& f = s.feet[static_cast<std::size_t>(p.swing_leg)];
+  f.position += q.position;
+  f.velocity = q.velocity;
+  f.acceleration = q.acceleration;
+}
+
+}  // namespace landergait

@@ -1,0 +1,661 @@
+#pragma once
+// Exact derivatives of one sample's actuator-level outputs with respect to
+// the foot's position, velocity and acceleration (O0) by a hand-written
+// reverse sweep (adjoint), for the swing phase (base at rest, no foot force).
+// It reuses the primal LegSample that Leg::evaluate filled and walks the
+// model's stages backwards:
+//   drive and transverse forces -> prismatic forces -> ball forces (the three
+//   2x2 solves) -> inertial wrenches -> body motions -> auxiliary strut
+//   kinematics -> ball kinematics -> main strut kinematics.
+// leg_reverse_sweep does that for any seeds (adjoints of each strut's drive
+// force, transverse force, extension rate, extension and angles); on top of
+// it, sample_cost_gradient gives the gradient of the summed energy integrand
+// and sample_margin_jacobian the Jacobian of the 24 margins of sample_terms.
+// Both equal forward mode (ceres::Jet<double, 9>) to round-off
+// (tests/core/sample_cost_adjoint_test.cpp) at a fraction of its cost.
+// docs/energy.md, "Exact gradient by a reverse sweep".
+//
+// Rotation adjoints. Every strut frame R (and cross frame C) enters through
+// its columns e_k; a variation of the frame is a small rotation dR = [dphi]x R,
+// so the adjoint of R is carried as the vector tau = sum_k e_k x ebar_k
+// (dcost = tau . dphi). For a strut, dphi = dtheta_a z_a + dtheta_b z_b with
+// dtheta_a = z_b . dp / (L cos theta_b), dtheta_b = y . dp / L, the same map as
+// the rates from v (strut_kinematics.hpp), which turns tau into a foot (or
+// ball) position adjoint. A vector q = R q_local contributes q x qbar; a
+// vector q_local = R^T q contributes (R qbar_local) x q.
+//
+// Templated on the scalar and branch-free on values (select, min_of, max_of
+// from scalar_ops.hpp): it also runs on a SIMD batch of samples. Branches are
+// on options and model data only. Allocation-free; thread-safe with one
+// workspace per thread.
+#include <array>
+#include <cmath>
+
+#include "landergait/energy/energy_model.hpp"
+#include "landergait/model/leg.hpp"
+#include "landergait/energy/sample_terms.hpp"
+#include "landergait/common/scalar_ops.hpp"
+
+namespace landergait {
+
+/// Adjoints of one strut's kinematic outputs (StrutState), accumulated by the
+/// later stages; strut_adjoint turns them into the adjoints of its inputs.
+template <class S> struct StrutAdjoint {
+  Vec3T<S> tau = Vec3T<S>::Zero();               ///< of the strut frame R (rotation vector, O0)
+  S angle_a{0};                                  ///< of theta_a, directly and through the cross frame C
+  S angle_b{0}, extension{0};
+  S rate_a{0}, acc_a{0}, extension_rate{0};
+  Vec3T<S> omega = Vec3T<S>::Zero(), alpha = Vec3T<S>::Zero();
+  /// Of the end point's position, velocity and acceleration: on exit from
+  /// strut_adjoint, the full adjoint of the strut's inputs p, v, a.
+  Vec3T<S> tip = Vec3T<S>::Zero(), tip_velocity = Vec3T<S>::Zero(), tip_acceleration = Vec3T<S>::Zero();
+};
+
+/// The seeds of a reverse sweep for one strut: adjoints of what the energy
+/// terms and the margins read from it (sample_terms.hpp).
+template <class S> struct StrutSeed {
+  S drive_force{0};                        ///< f_j = u_j . P_j, the Newton-Euler drive force
+  S transverse_y{0}, transverse_z{0};      ///< (F_y, F_z) = (y_j, z_j) . P_j, the transverse force in the link frame
+  S extension_rate{0};                     ///< b_j'
+  S extension{0}, angle_a{0}, angle_b{0};  ///< b_j, theta_a, theta_b (position level)
+};
+template <class S> using LegSeeds = std::array<StrutSeed<S>, 3>;
+
+/// Everything the reverse sweep accumulates; fixed size, reused across samples.
+template <class S> struct CostAdjointWorkspace {
+  std::array<StrutAdjoint<S>, 3> struts;
+  std::array<Vec3T<S>, kBodyCount> force;   ///< adjoint of inertial[b].force
+  std::array<Vec3T<S>, kBodyCount> moment;  ///< adjoint of inertial[b].moment
+  std::array<S, 3> integrand{{S(0), S(0), S(0)}};  ///< per actuator, as actuator_sample(...).integrand
+};
+
+namespace adjoint_detail {
+
+/// Throws std::logic_error: the swing sweep was handed a stance-phase primal.
+/// Out of line, so the SIMD kernels that inline the sweep carry no exception code.
+[[noreturn]] void refuse_moving_base();
+
+template <class S> Vec3T<S> zero3() { return Vec3T<S>::Zero(); }
+
+/// What actuator_sample reads from strut j (sample_terms.hpp): the drive
+/// force, the rate and the transverse force (link frame y, z).
+template <class S> struct ActuatorInputs {
+  S f{0}, v{0}, fy{0}, fz{0};
+};
+template <class S> ActuatorInputs<S> actuator_inputs(const LegSample<S>& primal, std::size_t j) {
+  const StrutState<S>& s = primal.kinematics.struts[j];
+  const Vec3T<S>& P = primal.dynamics.prismatic_force[j];
+  return {primal.dynamics.drive_force[j], s.extension_rate, s.rotation.col(1).dot(P), s.rotation.col(2).dot(P)};
+}
+
+/// smooth::abs(x, eps, on), and through `derivative` its derivative:
+/// x / sqrt(x^2 + eps^2), or copysign(1, x) as ceres::abs gives (-1 at x = -0).
+template <class S> S abs_with_derivative(const S& x, double eps, bool on, S& derivative) {
+  if (on) {
+    using std::sqrt;
+    const S h = sqrt(x * x + S(eps * eps));
+    derivative = x / h;
+    return h;
+  }
+  using std::abs;
+  derivative = select(S(1) / x < S(0), S(-1), S(1));
+  return abs(x);
+}
+
+/// smooth::positive_part(x, eps, on), and through `derivative` its
+/// derivative: (1 + x / sqrt(x^2 + eps^2)) / 2, or [x > 0].
+template <class S> S positive_part_with_derivative(const S& x, double eps, bool on, S& derivative) {
+  if (on) {
+    using std::sqrt;
+    const S h = sqrt(x * x + S(eps * eps));
+    derivative = S(0.5) * (S(1) + x / h);
+    return S(0.5) * (x + h);
+  }
+  derivative = select(x > S(0), S(1), S(0));
+  return smooth::positive_part(x, eps, false);
+}
+
+/// The actuator force F = f + F_friction(v, F_perp(fy, fz)) and power P = F v
+/// with the intermediates their reverse needs, from actuator_sample's own
+/// functions (energy_model.hpp): the same values.
+template <class S> struct ActuatorForceTape {
+  S root{0};                 ///< the square root in F_perp
+  FrictionTerms<S> friction;
+  S force{0}, power{0};
+};
+template <class S>
+ActuatorForceTape<S> actuator_force(const FrictionModel& fm, const Smoothing& sm, const S& f, const S& v, const S& fy,
+                                    const S& fz) {
+  ActuatorForceTape<S> t;
+  const S f_perp = transverse_force(fy, fz, sm, t.root);
+  t.friction = friction_terms(fm, v, f_perp, sm);
+  t.force = f + t.friction.force;
+  t.power = t.force * v;
+  return t;
+}
+
+/// Reverse of actuator_force: from the adjoints of F and P, adds the
+/// derivatives w.r.t. f, v, fy, fz. Exact mode: the derivative of the branch taken.
+template <class S>
+void actuator_force_adjoint(const FrictionModel& fm, const Smoothing& sm, const ActuatorForceTape<S>& t, const S& v,
+                            const S& fy, const S& fz, S force_bar, const S& power_bar, S& f_bar, S& v_bar, S& fy_bar,
+                            S& fz_bar) {
+  // P = F v
+  force_bar += power_bar * v;
+  v_bar += power_bar * t.force;
+  // F = f + F_friction
+  f_bar += force_bar;
+  const FrictionTerms<S>& fr = t.friction;
+  // Asymmetric: F_friction = w F_ext + (1 - w) F_ret, w = step(v) = (1 + sgn) / 2 when smooth.
+  S extension_bar = force_bar, retraction_bar{0};
+  if (fm.asymmetric) {
+    extension_bar = force_bar * fr.extension_weight;
+    retraction_bar = force_bar * (S(1) - fr.extension_weight);
+    if (sm.enabled)
+      v_bar += force_bar * (fr.extension_force - fr.retraction_force) * S(0.5 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
+  }
+  // One side: F_side = load sgn + c v, load = Fc + stribeck + mu f_perp.
+  S fp_bar{0};
+  auto side = [&](const FrictionSide<double>& m, const FrictionSideTerms<S>& st, const S& side_bar) {
+    v_bar += S(m.viscous) * side_bar;
+    const S load_bar = side_bar * fr.sgn;
+    // sgn = tanh(v / eps_v) (exact: constant)
+    if (sm.enabled) v_bar += side_bar * st.load * S(1.0 / sm.velocity) * (S(1) - fr.sgn * fr.sgn);
+    // stribeck = (Fs - Fc) exp(-q), q = x2^(delta/2), x2 = v^2 / vs^2 + tiny
+    if (m.static_force != m.coulomb) {
+      const S q_bar = -st.stribeck * load_bar;
+      const S x2_bar = q_bar * S(0.5 * fm.stribeck_exponent) * st.q / st.x2;  // q / x2 = x2^(delta/2 - 1)
+      v_bar += x2_bar * S(2.0 / (m.stribeck_velocity * m.stribeck_velocity)) * v;
+    }
+    fp_bar += S(fm.load_coefficient) * load_bar;
+  };
+  side(fm.extension(), {fr.x2, fr.q, fr.stribeck, fr.load}, extension_bar);
+  if (fm.asymmetric) side(fm.retraction, fr.retraction, retraction_bar);
+  // f_perp = sqrt(fy^2 + fz^2 (+ eps_F^2)) (- eps_F)
+  if (fm.load_coefficient != 0.0) {
+    fp_bar = fp_bar / t.root;
+    fy_bar += fp_bar * fy;
+    fz_bar += fp_bar * fz;
+  }
+}
+
+/// Reverse of actuator_sample(...).integrand (energy_model.hpp): returns the
+/// integrand and adds its derivatives w.r.t. the drive force f, the rate v and
+/// the transverse components fy, fz. The forward part repeats actuator_sample's
+/// expressions in the same order (same value); each reverse block names the
+/// forward line it reverses. Exact mode: the derivative of the branch taken.
+template <class S>
+S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothing& sm, const S& f, const S& v,
+                   const S& fy, const S& fz, S& f_bar, S& v_bar, S& fy_bar, S& fz_bar) {
+  using std::exp;
+  using std::tanh;
+  const DriveModel& d = act.drive;
+  const bool on = sm.enabled;
+  // ---- forward ----
+  const ActuatorForceTape<S> t = actuator_force(act.friction, sm, f, v, fy, fz);
+  const S& force = t.force;
+  const S& power = t.power;
+  S integrand{0}, power_bar{0}, force_bar{0};
+  if (metric != EnergyMetric::Electrical) {
+    switch (metric) {
+      case EnergyMetric::PositiveWork:
+        // integrand = positive_part(P)
+        integrand = positive_part_with_derivative(power, sm.power, on, power_bar);
+        break;
+      case EnergyMetric::AbsoluteWork:
+        // integrand = |P|
+        integrand = abs_with_derivative(power, sm.power, on, power_bar);
+        break;
+      default:  // NetWork: integrand = P
+        integrand = power;
+        power_bar = S(1);
+        break;
+    }
+  } else {
+    const double k = d.lead / (2.0 * M_PI * d.gear_ratio);
+    const S omega = v / S(k);
+    // motoring = step(P); its tanh kept for the derivative.
+    const S tp = on ? tanh(power / S(sm.power)) : S(0);
+    const S motoring = on ? S(0.5) * (S(1) + tp) : smooth::step(power, sm.power, false);
+    const S eff = motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward);
+    const S torque0 = force * S(k) * eff;
+    S engaged{0}, torque = torque0;
+    if (d.holding_brake) {
+      engaged = on ? exp(-(v * v) / S(d.brake_speed * d.brake_speed))
+                   : select(v * v < S(d.brake_speed * d.brake_speed), S(1), S(0));
+      torque = torque0 * (S(1) - engaged);
+    }
+    const S sgn_w = smooth::sign(omega, sm.velocity / k, on);
+    const S current = torque / S(d.torque_constant) + S(d.no_load_current) * sgn_w;
+    const S electrical = S(d.torque_constant) * omega * current + S(d.resistance) * current * current;
+    // integrand = drawn + eta_r (P_e - drawn), drawn = positive_part(P_e)
+    S drawn_bar;
+    const S drawn = positive_part_with_derivative(electrical, sm.power, on, drawn_bar);
+    const double eta_r = d.regeneration_efficiency;
+    integrand = battery_power(electrical, drawn, eta_r);
+    // ---- reverse of the drive ----
+    const S electrical_bar = S(eta_r) + S(1.0 - eta_r) * drawn_bar;
+    // electrical = kt omega I + R I^2
+    const S current_bar = (S(d.torque_constant) * omega + S(2.0 * d.resistance) * current) * electrical_bar;
+    S omega_bar = S(d.torque_constant) * current * electrical_bar;
+    // current = torque / kt + I0 sgn(omega): d tanh(x/e)/dx = (1 - tanh^2)/e
+    if (on) omega_bar += S(d.no_load_current * k / sm.velocity) * (S(1) - sgn_w * sgn_w) * current_bar;
+    const S torque_bar = current_bar / S(d.torque_constant);
+    S torque0_bar = torque_bar;
+    if (d.holding_brake) {
+      // torque = torque0 (1 - engaged), engaged = exp(-v^2 / v_b^2) (exact: a constant branch)
+      torque0_bar = torque_bar * (S(1) - engaged);
+      if (on) v_bar += torque_bar * torque0 * engaged * S(2.0 / (d.brake_speed * d.brake_speed)) * v;
+    }
+    // torque0 = F k (s / eta_f + (1 - s) eta_b), s = step(P)
+    force_bar = torque0_bar * S(k) * eff;
+    if (on) {
+      const S motoring_bar = torque0_bar * force * S(k * (1.0 / d.efficiency_forward - d.efficiency_backward));
+      power_bar = motoring_bar * S(0.5 / sm.power) * (S(1) - tp * tp);
+    }
+    // omega = v / k
+    v_bar += omega_bar / S(k);
+  }
+  // ---- reverse of the mechanical part ----
+  actuator_force_adjoint(act.friction, sm, t, v, fy, fz, force_bar, power_bar, f_bar, v_bar, fy_bar, fz_bar);
+  return integrand;
+}
+
+/// Reverse of detail::inertial_wrench and detail::body_motion (at rest) for
+/// one body. Adds the adjoint of the body's frame to tau and of its angular
+/// velocity and acceleration to w_bar, al_bar; returns through com_bar and
+/// acc_bar the adjoints of its frame origin and the origin's acceleration.
+template <class S>
+void body_adjoint(const RigidBodyInertia& m, const BodyMotion<S>& b, const Wrench<S>& D, const Vec3T<S>& origin,
+                  const Vec3T<S>& force_bar, const Vec3T<S>& moment_bar, Vec3T<S>& tau, Vec3T<S>& w_bar,
+                  Vec3T<S>& al_bar, Vec3T<S>& com_bar, Vec3T<S>& acc_bar) {
+  const Mat3T<S>& R = b.rotation;
+  const Vec3T<S>& w = b.angular_velocity;
+  const Vec3T<S>& al = b.angular_acceleration;
+  const Mat3T<S> I = m.inertia.template cast<S>();
+  // inertial_wrench: d.moment = R (I al_l + w_l x I w_l) + com x d.force
+  const Vec3T<S> Rh = D.moment - b.com.cross(D.force);
+  const Vec3T<S> h_bar = R.transpose() * moment_bar;
+  const Vec3T<S> wl = R.transpose() * w;
+  const Vec3T<S> Iwl = I * wl;
+  //   w_l = R^T w, al_l = R^T al: the gyroscopic and Euler terms
+  const Vec3T<S> W_bar = R * Vec3T<S>(Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(wl)));
+  const Vec3T<S> A_bar = R * Vec3T<S>(I.transpose() * h_bar);
+  //   + com x force; d.force = m (a_c - g)
+  com_bar = D.force.cross(moment_bar);
+  acc_bar = S(m.mass) * (force_bar + moment_bar.cross(b.com));
+  // body_motion: com = o + c, a_c = a_o + al x c + w x (w x c), c = R c_local
+  const Vec3T<S> c = b.com - origin;
+  const Vec3T<S> wc = w.cross(c);
+  const Vec3T<S> wc_bar = acc_bar.cross(w);
+  const Vec3T<S> c_bar = com_bar + acc_bar.cross(al) + wc_bar.cross(w);
+  w_bar += W_bar + wc.cross(acc_bar) + c.cross(wc_bar);
+  al_bar += A_bar + c.cross(acc_bar);
+  tau += Rh.cross(moment_bar) + W_bar.cross(w) + A_bar.cross(al) + c.cross(c_bar);
+}
+
+/// The adjoint of a strut's end point p from the adjoints of its frame (tau),
+/// of L = |p - U|, of L cos theta_b and of its two angles: dL = u . dp,
+/// d(L cos_b) = (cos_b u - sin_b y) . dp with sin_b = -za . u,
+/// dtheta_a = zb . dp / (L cos_b), dtheta_b = y . dp / L, and the frame turns
+/// by dphi = dtheta_a za + dtheta_b zb.
+template <class S>
+Vec3T<S> tip_position_adjoint(const StrutState<S>& s, const Vec3T<S>& tau, const S& L_bar, const S& Lcb_bar,
+                              const S& angle_a_bar, const S& angle_b_bar) {
+  const Vec3T<S> u = s.rotation.col(0);
+  const Vec3T<S> y = s.rotation.col(1);
+  const S L = s.length;
+  const S theta_a_bar = s.axis_a.dot(tau) + angle_a_bar;
+  const S theta_b_bar = s.axis_b.dot(tau) + angle_b_bar;
+  const S sb = -s.axis_a.dot(u);
+  return (L_bar + Lcb_bar * s.cos_b) * u + (theta_b_bar / L - Lcb_bar * sb) * y +
+         (theta_a_bar / (L * s.cos_b)) * s.axis_b;
+}
+
+/// Reverse of solve_strut (strut_kinematics.hpp): from the adjoints of its
+/// outputs in `b`, the adjoints of its inputs p, v, a (added to b.tip,
+/// b.tip_velocity, b.tip_acceleration).
+template <class S> void strut_adjoint(const StrutState<S>& s, StrutAdjoint<S>& b) {
+  const Vec3T<S> u = s.rotation.col(0);
+  const Vec3T<S> y = s.rotation.col(1);
+  const Vec3T<S>& zb = s.axis_b;
+  const Vec3T<S>& za = s.axis_a;
+  const Vec3T<S>& w = s.omega;
+  const Vec3T<S>& v = s.tip_velocity;
+  const S L = s.length, Lcb = L * s.cos_b;
+  const S ra = s.rate_a, rb = s.rate_b, rab = ra * rb;
+  const Vec3T<S> zz = za.cross(zb);
+  // alpha = acc_a za + acc_b zb + ra rb (za x zb)
+  const S aa_bar = b.acc_a + za.dot(b.alpha);
+  const S ab_bar = zb.dot(b.alpha);
+  S rab_bar = zz.dot(b.alpha);
+  Vec3T<S> zz_bar = rab * b.alpha;
+  Vec3T<S> zb_bar = s.acc_b * b.alpha;
+  // acc_a = zb . r / Lcb, acc_b = y . r / L, with r = a - known in the basis {u, y, zb}
+  const Vec3T<S> r = s.extension_acc * u + (s.acc_b * L) * y + (s.acc_a * Lcb) * zb;
+  const Vec3T<S> r_bar = (aa_bar / Lcb) * zb + (ab_bar / L) * y;
+  zb_bar += (aa_bar / Lcb) * r;
+  Vec3T<S> y_bar = (ab_bar / L) * r;
+  S Lcb_bar = -aa_bar * s.acc_a / Lcb;
+  S L_bar = -ab_bar * s.acc_b / L;
+  // r = a - known, known = 2 e (w x u) + L w x (w x u) + L ra rb (zz x u)
+  b.tip_acceleration += r_bar;
+  const Vec3T<S> wu = w.cross(u), wwu = w.cross(wu), k3 = zz.cross(u);
+  S e_bar = b.extension_rate - S(2) * wu.dot(r_bar);
+  L_bar -= (wwu + rab * k3).dot(r_bar);
+  rab_bar -= L * k3.dot(r_bar);
+  const Vec3T<S> wwu_bar = -L * r_bar;
+  const Vec3T<S> wu_bar = (-S(2) * s.extension_rate) * r_bar + wwu_bar.cross(w);
+  Vec3T<S> w_bar = b.omega + wu.cross(wwu_bar) + u.cross(wu_bar);
+  const Vec3T<S> k3_bar = (-L * rab) * r_bar;
+  Vec3T<S> u_bar = wu_bar.cross(w) + k3_bar.cross(zz);
+  zz_bar += u.cross(k3_bar);
+  zb_bar += zz_bar.cross(za);  // zz = za x zb
+  S ra_bar = b.rate_a + rb * rab_bar;
+  S rb_bar = ra * rab_bar;
+  // omega = ra za + rb zb
+  ra_bar += za.dot(w_bar);
+  rb_bar += zb.dot(w_bar);
+  zb_bar += rb * w_bar;
+  // extension_rate = u . v, rate_b = y . v / L, rate_a = zb . v / Lcb
+  b.tip_velocity += e_bar * u + (rb_bar / L) * y + (ra_bar / Lcb) * zb;
+  u_bar += e_bar * v;
+  y_bar += (rb_bar / L) * v;
+  zb_bar += (ra_bar / Lcb) * v;
+  L_bar -= rb_bar * rb / L;
+  Lcb_bar -= ra_bar * ra / Lcb;
+  // The frame R = [u y zb] from the direction; extension b = L - B.
+  const Vec3T<S> tau = b.tau + u.cross(u_bar) + y.cross(y_bar) + zb.cross(zb_bar);
+  b.tip += tip_position_adjoint(s, tau, S(L_bar + b.extension), Lcb_bar, b.angle_a, b.angle_b);
+}
+
+/// The sweep's dynamic stages: from the force seeds (drive and transverse
+/// forces) through the prismatic and ball forces, the inertial wrenches and
+/// the body motions to the adjoints of the struts' kinematic outputs, added
+/// to ws.struts.
+template <class S>
+void dynamics_adjoint(const Leg& leg, const LegSample<S>& primal, const LegSeeds<S>& seeds,
+                      CostAdjointWorkspace<S>& ws) {
+  const LegModel& m = leg.model();
+  const LegKinematics<S>& K = primal.kinematics;
+  const LegDynamics<S>& D = primal.dynamics;
+  std::array<StrutAdjoint<S>, 3>& sa = ws.struts;
+  ws.force.fill(zero3<S>());
+  ws.moment.fill(zero3<S>());
+  std::array<Vec3T<S>, 3> P_bar;
+
+  // ---- drive and transverse forces: f_j = u_j . P_j, (fy, fz) = (y_j, zb_j) . P_j: P_bar = R_j (f, fy, fz)_bar ----
+  for (std::size_t j = 0; j < 3; ++j) {
+    const Mat3T<S>& R = K.struts[j].rotation;
+    const StrutSeed<S>& e = seeds[j];
+    P_bar[j] = e.drive_force * R.col(0) + e.transverse_y * R.col(1) + e.transverse_z * R.col(2);
+    sa[j].tau += P_bar[j].cross(D.prismatic_force[j]);
+  }
+
+  // ---- prismatic forces: P_0 = D_2.force, P_j = D_{3j+2}.force - F_ball[j-1] ----
+  for (std::size_t j = 0; j < 3; ++j) ws.force[3 * j + 2] += P_bar[j];
+  const std::array<Vec3T<S>, 2> ball_bar{{Vec3T<S>(-P_bar[1]), Vec3T<S>(-P_bar[2])}};
+
+  // ---- ball forces: F_ball[a] = across_a + l_a along_a, along_a = u_{a+1} ----
+  // across_a is normal to u_{a+1}, so l_a = u_{a+1} . F_ball[a].
+  std::array<Vec3T<S>, 2> across, along, across_bar;
+  std::array<S, 2> l, l_bar;
+  for (std::size_t a = 0; a < 2; ++a) {
+    const StrutState<S>& s = K.struts[a + 1];
+    along[a] = s.rotation.col(0);
+    l[a] = along[a].dot(D.ball_force[a]);
+    across[a] = D.ball_force[a] - l[a] * along[a];
+    across_bar[a] = ball_bar[a];
+    l_bar[a] = along[a].dot(ball_bar[a]);
+    sa[a + 1].tau += l[a] * along[a].cross(ball_bar[a]);  // along_bar = l_a F_ball_bar
+  }
+
+  // ---- main strut's 2x2 solve: [m11 m12; m21 m22] (l0, l1) = (rb, ra) ----
+  {
+    const StrutState<S>& s = K.struts[kMain];
+    const Vec3T<S>& zb = s.axis_b;
+    const Vec3T<S>& za = s.axis_a;
+    const Vec3T<S> m_links = D.inertial[kLink1].moment + D.inertial[kLink2].moment;  // foot force zero
+    const Vec3T<S> b0 = zb.cross(K.ball[0]), b1 = zb.cross(K.ball[1]);
+    const Vec3T<S> a0 = za.cross(K.ball[0]), a1 = za.cross(K.ball[1]);
+    const S m11 = b0.dot(along[0]), m12 = b1.dot(along[1]), m21 = a0.dot(along[0]), m22 = a1.dot(along[1]);
+    const S det = m11 * m22 - m12 * m21;
+    // lambda = M^-T l_bar: rhs_bar = lambda, M_bar = -lambda l^T
+    const S rb_bar = (m22 * l_bar[0] - m21 * l_bar[1]) / det;
+    const S ra_bar = (m11 * l_bar[1] - m12 * l_bar[0]) / det;
+    const S m11_bar = -rb_bar * l[0], m12_bar = -rb_bar * l[1], m21_bar = -ra_bar * l[0], m22_bar = -ra_bar * l[1];
+    // m11 = b0 . along0, m12 = b1 . along1, m21 = a0 . along0, m22 = a1 . along1
+    sa[1].tau += along[0].cross(Vec3T<S>(m11_bar * b0 + m21_bar * a0));
+    sa[2].tau += along[1].cross(Vec3T<S>(m12_bar * b1 + m22_bar * a1));
+    // rb = -zb . m_links - b0 . across0 - b1 . across1
+    // ra = -za . (m_links + n_cross1) - a0 . across0 - a1 . across1
+    const Vec3T<S> b0_bar = m11_bar * along[0] - rb_bar * across[0];
+    const Vec3T<S> b1_bar = m12_bar * along[1] - rb_bar * across[1];
+    const Vec3T<S> a0_bar = m21_bar * along[0] - ra_bar * across[0];
+    const Vec3T<S> a1_bar = m22_bar * along[1] - ra_bar * across[1];
+    across_bar[0] -= rb_bar * b0 + ra_bar * a0;
+    across_bar[1] -= rb_bar * b1 + ra_bar * a1;
+    const Vec3T<S> m_links_bar = -rb_bar * zb - ra_bar * za;
+    ws.moment[kCross1] -= ra_bar * za;
+    ws.moment[kLink1] += m_links_bar;
+    ws.moment[kLink2] += m_links_bar;
+    // b_k = zb x S_k, a_k = za x S_k (za fixed in the body)
+    const Vec3T<S> zb_bar = -rb_bar * m_links + K.ball[0].cross(b0_bar) + K.ball[1].cross(b1_bar);
+    sa[kMain].tau += zb.cross(zb_bar);
+    sa[1].tip += b0_bar.cross(zb) + a0_bar.cross(za);
+    sa[2].tip += b1_bar.cross(zb) + a1_bar.cross(za);
+  }
+
+  // ---- auxiliary struts' 2x2 solves: across = x1 c1 + x2 c2, G x = (r1, r2) ----
+  for (std::size_t a = 0; a < 2; ++a) {
+    const std::size_t j = a + 1;
+    const StrutState<S>& s = K.struts[j];
+    const Vec3T<S> U = m.hooke[j].position.template cast<S>();
+    const Vec3T<S> r = s.tip - U;
+    const Vec3T<S>& zb = s.axis_b;
+    const Vec3T<S>& za = s.axis_a;
+    const Vec3T<S> Fs = D.inertial[3 * j + 1].force + D.inertial[3 * j + 2].force;
+    const Vec3T<S> m_strut = D.inertial[3 * j + 1].moment + D.inertial[3 * j + 2].moment - U.cross(Fs);
+    const Vec3T<S> m_cross = D.inertial[3 * j].moment - U.cross(D.inertial[3 * j].force);
+    const Vec3T<S> c1 = zb.cross(r), c2 = za.cross(r);
+    const S r1 = zb.dot(m_strut), r2 = za.dot(m_strut + m_cross);
+    const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
+    const S det = g11 * g22 - g12 * g12;
+    const S x1 = (g22 * r1 - g12 * r2) / det, x2 = (g11 * r2 - g12 * r1) / det;
+    // across = x1 c1 + x2 c2
+    const S x1_bar = c1.dot(across_bar[a]), x2_bar = c2.dot(across_bar[a]);
+    // x = G^-1 (r1, r2), G symmetric: mu = G^-1 x_bar, r_bar = mu, G_bar = -mu x^T
+    const S mu1 = (g22 * x1_bar - g12 * x2_bar) / det, mu2 = (g11 * x2_bar - g12 * x1_bar) / det;
+    const S g11_bar = -mu1 * x1, g22_bar = -mu2 * x2, g12_bar = -(mu1 * x2 + mu2 * x1);
+    // g11 = c1 . c1, g12 = c1 . c2, g22 = c2 . c2
+    const Vec3T<S> c1_bar = x1 * across_bar[a] + (S(2) * g11_bar) * c1 + g12_bar * c2;
+    const Vec3T<S> c2_bar = x2 * across_bar[a] + (S(2) * g22_bar) * c2 + g12_bar * c1;
+    // r1 = zb . m_strut, r2 = za . (m_strut + m_cross)
+    const Vec3T<S> ms_bar = mu1 * zb + mu2 * za;
+    const Vec3T<S> mc_bar = mu2 * za;
+    // c1 = zb x r, c2 = za x r, r = S - U
+    sa[j].tau += zb.cross(Vec3T<S>(mu1 * m_strut + r.cross(c1_bar)));
+    sa[j].tip += c1_bar.cross(zb) + c2_bar.cross(za);
+    // m_strut = n_fixed + n_slide - U x (f_fixed + f_slide), m_cross = n_cross - U x f_cross
+    const Vec3T<S> Fs_bar = U.cross(ms_bar);
+    ws.moment[3 * j + 1] += ms_bar;
+    ws.moment[3 * j + 2] += ms_bar;
+    ws.force[3 * j + 1] += Fs_bar;
+    ws.force[3 * j + 2] += Fs_bar;
+    ws.moment[3 * j] += mc_bar;
+    ws.force[3 * j] += U.cross(mc_bar);
+  }
+
+  // ---- inertial wrenches and body motions (leg_body_motions at rest) ----
+  for (std::size_t j = 0; j < 3; ++j) {
+    const StrutState<S>& s = K.struts[j];
+    StrutAdjoint<S>& b = sa[j];
+    const Vec3T<S> U = m.hooke[j].position.template cast<S>();
+    Vec3T<S> com_bar, acc_bar;
+    // Cross: frame C, origin U fixed, w = rate_a za, al = acc_a za.
+    {
+      Vec3T<S> tau_c = zero3<S>(), w_bar = zero3<S>(), al_bar = zero3<S>();
+      adjoint_detail::body_adjoint(m.hooke[j].cross, D.bodies[3 * j], D.inertial[3 * j], U, ws.force[3 * j],
+                                   ws.moment[3 * j], tau_c, w_bar, al_bar, com_bar, acc_bar);
+      b.angle_a += s.axis_a.dot(tau_c);
+      b.rate_a += s.axis_a.dot(w_bar);
+      b.acc_a += s.axis_a.dot(al_bar);
+    }
+    // Fixed part: frame R, origin U fixed, (omega, alpha).
+    adjoint_detail::body_adjoint(m.struts[j].fixed_part, D.bodies[3 * j + 1], D.inertial[3 * j + 1], U,
+                                 ws.force[3 * j + 1], ws.moment[3 * j + 1], b.tau, b.omega, b.alpha, com_bar, acc_bar);
+    // Sliding part: frame R, origin the tip moving with (v, a), (omega, alpha).
+    adjoint_detail::body_adjoint(m.struts[j].sliding_part, D.bodies[3 * j + 2], D.inertial[3 * j + 2], s.tip,
+                                 ws.force[3 * j + 2], ws.moment[3 * j + 2], b.tau, b.omega, b.alpha, com_bar, acc_bar);
+    b.tip += com_bar;
+    b.tip_acceleration += acc_bar;
+  }
+}
+
+/// The sweep's kinematic stages: adds the rate and position seeds to the
+/// strut adjoints `sa`, then reverses the auxiliary struts, the balls and the
+/// main strut down to the foot's (p, v, a).
+template <class S>
+void kinematics_adjoint(const LegKinematics<S>& K, const LegSeeds<S>& seeds, std::array<StrutAdjoint<S>, 3>& sa,
+                        Eigen::Matrix<S, 9, 1>& gradient) {
+  for (std::size_t j = 0; j < 3; ++j) {
+    sa[j].extension_rate += seeds[j].extension_rate;
+    sa[j].extension += seeds[j].extension;
+    sa[j].angle_a += seeds[j].angle_a;
+    sa[j].angle_b += seeds[j].angle_b;
+  }
+  // ---- auxiliary strut kinematics, then the balls: s = R c_k, vs = w x s, as = al x s + w x vs ----
+  StrutAdjoint<S>& bm = sa[kMain];
+  const StrutState<S>& main = K.struts[kMain];
+  for (std::size_t a = 0; a < 2; ++a) {
+    StrutAdjoint<S>& b = sa[a + 1];
+    adjoint_detail::strut_adjoint(K.struts[a + 1], b);
+    const Vec3T<S>& s = K.ball[a];
+    const Vec3T<S>& vs = K.ball_velocity[a];
+    const Vec3T<S> vs_bar = b.tip_velocity + b.tip_acceleration.cross(main.omega);
+    bm.alpha += s.cross(b.tip_acceleration);
+    bm.omega += vs.cross(b.tip_acceleration) + s.cross(vs_bar);
+    const Vec3T<S> s_bar = b.tip + b.tip_acceleration.cross(main.alpha) + vs_bar.cross(main.omega);
+    bm.tau += s.cross(s_bar);
+  }
+
+  // ---- main strut kinematics: the foot's p, v, a ----
+  adjoint_detail::strut_adjoint(main, bm);
+  gradient.template segment<3>(0) = bm.tip;
+  gradient.template segment<3>(3) = bm.tip_velocity;
+  gradient.template segment<3>(6) = bm.tip_acceleration;
+}
+
+}  // namespace adjoint_detail
+
+/// The reverse sweep from actuator-level seeds: the gradient w.r.t. the
+/// foot's (p, v, a) in O0 (order p, v, a) of
+///   sum_j seeds[j] . (f_j, F_j,y, F_j,z, b_j', b_j, theta_a,j, theta_b,j),
+/// the drive force, the transverse force (link frame y, z), the rate, the
+/// extension and the Hooke angles of each strut. `primal` is the LegSample
+/// that leg.evaluate(foot, primal) filled (swing phase: base at rest, gravity
+/// leg.gravity(), no foot force). Allocation-free; branch-free on values.
+template <class S>
+void leg_reverse_sweep(const Leg& leg, const LegSample<S>& primal, const LegSeeds<S>& seeds,
+                       Eigen::Matrix<S, 9, 1>& gradient, CostAdjointWorkspace<S>& ws) {
+  // The sweep has no transport terms of a moving base and no foot-force terms.
+  if (!primal.dynamics.base_at_rest || !exactly_zero(primal.dynamics.foot_force))
+    adjoint_detail::refuse_moving_base();
+  for (auto& a : ws.struts) a = StrutAdjoint<S>();
+  adjoint_detail::dynamics_adjoint(leg, primal, seeds, ws);
+  adjoint_detail::kinematics_adjoint(primal.kinematics, seeds, ws.struts, gradient);
+}
+
+/// The same for seeds on the kinematic outputs only (rates, extensions,
+/// angles; the force seeds are ignored): the kinematic stages alone, a
+/// fraction of the full sweep's cost.
+template <class S>
+void leg_kinematic_reverse_sweep(const LegKinematics<S>& kinematics, const LegSeeds<S>& seeds,
+                                 Eigen::Matrix<S, 9, 1>& gradient, CostAdjointWorkspace<S>& ws) {
+  for (auto& a : ws.struts) a = StrutAdjoint<S>();
+  adjoint_detail::kinematics_adjoint(kinematics, seeds, ws.struts, gradient);
+}
+
+/// Value of the summed integrand sum_j actuator_sample(...).integrand and its
+/// gradient w.r.t. the foot's (p, v, a) in O0 (order p, v, a); `primal` is the
+/// LegSample that leg.evaluate(foot, primal) filled (swing phase: base at rest,
+/// gravity leg.gravity(), no foot force). Allocation-free; branch-free on values.
+template <class S>
+S sample_cost_gradient(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<S>& primal,
+                       Eigen::Matrix<S, 9, 1>& gradient, CostAdjointWorkspace<S>& ws) {
+  const LegModel& m = leg.model();
+  // ---- energy terms: integrand_j = actuator_sample(f_j, v_j, F_j.y, F_j.z) gives the seeds ----
+  LegSeeds<S> seeds{};
+  S value{0};
+  for (std::size_t j = 0; j < 3; ++j) {
+    const adjoint_detail::ActuatorInputs<S> in = adjoint_detail::actuator_inputs(primal, j);
+    StrutSeed<S>& e = seeds[j];
+    ws.integrand[j] = adjoint_detail::actuator_adjoint(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz,
+                                                       e.drive_force, e.extension_rate, e.transverse_y, e.transverse_z);
+    value += ws.integrand[j];
+  }
+  leg_reverse_sweep(leg, primal, seeds, gradient, ws);
+  return value;
+}
+
+/// The Jacobian G (kMarginsPerSample x 9) of one sample's margins
+/// (sample_terms.hpp, same order; force and power margins with the
+/// smoothing's |.|; no margin depends on the metric) w.r.t. the foot's
+/// (p, v, a) in O0, for the `primal` that leg.evaluate filled (swing phase).
+/// Per strut: one full sweep seeded with the derivatives of the actuator
+/// force F_j = f_j + F_friction(b_j', F_perp) and one kinematic sweep for the
+/// rate b_j' give the force and power rows (P_j = F_j b_j'); the position
+/// rows (b_j, theta_a, theta_b: p only) are closed-form, chained through the
+/// ball centre for the auxiliary struts. Equals forward mode to round-off.
+/// Allocation-free; branch-free on values.
+template <class S>
+void sample_margin_jacobian(const Leg& leg, const Smoothing& sm, const LegSample<S>& primal,
+                            Eigen::Matrix<S, kMarginsPerSample, 9>& G, CostAdjointWorkspace<S>& ws) {
+  using adjoint_detail::tip_position_adjoint;
+  const LegModel& m = leg.model();
+  const LegKinematics<S>& K = primal.kinematics;
+  const S zero(0), one(1);
+  const Vec3T<S> no_turn = adjoint_detail::zero3<S>();
+  Eigen::Matrix<S, 9, 1> force_grad, rate_grad;
+  G.setZero();
+  for (std::size_t j = 0; j < 3; ++j) {
+    const int r = static_cast<int>(j);
+    // ---- force and power: F_j = f_j + F_friction(b_j', F_perp,j), P_j = F_j b_j' ----
+    const FrictionModel& fm = m.struts[j].actuator.friction;
+    const adjoint_detail::ActuatorInputs<S> in = adjoint_detail::actuator_inputs(primal, j);
+    const adjoint_detail::ActuatorForceTape<S> t = adjoint_detail::actuator_force(fm, sm, in.f, in.v, in.fy, in.fz);
+    LegSeeds<S> seeds{};
+    StrutSeed<S>& e = seeds[j];
+    adjoint_detail::actuator_force_adjoint(fm, sm, t, in.v, in.fy, in.fz, one, zero, e.drive_force, e.extension_rate,
+                                           e.transverse_y, e.transverse_z);
+    leg_reverse_sweep(leg, primal, seeds, force_grad, ws);
+    LegSeeds<S> rate{};
+    rate[j].extension_rate = one;
+    leg_kinematic_reverse_sweep(K, rate, rate_grad, ws);
+    S force_slope, power_slope;  // d|F|/dF, d|P|/dP
+    adjoint_detail::abs_with_derivative(t.force, sm.force, sm.enabled, force_slope);
+    adjoint_detail::abs_with_derivative(t.power, sm.power, sm.enabled, power_slope);
+    G.row(kForceMargin + r) = (-force_slope * force_grad).transpose();
+    G.row(kPowerMargin + r) = (-power_slope * (in.v * force_grad + t.force * rate_grad)).transpose();
+
+    // ---- position level: rows of (b_j, theta_a, theta_b) w.r.t. the strut's end point ----
+    const StrutState<S>& s = K.struts[j];
+    std::array<Vec3T<S>, 3> rows{{tip_position_adjoint(s, no_turn, one, zero, zero, zero),
+                                  tip_position_adjoint(s, no_turn, zero, zero, one, zero),
+                                  tip_position_adjoint(s, no_turn, zero, zero, zero, one)}};
+    // An auxiliary strut ends at the ball S = R_1 c: dS = dphi_1 x S turns an
+    // adjoint w of S into the main frame's tau = S x w.
+    if (j > 0)
+      for (Vec3T<S>& w : rows)
+        w = tip_position_adjoint(K.struts[kMain], Vec3T<S>(K.ball[j - 1].cross(w)), zero, zero, zero, zero);
+    G.template block<1, 3>(kStrokeLowerMargin + r, 0) = rows[0].transpose();
+    G.template block<1, 3>(kStrokeUpperMargin + r, 0) = -rows[0].transpose();
+    for (int k = 0; k < 2; ++k) {
+      const int row = kHookeMargin + 4 * r + 2 * k;
+      G.template block<1, 3>(row, 0) = rows[static_cast<std::size_t>(k + 1)].transpose();
+      G.template block<1, 3>(row + 1, 0) = -rows[static_cast<std::size_t>(k + 1)].transpose();
+    }
+  }
+}
+
+}  // namespace landergait

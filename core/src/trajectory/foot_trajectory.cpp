@@ -1,0 +1,172 @@
+#include "landergait/trajectory/foot_trajectory.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "landergait/common/file_output.hpp"
+#include "landergait/common/input_error.hpp"
+#include "common/number_text.hpp"
+
+namespace landergait {
+
+namespace {
+const char* const kColumns[10] = {"t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az"};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+}  // namespace
+
+FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& frame, int count) {
+  const FootSamples<double> s = path.sample(count);
+  FootTrajectory out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    out[static_cast<std::size_t>(i)] = frame.to_leg<double>(s.t(i), s.position.col(i), s.velocity.col(i), s.acceleration.col(i));
+  }
+  return out;
+}
+
+ParametrizedTrajectory parametrize_in_leg(const FootPath<double>& path, const StepFrame& frame, int count) {
+  ParametrizedTrajectory p;
+  p.samples = sample_in_leg(path, frame, count);
+  p.parameter_names = path.parameter_names();
+  const FootSampleJacobian<double> J = path.sample_jacobian(count);
+  const auto P = static_cast<Eigen::Index>(p.parameter_names.size());
+  const auto N = static_cast<Eigen::Index>(count);
+  p.d_position.resize(3 * N, P);
+  p.d_velocity.resize(3 * N, P);
+  p.d_acceleration.resize(3 * N, P);
+  p.d_time = Eigen::MatrixXd::Zero(N, P);  // uniform samples on a fixed duration
+  for (Eigen::Index i = 0; i < N; ++i) {
+    p.d_position.middleRows<3>(3 * i) = frame.rotation * J.position.middleRows<3>(3 * i);
+    p.d_velocity.middleRows<3>(3 * i) = frame.rotation * J.velocity.middleRows<3>(3 * i);
+    p.d_acceleration.middleRows<3>(3 * i) = frame.rotation * J.acceleration.middleRows<3>(3 * i);
+  }
+  return p;
+}
+
+void validate_trajectory(const FootTrajectory& tr, const std::string& source) {
+  if (tr.size() < 2) throw InputError(source + ": a trajectory needs at least 2 samples, got " + std::to_string(tr.size()));
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const FootSample<double>& f = tr[i];
+    // The message is built only on an error: the common path allocates nothing.
+    auto fail = [&](const char* what) {
+      std::ostringstream where;
+      where << source << ": sample " << i << " (t = " << f.time << " s): " << what;
+      throw InputError(where.str());
+    };
+    if (!std::isfinite(f.time)) fail("time is not finite");
+    if (!f.position.allFinite() || !f.velocity.allFinite() || !f.acceleration.allFinite())
+      fail("position, velocity or acceleration is not finite");
+    if (i > 0 && !(f.time > tr[i - 1].time)) fail("times must increase strictly");
+  }
+}
+
+FootTrajectory read_foot_trajectory_csv(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a folder, expected a CSV file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  return read_foot_trajectory_csv(in, path);
+}
+
+FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& path) {
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ": empty file (expected a header t,px,py,pz,vx,vy,vz,ax,ay,az)");
+  if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
+  {
+    std::stringstream h(line);
+    std::string cell;
+    for (int c = 0; c < 10; ++c) {
+      if (!std::getline(h, cell, ',')) throw InputError(path + ":1: header has " + std::to_string(c) + " columns, expected 10: t,px,py,pz,vx,vy,vz,ax,ay,az");
+      cell = trim(cell);
+      const std::size_t bracket = cell.find('[');  // allow units: t[s]
+      const std::string name = trim(cell.substr(0, bracket));
+      if (name != kColumns[c]) throw InputError(path + ":1: column " + std::to_string(c + 1) + " is '" + name + "', expected '" + kColumns[c] + "'");
+    }
+    if (std::getline(h, cell, ',')) throw InputError(path + ":1: header has more than 10 columns");
+  }
+  FootTrajectory out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::stringstream row(line);
+    std::string cell;
+    double v[10];
+    for (int c = 0; c < 10; ++c) {
+      const auto where = [&] {
+        std::ostringstream w;
+        w << path << ":" << line_no << ": column '" << kColumns[c] << "'";
+        if (c > 0) w << " (t = " << v[0] << " s)";
+        return w.str();
+      };
+      if (!std::getline(row, cell, ',')) throw InputError(where() + ": missing value (expected 10 columns)");
+      cell = trim(cell);
+      const std::string problem = detail::parse_finite_number(cell, v[c]);
+      if (!problem.empty()) throw InputError(where() + ": " + problem);
+    }
+    if (std::getline(row, cell, ',')) throw InputError(path + ":" + std::to_string(line_no) + ": more than 10 columns");
+    FootSample<double> f;
+    f.time = v[0];
+    f.position = Vec3(v[1], v[2], v[3]);
+    f.velocity = Vec3(v[4], v[5], v[6]);
+    f.acceleration = Vec3(v[7], v[8], v[9]);
+    out.push_back(f);
+  }
+  if (in.bad()) throw InputError(path + ": read error");
+  validate_trajectory(out, path);
+  return out;
+}
+
+void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& tr) {
+  write_file_atomically(path, [&tr](std::ostream& out) {
+    out << "t[s],px[m],py[m],pz[m],vx[m/s],vy[m/s],vz[m/s],ax[m/s^2],ay[m/s^2],az[m/s^2]\n";
+    out.precision(17);
+    for (const auto& f : tr) {
+      out << f.time;
+      for (const Vec3* v : {&f.position, &f.velocity, &f.acceleration})
+        for (int c = 0; c < 3; ++c) out << ',' << (*v)(c);
+      out << '\n';
+    }
+  });
+}
+
+void differentiate_numerically(FootTrajectory& tr) {
+  validate_trajectory(tr, "numerical differentiation");
+  const std::size_t n = tr.size();
+  // Second-order differences on a possibly non-uniform grid.
+  auto derivative = [&](auto get, auto set) {
+    std::vector<Vec3> d(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (n == 2) {
+        d[i] = (get(1) - get(0)) / (tr[1].time - tr[0].time);
+        continue;
+      }
+      const std::size_t a = i == 0 ? 0 : (i == n - 1 ? n - 3 : i - 1);
+      const double t0 = tr[a].time, t1 = tr[a + 1].time, t2 = tr[a + 2].time, t = tr[i].time;
+      // Derivative of the quadratic through three points, at t.
+      const double w0 = (2 * t - t1 - t2) / ((t0 - t1) * (t0 - t2));
+      const double w1 = (2 * t - t0 - t2) / ((t1 - t0) * (t1 - t2));
+      const double w2 = (2 * t - t0 - t1) / ((t2 - t0) * (t2 - t1));
+      d[i] = w0 * get(a) + w1 * get(a + 1) + w2 * get(a + 2);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!d[i].allFinite()) {
+        std::ostringstream where;
+        where << "numerical differentiation: sample " << i + 1 << " (t = " << tr[i].time
+              << " s): the finite difference is not finite (time steps too small for double precision?)";
+        throw InputError(where.str());
+      }
+      set(i, d[i]);
+    }
+  };
+  derivative([&](std::size_t i) { return tr[i].position; }, [&](std::size_t i, const Vec3& v) { tr[i].velocity = v; });
+  derivative([&](std::size_t i) { return tr[i].velocity; }, [&](std::size_t i, const Vec3& v) { tr[i].acceleration = v; });
+}
+
+}  // namespace landergait

@@ -1,0 +1,7 @@
+// The double instantiation is compiled once here; other scalars (ceres::Jet)
+// are instantiated where they are used.
+#include "landergait/trajectory/quintic_spline.hpp"
+
+namespace landergait {
+template class QuinticSpline<double>;
+}  // namespace landergait
