@@ -13,12 +13,12 @@ endif()
 
 # optimise_swing: the swing via-point problem from C++ (Ipopt and SLSQP).
 add_executable(optimise_swing optimise_swing/main.cpp)
-target_link_libraries(optimise_swing PRIVATE landergait_problems)
+target_link_libraries(optimise_swing PRIVATE landergait_problems CLI11::CLI11)
 landergait_warnings(optimise_swing)
 
 # fit_friction: friction identification from C++ (docs/friction-fit.md).
 add_executable(fit_friction fit_friction/main.cpp)
-target_link_libraries(fit_friction PRIVATE landergait_fitting)
+target_link_libraries(fit_friction PRIVATE landergait_fitting CLI11::CLI11)
 landergait_warnings(fit_friction)
 
 # friction_rig: the friction test rig, reference data from the virtual prototype.
@@ -29,7 +29,7 @@ if(TARGET landergait_virtual_prototype)
 endif()
 # walk_cycle: one crawl-gait cycle of the reference lander from C++.
 add_executable(walk_cycle walk_cycle/main.cpp)
-target_link_libraries(walk_cycle PRIVATE landergait_core)
+target_link_libraries(walk_cycle PRIVATE landergait_core CLI11::CLI11)
 target_compile_definitions(walk_cycle PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 landergait_warnings(walk_cycle)
 
@@ -38,3 +38,15 @@ add_executable(optimise_gait optimise_gait/main.cpp)
 target_link_libraries(optimise_gait PRIVATE landergait_problems CLI11::CLI11)
 target_compile_definitions(optimise_gait PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 landergait_warnings(optimise_gait)
+
+# Every example prints its usage for --help and exits 0 at once (label docs;
+# optimise_swing once ignored the flag and ran its job).
+if(LANDERGAIT_BUILD_TESTS)
+  foreach(example optimise_swing optimise_gait walk_cycle fit_friction friction_rig seed_section4)
+    if(TARGET ${example})
+      add_test(NAME docs_example_help_${example}
+        COMMAND sh -c "usage=$(\"$0\" --help) && printf '%s\\n' \"$usage\" | grep -q '^Usage:'" $<TARGET_FILE:${example}>)
+      set_tests_properties(docs_example_help_${example} PROPERTIES LABELS docs TIMEOUT 20)
+    endif()
+  endforeach()
+endif()

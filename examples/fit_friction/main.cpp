@@ -4,6 +4,9 @@
 //   build/examples/fit_friction LANDER.yaml DATA.csv
 #include <cstdio>
 #include <ostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "landergait/common/file_output.hpp"
 #include "landergait/fitting/friction_fit.hpp"
@@ -12,13 +15,14 @@
 
 int main(int argc, char** argv) {
   using namespace landergait;
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: fit_friction LANDER.yaml DATA.csv\n");
-    return 2;
-  }
+  CLI::App app("Fit the Stribeck friction model to reference data; writes friction_report.md");
+  std::string lander_file, data_file;
+  app.add_option("LANDER", lander_file, "lander file (YAML)")->required();
+  app.add_option("DATA", data_file, "reference data (CSV, docs/friction-fit.md)")->required();
+  CLI11_PARSE(app, argc, argv);
   try {
-    const LanderModel lander = load_lander(argv[1]);
-    const fitting::FrictionData data = fitting::read_friction_csv(argv[2], lander);
+    const LanderModel lander = load_lander(lander_file);
+    const fitting::FrictionData data = fitting::read_friction_csv(data_file, lander);
     fitting::FrictionFitOptions options;  // Stribeck, exponent 2
     options.load_dependent = data.has_transverse_force;
     options.loss = fitting::RobustLoss::Huber;

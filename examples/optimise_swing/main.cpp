@@ -5,12 +5,17 @@
 #include <cstdio>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/swing_problem.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   using namespace landergait;
+  CLI::App app("The swing via-point problem on the reference lander over a 30 mm ridge: Ipopt and SLSQP "
+               "against the seed's via points (no options)");
+  CLI11_PARSE(app, argc, argv);
   problems::SwingProblemOptions options;  // the seed's step: K = 3, 100 s, 0.1 m, 400 samples
   options.ground = problems::GroundProfile({problems::Obstacle::profile({0.01, 0.05, 0.09}, {0.0, 0.03, 0.0})});
   options.clearance = 0.005;              // m above the ridge

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
@@ -13,7 +15,10 @@
 
 int main(int argc, char** argv) {
   using namespace landergait;
-  const std::string file = argc > 1 ? argv[1] : std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml";
+  CLI::App app("One crawl-gait cycle of the reference lander: energy per metric and phase, one sample's state");
+  std::string file = std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml";
+  app.add_option("GAIT", file, "gait file (YAML, docs/gait.md)")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   try {
     const LanderModel lander = default_lander();
     const GaitCycleEvaluator cycle(lander, load_gait(file, lander));

@@ -20,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using detail::gp_quote;
-using detail::plot_colour;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -91,6 +90,10 @@ std::vector<std::vector<double>> costs(const Table& t, double tau, bool per_simp
 
 void write(const fs::path& f, const std::string& text) { write_file_atomically(f.string(), text); }
 
+/// Solver s's steps: its own colour and dash pattern, later solvers thinner,
+/// so a profile equal to another's stays visible beside it.
+std::string solver_line(int s) { return "lw " + format_number(std::max(1.2, 2.6 - 0.5 * s), 3) + " " + detail::plot_line(s); }
+
 /// A profile as CSV (x, one column per solver) and a step plot of it.
 std::string profile_plot(const fs::path& out, const std::string& name, const Profile& p, const Table& t,
                          const std::string& terminal, const std::string& title, const std::string& xlabel, int log_base,
@@ -116,7 +119,7 @@ std::string profile_plot(const fs::path& out, const std::string& name, const Pro
   g << "plot ";
   for (std::size_t s = 0; s < t.solvers.size(); ++s)
     g << (s ? ", \\\n     " : "") << gp_quote("plots/data/" + name + ".csv") << " skip 1 using 1:" << s + 2
-      << " with steps lw 2 lc rgb '" << plot_colour(static_cast<int>(s)) << "' title " << gp_quote(t.solvers[s]);
+      << " with steps " << solver_line(static_cast<int>(s)) << " title " << gp_quote(t.solvers[s]);
   g << "\n";
   write(out / ("plots/" + name + ".gp"), g.str());
   return "plots/" + name + ".gp";
@@ -154,7 +157,7 @@ std::string convergence_plot(const fs::path& out, const BenchmarkProblem& p, con
     const std::string file = "plots/data/" + name + "_" + file_safe(t.solvers[s]) + ".csv";
     write(out / file, data.str());
     plot << (lines++ ? ", \\\n     " : "") << "for [i=0:" << blocks - 1 << "] " << gp_quote(file)
-         << " index i using 1:2 with steps lw 1.2 lc rgb '" << plot_colour(static_cast<int>(s)) << "' title (i == 0 ? "
+         << " index i using 1:2 with steps " << solver_line(static_cast<int>(s)) << " title (i == 0 ? "
          << gp_quote(t.solvers[s]) << " : '')";
   }
   if (!lines) return "";

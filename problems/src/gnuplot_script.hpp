@@ -3,6 +3,7 @@
 // reports; the study plots have the same conventions): PNG through
 // pngcairo when present, scripts and their CSV data kept beside the PNGs
 // so they can be re-run or edited.
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -15,6 +16,23 @@ inline const char* plot_colour(int i) {
   static const char* const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   return colours[i % 8];
 }
+
+/// Line i's dash pattern and marker (gnuplot `dt`, `pt`): when two solvers
+/// reach the same optimum their curves coincide, and only distinct dashes
+/// and markers keep the lower one visible under the upper. Solid first, then
+/// dashed, dotted, dash-dot, long dash, dash-dot-dot.
+inline const char* plot_dash(int i) {
+  static const char* const dashes[] = {"1", "(10,6)", "(2,4)", "(12,5,2,5)", "(22,8)", "(10,4,2,4,2,4)"};
+  return dashes[i % 6];
+}
+inline int plot_point(int i) {
+  static const int points[] = {7, 5, 9, 13, 11, 6, 4, 8};  // filled circle, square, triangle, diamond, ...
+  return points[i % 8];
+}
+/// Colour and dash pattern of line i (for `with lines` and `with steps`, which take no marker).
+inline std::string plot_line(int i) { return std::string("lc rgb '") + plot_colour(i) + "' dt " + plot_dash(i); }
+/// Colour, dash pattern and marker of line i (for `with linespoints`).
+inline std::string plot_style(int i) { return plot_line(i) + " pt " + std::to_string(plot_point(i)); }
 
 /// A single-quoted gnuplot string ('' stands for ').
 inline std::string gp_quote(const std::string& s) {
@@ -55,15 +73,21 @@ inline void run_gnuplot_scripts(const std::filesystem::path& folder, const std::
                                 std::vector<std::string>& files, std::vector<std::string>& warnings) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  const fs::path log = folder / "plots" / "gnuplot.log";
+  const auto log_size = [&] { return fs::exists(log, ec) ? fs::file_size(log, ec) : std::uintmax_t{0}; };
   for (const std::string& script : scripts) {
     const std::string png = script.substr(0, script.size() - 3) + ".png";
     const std::string cmd = "cd " + sh_quote(folder.string()) + " && gnuplot " + sh_quote(script) + " >> plots/gnuplot.log 2>&1";
-    if (std::system(cmd.c_str()) != 0 || !fs::exists(folder / png))
+    const std::uintmax_t before = log_size();
+    if (std::system(cmd.c_str()) != 0 || !fs::exists(folder / png)) {
       warnings.push_back("plots: gnuplot failed on " + script + " (see plots/gnuplot.log)");
-    else
-      files.push_back(png);
+      continue;
+    }
+    files.push_back(png);
+    // gnuplot only warns (exit code 0) about e.g. a column name missing from
+    // a CSV header, which leaves a curve out: a clean script prints nothing.
+    if (log_size() != before) warnings.push_back("plots: gnuplot warned on " + script + " (see plots/gnuplot.log)");
   }
-  const fs::path log = folder / "plots" / "gnuplot.log";
   if (fs::exists(log, ec) && fs::file_size(log, ec) == 0) fs::remove(log, ec);
 }
 

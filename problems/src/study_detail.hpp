@@ -69,8 +69,9 @@ void write_runs(const StudyState& s);
 
 void write_summary(const StudyState& s);
 
-/// gnuplot scripts and PNGs; adds written files and warnings to s.
-void write_plots(StudyState& s);
+/// The gnuplot scripts with their data and, when `run_gnuplot`, the PNGs;
+/// adds written files and warnings to s.
+void write_plots(StudyState& s, bool run_gnuplot);
 
 /// Tables and summaries print 6 significant digits (core's one formatter).
 inline std::string format_number(double v, int significant = 6) { return landergait::format_number(v, significant); }

@@ -1,19 +1,20 @@
-// Plots of a study with gnuplot: per sweep point, the best feasible energy
-// against objective evaluations per solver, the optimised foot paths against
-// the seed's over the obstacle profile, and the actuator forces along them.
-// Scripts and their data stay in plots/ so they can be re-run or edited.
+// Plots of a study with gnuplot (docs/studies.md, "Results folder"): per
+// sweep point, the best feasible energy against objective evaluations per
+// solver, the optimised foot paths against the reference's over the obstacle
+// profile, and the actuator forces along them; across sweep points, each
+// solver's best. One function a plot; each writes its script and data into
+// plots/ (so it can be re-run or edited) and returns the script's path.
+// Trajectory CSV columns are addressed by their header names
+// (swing_trajectory_columns), never by position.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
+#include "gnuplot_script.hpp"
 #include "landergait/common/file_output.hpp"
-#include "landergait/common/input_error.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 #include "study_detail.hpp"
-#include "landergait/common/format.hpp"
 
 namespace landergait::problems::detail {
 
@@ -21,75 +22,290 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-constexpr int kColourCount = 8;
-const char* colour(int i) { return kColours[i % kColourCount]; }
+// Energy plot's y range: random starts can begin far above the optimum, so the
+// top is the reference's energy with headroom, at most twice the lowest level.
+constexpr double kReferenceHeadroom = 1.15;  // top >= 1.15 x the reference's energy
+constexpr double kLowestHeadroom = 1.1;      // top >= 1.1 x the lowest energy reached
+constexpr double kTopCap = 2.0;              // top <= 2 x max(lowest, reference)
+constexpr double kRangePad = 0.05;           // of the y span, above and below
+constexpr double kEvaluationHeadroom = 1.2;  // x axis to 1.2 x the most evaluations
+// Path plot: the ground around the step (fractions of the step length), its
+// sampling, and the half-width of an obstacle's vertical side (drawn as a jump).
+constexpr double kGroundMargin = 0.05;
+constexpr int kGroundSamples = 1000;
+constexpr double kVerticalSide = 1e-9;       // m
+constexpr double kMillimetres = 1e3;         // per metre: paths are drawn in mm
+constexpr int kPathMarkers = 12;             // markers along each solver's curve
+// Forces plot: its legend sits in a band of its own under the page title.
+constexpr int kForcesKeyColumns = 3;
+constexpr double kForcesKeyRow = 0.024;      // screen height of one legend row
+constexpr double kPanelTitle = 0.065;        // screen height between the legend's box and the top panel
 
-/// A single-quoted gnuplot string ('' stands for ').
-std::string gp_text(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
+/// Solver i's line width: later solvers thinner, so a curve drawn on top of
+/// an equal one leaves the wider one visible at its edges.
+std::string solver_width(int i) { return format_number(std::max(1.2, 3.0 - 0.6 * i), 3); }
+
+/// Marker spacing along solver i's curve of n samples: a little different
+/// per solver, so coinciding curves do not put their markers on each other.
+int marker_interval(int samples, int i) { return std::max(1, samples / kPathMarkers + 3 * i); }
+
+/// gnuplot's value of a trajectory CSV column (times `scale`), found by its
+/// header name: a name write_solution does not write is a programming error.
+std::string trajectory_column(const std::string& name, double scale = 1.0) {
+  const std::vector<std::string>& columns = swing_trajectory_columns();
+  if (std::find(columns.begin(), columns.end(), name) == columns.end())
+    throw std::logic_error("study plots: the trajectory CSV has no column '" + name + "'");
+  return "(column(" + gp_quote(name) + ")" + (scale == 1.0 ? "" : "*" + format_number(scale)) + ")";
 }
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 
 void write_file(const fs::path& file, const std::string& text) { write_file_atomically(file.string(), text); }
 
-/// "pngcairo" when this gnuplot has it, else "png"; empty: no usable gnuplot.
-std::string png_terminal() {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) return "";
-  if (std::system("gnuplot -e 'set terminal pngcairo' > /dev/null 2>&1") == 0) return "pngcairo";
-  if (std::system("gnuplot -e 'set terminal png' > /dev/null 2>&1") == 0) return "png";
-  return "";
-}
+/// A solver with a usable best run at a point.
+struct SolverLine {
+  int solver;
+  const optim::RunRecord* best;
+  std::string trajectory;  ///< its best run's CSV, relative to the folder; empty: none
+};
 
-std::string preamble(const std::string& terminal, int width, int height, const std::string& png) {
-  std::ostringstream g;
-  g << "# gnuplot script written by lander-gait study; run from the results folder: gnuplot " << "plots/" << fs::path(png).stem().string() << ".gp\n";
-  if (terminal == "pngcairo")
-    g << "set terminal pngcairo size " << width << "," << height << " noenhanced font 'DejaVu Sans,12' linewidth 1.3\n";
-  else
-    g << "set terminal png size " << width << "," << height << " noenhanced\n";
-  g << "set output " << gp_text(png) << "\n";
-  g << "set datafile separator ','\n";
-  g << "set grid lc rgb '#dddddd'\n";
-  g << "set key inside right center vertical box opaque\n";
-  g << "set title font ',13'\n";
-  return g.str();
-}
+/// What every plot of one sweep point uses.
+struct PointPlot {
+  StudyState& s;
+  const std::string& terminal;
+  const SeedReference& seed;
+  std::string seed_file;       ///< the reference's trajectory CSV
+  std::string tag;             ///< "p1"
+  std::string title_suffix;    ///< " - point 2: gravity=mars", empty without sweeps
+  std::vector<SolverLine> lines;
 
-std::vector<double> seed_x(const SeedReference& r) { return r.x; }
+  const std::string& label(const SolverLine& l) const { return s.study->solvers[static_cast<std::size_t>(l.solver)].label; }
+  const StudyProblem& problem() const { return *s.problems[static_cast<std::size_t>(seed.point)]; }
+};
+
+PointPlot point_plot(StudyState& s, const std::string& terminal, const SeedReference& seed) {
+  const int point = seed.point;
+  PointPlot p{s, terminal, seed, s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())], "p" + std::to_string(point + 1),
+              s.points.size() > 1 ? " - point " + std::to_string(point + 1) + ": " + s.points[static_cast<std::size_t>(point)].label : "",
+              {}};
+  for (std::size_t si = 0; si < s.study->solvers.size(); ++si) {
+    const Batch* b = s.find_batch(point, static_cast<int>(si));
+    if (b && b->best >= 0) p.lines.push_back({static_cast<int>(si), &s.runs[static_cast<std::size_t>(b->best)].record, b->trajectory});
+  }
+  return p;
+}
 
 SwingCandidate decode(const SwingSetup& setup, const std::vector<double>& x) {
   return setup.decode(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
 }
 
-/// The longest step duration among the seed and the best runs at a point (s).
-double c_duration_max(const StudyState& s, int point, const SwingSetup& setup) {
+/// The y range of the energy plot: from the lowest energy reached to the
+/// reference's level with headroom (kReferenceHeadroom .. kTopCap); empty
+/// when there is nothing finite to show.
+std::string energy_yrange(double lowest, double highest_final, const SeedReference& seed) {
+  double top = std::max(highest_final, seed.feasible ? kReferenceHeadroom * seed.objective : highest_final);
+  if (std::isfinite(lowest) && lowest > 0.0)
+    top = std::min(std::max(top, kLowestHeadroom * lowest), kTopCap * std::max(lowest, seed.feasible ? seed.objective : lowest));
+  if (!(std::isfinite(lowest) && std::isfinite(top) && top > lowest)) return "";
+  const double pad = kRangePad * (top - lowest);
+  return "set yrange [" + format_number(lowest - pad) + ":" + format_number(top + pad) + "]\n";
+}
+
+/// Best feasible energy so far against objective evaluations: each solver's
+/// best run thick, its other starts dotted, the reference's level dashed.
+std::string energy_plot(const PointPlot& p) {
+  const StudyState& s = p.s;
+  const std::string unit = p.problem().objective_unit(), ref = p.problem().reference_name();
+  std::ostringstream plot;
+  double lowest = p.seed.feasible ? p.seed.objective : INFINITY, highest_final = -INFINITY;
+  long max_evaluations = 1;
+  int plotted = 0;
+  for (const SolverLine& l : p.lines) {
+    const std::string base = "plots/data/" + p.tag + "_" + s.solver_files[static_cast<std::size_t>(l.solver)];
+    std::ostringstream all, best;
+    int blocks = 0;
+    for (const StudyRun& r : s.runs) {
+      if (r.point != p.seed.point || r.solver != l.solver || r.record.history.empty()) continue;
+      std::ostringstream block;
+      for (const optim::HistoryPoint& h : r.record.history) {
+        block << h.evaluation << "," << format_number(h.best_feasible_objective) << "\n";
+        lowest = std::min(lowest, h.best_feasible_objective);
+      }
+      // The run's last level held to its last evaluation.
+      block << std::max(r.record.objective_evaluations, r.record.history.back().evaluation) << ","
+            << format_number(r.record.history.back().best_feasible_objective) << "\n";
+      max_evaluations = std::max(max_evaluations, r.record.objective_evaluations);
+      highest_final = std::max(highest_final, r.record.history.back().best_feasible_objective);
+      if (&r.record == l.best) best << block.str();
+      all << (blocks ? "\n\n" : "") << block.str();
+      ++blocks;
+    }
+    if (blocks == 0) continue;
+    write_file(s.out / (base + "_history.csv"), all.str());
+    const long runs = std::count_if(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.point == p.seed.point && r.solver == l.solver; });
+    plot << (plotted ? ", \\\n     " : "") << "for [i=0:" << blocks - 1 << "] " << gp_quote(base + "_history.csv")
+         << " index i using 1:2 with steps lw 1 dt 3 lc rgb '" << plot_colour(l.solver) << "' notitle";
+    if (!best.str().empty()) {
+      write_file(s.out / (base + "_best.csv"), best.str());
+      plot << ", \\\n     " << gp_quote(base + "_best.csv") << " using 1:2 with steps lw " << solver_width(l.solver) << " "
+           << plot_line(l.solver) << " title " << gp_quote(p.label(l) + " (best of " + std::to_string(runs) + (runs == 1 ? " run)" : " runs)"));
+    }
+    ++plotted;
+  }
+  if (plotted == 0) return "";
+  std::ostringstream g;
+  const std::string png = "plots/" + p.tag + "_energy.png";
+  g << gnuplot_preamble(p.terminal, 1200, 650, png);
+  g << "set key outside right top vertical box opaque\n";
+  g << "set title " << gp_quote("Best feasible energy so far" + p.title_suffix) << ".\"\\n\"."
+    << gp_quote("thick: each solver's best run; dotted: its other starts") << "\n";
+  g << "set xlabel 'objective evaluations [-]'\nset ylabel " << gp_quote("energy, " + metric_name(s.study->energy.metric) + " [" + unit + "]") << "\n";
+  g << "set logscale x\nset xrange [1:" << std::max<long>(10, static_cast<long>(max_evaluations * kEvaluationHeadroom)) << "]\n";
+  g << energy_yrange(lowest, highest_final, p.seed);
+  g << "plot " << plot.str();
+  if (p.seed.feasible)
+    g << ", \\\n     " << format_number(p.seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
+      << gp_quote(ref + " " + format_number(p.seed.objective, 5) + " " + unit);
+  g << "\n";
+  write_file(s.out / ("plots/" + p.tag + "_energy.gp"), g.str());
+  return "plots/" + p.tag + "_energy.gp";
+}
+
+/// The ground profile in mm, sampled densely with each obstacle corner's
+/// vertical side as a jump: x, h, and h + clearance over obstacles.
+std::string ground_csv(const SwingProblemOptions& o) {
+  std::vector<double> xs;
+  const double L = o.step_length;
+  for (int i = 0; i <= kGroundSamples; ++i) xs.push_back(-kGroundMargin * L + (1.0 + 2.0 * kGroundMargin) * L * i / kGroundSamples);
+  for (const Obstacle& ob : o.ground.obstacles())
+    for (double x : ob.x)
+      for (double dx : {-kVerticalSide, 0.0, kVerticalSide}) xs.push_back(x + dx);
+  std::sort(xs.begin(), xs.end());
+  std::ostringstream ground;
+  for (double x : xs) {
+    const double h = o.ground.height(x);
+    ground << format_number(kMillimetres * x) << "," << format_number(kMillimetres * h) << ","
+           << format_number(kMillimetres * (h > 0.0 ? h + o.clearance : 0.0)) << "\n";
+  }
+  return ground.str();
+}
+
+/// The swing foot's path (forward x, height z) of the reference and each
+/// solver's best run, with their via points, over the obstacle.
+std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
+  const StudyState& s = p.s;
+  const SwingProblemOptions& o = setup.options();
+  const std::string ground = "plots/data/" + p.tag + "_ground.csv", via = "plots/data/" + p.tag + "_via.csv";
+  write_file(s.out / ground, ground_csv(o));
+  // Via points in mm: block 0 the reference, then one block per solver line.
+  std::ostringstream vias;
+  const auto add_via = [&](const std::vector<double>& x, bool first) {
+    const SwingCandidate c = decode(setup, x);
+    if (!first) vias << "\n\n";
+    for (std::size_t k = 0; k < c.times.size(); ++k)
+      vias << format_number(kMillimetres * c.forward[k]) << "," << format_number(kMillimetres * c.heights[k]) << "\n";
+  };
+  add_via(p.seed.x, true);
+  for (const SolverLine& l : p.lines) add_via(l.best->best_x, false);
+  write_file(s.out / via, vias.str());
+
+  const std::string x = trajectory_column("foot_x@step[m]", kMillimetres), z = trajectory_column("foot_z@step[m]", kMillimetres);
+  const std::string ref = p.problem().reference_name();
+  std::ostringstream g;
+  const std::string png = "plots/" + p.tag + "_path.png";
+  g << gnuplot_preamble(p.terminal, 1200, 600, png);
+  g << "set key outside right top vertical box opaque\n";
+  g << "set title " << gp_quote("Swing foot path in the step frame, leg " + std::to_string(o.leg + 1) + p.title_suffix) << "\n";
+  g << "set xlabel 'forward x [mm]'\nset ylabel 'height z [mm]'\n";
+  g << "set xrange [" << format_number(-kGroundMargin * kMillimetres * o.step_length) << ":"
+    << format_number((1.0 + kGroundMargin) * kMillimetres * o.step_length) << "]\nset yrange [0:*]\n";
+  g << "plot " << gp_quote(ground) << " using 1:2 with filledcurves y1=0 fc rgb '#c8c8c8' fs solid 1.0 title 'obstacle'";
+  if (!o.ground.empty() && o.clearance > 0.0)
+    g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title "
+      << gp_quote("obstacle + clearance " + format_number(kMillimetres * o.clearance, 3) + " mm");
+  g << ", \\\n     " << gp_quote(p.seed_file) << " using " << x << ":" << z << " with lines dt 2 lw 2 lc rgb 'black' title "
+    << gp_quote(ref + " via points (" + format_number(p.seed.objective, 5) + " J)");
+  g << ", \\\n     " << gp_quote(via) << " index 0 using 1:2 with points pt 6 ps 1.6 lc rgb 'black' notitle";
+  for (std::size_t i = 0; i < p.lines.size(); ++i) {
+    const SolverLine& l = p.lines[i];
+    if (l.trajectory.empty()) continue;
+    g << ", \\\n     " << gp_quote(l.trajectory) << " using " << x << ":" << z << " with linespoints lw " << solver_width(l.solver)
+      << " " << plot_style(l.solver) << " pi " << marker_interval(o.samples, l.solver) << " ps 1.2 title "
+      << gp_quote(p.label(l) + (l.best->feasible ? " (" + format_number(l.best->best_objective, 5) + " J)" : " (infeasible)"));
+    g << ", \\\n     " << gp_quote(via) << " index " << i + 1 << " using 1:2 with points pt 7 ps 1.3 lc rgb '" << plot_colour(l.solver)
+      << "' notitle";
+  }
+  g << "\n";
+  write_file(s.out / ("plots/" + p.tag + "_path.gp"), g.str());
+  return "plots/" + p.tag + "_path.gp";
+}
+
+/// The longest step duration among the reference and the best runs (s).
+double longest_duration(const PointPlot& p, const SwingSetup& setup) {
   double T = setup.options().duration;
-  for (const auto& [key, b] : s.batches)
-    if (key.first == point && b.best >= 0) T = std::max(T, decode(setup, s.runs[static_cast<std::size_t>(b.best)].record.best_x).duration);
+  for (const SolverLine& l : p.lines) T = std::max(T, decode(setup, l.best->best_x).duration);
   return T;
+}
+
+/// What the forces are: the Newton-Euler drive force plus the lander file's
+/// joint friction (docs/energy.md, F1).
+std::string force_model(const SwingSetup& setup) {
+  return "drive + friction (Stribeck-Coulomb, viscous and load friction of lander '" + setup.lander().name + "')";
+}
+
+/// The three actuator forces against time, one panel each, the reference
+/// dashed and each solver's best; the legend in a band above the panels.
+std::string forces_plot(const PointPlot& p, const SwingSetup& setup) {
+  const SwingProblemOptions& o = setup.options();
+  const int entries = 1 + static_cast<int>(std::count_if(p.lines.begin(), p.lines.end(), [](const SolverLine& l) { return !l.trajectory.empty(); }));
+  const int key_rows = (entries + kForcesKeyColumns - 1) / kForcesKeyColumns;
+  // The top panel's title needs kPanelTitle of screen height above the panel.
+  const double key_top = 0.915, panels_top = key_top - kForcesKeyRow * key_rows - kPanelTitle;
+  const std::string t = trajectory_column("t[s]");
+  std::ostringstream g;
+  const std::string png = "plots/" + p.tag + "_forces.png";
+  g << gnuplot_preamble(p.terminal, 1000, 1050, png);
+  g << "set multiplot layout 3,1 title " << gp_quote("Actuator forces along the foot path, leg " + std::to_string(o.leg + 1) + p.title_suffix)
+    << ".\"\\n\"." << gp_quote(force_model(setup)) << " font ',13' margins 0.09,0.97,0.06," << format_number(panels_top, 3)
+    << " spacing 0,0.07\n";
+  g << "set xrange [0:" << format_number(longest_duration(p, setup)) << "]\n";
+  const char* names[3] = {"main strut, f1", "auxiliary strut (left), f2", "auxiliary strut (right), f3"};
+  const char* columns[3] = {"f1[N]", "f2[N]", "f3[N]"};
+  for (int a = 0; a < 3; ++a) {
+    if (a == 0)
+      g << "set key at screen 0.5, screen " << format_number(key_top, 3) << " center top horizontal maxcols " << kForcesKeyColumns
+        << " box opaque\n";
+    else
+      g << "unset key\n";
+    g << "set title " << gp_quote(names[a]) << "\nset ylabel 'actuator force [N]'\n";
+    g << (a == 2 ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
+    const std::string f = trajectory_column(columns[a]);
+    g << "plot " << gp_quote(p.seed_file) << " using " << t << ":" << f << " with lines dt 2 lw 2 lc rgb 'black' title "
+      << gp_quote(p.problem().reference_name() + " via points");
+    for (const SolverLine& l : p.lines) {
+      if (l.trajectory.empty()) continue;
+      g << ", \\\n     " << gp_quote(l.trajectory) << " using " << t << ":" << f << " with linespoints lw " << solver_width(l.solver)
+        << " " << plot_style(l.solver) << " pi " << marker_interval(o.samples, l.solver) << " ps 1.1 title " << gp_quote(p.label(l));
+    }
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  write_file(p.s.out / ("plots/" + p.tag + "_forces.gp"), g.str());
+  return "plots/" + p.tag + "_forces.gp";
 }
 
 /// The sweep plot: each solver's best feasible objective and the reference
 /// point's against the first axis's value, one line per combination of the
-/// other axes (docs/studies.md, "The sweep plot").
-void sweep_plot(StudyState& s, const std::string& terminal, std::vector<std::string>& scripts) {
+/// other axes (docs/studies.md, "The sweep plot"). Solvers differ in colour,
+/// marker and width, combinations in dash pattern.
+std::string sweep_plot(StudyState& s, const std::string& terminal) {
   const Study& study = *s.study;
   const std::vector<SweepAxis>& axes = study.sweeps.axes;
-  if (axes.empty() || s.points.size() < 2 || s.seeds.empty()) return;
+  if (axes.empty() || s.points.size() < 2 || s.seeds.empty()) return "";
   const SweepAxis& first = axes.front();
   const std::size_t lines = s.points.size() / first.size();  // combinations of the other axes
   const std::string unit = study.problem->objective_unit(), ref = study.problem->reference_name();
-  // Block c: the points of combination c, in the first axis's order;
-  // columns x, reference, then one per solver ("NaN": no feasible result).
+  // Block c: the points of combination c, in the first axis's order (the
+  // first axis nests slowest: point = i * lines + c); columns x, reference,
+  // then one per solver ("NaN": no feasible result).
   std::ostringstream data;
   for (std::size_t c = 0; c < lines; ++c) {
     if (c) data << "\n\n";
@@ -116,241 +332,60 @@ void sweep_plot(StudyState& s, const std::string& terminal, std::vector<std::str
   };
   std::ostringstream g;
   const std::string png = "plots/sweep.png";
-  g << preamble(terminal, 1200, 700 + 20 * static_cast<int>(lines * (study.solvers.size() + 1) / 2), png);
+  g << gnuplot_preamble(terminal, 1200, 700 + 20 * static_cast<int>(lines * (study.solvers.size() + 1) / 2), png);
   g << "set key below box opaque maxcols 2\n";  // below: the labels name the other axes' values and can be long
   g << "set datafile missing 'NaN'\n";
-  g << "set title " << gp_text("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
-  g << "set xlabel " << gp_text(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
-  g << "set ylabel " << gp_text("energy, " + metric_name(study.energy.metric) + " [" + unit + "]") << "\n";
+  g << "set title " << gp_quote("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
+  g << "set xlabel " << gp_quote(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
+  g << "set ylabel " << gp_quote("energy, " + metric_name(study.energy.metric) + " [" + unit + "]") << "\n";
   g << "plot ";
   for (std::size_t c = 0; c < lines; ++c) {
     const std::string suffix = lines > 1 ? " (" + rest(c) + ")" : "";
-    const int dash = static_cast<int>(c % 5) + 1;  // one dash pattern per combination of the other axes
-    g << (c ? ", \\\n     " : "") << gp_text("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt " << dash << " lw 1.5 pt 6 lc rgb 'black' title "
-      << gp_text(ref + suffix);
-    for (std::size_t si = 0; si < study.solvers.size(); ++si)
-      g << ", \\\n     '' index " << c << " using 1:" << 3 + si << " with linespoints dt " << dash << " lw 2 pt 7 lc rgb '"
-        << colour(static_cast<int>(si)) << "' title " << gp_text(study.solvers[si].label + suffix);
+    const std::string dash = plot_dash(static_cast<int>(c));
+    g << (c ? ", \\\n     " : "") << gp_quote("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt " << dash
+      << " lw 1.5 pt 6 ps 1.8 lc rgb 'black' title " << gp_quote(ref + suffix);
+    for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+      const int i = static_cast<int>(si);
+      g << ", \\\n     '' index " << c << " using 1:" << 3 + si << " with linespoints lc rgb '" << plot_colour(i) << "' dt " << dash
+        << " lw " << solver_width(i) << " pt " << plot_point(i) << " ps " << format_number(1.6 - 0.2 * i, 2)
+        << " title " << gp_quote(study.solvers[si].label + suffix);
+    }
   }
   g << "\n";
   write_file(s.out / "plots/sweep.gp", g.str());
-  scripts.push_back("plots/sweep.gp");
+  return "plots/sweep.gp";
 }
 
 }  // namespace
 
-void write_plots(StudyState& s) {
-  const Study& study = *s.study;
-  const std::string terminal = png_terminal();
+void write_plots(StudyState& s, bool run_gnuplot) {
   std::error_code ec;
   fs::create_directories(s.out / "plots" / "data", ec);
   if (ec) {
     s.warnings.push_back("plots: cannot create " + (s.out / "plots").string() + ": " + ec.message());
     return;
   }
-  if (terminal.empty())
+  const std::string terminal = run_gnuplot ? gnuplot_png_terminal() : "pngcairo";
+  if (run_gnuplot && terminal.empty())
     s.warnings.push_back("plots: gnuplot with a png or pngcairo terminal was not found; the scripts are in plots/ (run them with gnuplot from the results folder)");
-
   fs::remove(s.out / "plots" / "gnuplot.log", ec);  // a previous run's
+
   std::vector<std::string> scripts;
+  const auto add = [&scripts](const std::string& script) {
+    if (!script.empty()) scripts.push_back(script);
+  };
   for (const SeedReference& seed : s.seeds) {
-    const int point = seed.point;
-    const SweepPoint& sp = s.points[static_cast<std::size_t>(point)];
-    const StudyProblem& problem = *s.problems[static_cast<std::size_t>(point)];
-    const std::string unit = problem.objective_unit(), ref = problem.reference_name();
-    const std::string tag = "p" + std::to_string(point + 1);
-    const std::string title_point = s.points.size() > 1 ? " - point " + std::to_string(point + 1) + ": " + sp.label : "";
-
-    // Solvers with a usable best run at this point.
-    struct Line {
-      int solver;
-      const optim::RunRecord* best;
-      std::string trajectory;
-    };
-    std::vector<Line> lines;
-    for (std::size_t si = 0; si < study.solvers.size(); ++si) {
-      const Batch* b = s.find_batch(point, static_cast<int>(si));
-      if (!b || b->best < 0) continue;
-      lines.push_back({static_cast<int>(si), &s.runs[static_cast<std::size_t>(b->best)].record, b->trajectory});
-    }
-
-    // ---- energy against evaluations -------------------------------------------
-    {
-      std::ostringstream plot;
-      double lo = seed.feasible ? seed.objective : INFINITY, hi_best = -INFINITY;
-      long max_eval = 1;
-      int plotted = 0;
-      for (const Line& l : lines) {
-        const std::string base = "plots/data/" + tag + "_" + s.solver_files[static_cast<std::size_t>(l.solver)];
-        std::ostringstream all, best;
-        int blocks = 0;
-        for (const StudyRun& r : s.runs) {
-          if (r.point != point || r.solver != l.solver || r.record.history.empty()) continue;
-          std::ostringstream block;
-          for (const optim::HistoryPoint& h : r.record.history) {
-            block << h.evaluation << "," << format_number(h.best_feasible_objective) << "\n";
-            lo = std::min(lo, h.best_feasible_objective);
-          }
-          block << std::max(r.record.objective_evaluations, r.record.history.back().evaluation) << ","
-                << format_number(r.record.history.back().best_feasible_objective) << "\n";
-          max_eval = std::max(max_eval, r.record.objective_evaluations);
-          hi_best = std::max(hi_best, r.record.history.back().best_feasible_objective);
-          if (&r.record == l.best) best << block.str();
-          all << (blocks ? "\n\n" : "") << block.str();
-          ++blocks;
-        }
-        if (blocks == 0) continue;
-        write_file(s.out / (base + "_history.csv"), all.str());
-        const std::string label = study.solvers[static_cast<std::size_t>(l.solver)].label;
-        const int n_runs = static_cast<int>(std::count_if(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) {
-          return r.point == point && r.solver == l.solver;
-        }));
-        if (plotted) plot << ", \\\n     ";
-        plot << "for [i=0:" << blocks - 1 << "] " << gp_text(base + "_history.csv") << " index i using 1:2 with steps lw 1 dt 3 lc rgb '"
-             << colour(l.solver) << "' notitle";
-        if (!best.str().empty()) {
-          write_file(s.out / (base + "_best.csv"), best.str());
-          plot << ", \\\n     " << gp_text(base + "_best.csv") << " using 1:2 with steps lw 2.5 lc rgb '" << colour(l.solver)
-               << "' title " << gp_text(label + " (best of " + std::to_string(n_runs) + (n_runs == 1 ? " run)" : " runs)"));
-        }
-        ++plotted;
-      }
-      if (plotted > 0) {
-        std::ostringstream g;
-        const std::string png = "plots/" + tag + "_energy.png";
-        g << preamble(terminal, 1200, 650, png);
-        g << "set key outside right top vertical box opaque\n";
-        g << "set title " << gp_text("Best feasible energy so far" + title_point) << ".\"\\n\"."
-          << gp_text("thick: each solver's best run; dotted: its other starts") << "\n";
-        g << "set xlabel 'objective evaluations [-]'\nset ylabel 'energy, " << metric_name(study.energy.metric) << " [" << unit << "]'\n";
-        g << "set logscale x\nset xrange [1:" << std::max<long>(10, static_cast<long>(max_eval * 1.2)) << "]\n";
-        // Random starts can begin far above the optimum: show up to about twice the seed's energy.
-        double top = std::max(hi_best, seed.feasible ? 1.15 * seed.objective : hi_best);
-        if (std::isfinite(lo) && lo > 0.0) top = std::min(std::max(top, 1.1 * lo), 2.0 * std::max(lo, seed.feasible ? seed.objective : lo));
-        if (std::isfinite(lo) && std::isfinite(top) && top > lo) {
-          const double pad = 0.05 * (top - lo);
-          g << "set yrange [" << format_number(lo - pad) << ":" << format_number(top + pad) << "]\n";
-        }
-        g << "plot " << plot.str();
-        if (seed.feasible)
-          g << ", \\\n     " << format_number(seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
-            << gp_text(ref + (ref == "seed" ? " via points " : " ") + format_number(seed.objective, 5) + " " + unit);
-        g << "\n";
-        write_file(s.out / ("plots/" + tag + "_energy.gp"), g.str());
-        scripts.push_back("plots/" + tag + "_energy.gp");
-      }
-    }
-
+    const PointPlot p = point_plot(s, terminal, seed);
+    add(energy_plot(p));
     // The swing problem's own plots: its foot path and actuator forces.
-    const auto* swing = dynamic_cast<const SwingStudyProblem*>(&problem);
+    const auto* swing = dynamic_cast<const SwingStudyProblem*>(&p.problem());
     if (!swing) continue;
-    const SwingSetup& setup = *swing->setup();
-    const SwingProblemOptions& o = setup.options();
-
-    // ---- foot path over the obstacle ------------------------------------------
-    {
-      // The ground profile, sampled densely (vertical box sides included).
-      std::ostringstream ground;
-      std::vector<double> xs;
-      const double L = o.step_length;
-      for (int i = 0; i <= 1000; ++i) xs.push_back(-0.05 * L + 1.1 * L * i / 1000.0);
-      for (const Obstacle& ob : o.ground.obstacles())
-        for (double x : ob.x) {
-          xs.push_back(x - 1e-9);
-          xs.push_back(x);
-          xs.push_back(x + 1e-9);
-        }
-      std::sort(xs.begin(), xs.end());
-      for (double x : xs) {
-        const double h = o.ground.height(x);
-        ground << format_number(1e3 * x) << "," << format_number(1e3 * h) << "," << format_number(1e3 * (h > 0.0 ? h + o.clearance : 0.0)) << "\n";
-      }
-      write_file(s.out / ("plots/data/" + tag + "_ground.csv"), ground.str());
-      // Via points: block 0 the seed, then one block per solver line.
-      std::ostringstream via;
-      const auto add_via = [&](const std::vector<double>& x, bool first) {
-        const SwingCandidate c = decode(setup, x);
-        if (!first) via << "\n\n";
-        for (std::size_t k = 0; k < c.times.size(); ++k) via << format_number(1e3 * c.forward[k]) << "," << format_number(1e3 * c.heights[k]) << "\n";
-      };
-      add_via(seed_x(seed), true);
-      for (const Line& l : lines) add_via(l.best->best_x, false);
-      write_file(s.out / ("plots/data/" + tag + "_via.csv"), via.str());
-
-      std::ostringstream g;
-      const std::string png = "plots/" + tag + "_path.png";
-      g << preamble(terminal, 1200, 600, png);
-      g << "set key outside right top vertical box opaque\n";
-      g << "set title " << gp_text("Swing foot path in the step frame, leg " + std::to_string(o.leg + 1) + title_point) << "\n";
-      g << "set xlabel 'forward x [mm]'\nset ylabel 'height z [mm]'\n";
-      g << "set xrange [" << format_number(-0.05e3 * L) << ":" << format_number(1.05e3 * L) << "]\nset yrange [0:*]\n";
-      g << "plot " << gp_text("plots/data/" + tag + "_ground.csv") << " using 1:2 with filledcurves y1=0 fc rgb '#c8c8c8' fs solid 1.0 title 'obstacle'";
-      if (!o.ground.empty() && o.clearance > 0.0)
-        g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title " << gp_text("obstacle + clearance " + format_number(1e3 * o.clearance, 3) + " mm");
-      const std::string seed_file = s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())];
-      g << ", \\\n     " << gp_text(seed_file) << " skip 1 using ($2*1000):($4*1000) with lines dt 2 lw 2 lc rgb 'black' title "
-        << gp_text("seed via points (" + format_number(seed.objective, 5) + " J)");
-      g << ", \\\n     " << gp_text("plots/data/" + tag + "_via.csv") << " index 0 using 1:2 with points pt 6 ps 1.6 lc rgb 'black' notitle";
-      for (std::size_t i = 0; i < lines.size(); ++i) {
-        const Line& l = lines[i];
-        if (l.trajectory.empty()) continue;
-        const std::string label = study.solvers[static_cast<std::size_t>(l.solver)].label;
-        g << ", \\\n     " << gp_text(l.trajectory) << " skip 1 using ($2*1000):($4*1000) with lines lw 2 lc rgb '" << colour(l.solver)
-          << "' title " << gp_text(label + (l.best->feasible ? " (" + format_number(l.best->best_objective, 5) + " J)" : " (infeasible)"));
-        g << ", \\\n     " << gp_text("plots/data/" + tag + "_via.csv") << " index " << i + 1 << " using 1:2 with points pt 7 ps 1.3 lc rgb '"
-          << colour(l.solver) << "' notitle";
-      }
-      g << "\n";
-      write_file(s.out / ("plots/" + tag + "_path.gp"), g.str());
-      scripts.push_back("plots/" + tag + "_path.gp");
-    }
-
-    // ---- actuator forces ----------------------------------------------------------
-    {
-      std::ostringstream g;
-      const std::string png = "plots/" + tag + "_forces.png";
-      g << preamble(terminal, 1000, 1050, png);
-      g << "set multiplot layout 3,1 title " << gp_text("Actuator forces along the foot path, leg " + std::to_string(o.leg + 1) + title_point)
-        << " font ',14' margins 0.09,0.97,0.06,0.87 spacing 0,0.07\n";
-      g << "set xrange [0:" << format_number(c_duration_max(s, point, setup)) << "]\n";
-      const char* names[3] = {"main strut f1", "auxiliary strut (left) f2", "auxiliary strut (right) f3"};
-      const std::string seed_file = s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())];
-      for (int a = 0; a < 3; ++a) {
-        if (a == 0)
-          g << "set key at screen 0.5, 0.925 center center horizontal box opaque\n";
-        else
-          g << "unset key\n";
-        g << "set title " << gp_text(names[a]) << "\n";
-        g << "set ylabel 'actuator force [N]'\n";
-        g << (a == 2 ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
-        g << "plot " << gp_text(seed_file) << " skip 1 using 1:" << 6 + a << " with lines dt 2 lw 2 lc rgb 'black' title 'seed via points'";
-        for (const Line& l : lines) {
-          if (l.trajectory.empty()) continue;
-          g << ", \\\n     " << gp_text(l.trajectory) << " skip 1 using 1:" << 6 + a << " with lines lw 2 lc rgb '" << colour(l.solver)
-            << "' title " << gp_text(study.solvers[static_cast<std::size_t>(l.solver)].label);
-        }
-        g << "\n";
-      }
-      g << "unset multiplot\n";
-      write_file(s.out / ("plots/" + tag + "_forces.gp"), g.str());
-      scripts.push_back("plots/" + tag + "_forces.gp");
-    }
+    add(path_plot(p, *swing->setup()));
+    add(forces_plot(p, *swing->setup()));
   }
-
-  sweep_plot(s, terminal, scripts);
-  for (const std::string& script : scripts) s.files.push_back(script);
-  if (terminal.empty()) return;
-  for (const std::string& script : scripts) {
-    const std::string png = script.substr(0, script.size() - 3) + ".png";
-    const std::string cmd = "cd " + shell_quote(s.out.string()) + " && gnuplot " + shell_quote(script) + " >> plots/gnuplot.log 2>&1";
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0 || !fs::exists(s.out / png))
-      s.warnings.push_back("plots: gnuplot failed on " + script + " (see plots/gnuplot.log)");
-    else
-      s.files.push_back(png);
-  }
-  // An empty log means every script ran clean.
-  if (fs::exists(s.out / "plots" / "gnuplot.log") && fs::file_size(s.out / "plots" / "gnuplot.log", ec) == 0) fs::remove(s.out / "plots" / "gnuplot.log", ec);
+  add(sweep_plot(s, terminal));
+  s.files.insert(s.files.end(), scripts.begin(), scripts.end());
+  if (run_gnuplot && !terminal.empty()) run_gnuplot_scripts(s.out, scripts, s.files, s.warnings);
 }
 
 }  // namespace landergait::problems::detail

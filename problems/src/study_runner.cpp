@@ -251,7 +251,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   for (const auto& [key, b] : s.batches)
     if (!b.trajectory.empty()) s.files.push_back(b.trajectory);
   const bool plots = options.plots < 0 ? study.plots : options.plots > 0;
-  if (plots) detail::write_plots(s);
+  detail::write_plots(s, plots);  // the scripts always, gnuplot when plots are on
   s.files.insert(s.files.begin(), "summary.md");
   s.wall_time_s = elapsed();
   detail::write_summary(s);

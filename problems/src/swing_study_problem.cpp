@@ -253,6 +253,13 @@ void SwingStudyProblem::check(const std::string& context) const {
   too_wide("power", sm.power, peak_power, "W");
 }
 
+const std::vector<std::string>& swing_trajectory_columns() {
+  static const std::vector<std::string> columns{"t[s]",  "foot_x@step[m]", "foot_y@step[m]", "foot_z@step[m]", "ground_h@step[m]",
+                                                "f1[N]", "f2[N]",          "f3[N]",          "P1[W]",          "P2[W]",
+                                                "P3[W]", "I1[A]",          "I2[A]",          "I3[A]"};
+  return columns;
+}
+
 double SwingStudyProblem::write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const {
   const SwingSetup& setup = *setup_;
   const EnergyReport report = evaluate_swing(setup, x, true);
@@ -262,8 +269,9 @@ double SwingStudyProblem::write_solution(const std::filesystem::path& file, cons
   const EnergySeries& e = report.series;
   if (static_cast<int>(e.time.size()) != n) throw InputError("trajectory: the energy report has " + std::to_string(e.time.size()) + " samples, expected " + std::to_string(n));
   std::ostringstream out;
-  out << "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],"
-         "f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A]\n";
+  const std::vector<std::string>& columns = swing_trajectory_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << "\n";
   char buf[64];
   const auto put = [&](double v, bool last = false) {
     std::snprintf(buf, sizeof buf, "%.10g", v);

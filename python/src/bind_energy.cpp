@@ -49,16 +49,7 @@ EnergyOptions make_options(const std::string& metric, bool smoothing, const py::
                            bool margins, bool margin_jacobian, bool time_series, const std::string& instruction_set) {
   EnergyOptions o;
   o.metric = metric_from_name(metric);
-  o.smoothing.enabled = smoothing;
-  for (const auto& item : smoothing_scales) {
-    const std::string key = py::str(item.first);
-    const double value = item.second.cast<double>();
-    if (!(value > 0.0)) throw InputError("smoothing_scales['" + key + "']: must be positive");
-    if (key == "velocity") o.smoothing.velocity = value;
-    else if (key == "power") o.smoothing.power = value;
-    else if (key == "force") o.smoothing.force = value;
-    else throw InputError("smoothing_scales: unknown key '" + key + "' (velocity, power, force)");
-  }
+  o.smoothing = smoothing_from(smoothing, smoothing_scales);
   o.gradient = gradient;
   o.margins = margins;
   o.margin_jacobian = margin_jacobian;
@@ -74,6 +65,21 @@ struct LegEvaluator {
 };
 
 }  // namespace
+
+Smoothing smoothing_from(bool enabled, const py::dict& scales) {
+  Smoothing s;
+  s.enabled = enabled;
+  for (const auto& item : scales) {
+    const std::string key = py::str(item.first);
+    const double value = item.second.cast<double>();
+    if (!(value > 0.0)) throw InputError("smoothing_scales['" + key + "']: must be positive");
+    if (key == "velocity") s.velocity = value;
+    else if (key == "power") s.power = value;
+    else if (key == "force") s.force = value;
+    else throw InputError("smoothing_scales: unknown key '" + key + "' (velocity, power, force)");
+  }
+  return s;
+}
 
 void bind_energy(py::module_& m) {
   py::class_<ActuatorEnergyReport>(m, "ActuatorEnergyReport", "One actuator's figures (exact terms; J, N, W, A).")

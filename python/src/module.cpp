@@ -10,5 +10,6 @@ PYBIND11_MODULE(_landergait, m) {
   landergait::python::bind_lander(m);
   landergait::python::bind_foot_path(m);
   landergait::python::bind_energy(m);
+  landergait::python::bind_cycle(m);
   landergait::python::bind_study(m);
 }

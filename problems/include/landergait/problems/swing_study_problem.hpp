@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_problem.hpp"
@@ -44,6 +45,10 @@ class SwingStudyProblem final : public StudyProblem {
 /// (every obstacle scaled so the tallest point has it), duration (start
 /// times scale with it).
 std::shared_ptr<const StudyProblemType> swing_study_problem_type();
+
+/// The columns of the trajectory CSV that write_solution writes, in order
+/// (the study's plots address them by these names).
+const std::vector<std::string>& swing_trajectory_columns();
 
 /// The options of a swing_via_points problem; throws std::invalid_argument for another type.
 const SwingProblemOptions& swing_options(const StudyProblem& problem);
