@@ -2,7 +2,7 @@
 # samples) over a 30 mm ridge, minimising the positive actuator work
 # with Ipopt and NLopt SLSQP, 3 starts each. Run it with
 #   lander-gait study data/studies/default.yaml
-# (about half a minute on two cores). Format: docs/studies.md.
+# (its run time: docs/studies.md, "Measured"). Format: docs/studies.md.
 name: default
 description: >-
   Seed swing step of leg 1 over a 30 mm ridge; Ipopt against SLSQP.

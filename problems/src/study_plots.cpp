@@ -307,6 +307,9 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
   // first axis nests slowest: point = i * lines + c); columns x, reference,
   // then one per solver ("NaN": no feasible result).
   std::ostringstream data;
+  // Whether solver si has a feasible result on line c: a curve without one is
+  // left out (gnuplot would warn that it has no valid points).
+  std::vector<std::vector<bool>> feasible(lines, std::vector<bool>(study.solvers.size(), false));
   for (std::size_t c = 0; c < lines; ++c) {
     if (c) data << "\n\n";
     for (std::size_t i = 0; i < first.size(); ++i) {
@@ -318,6 +321,7 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, point, static_cast<int>(si));
         data << "," << (best && best->feasible ? format_number(best->best_objective, 10) : std::string("NaN"));
+        if (best && best->feasible) feasible[c][si] = true;
       }
       data << "\n";
     }
@@ -345,8 +349,9 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
     g << (c ? ", \\\n     " : "") << gp_quote("plots/data/sweep.csv") << " index " << c << " using 1:2 with linespoints dt " << dash
       << " lw 1.5 pt 6 ps 1.8 lc rgb 'black' title " << gp_quote(ref + suffix);
     for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+      if (!feasible[c][si]) continue;
       const int i = static_cast<int>(si);
-      g << ", \\\n     '' index " << c << " using 1:" << 3 + si << " with linespoints lc rgb '" << plot_colour(i) << "' dt " << dash
+      g << ", \\\n     " << gp_quote("plots/data/sweep.csv") << " index " << c << " using 1:" << 3 + si << " with linespoints lc rgb '" << plot_colour(i) << "' dt " << dash
         << " lw " << solver_width(i) << " pt " << plot_point(i) << " ps " << format_number(1.6 - 0.2 * i, 2)
         << " title " << gp_quote(study.solvers[si].label + suffix);
     }

@@ -98,8 +98,10 @@ class CycleGradient(unittest.TestCase):
     def test_timing_gradient_equals_central_differences(self):
         # As tests/core/gait_cycle_test.cpp: a coarse cycle, h = 1e-6 (1 + |theta|).
         lander = lg.default_lander()
-        text = open(CRAWL, encoding="utf-8").read().replace("samples_per_phase: 40", "samples_per_phase: 8")
+        with open(CRAWL, encoding="utf-8") as f:
+            text = f.read().replace("samples_per_phase: 40", "samples_per_phase: 8")
         coarse = lg.parse_gait(text, "crawl (8 samples a phase)", lander)
+        self.assertEqual(coarse.samples_per_phase, 8)
         theta = coarse.parameters()
         for metric in ("electrical", "positive_work"):
             g = lg.GaitCycleEvaluator(lander, coarse).energy_gradient(metric)
