@@ -41,8 +41,11 @@ if args.study and not args.quick:
 else:
     study = lg.parse_study(QUICK, "quick study")
 lg.check_study(study)
-summary = lg.run_study(study, args.output, progress=lambda line: print(line, flush=True))
-records = lg.read_runs(args.output)
+# The study's own folder inside --output: the plot written beside it must not
+# make a rerun's folder "not empty (not written by lander-gait)".
+results = os.path.join(args.output, "study")
+summary = lg.run_study(study, results, progress=lambda line: print(line, flush=True))
+records = lg.read_runs(results)
 best = lg.best_run(records)
 if best is None:
     sys.exit("no feasible run: nothing to plot")

@@ -40,6 +40,11 @@ constexpr int kPathMarkers = 12;             // markers along each solver's curv
 constexpr int kForcesKeyColumns = 3;
 constexpr double kForcesKeyRow = 0.024;      // screen height of one legend row
 constexpr double kPanelTitle = 0.065;        // screen height between the legend's box and the top panel
+// Sweep plot: the legend's columns, a legend row's height and the tic labels
+// plus the axis label under the plot, in character heights.
+constexpr int kSweepKeyColumns = 2;
+constexpr double kSweepKeyRowHeight = 1.15;
+constexpr int kSweepAxisLines = 4;
 
 /// Solver i's line width: later solvers thinner, so a curve drawn on top of
 /// an equal one leaves the wider one visible at its edges.
@@ -337,7 +342,14 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
   std::ostringstream g;
   const std::string png = "plots/sweep.png";
   g << gnuplot_preamble(terminal, 1200, 700 + 20 * static_cast<int>(lines * (study.solvers.size() + 1) / 2), png);
-  g << "set key below box opaque maxcols 2\n";  // below: the labels name the other axes' values and can be long
+  // The legend below (its labels name the other axes' values and can be
+  // long), in a bottom margin of its own: gnuplot's automatic one lets a
+  // legend of several rows run over the x axis's label.
+  std::size_t entries = 0;
+  for (const std::vector<bool>& line : feasible) entries += 1 + static_cast<std::size_t>(std::count(line.begin(), line.end(), true));
+  const std::size_t key_rows = (entries + kSweepKeyColumns - 1) / kSweepKeyColumns;
+  g << "set key below box opaque maxcols " << kSweepKeyColumns << "\n";
+  g << "set bmargin " << static_cast<int>(std::ceil(kSweepKeyRowHeight * static_cast<double>(key_rows))) + kSweepAxisLines << "\n";
   g << "set datafile missing 'NaN'\n";
   g << "set title " << gp_quote("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
   g << "set xlabel " << gp_quote(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
@@ -351,8 +363,9 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
     for (std::size_t si = 0; si < study.solvers.size(); ++si) {
       if (!feasible[c][si]) continue;
       const int i = static_cast<int>(si);
+      // Earlier solvers' markers larger: a later solver's on the same point sits inside.
       g << ", \\\n     " << gp_quote("plots/data/sweep.csv") << " index " << c << " using 1:" << 3 + si << " with linespoints lc rgb '" << plot_colour(i) << "' dt " << dash
-        << " lw " << solver_width(i) << " pt " << plot_point(i) << " ps " << format_number(1.6 - 0.2 * i, 2)
+        << " lw " << solver_width(i) << " pt " << plot_point(i) << " ps " << format_number(std::max(0.8, 2.0 - 0.35 * i), 2)
         << " title " << gp_quote(study.solvers[si].label + suffix);
     }
   }

@@ -53,15 +53,23 @@ std::vector<std::string> header_of(const fs::path& csv) {
 }
 
 /// (file, column name) for every column('NAME') in a script's plot
-/// elements; '' (the previous element's file) resolved.
+/// elements (one a line: "plot A, \\" then "     B, \\" ...); '' (the
+/// previous element's file) resolved.
 std::vector<std::pair<std::string, std::string>> named_columns(const std::string& script) {
   std::vector<std::pair<std::string, std::string>> refs;
   std::string file;
-  const std::regex element(R"((?:^plot |, \\\n\s*)(?:for \[[^\]]*\] )?'([^']*)'([^\n]*))");
+  const std::regex element(R"(^\s*(?:for \[[^\]]*\] )?'([^']*)'(.*)$)");
   const std::regex column(R"(column\('([^']*)'\))");
-  for (auto e = std::sregex_iterator(script.begin(), script.end(), element); e != std::sregex_iterator(); ++e) {
-    if (!(*e)[1].str().empty()) file = (*e)[1].str();
-    const std::string rest = (*e)[2].str();
+  std::istringstream in(script);
+  bool continued = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!continued && line.rfind("plot ", 0) != 0) continue;
+    std::string body = continued ? line : line.substr(5);
+    continued = body.size() >= 3 && body.compare(body.size() - 3, 3, ", \\") == 0;
+    std::smatch m;
+    if (!std::regex_match(body, m, element)) continue;  // a constant (the reference's level)
+    if (!m[1].str().empty()) file = m[1].str();
+    const std::string rest = m[2].str();
     for (auto c = std::sregex_iterator(rest.begin(), rest.end(), column); c != std::sregex_iterator(); ++c)
       refs.push_back({file, (*c)[1].str()});
   }
@@ -107,8 +115,11 @@ TEST(StudyPlots, ScriptsAreWrittenWithoutGnuplotAndNameOnlyColumnsTheirCsvHas) {
   for (const fs::path& gp : scripts_in(out)) {
     const std::string text = read(gp);
     std::istringstream lines(text);
-    for (std::string line; std::getline(lines, line);)
-      if (line.find("trajectories/") != std::string::npos) EXPECT_EQ(line.find("using 1:"), std::string::npos) << gp.filename() << ": " << line;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("trajectories/") != std::string::npos) {
+        EXPECT_EQ(line.find("using 1:"), std::string::npos) << gp.filename() << ": " << line;
+      }
+    }
   }
   // The trajectory's header is the shared column list.
   const std::vector<std::string> header = header_of(out / "trajectories/p1_ipopt.csv");
