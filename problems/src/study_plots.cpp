@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Energy plot's y range: random starts can begin far above the optimum, so the
-// top is the reference's energy with headroom, at most twice the lowest level.
+// top is the reference's energy with headroom, at most twice the larger of
+// the reference's and the lowest energy reached.
 constexpr double kReferenceHeadroom = 1.15;  // top >= 1.15 x the reference's energy
 constexpr double kLowestHeadroom = 1.1;      // top >= 1.1 x the lowest energy reached
 constexpr double kTopCap = 2.0;              // top <= 2 x max(lowest, reference)
