@@ -142,3 +142,18 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
 }
 
 }  // namespace landergait::optim
+
+namespace landergait::optim {
+
+std::vector<Basin> cluster_basins(std::vector<double> objectives, double relative_tolerance) {
+  std::sort(objectives.begin(), objectives.end());
+  std::vector<Basin> basins;
+  for (double v : objectives) {
+    if (basins.empty() || std::abs(v - basins.back().objective) > relative_tolerance * std::max(std::abs(basins.back().objective), 1e-300))
+      basins.push_back({v, 0});
+    basins.back().runs += 1;
+  }
+  return basins;
+}
+
+}  // namespace landergait::optim

@@ -141,6 +141,13 @@ std::string GaitTimingStudyProblem::summary() const {
 
 std::unique_ptr<optim::Problem> GaitTimingStudyProblem::make_problem() const { return make_gait_timing_problem(setup_); }
 
+std::shared_ptr<const StudyProblem> GaitTimingStudyProblem::with_smoothing(const Smoothing& smoothing) const {
+  GaitTimingOptions o = setup_->options();
+  o.energy.smoothing = smoothing;
+  // The baseline gait keeps the leg order and shifts the setup was built from.
+  return std::make_shared<const GaitTimingStudyProblem>(std::make_shared<const GaitTimingSetup>(setup_->lander(), setup_->baseline_gait(), o));
+}
+
 double GaitTimingStudyProblem::exact_objective(const Eigen::VectorXd& x) const {
   return setup_->objective_of(cycle_at(*setup_, x).energy_of(setup_->options().energy.metric).total);
 }

@@ -34,6 +34,8 @@ class GaitTimingStudyProblem final : public StudyProblem {
   PointReport describe(const Eigen::VectorXd& x) const override;
   /// The cycle's series CSV in the form of `lander-gait gait` (series.csv).
   double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const override;
+  Smoothing smoothing() const override { return setup_->options().energy.smoothing; }
+  std::shared_ptr<const StudyProblem> with_smoothing(const Smoothing& smoothing) const override;
 
  private:
   std::shared_ptr<const GaitTimingSetup> setup_;

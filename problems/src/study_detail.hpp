@@ -3,6 +3,7 @@
 // and the writers of the results folder.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <tuple>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "landergait/common/format.hpp"
+#include "landergait/problems/smoothing_continuation.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/study_problem.hpp"
 
@@ -19,8 +21,13 @@ namespace landergait::problems::detail {
 struct Batch {
   bool started = false;
   int best = -1;                 ///< index into StudyState::runs, -1: no usable run
-  double best_exact = 0.0;       ///< exact objective at the best point
+  double best_exact = 0.0;       ///< exact objective at the best point (the continuation's, when it ran)
   std::string trajectory;        ///< the best run's solution file, relative to the folder
+  /// The smoothing continuation from the best run's point (feasible best runs only).
+  std::optional<ContinuationSummary> continuation;
+  PointReport continued_report;  ///< the continuation's final point described
+  /// The optimised objective at the reported point (the continuation's last widths), NaN: no run.
+  double reported_smoothed(const std::vector<StudyRun>& runs) const;
 };
 
 struct StudyState {
@@ -44,6 +51,8 @@ struct StudyState {
   /// every run), keyed by (point, solver, run_index); a cache of derived text.
   mutable std::map<std::tuple<int, int, int>, PointReport> point_reports;
   const PointReport& point_report(const StudyRun& run) const;
+  /// The reported point of a batch described: the continuation's, else the best run's.
+  const PointReport& batch_report(const Batch& b) const;
 
   Batch& batch(int point, int solver) { return batches[{point, solver}]; }
   const Batch* find_batch(int point, int solver) const {

@@ -12,6 +12,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/common/file_output.hpp"
 #include "landergait/common/input_error.hpp"
+#include "landergait/optim/multistart.hpp"
 #include "study_detail.hpp"
 
 namespace landergait::problems {
@@ -102,7 +103,68 @@ nlohmann::json report_json(const PointReport& r) {
           {"active_constraints", r.active_constraints}};
 }
 
+/// The feasible runs of a batch clustered by their final objectives (the agreement tolerance).
+std::vector<optim::Basin> batch_basins(const StudyState& s, int point, int solver) {
+  std::vector<double> finals;
+  for (const StudyRun& r : s.runs)
+    if (r.point == point && r.solver == solver && r.record.feasible) finals.push_back(r.record.best_objective);
+  return optim::cluster_basins(std::move(finals), s.study->agreement_tolerance);
+}
+
+/// summary.md's sections on the smoothing continuation and the multi-start basins.
+void write_continuation_and_basins(const StudyState& s, std::ostream& out) {
+  const Study& study = *s.study;
+  const std::string unit = study.problem->objective_unit();
+  out << "\n## Smoothing continuation\n\n";
+  out << "After each solver's best run, the smoothing widths are divided by 10 and the problem re-solved from the last point "
+         "until the smoothed and exact objectives agree to 0.1 % (at most " << ContinuationOptions{}.max_rounds << " rounds; docs/studies.md).\n\n";
+  out << "| point | solver | rounds | smoothing velocity [m/s] | smoothing power [W] | smoothed [" << unit << "] | exact [" << unit
+      << "] | gap [%] | evaluations | agrees |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, b] : s.batches) {
+    if (!b.continuation) continue;
+    const ContinuationSummary& c = *b.continuation;
+    const Smoothing& last = c.smoothing;
+    out << "| " << key.first + 1 << " | " << md(study.solvers[static_cast<std::size_t>(key.second)].label) << " | " << c.rounds.size() - 1
+        << " | " << format_number(last.velocity, 3) << " | " << format_number(last.power, 3) << " | " << format_number(c.smoothed) << " | "
+        << format_number(c.exact) << " | " << format_number(100.0 * c.gap, 3) << " | " << c.evaluations << " | "
+        << (c.converged ? "yes" : "**no**") << " |\n";
+  }
+  out << "\n## Multi-start basins\n\n";
+  out << "Final objectives of each solver's feasible runs, clustered with the agreement tolerance "
+      << format_number(study.agreement_tolerance) << " (smoothed, as the runs ended; lowest first).\n\n";
+  for (const auto& [key, b] : s.batches) {
+    if (!b.started) continue;
+    int runs = 0;
+    for (const StudyRun& r : s.runs) runs += r.point == key.first && r.solver == key.second ? 1 : 0;
+    const std::vector<optim::Basin> basins = batch_basins(s, key.first, key.second);
+    out << "- point " << key.first + 1 << ", `" << study.solvers[static_cast<std::size_t>(key.second)].label << "`: ";
+    if (basins.empty()) {
+      out << "no feasible run of " << runs << "\n";
+      continue;
+    }
+    out << basins.front().runs << " of " << runs << " starts reached the best value " << format_number(basins.front().objective, 8) << " "
+        << unit;
+    for (std::size_t i = 1; i < basins.size(); ++i)
+      out << (i == 1 ? "; other basins: " : ", ") << format_number(basins[i].objective, 8) << " " << unit << " (" << basins[i].runs << ")";
+    int feasible = 0;
+    for (const optim::Basin& basin : basins) feasible += basin.runs;
+    if (feasible < runs) out << "; infeasible: " << runs - feasible;
+    out << "\n";
+  }
+}
+
 }  // namespace
+
+const PointReport& StudyState::batch_report(const Batch& b) const {
+  static const PointReport none;
+  if (b.continuation) return b.continued_report;
+  return b.best >= 0 ? point_report(runs[static_cast<std::size_t>(b.best)]) : none;
+}
+
+double Batch::reported_smoothed(const std::vector<StudyRun>& runs) const {
+  if (continuation) return continuation->smoothed;
+  return best >= 0 ? runs[static_cast<std::size_t>(best)].record.best_objective : std::nan("");
+}
 
 const PointReport& StudyState::point_report(const StudyRun& run) const {
   const auto key = std::make_tuple(run.point, run.solver, run.record.run_index);
@@ -196,6 +258,38 @@ void write_runs(const StudyState& s) {
                                    {"max_violation", number_json(r.max_violation)},
                                    {"feasible", r.feasible},
                                    {"x", r.x}});
+  j["batches"] = nlohmann::json::array();
+  for (const auto& [key, b] : s.batches) {
+    if (!b.started) continue;
+    nlohmann::json batch = {{"sweep_point", key.first + 1}, {"label", study.solvers[static_cast<std::size_t>(key.second)].label}};
+    nlohmann::json basins = nlohmann::json::array();
+    for (const optim::Basin& basin : batch_basins(s, key.first, key.second))
+      basins.push_back({{"objective", number_json(basin.objective)}, {"runs", basin.runs}});
+    batch["basins"] = basins;  // feasible runs' final objectives clustered by the agreement tolerance
+    if (b.continuation) {
+      const ContinuationSummary& c = *b.continuation;
+      nlohmann::json rounds = nlohmann::json::array();
+      for (const ContinuationRound& r : c.rounds)
+        rounds.push_back({{"smoothing_velocity", r.smoothing.velocity},
+                          {"smoothing_power", r.smoothing.power},
+                          {"smoothing_force", r.smoothing.force},
+                          {"smoothed", number_json(r.smoothed)},
+                          {"exact", number_json(r.exact)},
+                          {"gap", number_json(r.gap)},
+                          {"evaluations", r.evaluations},
+                          {"status", r.status},
+                          {"feasible", r.feasible}});
+      batch["continuation"] = {{"rounds", rounds},
+                               {"smoothed", number_json(c.smoothed)},
+                               {"exact", number_json(c.exact)},
+                               {"gap", number_json(c.gap)},
+                               {"converged", c.converged},
+                               {"evaluations", c.evaluations},
+                               {"x", std::vector<double>(c.x.data(), c.x.data() + c.x.size())},
+                               {"best_point", report_json(b.continued_report)}};
+    }
+    j["batches"].push_back(batch);
+  }
   j["runs"] = nlohmann::json::array();
   for (const StudyRun& r : runs)
     j["runs"].push_back({{"sweep_point", r.point + 1},
@@ -222,10 +316,12 @@ void write_summary(const StudyState& s) {
   out << "- study file: `" << study.source << "`\n";
   out << "- lander: " << study.lander.name << " (" << study.lander_source << ")\n";
   out << "- problem: " << study.problem->summary() << "\n";
+  const Smoothing smoothing = study.problem->smoothing();  // the problem's (scaled defaults included)
   out << "- energy: " << metric_name(energy.metric) << ", smoothing "
-      << (energy.smoothing.enabled ? "power " + format_number(energy.smoothing.power) + " W, velocity " +
-                                           format_number(energy.smoothing.velocity) + " m/s"
-                                     : std::string("off"))
+      << (smoothing.enabled ? "power " + format_number(smoothing.power) + " W, velocity " + format_number(smoothing.velocity) + " m/s" +
+                                  (study.smoothing_location.empty() ? " (default)" : "") +
+                                  ", tightened after each solve until smoothed and exact agree to 0.1 %"
+                            : std::string("off"))
       << "\n";
   out << "- solvers:";
   for (std::size_t i = 0; i < study.solvers.size(); ++i) {
@@ -237,13 +333,15 @@ void write_summary(const StudyState& s) {
   out << "- sweep points: " << s.points.size() << "; runs: " << finished << " of " << s.runs_total << " finished; jobs "
       << s.jobs << "; wall time " << format_number(s.wall_time_s, 3) << " s\n\n";
 
-  out << "Energies are the problem's objective (the " << metric_name(energy.metric) << " metric, smoothed as above) in "
-      << unit << "; *exact* is the same without smoothing. The " << ref << " is the problem's reference point"
+  out << "Energies are in " << unit << ". *Smoothed* is the objective the solvers optimise (the " << metric_name(energy.metric)
+      << " metric, smoothed), at the best point after the smoothing continuation; *exact* is the same without smoothing, and "
+         "every saving, table and comparison below uses the exact values. The "
+      << ref << " is the problem's reference point"
       << (ref == "seed" ? " (the seed's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
-      << " - best) / " << ref << ".\n\n";
+      << " exact - best exact) / " << ref << " exact.\n\n";
 
   out << "## Results\n\n";
-  out << "| point | solver | best energy [" << unit << "] | exact [" << unit << "] | " << ref << " energy [" << unit
+  out << "| point | solver | smoothed [" << unit << "] | exact [" << unit << "] | " << ref << " exact [" << unit
       << "] | saving [%] | status | converged | feasible | "
          "evaluations (best run / all) | wall time [s] (all) | best point |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -270,15 +368,15 @@ void write_summary(const StudyState& s) {
       out << "| " << p.index + 1 << " " << md(p.label) << " | " << md(v.label) << " | ";
       const optim::RunRecord* best = b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;
       if (best && best->feasible) {
-        out << format_number(best->best_objective) << " | " << format_number(b->best_exact) << " | ";
+        out << format_number(b->reported_smoothed(s.runs)) << " | " << format_number(b->best_exact) << " | ";
       } else if (best) {
         out << "infeasible (violation " << format_number(best->max_violation, 3) << ") | - | ";
       } else {
         out << "- | - | ";
       }
-      out << (seed ? format_number(seed->objective) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " | ";
+      out << (seed ? format_number(seed->exact_energy) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " | ";
       if (best && best->feasible && seed)
-        out << std::fixed << std::setprecision(2) << 100.0 * (seed->objective - best->best_objective) / seed->objective
+        out << std::fixed << std::setprecision(2) << 100.0 * (seed->exact_energy - b->best_exact) / seed->exact_energy
             << std::defaultfloat << std::setprecision(6);
       else
         out << "-";
@@ -286,7 +384,7 @@ void write_summary(const StudyState& s) {
           << "/" << runs << " | " << (best ? std::to_string(best->objective_evaluations) : std::string("-")) << " / " << evals
           << " | " << format_number(wall, 3) << " | ";
       if (best) {
-        const PointReport& d = s.point_report(s.runs[static_cast<std::size_t>(b->best)]);
+        const PointReport& d = s.batch_report(*b);
         for (std::size_t k = 0; k < d.via.size(); ++k)
           out << (k ? "; " : "") << d.via[k].name << " = " << format_number(d.via[k].value, 5) << " " << d.via[k].unit;
       } else {
@@ -298,7 +396,7 @@ void write_summary(const StudyState& s) {
 
   if (s.points.size() > 1) {
     out << "\n## Sweep\n\n";
-    out << "Best feasible objective [" << unit << "] of each solver and the " << ref << "'s at every sweep point"
+    out << "Best feasible exact objective [" << unit << "] of each solver and the " << ref << "'s at every sweep point"
         << " (plotted in `plots/sweep.png` against " << study.sweeps.axes.front().name << ").\n\n";
     out << "| point |";
     for (const SweepAxis& a : study.sweeps.axes) out << " " << md(a.name) << (a.unit.empty() ? "" : " [" + a.unit + "]") << " |";
@@ -311,17 +409,18 @@ void write_summary(const StudyState& s) {
       out << "| " << p.index + 1 << " |";
       for (const SweepValue& v : p.values) out << " " << md(v.kind == SweepAxis::Kind::Gravity ? v.text : format_number(v.value)) << " |";
       const SeedReference* seed = reference_of(s, p.index);
-      out << " " << (seed ? format_number(seed->objective) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
+      out << " " << (seed ? format_number(seed->exact_energy) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, p.index, static_cast<int>(si));
-        out << " " << (best && best->feasible ? format_number(best->best_objective) : best ? std::string("infeasible") : std::string("-")) << " |";
+        const Batch* b = s.find_batch(p.index, static_cast<int>(si));
+        out << " " << (best && best->feasible ? format_number(b->best_exact) : best ? std::string("infeasible") : std::string("-")) << " |";
       }
       out << "\n";
     }
   }
 
   out << "\n## Solver agreement\n\n";
-  out << "Best feasible objectives of the different solvers at each sweep point, compared with the relative tolerance "
+  out << "Best feasible exact objectives of the different solvers at each sweep point, compared with the relative tolerance "
       << format_number(study.agreement_tolerance) << " (|a - b| / max(|a|, |b|) over the lowest and highest).\n\n";
   for (const SweepPoint& p : s.points) {
     std::vector<std::pair<std::string, double>> bests;
@@ -333,7 +432,7 @@ void write_summary(const StudyState& s) {
       any = true;
       const optim::RunRecord* best = b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;
       if (best && best->feasible)
-        bests.emplace_back(study.solvers[si].label, best->best_objective);
+        bests.emplace_back(study.solvers[si].label, b->best_exact);
       else
         missing.push_back(study.solvers[si].label);
     }
@@ -378,11 +477,13 @@ void write_summary(const StudyState& s) {
     for (std::size_t si = 0; si < study.solvers.size(); ++si) {
       const detail::Batch* b = s.find_batch(p.index, static_cast<int>(si));
       if (!b || b->best < 0) continue;
-      const SwingPointReport& d = s.point_report(s.runs[static_cast<std::size_t>(b->best)]);
+      const SwingPointReport& d = s.batch_report(*b);
       out << "- point " << p.index + 1 << " (" << p.label << "), `" << study.solvers[si].label << "`:\n";
       out << "  - active bounds: " << (d.active_bounds.empty() ? std::string("none") : joined(d.active_bounds)) << "\n";
       out << "  - active constraints: " << (d.active_constraints.empty() ? std::string("none") : joined(d.active_constraints)) << "\n";
     }
+
+  write_continuation_and_basins(s, out);
 
   out << "\n## Reference: the " << ref << (ref == "seed" ? " (the seed's own via points)" : "") << "\n\n";
   out << "| point | energy [" << unit << "] | exact [" << unit << "] | feasible | max violation |\n|---|---|---|---|---|\n";

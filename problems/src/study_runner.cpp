@@ -225,11 +225,19 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
       detail::Batch& b = s.batch(point, solver);
       b.best = detail::best_run(s.runs, point, solver);
       if (b.best >= 0) {
-        const std::vector<double>& bx = s.runs[static_cast<std::size_t>(b.best)].record.best_x;
+        const optim::RunRecord& best = s.runs[static_cast<std::size_t>(b.best)].record;
+        Eigen::VectorXd bx = Eigen::Map<const Eigen::VectorXd>(best.best_x.data(), static_cast<Eigen::Index>(best.best_x.size()));
+        if (best.feasible && !stopped()) {
+          // Results are reported on the exact objective: tighten the smoothing until the optimised one agrees.
+          b.continuation = continue_smoothing(problem, v.name, so, bx, best.best_objective);
+          bx = b.continuation->x;
+          b.continued_report = problem.describe(bx);
+          if (!b.continuation->warning.empty())
+            s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": " + b.continuation->warning);
+        }
         b.trajectory = "trajectories/p" + std::to_string(point + 1) + "_" + s.solver_files[si] + ".csv";
         try {
-          b.best_exact = problem.write_solution(
-              s.out / b.trajectory, Eigen::Map<const Eigen::VectorXd>(bx.data(), static_cast<Eigen::Index>(bx.size())));
+          b.best_exact = problem.write_solution(s.out / b.trajectory, bx);
         } catch (const std::exception& e) {
           s.warnings.push_back("point " + std::to_string(point + 1) + ", " + v.label + ": no trajectory: " + e.what());
           b.trajectory.clear();
@@ -261,7 +269,21 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   StudyResult result;
   result.points = s.points;
   for (const auto& [key, b] : s.batches)
-    if (b.started) result.batches.push_back({key.first, key.second, b.best, b.best_exact});
+    if (b.started) {
+      StudyBatch out{key.first, key.second, b.best, b.best_exact, 0.0, 0.0, 0, {}};
+      if (b.continuation) {
+        out.best_smoothed = b.continuation->smoothed;
+        out.smoothing_gap = b.continuation->gap;
+        out.continuation_rounds = static_cast<int>(b.continuation->rounds.size()) - 1;
+        out.best_x.assign(b.continuation->x.data(), b.continuation->x.data() + b.continuation->x.size());
+      } else if (b.best >= 0) {
+        const optim::RunRecord& r = s.runs[static_cast<std::size_t>(b.best)].record;
+        out.best_smoothed = r.best_objective;
+        out.smoothing_gap = std::abs(r.best_objective - b.best_exact) / std::max(std::abs(b.best_exact), 1e-300);
+        out.best_x = r.best_x;
+      }
+      result.batches.push_back(std::move(out));
+    }
   result.seeds = s.seeds;
   result.runs = s.runs;
   result.runs_total = s.runs_total;

@@ -185,19 +185,24 @@ ParametrizedTrajectory SwingSetup::trajectory(const Eigen::VectorXd& x, Eigen::M
   }
   for (int j = 0; j <= K; ++j) C(3 * K, gap(j)) = 1.0;  // T = sum of gaps
 
-  const FootSampleJacobian<double> J = c.path.sample_jacobian(N);
-  Eigen::MatrixXd Jp(3 * N, 3 * K + 1), Jv(3 * N, 3 * K + 1), Ja(3 * N, 3 * K + 1);
-  Jp.leftCols(3 * K) = J.position;
-  Jv.leftCols(3 * K) = J.velocity;
-  Ja.leftCols(3 * K) = J.acceleration;
-  for (int a = 0; a < 3; ++a) {
-    // The duration is the last knot time; moving it moves the samples too.
-    const auto all = c.path.axis(a).sample_jacobian_wrt_knots(N);
-    const int tn = c.path.axis(a).segment_count();
+  // d(samples)/dq from one knot Jacobian per axis (the interior times, the
+  // values and the last knot, which is the duration: moving it moves the
+  // samples too). The lateral axis is identically zero (via points in the
+  // step's vertical plane), so are its derivatives: it is skipped.
+  Eigen::MatrixXd Jp = Eigen::MatrixXd::Zero(3 * N, 3 * K + 1), Jv = Jp, Ja = Jp;
+  for (int a : {0, 2}) {
+    const auto all = c.path.axis(a).sample_jacobian_wrt_knots(N);  // columns [t_0..t_n, y_0..y_n]
+    const int n = c.path.axis(a).segment_count();
+    const int values = a == 0 ? K : 2 * K;
     for (int i = 0; i < N; ++i) {
-      Jp(3 * i + a, 3 * K) = all.dy(i, tn);
-      Jv(3 * i + a, 3 * K) = all.dydot(i, tn);
-      Ja(3 * i + a, 3 * K) = all.dyddot(i, tn);
+      const auto put = [&](Eigen::MatrixXd& J, const Eigen::MatrixXd& d) {
+        J.row(3 * i + a).head(K) = d.row(i).segment(1, K);
+        J.row(3 * i + a).segment(values, K) = d.row(i).segment(n + 2, K);
+        J(3 * i + a, 3 * K) = d(i, n);
+      };
+      put(Jp, all.dy);
+      put(Jv, all.dydot);
+      put(Ja, all.dyddot);
     }
   }
   const Eigen::MatrixXd Pp = Jp * C, Pv = Jv * C, Pa = Ja * C;
@@ -226,43 +231,75 @@ ParametrizedTrajectory SwingSetup::trajectory(const Eigen::VectorXd& x, Eigen::M
 
 namespace {
 
-/// One evaluation per point, shared by the cost and the constraints of one
-/// problem instance (not shared between instances: each thread or worker
-/// builds its own problem). Values are computed first; the gradient and the
-/// margin Jacobian (together about three times dearer) only when a solver
-/// asks for a derivative at that point, so line-search trials cost a plain
+/// The evaluations at the last point, shared by the cost and the constraint
+/// sets of one problem instance (never between instances: every run, thread
+/// or worker builds its own problem from the factory). A memo, documented as
+/// such: its methods are const because every answer is a function of x
+/// alone, whatever was asked before; the mutable members only remember the
+/// last x. Values come from a values-only evaluation; the trajectory's
+/// parameter derivatives, the gradient and the margin Jacobian (together
+/// about three times dearer) are built once per new point, when a solver
+/// first asks for a derivative there, so line-search trials cost a plain
 /// evaluation.
-struct SwingCache {
-  SwingCache(std::shared_ptr<const SwingSetup> s)
-      : setup(std::move(s)),
-        values_only(setup->lander(), setup->options().leg, [&] {
-          EnergyOptions o = setup->evaluator().options();
+class SwingPointCache {
+ public:
+  struct Values {
+    EnergyReport report;             ///< total, margins (values-only evaluator)
+    Eigen::MatrixXd step_position;   ///< 3 x N, step frame
+  };
+  struct Derivatives {
+    Eigen::VectorXd gradient;         ///< d total / d x
+    Eigen::MatrixXd margin_jacobian;  ///< rows of the limit samples' margins
+    Eigen::MatrixXd d_step_position;  ///< 3N x V
+  };
+
+  explicit SwingPointCache(std::shared_ptr<const SwingSetup> s)
+      : setup_(std::move(s)),
+        values_only_(setup_->lander(), setup_->options().leg, [&] {
+          EnergyOptions o = setup_->evaluator().options();
           o.gradient = false;
           o.margin_jacobian = false;
           o.margins = true;
           return o;
-        }()) {}
-  std::shared_ptr<const SwingSetup> setup;
-  LegEnergyEvaluator values_only;
-  Eigen::VectorXd x;
-  bool has_gradient = false;
-  EnergyReport report;
-  Eigen::MatrixXd step_position;    ///< 3 x N, step frame
-  Eigen::MatrixXd d_step_position;  ///< 3N x V
-  void at(const Eigen::VectorXd& point) {
-    if (x.size() == point.size() && x == point) return;
-    const SwingCandidate c = setup->decode(point);
-    step_position = c.path.sample(setup->options().samples).position;
-    report = values_only.evaluate(sample_in_leg(c.path, step_frame(setup->lander(), setup->options().leg), setup->options().samples));
-    x = point;
-    has_gradient = false;
+        }()),
+        frame_(step_frame(setup_->lander(), setup_->options().leg)) {}
+
+  const Values& values(const Eigen::VectorXd& point) const {
+    select(point);
+    if (!has_values_) {
+      const SwingCandidate c = setup_->decode(point);
+      values_.step_position = c.path.sample(setup_->options().samples).position;
+      values_.report = values_only_.evaluate(sample_in_leg(c.path, frame_, setup_->options().samples));
+      has_values_ = true;
+    }
+    return values_;
   }
-  void with_gradient(const Eigen::VectorXd& point) {
-    at(point);
-    if (has_gradient) return;
-    report = setup->evaluator().evaluate(setup->trajectory(point, nullptr, &d_step_position));
-    has_gradient = true;
+  const Derivatives& derivatives(const Eigen::VectorXd& point) const {
+    select(point);
+    if (!has_derivatives_) {
+      EnergyReport r = setup_->evaluator().evaluate(setup_->trajectory(point, nullptr, &derivatives_.d_step_position));
+      derivatives_.gradient = std::move(r.gradient);
+      derivatives_.margin_jacobian = std::move(r.margin_jacobian);
+      has_derivatives_ = true;
+    }
+    return derivatives_;
   }
+
+ private:
+  /// A new point forgets the old one's results.
+  void select(const Eigen::VectorXd& point) const {
+    if (x_.size() == point.size() && x_ == point) return;
+    x_ = point;
+    has_values_ = has_derivatives_ = false;
+  }
+
+  std::shared_ptr<const SwingSetup> setup_;
+  LegEnergyEvaluator values_only_;
+  StepFrame frame_;
+  mutable Eigen::VectorXd x_;
+  mutable bool has_values_ = false, has_derivatives_ = false;
+  mutable Values values_;
+  mutable Derivatives derivatives_;
 };
 
 /// Split a flat-variable gradient row into one variable set's block.
@@ -274,19 +311,17 @@ void copy_block(const optim::VariableValues& x, const std::string& set, const Ei
 
 class EnergyCost : public optim::CostTerm {
  public:
-  explicit EnergyCost(std::shared_ptr<SwingCache> c) : CostTerm("energy"), cache_(std::move(c)) {}
+  explicit EnergyCost(std::shared_ptr<const SwingPointCache> c) : CostTerm("energy"), cache_(std::move(c)) {}
   double value(const optim::VariableValues& x) const override {
-    cache_->at(x.flat());
-    return cache_->report.total;
+    return cache_->values(x.flat()).report.total;
   }
   bool fill_gradient_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
-    cache_->with_gradient(x.flat());
-    copy_block(x, set, cache_->report.gradient.transpose(), g);
+    copy_block(x, set, cache_->derivatives(x.flat()).gradient.transpose(), g);
     return true;
   }
 
  private:
-  std::shared_ptr<SwingCache> cache_;
+  std::shared_ptr<const SwingPointCache> cache_;
 };
 
 /// Sum of the gaps: the duration, pinned or within its bounds.
@@ -304,7 +339,7 @@ class DurationConstraint : public optim::ConstraintSet {
 /// Foot above the clearance envelope (ground_profile.hpp) at every interior sample.
 class GroundClearance : public optim::ConstraintSet {
  public:
-  GroundClearance(std::shared_ptr<SwingCache> c, int samples, const SwingProblemOptions& o)
+  GroundClearance(std::shared_ptr<const SwingPointCache> c, int samples, const SwingProblemOptions& o)
       : ConstraintSet("ground_clearance", std::vector<optim::Bounds>(static_cast<std::size_t>(samples - 2), optim::Bounds::at_least(0.0)),
                       names(samples)),
         cache_(std::move(c)), envelope_(o.ground, o.clearance) {
@@ -318,17 +353,15 @@ class GroundClearance : public optim::ConstraintSet {
   }
   bool screenable() const override { return true; }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
-    cache_->at(x.flat());
-    const Eigen::MatrixXd& p = cache_->step_position;
+    const Eigen::MatrixXd& p = cache_->values(x.flat()).step_position;
     for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
       g(i - 1) = p(2, i) - envelope_.height(p(0, i));
     }
   }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
-    cache_->with_gradient(x.flat());
-    const Eigen::MatrixXd& p = cache_->step_position;
+    const Eigen::MatrixXd& p = cache_->values(x.flat()).step_position;
     const optim::VariableSlice s = x.layout().slice(set);
-    const Eigen::MatrixXd& D = cache_->d_step_position;
+    const Eigen::MatrixXd& D = cache_->derivatives(x.flat()).d_step_position;
     for (Eigen::Index i = 1; i + 1 < p.cols(); ++i) {
       const double slope = envelope_.slope(p(0, i));
       b.row(i - 1) = D.block(3 * i + 2, s.offset, 1, s.size) - slope * D.block(3 * i, s.offset, 1, s.size);
@@ -337,7 +370,7 @@ class GroundClearance : public optim::ConstraintSet {
   }
 
  private:
-  std::shared_ptr<SwingCache> cache_;
+  std::shared_ptr<const SwingPointCache> cache_;
   ClearanceEnvelope envelope_;
 };
 
@@ -348,28 +381,28 @@ class LegLimits : public optim::ConstraintSet {
     int sample, margin;
     int block;  ///< the sample's row block in the margin Jacobian
   };
-  LegLimits(std::shared_ptr<SwingCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n,
+  LegLimits(std::shared_ptr<const SwingPointCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n,
             std::vector<double> scales)
       : ConstraintSet("leg_limits", std::move(b), std::move(n)), cache_(std::move(c)), rows_(std::move(rows)) {
     set_row_scales(std::move(scales));
   }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
-    cache_->at(x.flat());
+    const Eigen::VectorXd& margins = cache_->values(x.flat()).report.margins;
     for (std::size_t r = 0; r < rows_.size(); ++r)
-      g(static_cast<Eigen::Index>(r)) = cache_->report.margins(kMarginsPerSample * rows_[r].sample + rows_[r].margin);
+      g(static_cast<Eigen::Index>(r)) = margins(kMarginsPerSample * rows_[r].sample + rows_[r].margin);
   }
   bool screenable() const override { return true; }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
-    cache_->with_gradient(x.flat());
+    const Eigen::MatrixXd& jacobian = cache_->derivatives(x.flat()).margin_jacobian;
     const optim::VariableSlice s = x.layout().slice(set);
     for (std::size_t r = 0; r < rows_.size(); ++r)
       b.row(static_cast<Eigen::Index>(r)) =
-          cache_->report.margin_jacobian.block(kMarginsPerSample * rows_[r].block + rows_[r].margin, s.offset, 1, s.size);
+          jacobian.block(kMarginsPerSample * rows_[r].block + rows_[r].margin, s.offset, 1, s.size);
     return true;
   }
 
  private:
-  std::shared_ptr<SwingCache> cache_;
+  std::shared_ptr<const SwingPointCache> cache_;
   std::vector<Row> rows_;
 };
 
@@ -379,7 +412,7 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
   const SwingProblemOptions& o = setup->options();
   auto problem = std::make_unique<optim::Problem>("swing_via_points");
   for (auto& s : setup->variable_sets()) problem->add_variable_set(std::move(s));
-  auto cache = std::make_shared<SwingCache>(setup);
+  auto cache = std::make_shared<const SwingPointCache>(setup);
   problem->add_cost_term(std::make_unique<EnergyCost>(cache));
   const optim::Bounds duration = o.optimise_duration ? optim::Bounds::between(o.duration_min, o.duration_max)
                                                      : optim::Bounds::equal_to(o.duration);
@@ -392,8 +425,7 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
   const std::vector<int>& at = setup->limit_samples();
   // Nominal values in each margin's own units (m, N, W, rad): the largest
   // |margin| of that kind along the start path, so the scaled rows are O(1).
-  cache->at(setup->start());
-  const EnergyReport& seed = cache->report;
+  const EnergyReport& seed = cache->values(setup->start()).report;
   problem->set_objective_scale(std::max(std::abs(seed.total), 1e-6));
   std::vector<double> nominal(kMarginsPerSample, 0.0);
   for (int i = 0; i < o.samples; ++i)

@@ -193,6 +193,13 @@ class SwingType final : public StudyProblemType {
     std::shared_ptr<const SwingSetup> setup;
     try {
       setup = std::make_shared<const SwingSetup>(inputs.lander, o);
+      if (inputs.smoothing_location.empty() && o.energy.smoothing.enabled) {
+        // No 'energy.smoothing' in the study: widths scaled to this problem's own speeds and powers.
+        const SwingPeaks peaks = start_path_peaks(*setup);
+        if (peaks.speed > 0.0) o.energy.smoothing.velocity = kDefaultVelocitySmoothing * peaks.speed;
+        if (peaks.power > 0.0) o.energy.smoothing.power = kDefaultPowerSmoothing * peaks.power;
+        setup = std::make_shared<const SwingSetup>(inputs.lander, o);
+      }
     } catch (const InputError& e) {
       p.fail(e.what());
     }
@@ -230,14 +237,8 @@ void SwingStudyProblem::check(const std::string& context) const {
     throw InputError(context + ": the start via points give a non-finite energy");
   const Smoothing& sm = setup.evaluator().options().smoothing;
   if (!sm.enabled) return;
-  double peak_power = 0.0, peak_speed = 0.0;
-  for (const ActuatorEnergyReport& a : report.actuators) peak_power = std::max(peak_power, a.peak_power);
-  const ParametrizedTrajectory path = setup.trajectory(setup.start());
-  LegKinematics<double> k;
-  for (const FootSample<double>& f : path.samples) {
-    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
-    for (const StrutState<double>& st : k.struts) peak_speed = std::max(peak_speed, std::abs(st.extension_rate));
-  }
+  const SwingPeaks peaks = start_path_peaks(setup);
+  const double peak_power = peaks.power, peak_speed = peaks.speed;
   const std::string where = smoothing_location_.empty() ? source_ : smoothing_location_;
   // "study.yaml: sweep point 2 (...)" -> "sweep point 2 (...)": the file is named first already.
   const std::string point = !source_.empty() && context.rfind(source_ + ": ", 0) == 0 ? context.substr(source_.size() + 2) : context;
@@ -288,6 +289,26 @@ std::string SwingStudyProblem::summary() const {
          format_number(o.duration) + " s" + (o.optimise_duration ? " (optimised)" : "") + ", step " + format_number(o.step_length) +
          " m, " + std::to_string(o.samples) + " samples, " + std::to_string(o.ground.obstacles().size()) + " obstacle(s), clearance " +
          format_number(o.clearance) + " m";
+}
+
+SwingPeaks start_path_peaks(const SwingSetup& setup) {
+  SwingPeaks peaks;
+  const EnergyReport report = evaluate_swing(setup, setup.start(), false);
+  for (const ActuatorEnergyReport& a : report.actuators) peaks.power = std::max(peaks.power, a.peak_power);
+  const SwingCandidate c = setup.decode(setup.start());
+  LegKinematics<double> k;
+  for (const FootSample<double>& f : sample_in_leg(c.path, step_frame(setup.lander(), setup.options().leg), setup.options().samples)) {
+    solve_leg_kinematics(setup.evaluator().leg().model(), f, k);
+    for (const StrutState<double>& st : k.struts) peaks.speed = std::max(peaks.speed, std::abs(st.extension_rate));
+  }
+  return peaks;
+}
+
+std::shared_ptr<const StudyProblem> SwingStudyProblem::with_smoothing(const Smoothing& smoothing) const {
+  SwingProblemOptions o = setup_->options();
+  o.energy.smoothing = smoothing;
+  return std::make_shared<const SwingStudyProblem>(std::make_shared<const SwingSetup>(setup_->lander(), std::move(o)), source_,
+                                                   smoothing_location_);
 }
 
 std::shared_ptr<const StudyProblemType> swing_study_problem_type() { return std::make_shared<const SwingType>(); }

@@ -169,3 +169,19 @@ TEST(MultiStart, CrashedWorkerBecomesFailedRecord) {
   }
   EXPECT_EQ(r.best(), nullptr);
 }
+
+// Basins: sorted, grouped while within the relative tolerance of the basin's lowest value.
+TEST(MultiStart, ClusterBasinsByRelativeTolerance) {
+  const std::vector<lo::Basin> b = lo::cluster_basins({1.80204, 1.77768, 1.777681, 1.80204, 1.7776805, 2.5}, 1e-4);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_DOUBLE_EQ(b[0].objective, 1.77768);
+  EXPECT_EQ(b[0].runs, 3);
+  EXPECT_DOUBLE_EQ(b[1].objective, 1.80204);
+  EXPECT_EQ(b[1].runs, 2);
+  EXPECT_EQ(b[2].runs, 1);
+  EXPECT_TRUE(lo::cluster_basins({}, 1e-4).empty());
+  // A chain of close values does not drift: each joins only within tol of the basin's lowest.
+  const std::vector<lo::Basin> chain = lo::cluster_basins({1.0, 1.00008, 1.00016}, 1e-4);
+  ASSERT_EQ(chain.size(), 2u);
+  EXPECT_EQ(chain[0].runs, 2);
+}

@@ -139,10 +139,25 @@ TEST(StudyRun, ResultsFolder) {
   // summary: the table and the agreement line
   const std::string md = read(out / "summary.md");
   EXPECT_NE(md.find("# Study `tiny`"), std::string::npos);
-  EXPECT_NE(md.find("| point | solver | best energy [J] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| point | solver | smoothed [J] | exact [J] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | ipopt | "), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | nlopt:slsqp | "), std::string::npos) << md;
-  EXPECT_NE(md.find("seed energy [J] | saving [%]"), std::string::npos);
+  EXPECT_NE(md.find("seed exact [J] | saving [%]"), std::string::npos);
+  EXPECT_NE(md.find("## Smoothing continuation"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Multi-start basins"), std::string::npos) << md;
+  EXPECT_NE(md.find("- point 1, `ipopt`: "), std::string::npos) << md;
+  // runs.json: each batch's basins count its feasible runs; a batch with a
+  // feasible best run has its continuation (25 evaluations leave some infeasible)
+  ASSERT_EQ(j["batches"].size(), 2u);
+  for (const nlohmann::json& b : j["batches"]) {
+    int counted = 0, feasible = 0;
+    for (const nlohmann::json& basin : b["basins"]) counted += basin["runs"].get<int>();
+    for (const nlohmann::json& r : j["runs"])
+      if (r["label"] == b["label"] && r["record"]["feasible"].get<bool>()) ++feasible;
+    EXPECT_EQ(counted, feasible) << b;
+    EXPECT_EQ(b.contains("continuation"), feasible > 0) << b;
+    if (feasible > 0) EXPECT_GE(b["continuation"]["rounds"].size(), 1u);
+  }
   EXPECT_NE(md.find("- point 1 (base): solvers agree: "), std::string::npos) << md;
   EXPECT_NE(md.find("relative tolerance 0.0001"), std::string::npos);
   EXPECT_NE(md.find("## Active set at the best points"), std::string::npos) << md;

@@ -280,7 +280,7 @@ TEST(StudyProblemTypes, TheRunnerUsesTheTypesReferenceAndUnitAndWritesTheSweepPl
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const std::string md = read(out / "summary.md");
   EXPECT_NE(md.find("- problem: wrapped_test"), std::string::npos) << md;
-  EXPECT_NE(md.find("| best energy [J/m] | exact [J/m] | baseline energy [J/m] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| smoothed [J/m] | exact [J/m] | baseline exact [J/m] |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Sweep"), std::string::npos) << md;
   EXPECT_NE(md.find("| point | gravity [m/s^2] | problem.gait.scale | baseline | nlopt:slsqp |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Reference: the baseline"), std::string::npos) << md;

@@ -14,6 +14,7 @@
 #include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_problem.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
 #include "landergait/common/yaml_reader.hpp"
 
 using namespace landergait;
@@ -101,7 +102,16 @@ TEST(SwingStudyProblemType, BuildsTheProblemItsSectionDescribes) {
   EXPECT_EQ(p->reference_name(), "seed");
   EXPECT_EQ(p->objective_unit(), "J");
 
-  const auto direct = std::make_shared<const SwingSetup>(in.lander, section_options(in));
+  // Without an 'energy.smoothing' section the widths are scaled to the start path's own peaks.
+  SwingProblemOptions direct_options = section_options(in);
+  const SwingPeaks peaks = start_path_peaks(SwingSetup(in.lander, direct_options));
+  direct_options.energy.smoothing.velocity = kDefaultVelocitySmoothing * peaks.speed;
+  direct_options.energy.smoothing.power = kDefaultPowerSmoothing * peaks.power;
+  EXPECT_EQ(p->smoothing().velocity, direct_options.energy.smoothing.velocity);
+  EXPECT_EQ(p->smoothing().power, direct_options.energy.smoothing.power);
+  EXPECT_GT(peaks.speed, 0.0);
+  EXPECT_GT(peaks.power, 0.0);
+  const auto direct = std::make_shared<const SwingSetup>(in.lander, direct_options);
   const std::unique_ptr<optim::Problem> ours = p->make_problem(), theirs = make_swing_problem(direct);
   ASSERT_EQ(ours->num_variables(), theirs->num_variables());
   EXPECT_EQ(ours->num_variables(), 2 * 2 + 1);  // K + 1 gaps, K heights

@@ -50,6 +50,16 @@ struct MultiStartResult {
   const RunRecord* best() const { return best_run < 0 ? nullptr : &runs[static_cast<std::size_t>(best_run)]; }
 };
 
+// Final objectives of a multi-start grouped into basins: sorted ascending,
+// a value joins the current basin while it lies within `relative_tolerance`
+// of the basin's lowest value (|v - lowest| <= tol * max(|lowest|, tiny)),
+// else it opens the next one. basins[0] is the best.
+struct Basin {
+  double objective = 0.0;  // the basin's lowest value
+  int runs = 0;            // how many runs ended in it
+};
+std::vector<Basin> cluster_basins(std::vector<double> objectives, double relative_tolerance);
+
 // splitmix64(splitmix64(base_seed) + run_index): a function of these two only.
 std::uint64_t derive_run_seed(std::uint64_t base_seed, int run_index);
 

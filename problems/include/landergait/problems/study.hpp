@@ -172,7 +172,11 @@ struct StudyRunOptions {
 struct StudyBatch {
   int point = 0, solver = 0;
   int best = -1;             ///< index into StudyResult::runs; -1: no run with a point
-  double best_exact = 0.0;   ///< exact objective at the best point
+  double best_exact = 0.0;   ///< exact objective at the best point (after the smoothing continuation)
+  double best_smoothed = 0.0;  ///< the optimised (smoothed) objective there, at the continuation's last widths
+  double smoothing_gap = 0.0;  ///< |best_smoothed - best_exact| / |best_exact|
+  int continuation_rounds = 0; ///< re-solves with tighter smoothing
+  std::vector<double> best_x;  ///< the reported point (the continuation's)
 };
 
 struct StudyResult {

@@ -63,6 +63,19 @@ class StudyProblem {
 
   /// One line for the summary's header (e.g. "swing_via_points, leg 1, K = 3 ...").
   virtual std::string summary() const { return type(); }
+
+  /// The smoothing of the optimised objective (exact_objective() has none).
+  /// Default: disabled, for types whose objective is smooth already.
+  virtual Smoothing smoothing() const {
+    Smoothing none;
+    none.enabled = false;
+    return none;
+  }
+  /// The same problem with other smoothing widths, for the smoothing
+  /// continuation (docs/studies.md): tighten and re-solve from the last
+  /// point until the smoothed objective matches the exact one. nullptr
+  /// (the default): the type has no continuation.
+  virtual std::shared_ptr<const StudyProblem> with_smoothing(const Smoothing& /*smoothing*/) const { return nullptr; }
 };
 
 /// A sweep axis a type offers by name besides key paths (docs/studies.md,

@@ -33,6 +33,8 @@ class SwingStudyProblem final : public StudyProblem {
   /// t, foot (step frame), ground, and per actuator force, power, current.
   double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const override;
   std::string summary() const override;
+  Smoothing smoothing() const override { return setup_->evaluator().options().smoothing; }
+  std::shared_ptr<const StudyProblem> with_smoothing(const Smoothing& smoothing) const override;
 
  private:
   std::shared_ptr<const SwingSetup> setup_;
@@ -44,6 +46,18 @@ class SwingStudyProblem final : public StudyProblem {
 /// (every obstacle scaled so the tallest point has it), duration (start
 /// times scale with it).
 std::shared_ptr<const StudyProblemType> swing_study_problem_type();
+
+/// The start path's peak actuator speed (m/s, over the three struts) and
+/// peak mechanical power (W): what the smoothing widths are measured against.
+struct SwingPeaks {
+  double speed = 0.0, power = 0.0;
+};
+SwingPeaks start_path_peaks(const SwingSetup& setup);
+
+/// Default smoothing widths as fractions of the start path's own peaks
+/// (used when the study sets no 'energy.smoothing'): a 100 s step moves its
+/// struts at mm/s, a 1 s step at m/s, so no fixed width fits both.
+constexpr double kDefaultVelocitySmoothing = 1e-2, kDefaultPowerSmoothing = 1e-2;
 
 /// The options of a swing_via_points problem; throws std::invalid_argument for another type.
 const SwingProblemOptions& swing_options(const StudyProblem& problem);

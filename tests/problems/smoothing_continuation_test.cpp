@@ -1,0 +1,95 @@
+// The smoothing continuation (smoothing_continuation.hpp) on the electrical
+// metric, whose default-width optimum the issue found inflated: starting
+// from an SLSQP optimum of the wide smoothing, tightening and re-solving
+// drives |smoothed - exact| / exact under 0.1 %, and every number it reports
+// is recomputed independently at its point.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "landergait/common/format.hpp"
+#include "landergait/model/lander_io.hpp"
+#include "landergait/optim/solver.hpp"
+#include "landergait/problems/smoothing_continuation.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
+
+using namespace landergait;
+using namespace landergait::problems;
+
+namespace {
+
+/// The default study's step over the 30 mm ridge with 100 samples, on the
+/// electrical metric. Widths <= 0: the scaled defaults (fractions of the
+/// start path's peaks, swing_study_problem.hpp).
+std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, double power) {
+  SwingProblemOptions o;
+  o.samples = 100;
+  o.limit_samples = 20;
+  o.ground = GroundProfile({Obstacle::profile({0.01, 0.05, 0.09}, {0.0, 0.03, 0.0})});
+  o.clearance = 0.005;
+  o.energy.metric = EnergyMetric::Electrical;
+  if (velocity <= 0.0 || power <= 0.0) {
+    const SwingPeaks peaks = start_path_peaks(SwingSetup(default_lander(), o));
+    velocity = kDefaultVelocitySmoothing * peaks.speed;
+    power = kDefaultPowerSmoothing * peaks.power;
+  }
+  o.energy.smoothing.velocity = velocity;
+  o.energy.smoothing.power = power;
+  return std::make_shared<const SwingStudyProblem>(std::make_shared<const SwingSetup>(default_lander(), o), "test", "test:1");
+}
+
+TEST(SmoothingContinuation, DrivesTheGapUnderTenthOfAPercentOnTheElectricalMetric) {
+  const auto problem = electrical_problem(0.0, 0.0);
+  const optim::SolverOptions options;
+  const optim::RunRecord first = optim::solve("nlopt:slsqp", *problem->make_problem(), options);
+  ASSERT_TRUE(first.feasible) << first.message;
+  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(first.best_x.data(), static_cast<Eigen::Index>(first.best_x.size()));
+  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x0, first.best_objective);
+
+  ASSERT_GE(c.rounds.size(), 2u);
+  EXPECT_GT(c.rounds.front().gap, 1e-3) << "the wide smoothing must mislead here, else the test proves nothing";
+  EXPECT_TRUE(c.converged) << c.warning;
+  EXPECT_LE(c.gap, 1e-3);
+  EXPECT_TRUE(c.warning.empty());
+  EXPECT_GT(c.evaluations, 0);
+  // Each round tightens every width by the factor.
+  for (std::size_t k = 1; k < c.rounds.size(); ++k) {
+    EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.velocity, 0.1 * c.rounds[k - 1].smoothing.velocity);
+    EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.power, 0.1 * c.rounds[k - 1].smoothing.power);
+  }
+  // Independent recomputation at the final point: the exact energy and the smoothed objective at the final widths.
+  EXPECT_NEAR(c.exact, problem->exact_objective(c.x), 1e-12 * std::abs(c.exact));
+  const auto last = problem->with_smoothing(c.smoothing);
+  EXPECT_NEAR(c.smoothed, last->make_problem()->objective(c.x), 1e-12 * std::abs(c.smoothed));
+  EXPECT_NEAR(c.gap, std::abs(c.smoothed - c.exact) / c.exact, 1e-15);
+  // The final point is feasible for the exact problem's constraints too.
+  const auto exact_problem = problem->with_smoothing(Smoothing{false, 1.0, 1.0, 1.0});
+  const auto p = exact_problem->make_problem();
+  EXPECT_LE(p->max_violation(c.x, p->constraints(c.x)), 1e-6);
+}
+
+TEST(SmoothingContinuation, NoRoundsWhenTheGapIsAlreadySmall) {
+  const auto problem = electrical_problem(1e-4, 1e-3);
+  const optim::SolverOptions options;
+  const Eigen::VectorXd x = problem->reference_point();
+  // Claim the smoothed value equals the exact one: nothing to do, reported as converged.
+  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x, problem->exact_objective(x));
+  EXPECT_EQ(c.rounds.size(), 1u);
+  EXPECT_TRUE(c.converged);
+  EXPECT_EQ(c.evaluations, 0);
+}
+
+TEST(SmoothingContinuation, WarnsWithBothNumbersWhenRoundsRunOut) {
+  const auto problem = electrical_problem(1e-4, 1e-3);
+  const optim::SolverOptions options;
+  const Eigen::VectorXd x = problem->reference_point();
+  ContinuationOptions none;
+  none.max_rounds = 0;
+  const double smoothed = problem->make_problem()->objective(x);
+  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x, smoothed, none);
+  ASSERT_FALSE(c.converged);
+  EXPECT_NE(c.warning.find(format_number(smoothed, 6)), std::string::npos) << c.warning;
+  EXPECT_NE(c.warning.find(format_number(c.exact, 6)), std::string::npos) << c.warning;
+}
+
+}  // namespace
