@@ -198,10 +198,11 @@ void run_study_command(const StudyOptions& o) {
     line << study.solvers[static_cast<std::size_t>(b.solver)].label << ": ";
     const optim::RunRecord* r = b.best >= 0 ? &result.runs[static_cast<std::size_t>(b.best)].record : nullptr;
     if (r && r->feasible) {
-      line << std::setprecision(6) << r->best_objective << " " << unit << " (" << optim::to_string(r->status) << ", run " << r->run_index << ")";
-      if (seed && seed->objective > 0.0)
-        line << ", " << study.problem->reference_name() << " " << seed->objective << " " << unit << ", saving " << std::fixed << std::setprecision(2)
-             << 100.0 * (seed->objective - r->best_objective) / seed->objective << " %";
+      // Exact (unsmoothed) energies, after the smoothing continuation.
+      line << std::setprecision(6) << b.best_exact << " " << unit << " exact (" << optim::to_string(r->status) << ", run " << r->run_index << ")";
+      if (seed && seed->exact_energy > 0.0)
+        line << ", " << study.problem->reference_name() << " " << seed->exact_energy << " " << unit << ", saving " << std::fixed << std::setprecision(2)
+             << 100.0 * (seed->exact_energy - b.best_exact) / seed->exact_energy << " %";
     } else {
       line << "no feasible result";
     }

@@ -89,8 +89,9 @@ TEST(KeyPathSweeps, IntoTheEmbeddedLanderEqualsTheEditedLander) {
   const std::string edited = replaced(landergait::default_lander_text(), "      sliding_part:           # link 2: inner tube and foot pad; frame origin at the foot\n        mass: 3.0",
                                       "      sliding_part:\n        mass: 4.5");
   const landergait::LanderModel heavy = landergait::parse_lander(edited, "edited");
-  const lp::SwingSetup direct(heavy, lp::swing_options(*s.problem));
   const std::shared_ptr<const lp::StudyProblem> at = lp::problem_at(s, points[1]);
+  // The point's options: its default smoothing widths are scaled to its own (heavier) lander's start path.
+  const lp::SwingSetup direct(heavy, lp::swing_options(*at));
   EXPECT_EQ(reference_objective(*at), lp::make_swing_problem(std::make_shared<const lp::SwingSetup>(direct))->objective(direct.start()));
   // Heavier legs cost more positive work on the same path.
   EXPECT_GT(reference_objective(*at), reference_objective(*lp::problem_at(s, points[0])));
