@@ -30,7 +30,7 @@ std::string study_csv_header(const Study& study) {
   std::string columns = "sweep_point,point,gravity[m/s^2],";
   for (const SweepAxis& a : study.sweeps.axes)
     if (a.kind != SweepAxis::Kind::Gravity) columns += (a.name.find(',') == std::string::npos ? axis_column(a) : "\"" + axis_column(a) + "\"") + ",";
-  return columns + "label," + optim::csv_header() + ",variables,active_bounds,active_constraints";
+  return columns + "label," + optim::csv_header() + ",variables,active_bounds,active_constraints,exact_objective";
 }
 
 namespace detail {
@@ -100,7 +100,8 @@ nlohmann::json report_json(const PointReport& r) {
   return {{"via_points", via},
           {"best_x_names", r.raw_names},
           {"active_bounds", r.active_bounds},
-          {"active_constraints", r.active_constraints}};
+          {"active_constraints", r.active_constraints},
+          {"exact_objective", number_json(r.exact_objective)}};
 }
 
 /// The feasible runs of a batch clustered by their final objectives (the agreement tolerance).
@@ -171,7 +172,11 @@ const PointReport& StudyState::point_report(const StudyRun& run) const {
   auto it = point_reports.find(key);
   if (it == point_reports.end()) {
     PointReport r;
-    if (optim::has_point(run.record)) r = problems[static_cast<std::size_t>(run.point)]->describe(flat(run.record.best_x));
+    if (optim::has_point(run.record)) {
+      const StudyProblem& problem = *problems[static_cast<std::size_t>(run.point)];
+      r = problem.describe(flat(run.record.best_x));
+      r.exact_objective = problem.exact_objective(flat(run.record.best_x));
+    }
     it = point_reports.emplace(key, std::move(r)).first;
   }
   return it->second;
@@ -231,7 +236,8 @@ void write_runs(const StudyState& s) {
       if (v.kind != SweepAxis::Kind::Gravity) csv << full(v.value) << ',';
     csv << quote(study.solvers[static_cast<std::size_t>(r.solver)].label) << ',' << optim::csv_row(r.record);
     const PointReport& d = s.point_report(r);
-    csv << ',' << quote(via_text(d)) << ',' << quote(joined(d.active_bounds)) << ',' << quote(joined(d.active_constraints)) << '\n';
+    csv << ',' << quote(via_text(d)) << ',' << quote(joined(d.active_bounds)) << ',' << quote(joined(d.active_constraints)) << ','
+        << full(d.exact_objective) << '\n';
   }
   write_atomically(s.out / "runs.csv", csv.str());
 

@@ -128,6 +128,10 @@ TEST(StudyRun, ResultsFolder) {
   EXPECT_DOUBLE_EQ(bp["via_points"][0]["value"].get<double>(), rec.best_x[0]);  // t1 is the first gap
   EXPECT_TRUE(bp["active_bounds"].is_array());
   EXPECT_TRUE(bp["active_constraints"].is_array());
+  // every run's exact objective, recomputed independently at its point
+  const lp::StudyProblem& problem = *study.problem;
+  const Eigen::VectorXd bx = Eigen::Map<const Eigen::VectorXd>(rec.best_x.data(), static_cast<Eigen::Index>(rec.best_x.size()));
+  EXPECT_DOUBLE_EQ(bp["exact_objective"].get<double>(), problem.exact_objective(bx));
   EXPECT_NE(csv[1].find(",t1[s]="), std::string::npos) << csv[1];
 
   // trajectories: header and one row per sample

@@ -207,7 +207,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options);
 
 /// runs.csv: "sweep_point,point,gravity[m/s^2]," + one column per other sweep
 /// axis ("duration[s]", "lander.body.mass_properties.mass") + "label," +
-/// optim::csv_header() + ",variables,active_bounds,active_constraints".
+/// optim::csv_header() + ",variables,active_bounds,active_constraints,exact_objective".
 std::string study_csv_header(const Study& study);
 /// A file-name-safe form of a solver label: "nlopt:mlsl(slsqp)" -> "nlopt-mlsl-slsqp".
 std::string file_safe(const std::string& label);

@@ -3,6 +3,7 @@
 // and heights in m (not the solver's internal time gaps), and the bounds and
 // constraint rows active there, each named by what it limits and where
 // (docs/studies.md, "Active set").
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct SwingPointReport {
   std::vector<std::string> raw_names;        ///< the solver's variables, in best_x order ("via_time_gaps.dt0", ...)
   std::vector<std::string> active_bounds;    ///< e.g. "t2 - t1 = 5 s: at its lower bound (min_time_gap)"
   std::vector<std::string> active_constraints;  ///< e.g. "ground clearance at t = 52.5 s (sample 35): 0 m"
+  /// The exact (unsmoothed) objective there; filled by studies for every run (runs.csv/json), NaN otherwise.
+  double exact_objective = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A row or a bound counts as active within this fraction of its nominal
