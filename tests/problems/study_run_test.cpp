@@ -160,7 +160,9 @@ TEST(StudyRun, ResultsFolder) {
       if (r["label"] == b["label"] && r["record"]["feasible"].get<bool>()) ++feasible;
     EXPECT_EQ(counted, feasible) << b;
     EXPECT_EQ(b.contains("continuation"), feasible > 0) << b;
-    if (feasible > 0) EXPECT_GE(b["continuation"]["rounds"].size(), 1u);
+    if (feasible > 0) {
+      EXPECT_GE(b["continuation"]["rounds"].size(), 1u);
+    }
   }
   EXPECT_NE(md.find("- point 1 (base): solvers agree: "), std::string::npos) << md;
   EXPECT_NE(md.find("relative tolerance 0.0001"), std::string::npos);
