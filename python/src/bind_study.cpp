@@ -32,6 +32,14 @@ void bind_study(py::module_& m) {
       .def_property_readonly("samples", [](const Study& s) { return problems::swing_options(*s.problem).samples; },
                              "swing_via_points only")
       .def_property_readonly("metric", [](const Study& s) { return metric_name(s.energy.metric); })
+      .def_property_readonly("smoothing", [](const Study& s) {
+        const Smoothing sm = s.problem->smoothing();  // the problem's widths (scaled defaults included)
+        py::dict d;
+        d["velocity"] = sm.velocity;
+        d["power"] = sm.power;
+        d["force"] = sm.force;
+        return d;
+      }, "the smoothing widths the solvers optimise with (m/s, W, N): smoothing_scales for LegEnergyEvaluator")
       .def_property_readonly("sweep_points", [](const Study& s) {
         std::vector<std::string> labels;
         for (const problems::SweepPoint& p : problems::expand_sweeps(s)) labels.push_back(p.label);

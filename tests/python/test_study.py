@@ -60,7 +60,7 @@ class StudyTest(unittest.TestCase):
 
     def test_seed_reference_equals_the_evaluator(self):
         seed = self.records["seed_reference"][0]
-        ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work")
+        ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work", smoothing_scales=self.study.smoothing)
         r = ev.evaluate(self.study.path(np.array(seed["x"])), samples=60)
         self.assertAlmostEqual(r.total, seed["objective"], delta=1e-12 * seed["objective"])
         self.assertAlmostEqual(r.total_exact, seed["exact_energy"], delta=1e-12 * seed["exact_energy"])
@@ -73,7 +73,7 @@ class StudyTest(unittest.TestCase):
         best = lg.best_run(self.records)
         self.assertIsNotNone(best)
         rec = best["record"]
-        ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work")
+        ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work", smoothing_scales=self.study.smoothing)
         r = ev.evaluate(self.study.path(np.array(rec["best_x"])), samples=60)
         self.assertAlmostEqual(r.total, rec["best_objective"], delta=1e-12 * rec["best_objective"])
         self.assertLess(rec["best_objective"], self.records["seed_reference"][0]["objective"])
