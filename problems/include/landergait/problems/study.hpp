@@ -172,7 +172,11 @@ struct StudyRunOptions {
 struct StudyBatch {
   int point = 0, solver = 0;
   int best = -1;             ///< index into StudyResult::runs; -1: no run with a point
-  double best_exact = 0.0;   ///< exact objective at the best point
+  double best_exact = 0.0;   ///< exact objective at the best point (after the smoothing continuation)
+  double best_smoothed = 0.0;  ///< the optimised (smoothed) objective there, at the continuation's last widths
+  double smoothing_gap = 0.0;  ///< |best_smoothed - best_exact| / |best_exact|
+  int continuation_rounds = 0; ///< re-solves with tighter smoothing
+  std::vector<double> best_x;  ///< the reported point (the continuation's)
 };
 
 struct StudyResult {
@@ -203,7 +207,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options);
 
 /// runs.csv: "sweep_point,point,gravity[m/s^2]," + one column per other sweep
 /// axis ("duration[s]", "lander.body.mass_properties.mass") + "label," +
-/// optim::csv_header() + ",variables,active_bounds,active_constraints".
+/// optim::csv_header() + ",variables,active_bounds,active_constraints,exact_objective".
 std::string study_csv_header(const Study& study);
 /// A file-name-safe form of a solver label: "nlopt:mlsl(slsqp)" -> "nlopt-mlsl-slsqp".
 std::string file_safe(const std::string& label);
