@@ -71,6 +71,7 @@ struct SolverLine {
   int solver;
   const optim::RunRecord* best;
   std::string trajectory;  ///< its best run's CSV, relative to the folder; empty: none
+  double exact = 0.0;      ///< exact (unsmoothed) objective at the reported point: what labels show
 };
 
 /// What every plot of one sweep point uses.
@@ -94,7 +95,7 @@ PointPlot point_plot(StudyState& s, const std::string& terminal, const SeedRefer
               {}};
   for (std::size_t si = 0; si < s.study->solvers.size(); ++si) {
     const Batch* b = s.find_batch(point, static_cast<int>(si));
-    if (b && b->best >= 0) p.lines.push_back({static_cast<int>(si), &s.runs[static_cast<std::size_t>(b->best)].record, b->trajectory});
+    if (b && b->best >= 0) p.lines.push_back({static_cast<int>(si), &s.runs[static_cast<std::size_t>(b->best)].record, b->trajectory, b->best_exact});
   }
   return p;
 }
@@ -161,7 +162,7 @@ std::string energy_plot(const PointPlot& p) {
   const std::string png = "plots/" + p.tag + "_energy.png";
   g << gnuplot_preamble(p.terminal, 1200, 650, png);
   g << "set key outside right top vertical box opaque\n";
-  g << "set title " << gp_quote("Best feasible energy so far" + p.title_suffix) << ".\"\\n\"."
+  g << "set title " << gp_quote("Best feasible optimised (smoothed) objective so far" + p.title_suffix) << ".\"\\n\"."
     << gp_quote("thick: each solver's best run; dotted: its other starts") << "\n";
   g << "set xlabel 'objective evaluations [-]'\nset ylabel " << gp_quote("energy, " + metric_name(s.study->energy.metric) + " [" + unit + "]") << "\n";
   g << "set logscale x\nset xrange [1:" << std::max<long>(10, static_cast<long>(max_evaluations * kEvaluationHeadroom)) << "]\n";
@@ -228,14 +229,14 @@ std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
     g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title "
       << gp_quote("obstacle + clearance " + format_number(kMillimetres * o.clearance, 3) + " mm");
   g << ", \\\n     " << gp_quote(p.seed_file) << " using " << x << ":" << z << " with lines dt 2 lw 2 lc rgb 'black' title "
-    << gp_quote(ref + " via points (" + format_number(p.seed.objective, 5) + " J)");
+    << gp_quote(ref + " via points (" + format_number(p.seed.exact_energy, 5) + " J exact)");
   g << ", \\\n     " << gp_quote(via) << " index 0 using 1:2 with points pt 6 ps 1.6 lc rgb 'black' notitle";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
     const SolverLine& l = p.lines[i];
     if (l.trajectory.empty()) continue;
     g << ", \\\n     " << gp_quote(l.trajectory) << " using " << x << ":" << z << " with linespoints lw " << solver_width(l.solver)
       << " " << plot_style(l.solver) << " pi " << marker_interval(o.samples, l.solver) << " ps 1.2 title "
-      << gp_quote(p.label(l) + (l.best->feasible ? " (" + format_number(l.best->best_objective, 5) + " J)" : " (infeasible)"));
+      << gp_quote(p.label(l) + (l.best->feasible ? " (" + format_number(l.exact, 5) + " J exact)" : " (infeasible)"));
     g << ", \\\n     " << gp_quote(via) << " index " << i + 1 << " using 1:2 with points pt 7 ps 1.3 lc rgb '" << plot_colour(l.solver)
       << "' notitle";
   }
@@ -323,10 +324,12 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
       const SweepPoint& p = s.points[static_cast<std::size_t>(point)];
       data << format_number(p.values.front().value, 10);
       const SeedReference* seed = reference_of(s, point);
-      data << "," << (seed && seed->feasible ? format_number(seed->objective, 10) : std::string("NaN"));
+      // Exact (unsmoothed) energies, as in the summary's sweep table.
+      data << "," << (seed && seed->feasible ? format_number(seed->exact_energy, 10) : std::string("NaN"));
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, point, static_cast<int>(si));
-        data << "," << (best && best->feasible ? format_number(best->best_objective, 10) : std::string("NaN"));
+        const Batch* b = s.find_batch(point, static_cast<int>(si));
+        data << "," << (best && best->feasible ? format_number(b->best_exact, 10) : std::string("NaN"));
         if (best && best->feasible) feasible[c][si] = true;
       }
       data << "\n";
@@ -352,7 +355,7 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
   g << "set key below box opaque maxcols " << kSweepKeyColumns << "\n";
   g << "set bmargin " << static_cast<int>(std::ceil(kSweepKeyRowHeight * static_cast<double>(key_rows))) + kSweepAxisLines << "\n";
   g << "set datafile missing 'NaN'\n";
-  g << "set title " << gp_quote("Best feasible objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
+  g << "set title " << gp_quote("Best feasible exact objective across the sweep (" + std::to_string(s.points.size()) + " points)") << "\n";
   g << "set xlabel " << gp_quote(first.name + (first.unit.empty() ? "" : " [" + first.unit + "]")) << "\n";
   g << "set ylabel " << gp_quote("energy, " + metric_name(study.energy.metric) + " [" + unit + "]") << "\n";
   g << "plot ";
