@@ -11,8 +11,8 @@ set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
 LANDERGAIT_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";\
 LANDERGAIT_SHARED_LIBS=$<BOOL:${BUILD_SHARED_LIBS}>;LANDERGAIT_IPOPT_VERSION=\"${IPOPT_VERSION}\";\
 LANDERGAIT_NLOPT_VERSION=\"${NLopt_VERSION}\";LANDERGAIT_CERES_VERSION=\"${Ceres_VERSION}\";\
-LANDERGAIT_EIGEN_VERSION=\"${Eigen3_VERSION}\"")
-target_link_libraries(landergait_problems PUBLIC landergait_core landergait_optim PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+LANDERGAIT_EIGEN_VERSION=\"${Eigen3_VERSION}\";LANDERGAIT_YAMLCPP_VERSION=\"${yaml-cpp_VERSION}\"")
+target_link_libraries(landergait_problems PUBLIC landergait_core landergait_optim PRIVATE yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 # The one executable: lander-gait with subcommands.
 file(GLOB LANDERGAIT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config git
   libeigen3-dev coinor-libipopt-dev libnlopt-dev libnlopt-cxx-dev libceres-dev libsimbody-dev
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev gnuplot-nox
+  libssl-dev  # SHA-256 of the inputs a results folder copies
   procps time  # pgrep and /usr/bin/time for tests/cli
   pybind11-dev python3-pybind11 python3-numpy python3-dev
   libopenmpi-dev openmpi-bin)  # optional: lander-gait bench over MPI

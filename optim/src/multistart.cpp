@@ -42,9 +42,11 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
   if (ms.runs < 0) throw std::invalid_argument("run_multistart: runs must be >= 0");
   const int jobs = std::max(1, std::min(ms.jobs, ms.runs));
 
+  const auto skipped = [&ms](int k) { return std::find(ms.skip_runs.begin(), ms.skip_runs.end(), k) != ms.skip_runs.end(); };
   std::mutex factory_mutex;  // so user factories need not be thread-safe
   const detail::RunTask task = [&](int k, const std::atomic<bool>* stop) -> RunRecord {
     const std::uint64_t seed = derive_run_seed(ms.base_seed, k);
+    if (skipped(k)) return not_run(solver, k, seed, Status::Stopped, "not run: skipped (finished earlier)");
     if (stop && stop->load()) return not_run(solver, k, seed, Status::Stopped, "not started: stop flag was set");
     try {
       std::unique_ptr<Problem> problem;
@@ -68,7 +70,7 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
   std::mutex hook_mutex;  // serialises on_run_finished
   std::exception_ptr hook_error;
   const auto finished = [&](const RunRecord& r) {
-    if (!ms.on_run_finished) return;
+    if (!ms.on_run_finished || skipped(r.run_index)) return;
     const std::lock_guard<std::mutex> lock(hook_mutex);
     if (hook_error) return;
     try {
@@ -102,7 +104,9 @@ MultiStartResult run_multistart(const ProblemFactory& factory, const std::string
       for (int k = next++; k < ms.runs; k = next++) {
         RunRecord r;
         const std::atomic<bool>* stop = options.run.stop;
-        if (stop && stop->load()) {
+        if (skipped(k)) {
+          r = task(k, stop);  // no worker process for a run that is not run
+        } else if (stop && stop->load()) {
           r = not_run(solver, k, derive_run_seed(ms.base_seed, k), Status::Stopped, "not started: stop flag was set");
         } else {
           const detail::RunTask one = [&task, k](int, const std::atomic<bool>* s) { return task(k, s); };

@@ -76,6 +76,10 @@ bool apply_common(const std::string& solver, const std::string& key, const nlohm
   return true;
 }
 
+nlohmann::json screening_values(const SolverOptions& o) {
+  return {{"enabled", o.screening.enabled}, {"near", o.screening.near}, {"max_rounds", o.screening.max_rounds}};
+}
+
 // ---- Ipopt ------------------------------------------------------------------
 
 class IpoptSolver : public Solver {
@@ -127,6 +131,13 @@ class IpoptSolver : public Solver {
     const std::string rejected = check_ipopt_options(ip);
     if (!rejected.empty()) throw std::invalid_argument("solver 'ipopt': Ipopt rejects the option " + rejected);
   }
+  nlohmann::json option_values(const SolverOptions& o) const override {
+    nlohmann::json j = to_json(o.ipopt);
+    j.erase("serialize");  // not a study or suite option
+    j["screening"] = screening_values(o);
+    return j;
+  }
+  std::string constraint_handling() const override { return "inequality and equality rows, native (interior point)"; }
   RunRecord run(const Problem& problem, const SolverOptions& o) const override {
     return solve_ipopt(problem, o.ipopt, o.run);
   }
@@ -185,6 +196,20 @@ class NloptSolver : public Solver {
       if (key == "subsidiary_xtol_rel") n.subsidiary_xtol_rel = non_negative(name_, key, v);
       if (key == "subsidiary_max_evaluations") n.subsidiary_max_evaluations = whole_at_least(name_, key, v, 0);
     }
+  }
+  nlohmann::json option_values(const SolverOptions& o) const override {
+    const nlohmann::json all = to_json(o.nlopt);
+    nlohmann::json j = nlohmann::json::object();
+    for (const std::string& k : option_names())
+      if (all.contains(k)) j[k] = all[k];
+    j["screening"] = screening_values(o);
+    return j;
+  }
+  std::string constraint_handling() const override {
+    const detail::NloptAlgorithmInfo& top = *chain_.front();
+    if (top.inequality && top.equality) return "inequality and equality rows, native";
+    if (top.inequality) return "inequality rows native, equality rows through AUGLAG_EQ";
+    return "bounds only natively; constraint rows through AUGLAG (AUGLAG_EQ for equality rows only)";
   }
   RunRecord run(const Problem& problem, const SolverOptions& o) const override {
     return solve_nlopt(problem, name_.substr(6), o.nlopt, o.run);
@@ -256,6 +281,8 @@ Registry& registry() {
 }
 
 }  // namespace
+
+nlohmann::json Solver::option_values(const SolverOptions&) const { return nlohmann::json::object(); }
 
 void split_solver_name(const std::string& name, std::string& key, std::string& argument) {
   const std::string t = trim(name);

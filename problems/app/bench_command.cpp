@@ -20,8 +20,10 @@
 #include "exit_codes.hpp"
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
+#include "landergait/optim/solver.hpp"
 #include "landergait/optim/solver_registry.hpp"
 #include "landergait/problems/benchmark.hpp"
+#include "landergait/problems/provenance.hpp"
 #include "landergait/problems/study_problem.hpp"
 
 namespace landergait::app {
@@ -50,8 +52,27 @@ struct BenchOptions {
   double max_wall_time = -1.0;
   int jobs = 1;
   std::string output;
-  bool resume = false, no_plots = false, list = false;
+  bool resume = false, no_plots = false, list = false, quiet = false;
 };
+
+/// The suite's solvers with their full options as the runs get them, and the suite's run settings.
+nlohmann::json bench_options(const lp::BenchmarkSuite& suite, const lp::CampaignOptions& co) {
+  nlohmann::json solvers = nlohmann::json::array();
+  for (const lp::BenchmarkSolver& b : suite.solvers) {
+    const std::unique_ptr<optim::Solver> solver = optim::make_solver(b.name);
+    optim::SolverOptions options;
+    solver->apply_options(b.options, options);
+    solvers.push_back({{"name", b.name}, {"settings", b.options}, {"options", solver->option_values(options)}});
+  }
+  return {{"solvers", solvers},
+          {"runs", co.runs > 0 ? co.runs : suite.runs},
+          {"budgets", co.budgets.empty() ? suite.budgets : co.budgets},
+          {"max_wall_time", co.max_wall_time >= 0.0 ? co.max_wall_time : suite.max_wall_time},
+          {"feasibility_tolerance", suite.feasibility_tolerance},
+          {"seed", suite.seed},
+          {"jobs", co.jobs},
+          {"ranks", co.ranks}};
+}
 
 std::string default_suite() {
   for (const fs::path& p : {fs::path("data/benchmarks/default"), fs::path(LANDERGAIT_INSTALLED_DATA_DIR) / "benchmarks/default"}) {
@@ -102,14 +123,14 @@ void run_bench_on(const BenchOptions& o, const BenchRanks& ranks) {
   {
     lp::BenchmarkSuite check = suite;
     const std::vector<lp::PlannedRun> plan = lp::plan_campaign(check, co);  // every error before anything runs
-    if (lead)
+    if (lead && !o.quiet)
       std::cout << "bench " << suite.name << " v" << suite.version << ": " << check.problems.size() << " problems x "
                 << check.solvers.size() << " solvers x " << check.budgets.size() << " budgets x " << check.runs << " runs = "
                 << plan.size() << " runs, jobs " << o.jobs << (ranks.size() > 1 ? " on each of " + std::to_string(ranks.size()) + " ranks" : "")
                 << ", results in " << co.output_dir << "/ (Ctrl-C stops; --resume continues)" << std::endl;
   }
   const std::string tag = ranks.size() > 1 ? "rank " + std::to_string(ranks.rank()) + " " : "";
-  co.progress = [&tag](const lp::CampaignProgress& p) {
+  if (!o.quiet) co.progress = [&tag](const lp::CampaignProgress& p) {
     std::ostringstream line;
     line << tag << "[" << p.done << "/" << p.total << "] ";
     if (p.last.empty()) {
@@ -142,12 +163,21 @@ void run_bench_on(const BenchOptions& o, const BenchRanks& ranks) {
   ::sigaction(SIGTERM, &old_term, nullptr);
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
   if (lead) {
+    std::vector<lp::InputToRecord> inputs{{"suite", suite.source, nullptr}};
+    for (const lp::BenchmarkProblem& p : suite.problems) {
+      bool listed = p.source.empty();
+      for (const lp::InputToRecord& i : inputs) listed = listed || i.path == p.source;
+      if (!listed) inputs.push_back({"problem", p.source, nullptr});
+    }
+    lp::record_provenance(co.output_dir, command_line(), bench_options(suite, co), inputs, "summary.md");
+  }
+  if (lead && !o.quiet) {
     std::cout << "ran " << result.ran << (ranks.size() > 1 ? " runs on rank 0" : " runs") << ", resumed " << result.resumed
               << "; " << result.records.size() << " records; wrote " << co.output_dir << "/summary.md, runs.csv, runs.json and "
               << result.files.size() - 4 << " more files (" << std::fixed << std::setprecision(1) << result.wall_time_s << " s)\n";
   }
   if (result.interrupted) {
-    if (lead) std::cout << "interrupted: finished runs are kept; rerun with --resume to continue\n";
+    if (lead && !o.quiet) std::cout << "interrupted: finished runs are kept; rerun with --resume to continue\n";
     std::cout.flush();
     throw Interrupted{g_bench_signal == SIGTERM ? kExitTerminated : kExitInterrupted};
   }
@@ -206,6 +236,7 @@ void add_bench_command(CLI::App& app) {
   c->add_option("-o,--output", o->output, "Campaign folder (default: bench-results/<suite name>)");
   c->add_flag("--resume", o->resume, "Continue the campaign in the folder: finished runs are kept, the rest run");
   c->add_flag("--no-plots", o->no_plots, "Do not run gnuplot (the scripts are still written)");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->add_flag("--list", o->list, "List the suite's problems and solvers and the registered solvers, run nothing");
   c->callback([o, problems, solvers, budgets, c] {
     o->problems = split_list(*problems);

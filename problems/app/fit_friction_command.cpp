@@ -12,6 +12,7 @@
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/model/lander_io.hpp"
+#include "landergait/problems/provenance.hpp"
 
 namespace landergait::app {
 
@@ -19,7 +20,7 @@ namespace {
 struct FitFrictionOptions {
   std::string lander, data, output, model = "stribeck", loss = "squared", truth;
   std::vector<std::string> holdout;
-  bool load_dependent = false, asymmetric = false;
+  bool load_dependent = false, asymmetric = false, quiet = false;
   double exponent = 2.0;
 };
 
@@ -50,23 +51,30 @@ void run_fit_friction(const FitFrictionOptions& o) {
   const fs::path lander_copy = fs::path(o.output) / "fitted_lander.yaml";
   fitting::write_fitted_lander(o.lander, lander_copy.string(), summary);
   const std::vector<std::string> plots = fitting::write_friction_plots(o.output, data, summary, truth);
+  std::vector<problems::InputToRecord> inputs{{"lander", o.lander, nullptr}, {"data", o.data, nullptr}};
+  if (!o.truth.empty()) inputs.push_back({"truth", o.truth, nullptr});
+  const nlohmann::json fit_options = {{"model", o.model}, {"exponent", o.exponent}, {"loss", o.loss}, {"load_dependent", o.load_dependent},
+                                      {"asymmetric", o.asymmetric}, {"holdout", o.holdout}};
+  problems::record_provenance(o.output, command_line(), fit_options, inputs, "friction_report.md");
+  std::ostream null_stream(nullptr);  // --quiet: nothing on stdout
+  std::ostream& out = o.quiet ? null_stream : std::cout;
 
   for (const fitting::ActuatorFrictionFit& a : summary.actuators) {
-    std::cout << "actuator " << a.actuator << ": " << a.termination << ", " << a.iterations << " iterations, RMS residual "
-              << format_number(a.rms_fit) << " N (fit)";
-    if (a.holdout_samples) std::cout << ", " << format_number(a.rms_holdout) << " N (held out)";
-    std::cout << "\n";
+    out << "actuator " << a.actuator << ": " << a.termination << ", " << a.iterations << " iterations, RMS residual "
+        << format_number(a.rms_fit) << " N (fit)";
+    if (a.holdout_samples) out << ", " << format_number(a.rms_holdout) << " N (held out)";
+    out << "\n";
     for (const fitting::ParameterEstimate& e : a.estimates) {
       if (!e.estimated) continue;
-      std::cout << "  " << e.name << " = " << format_number(e.value) << " +- " << format_number(e.std_error) << " " << e.unit
-                << (e.identifiable() ? "" : "   NOT IDENTIFIABLE: " + e.flags()) << "\n";
+      out << "  " << e.name << " = " << format_number(e.value) << " +- " << format_number(e.std_error) << " " << e.unit
+          << (e.identifiable() ? "" : "   NOT IDENTIFIABLE: " + e.flags()) << "\n";
     }
-    if (!a.covariance_message.empty()) std::cout << "  covariance: " << a.covariance_message << "\n";
+    if (!a.covariance_message.empty()) out << "  covariance: " << a.covariance_message << "\n";
   }
-  for (const std::string& n : summary.notes) std::cout << "note: " << n << "\n";
-  std::cout << "wrote " << report.string() << ", " << lander_copy.string();
-  for (const std::string& p : plots) std::cout << ", " << p;
-  std::cout << "\n";
+  for (const std::string& n : summary.notes) out << "note: " << n << "\n";
+  out << "wrote " << report.string() << ", " << lander_copy.string() << ", provenance.json, inputs/";
+  for (const std::string& p : plots) out << ", " << p;
+  out << "\n";
 }
 }  // namespace
 
@@ -84,6 +92,7 @@ void add_fit_friction_command(CLI::App& app) {
   c->add_option("--holdout", o->holdout, "Motions left out of the fit and reported separately");
   c->add_option("--truth", o->truth, "True parameters (YAML, as the rig generator writes) for the report and plots");
   c->add_option("-o,--output", o->output, "Output folder")->required();
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o] { run_fit_friction(*o); });
 }
 

@@ -9,6 +9,7 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/model/lander_io.hpp"
 #include "landergait/problems/gait_report.hpp"
+#include "landergait/problems/provenance.hpp"
 
 namespace landergait::app {
 
@@ -17,6 +18,7 @@ struct GaitOptions {
   std::string gait;
   std::string lander;
   std::string output = "gait-results";
+  bool quiet = false;
 };
 
 void run_gait(const GaitOptions& o) {
@@ -25,16 +27,22 @@ void run_gait(const GaitOptions& o) {
   const GaitCycleEvaluator evaluator(lander, gait);
   const GaitCycleResult r = evaluator.evaluate();
   const problems::GaitReportFiles files = problems::write_gait_report(r, evaluator.lander(), o.output);
-  std::cout << "gait '" << r.gait << "' on " << lander.name << ": " << format_number(r.duration) << " s, "
+  std::vector<problems::InputToRecord> inputs{{"gait", o.gait, nullptr}};
+  if (!o.lander.empty()) inputs.push_back({"lander", o.lander, nullptr});
+  const std::vector<std::string> recorded = problems::record_provenance(
+      o.output, command_line(), {{"gait", o.gait}, {"lander", o.lander.empty() ? std::string("embedded") : o.lander}}, inputs, "summary.md");
+  std::ostream null_stream(nullptr);  // --quiet: nothing on stdout
+  std::ostream& out = o.quiet ? null_stream : std::cout;
+  out << "gait '" << r.gait << "' on " << lander.name << ": " << format_number(r.duration) << " s, "
             << format_number(r.distance) << " m\n";
   for (const CycleEnergy& e : r.energy)
-    std::cout << "  " << metric_name(e.metric) << ": " << format_number(e.total) << " J per cycle, "
+    out << "  " << metric_name(e.metric) << ": " << format_number(e.total) << " J per cycle, "
               << format_number(e.per_metre) << " J/m, E/(m g d) = " << format_number(e.dimensionless) << "\n";
-  std::cout << "  minimum static stability margin " << format_number(r.min_stability_margin) << " m; "
+  out << "  minimum static stability margin " << format_number(r.min_stability_margin) << " m; "
             << r.contact_flags.size() << " pulling or slipping stance-foot samples\n";
   for (const std::string& w : files.warnings) std::cerr << "warning: " << w << "\n";
-  std::cout << "wrote " << r.samples.size() << " samples x " << problems::gait_csv_columns().size() << " columns and "
-            << files.written.size() << " files to " << o.output << "\n";
+  out << "wrote " << r.samples.size() << " samples x " << problems::gait_csv_columns().size() << " columns and "
+            << files.written.size() + recorded.size() << " files to " << o.output << "\n";
 }
 }  // namespace
 
@@ -44,6 +52,7 @@ void add_gait_command(CLI::App& app) {
   c->add_option("gait", o->gait, "Gait file (YAML), e.g. data/gaits/crawl.yaml")->required();
   c->add_option("--lander", o->lander, "Lander file (YAML); default: the embedded reference lander");
   c->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o] { run_gait(*o); });
 }
 

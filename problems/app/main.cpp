@@ -9,6 +9,14 @@
 #include "exit_codes.hpp"
 #include "landergait/build_info.hpp"
 #include "landergait/common/input_error.hpp"
+#include "landergait/problems/provenance.hpp"
+
+namespace landergait::app {
+namespace {
+std::string g_command_line;
+}
+const std::string& command_line() { return g_command_line; }
+}  // namespace landergait::app
 
 namespace {
 
@@ -21,6 +29,7 @@ int report(const std::string& what, int code) {
 
 int main(int argc, char** argv) {
   using namespace landergait::app;
+  g_command_line = landergait::problems::format_command_line(argc, argv);
   CLI::App app{"LanderGait: gait and energy optimisation of a four-legged walking lander"};
   app.require_subcommand(1);
   app.set_version_flag("--version", [] { return landergait::format_build_info(landergait::build_info()); },
@@ -30,6 +39,7 @@ int main(int argc, char** argv) {
   add_gait_command(app);
   add_fit_friction_command(app);
   add_bench_command(app);
+  add_solvers_command(app);
   // CLI11 reads an unknown first word as a stray argument ("A subcommand is
   // required"); name it for what it is.
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands({}).size() > 0) {

@@ -1,5 +1,6 @@
-// lander-gait study FILE [--output DIR] [--jobs N] [--no-plots]: run a study
-// file (docs/studies.md) with a progress line, write the results folder.
+// lander-gait study FILE [--output DIR] [--jobs N] [--no-plots] [--resume]
+// [--check] [--quiet]: run a study file (docs/studies.md) with a progress
+// line, write the results folder; --check validates it and runs nothing.
 // Ctrl-C or SIGTERM stops cleanly (exit code 130 or 143); a second one exits at once.
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -157,12 +158,19 @@ struct StudyOptions {
   bool jobs_given = false;
   bool no_plots = false;
   bool force = false;
+  bool resume = false;
+  bool check = false;
+  bool quiet = false;
 };
 
 void run_study_command(const StudyOptions& o) {
   if (o.jobs_given && o.jobs < 1) throw InputError("--jobs: must be at least 1, got " + std::to_string(o.jobs));
   const lp::Study study = lp::load_study(o.file);
   lp::validate_study(study);  // every error before anything is written
+  if (o.check) {
+    if (!o.quiet) std::cout << lp::describe_study(study) << "\n";
+    return;
+  }
   const std::vector<lp::SweepPoint> points = lp::expand_sweeps(study);
   int starts = 0;
   for (const lp::StudySolver& s : study.solvers) starts += s.starts;
@@ -172,14 +180,22 @@ void run_study_command(const StudyOptions& o) {
   ro.stop = &g_stop;
   if (o.no_plots) ro.plots = 0;
   ro.force = o.force;
-  std::cout << "study " << study.name << " (" << study.source << "): " << points.size() << " sweep point"
+  ro.resume = o.resume;
+  ro.command_line = command_line();
+  // --quiet: nothing on stdout (errors and warnings still go to stderr).
+  std::ostream null_stream(nullptr);
+  std::ostream& out = o.quiet ? null_stream : std::cout;
+  out << "study " << study.name << " (" << study.source << "): " << points.size() << " sweep point"
             << (points.size() == 1 ? "" : "s") << " x " << starts << " runs = " << points.size() * static_cast<std::size_t>(starts)
-            << " runs, jobs " << (o.jobs > 0 ? o.jobs : study.jobs) << ", results in " << ro.output_dir << "/ (Ctrl-C stops cleanly)\n";
-  std::cout.flush();
+            << " runs, jobs " << (o.jobs > 0 ? o.jobs : study.jobs) << ", results in " << ro.output_dir << "/ (Ctrl-C stops cleanly"
+            << (o.resume ? "; resuming: finished runs there are kept" : "; --resume continues") << ")\n";
+  out.flush();
 
   const InterruptGuard guard;
   lp::StudyResult result;
-  {
+  if (o.quiet) {
+    result = lp::run_study(study, ro);
+  } else {
     ProgressPrinter printer(::isatty(STDOUT_FILENO) != 0);
     ro.progress = [&printer](const lp::StudyProgress& p) { printer.update(p); };
     result = lp::run_study(study, ro);
@@ -187,7 +203,7 @@ void run_study_command(const StudyOptions& o) {
   }
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
 
-  std::cout << "\n";
+  out << "\n";
   const std::string unit = study.problem->objective_unit();
   for (const lp::StudyBatch& b : result.batches) {
     const lp::SeedReference* seed = nullptr;
@@ -205,14 +221,16 @@ void run_study_command(const StudyOptions& o) {
     } else {
       line << "no feasible result";
     }
-    std::cout << "  " << line.str() << "\n";
+    out << "  " << line.str() << "\n";
   }
-  std::cout << "wrote " << ro.output_dir << "/summary.md, runs.csv, runs.json, " << result.files.size() - 3
-            << " more files (" << std::fixed << std::setprecision(1) << result.wall_time_s << " s)\n";
+  if (result.resumed > 0)
+    out << "resumed: " << result.resumed << " finished runs kept, " << result.runs.size() - static_cast<std::size_t>(result.resumed) << " run now\n";
+  out << "wrote " << ro.output_dir << "/summary.md, summary.json, provenance.json, runs.csv, runs.json, " << result.files.size() - 5
+      << " more files (" << std::fixed << std::setprecision(1) << result.wall_time_s << " s)\n";
   if (result.interrupted) {
-    std::cout << "interrupted: " << result.runs.size() << " of " << result.runs_total
-              << " runs finished; they and the summary (marked interrupted) are written\n";
-    std::cout.flush();
+    out << "interrupted: " << result.runs.size() << " of " << result.runs_total
+        << " runs finished; they and the summary (marked interrupted) are written; --resume continues\n";
+    out.flush();
     throw Interrupted{g_signal == SIGTERM ? kExitTerminated : kExitInterrupted};
   }
 }
@@ -228,6 +246,10 @@ void add_study_command(CLI::App& app) {
   c->add_flag("--no-plots", o->no_plots, "Do not run gnuplot");
   c->add_flag("--force", o->force,
               "Write into a folder holding another study's results or other files (lander-gait's earlier files there are cleared)");
+  c->add_flag("--resume", o->resume,
+              "Continue an interrupted study in its folder: finished runs are kept, only the others run (refused if an input changed, unless --force)");
+  c->add_flag("--check", o->check, "Validate the study (files, keys, sweeps, the problem at every point, solver options); run and write nothing");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o, c] {
     o->jobs_given = c->count("--jobs") > 0;
     run_study_command(*o);

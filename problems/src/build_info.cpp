@@ -22,6 +22,7 @@ BuildInfo build_info() {
   info.nlopt = LANDERGAIT_NLOPT_VERSION;
   info.ceres = LANDERGAIT_CERES_VERSION;
   info.eigen = LANDERGAIT_EIGEN_VERSION;
+  info.yaml_cpp = LANDERGAIT_YAMLCPP_VERSION;
   info.kernel = sample_kernel_in_use();
   info.kernels_built = sample_kernels_built();
   return info;
@@ -38,7 +39,8 @@ std::string format_build_info(const BuildInfo& info) {
       << "Ipopt: " << info.ipopt << "\n"
       << "NLopt: " << info.nlopt << "\n"
       << "Ceres: " << info.ceres << "\n"
-      << "Eigen: " << info.eigen << "\n";
+      << "Eigen: " << info.eigen << "\n"
+      << "yaml-cpp: " << info.yaml_cpp << "\n";
   return out.str();
 }
 

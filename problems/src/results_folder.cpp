@@ -20,8 +20,8 @@ namespace {
 
 // What a study run writes besides the files it lists: an interrupted or
 // killed run may not have listed them yet.
-const char* const kOwnFiles[] = {"summary.md", "runs.csv", "runs.json"};
-const char* const kOwnFolders[] = {"trajectories", "plots"};
+const char* const kOwnFiles[] = {"summary.md", "summary.json", "provenance.json", "runs.csv", "runs.json"};
+const char* const kOwnFolders[] = {"trajectories", "plots", "inputs"};
 
 struct Marker {
   bool present = false;
@@ -59,8 +59,7 @@ bool inside(const std::string& relative) {
 
 }  // namespace
 
-ResultsFolder::ResultsFolder(const fs::path& folder, const std::string& identity, bool force)
-    : folder_(folder), identity_(identity) {
+void ResultsFolder::lock() {
   std::error_code ec;
   fs::create_directories(folder_, ec);
   if (ec) throw OutputError(folder_.string() + ": cannot create the results folder: " + ec.message());
@@ -76,6 +75,27 @@ ResultsFolder::ResultsFolder(const fs::path& folder, const std::string& identity
       throw OutputError(folder_.string() + ": in use by another study that is running now; wait for it to finish or choose another --output");
     throw OutputError(folder_.string() + ": cannot lock the results folder: " + std::strerror(error));
   }
+}
+
+ResultsFolder::ResultsFolder(const fs::path& folder, const std::string& identity, Resume) : folder_(folder), identity_(identity) {
+  lock();
+  const Marker marker = read_marker(folder_);
+  std::error_code ec;
+  const bool has_results = marker.present || fs::exists(folder_ / "runs.json", ec);
+  if (has_results && !(marker.present && marker.identity == identity_)) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw OutputError(folder_.string() + ": --resume: holds the results of " +
+                      (marker.present ? "another study (" + marker.identity + ")" : std::string("an unknown study")) +
+                      ", not of this one; resume it with its own study file, or choose another --output");
+  }
+  if (!marker.present) record({});
+}
+
+ResultsFolder::ResultsFolder(const fs::path& folder, const std::string& identity, bool force)
+    : folder_(folder), identity_(identity) {
+  lock();
+  std::error_code ec;
   try {
     const Marker marker = read_marker(folder_);
     std::vector<std::string> foreign;

@@ -17,6 +17,10 @@ class ResultsFolder {
   /// process holds the lock, or when the folder holds another study's
   /// results or other files and `force` is false.
   ResultsFolder(const std::filesystem::path& folder, const std::string& study_identity, bool force);
+  /// Resume: the same lock, nothing cleared; a folder that holds another
+  /// study's results is refused (OutputError), an absent or empty one accepted.
+  struct Resume {};
+  ResultsFolder(const std::filesystem::path& folder, const std::string& study_identity, Resume);
   ~ResultsFolder();
   ResultsFolder(const ResultsFolder&) = delete;
   ResultsFolder& operator=(const ResultsFolder&) = delete;
@@ -28,6 +32,7 @@ class ResultsFolder {
   static constexpr const char* kMarkerFile = ".lander-gait-study";
 
  private:
+  void lock();
   std::filesystem::path folder_;
   std::string identity_;
   int lock_fd_ = -1;

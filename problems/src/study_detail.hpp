@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "landergait/common/format.hpp"
+#include "landergait/problems/provenance.hpp"
 #include "landergait/problems/study.hpp"
 #include "landergait/problems/study_problem.hpp"
 
@@ -40,6 +41,7 @@ struct StudyState {
   double wall_time_s = 0.0;
   std::vector<std::string> files;
   std::vector<std::string> warnings;
+  Provenance provenance;                   ///< provenance.json, written when the folder is opened
   /// Each finished run's point described once (runs.json is rewritten after
   /// every run), keyed by (point, solver, run_index); a cache of derived text.
   mutable std::map<std::tuple<int, int, int>, PointReport> point_reports;
@@ -68,6 +70,19 @@ void sort_runs(std::vector<StudyRun>& runs);
 void write_runs(const StudyState& s);
 
 void write_summary(const StudyState& s);
+/// summary.json: the per-point, per-solver bests and the agreement (study_summary_json.cpp).
+void write_summary_json(const StudyState& s);
+
+/// The solvers' agreement at one sweep point (summary.md and summary.json).
+struct Agreement {
+  bool ran = false;                                    ///< some solver ran at the point
+  std::vector<std::pair<std::string, double>> bests;   ///< label, best feasible objective
+  std::vector<std::string> missing;                    ///< labels without a feasible result
+  bool applicable = false;                             ///< at least two solvers ran
+  double relative_gap = 0.0;                           ///< |hi - lo| / max(|hi|, |lo|) over the bests
+  bool agree = false;                                  ///< applicable, none missing, gap <= the tolerance
+};
+Agreement agreement_at(const StudyState& s, int point);
 
 /// gnuplot scripts and PNGs; adds written files and warnings to s.
 void write_plots(StudyState& s);

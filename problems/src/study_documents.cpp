@@ -192,4 +192,11 @@ std::vector<std::string> PointDocuments::unread() const {
   return out;
 }
 
+std::vector<std::string> PointDocuments::read_files() const {
+  std::vector<std::string> out;
+  for (const auto& [k, f] : files_)
+    if (f.read && k != kEmbedded) out.push_back(k);
+  return out;
+}
+
 }  // namespace landergait::problems::detail

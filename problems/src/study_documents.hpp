@@ -42,6 +42,8 @@ class PointDocuments {
 
   /// Files that values were applied to but that no reader opened.
   std::vector<std::string> unread() const;
+  /// The files on disk that a reader opened (resolved paths; not `embedded`).
+  std::vector<std::string> read_files() const;
 
  private:
   struct File {

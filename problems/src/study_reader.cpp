@@ -410,6 +410,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
     s.problem_type = std::move(m.problem_type);
     s.problem = std::move(m.problem);
   }
+  s.input_files = docs.read_files();
   const int seed = int_at_least(r, "seed", 0, 0);
   read_solvers(r, s, seed);
   s.jobs = int_at_least(r, "jobs", 1, 1);

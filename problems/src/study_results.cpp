@@ -324,50 +324,24 @@ void write_summary(const StudyState& s) {
   out << "Best feasible objectives of the different solvers at each sweep point, compared with the relative tolerance "
       << format_number(study.agreement_tolerance) << " (|a - b| / max(|a|, |b|) over the lowest and highest).\n\n";
   for (const SweepPoint& p : s.points) {
-    std::vector<std::pair<std::string, double>> bests;
-    std::vector<std::string> missing;
-    bool any = false;
-    for (std::size_t si = 0; si < study.solvers.size(); ++si) {
-      const detail::Batch* b = s.find_batch(p.index, static_cast<int>(si));
-      if (!b || !b->started) continue;
-      any = true;
-      const optim::RunRecord* best = b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;
-      if (best && best->feasible)
-        bests.emplace_back(study.solvers[si].label, best->best_objective);
-      else
-        missing.push_back(study.solvers[si].label);
-    }
-    if (!any) continue;
+    const Agreement a = agreement_at(s, p.index);
+    if (!a.ran) continue;
     out << "- point " << p.index + 1 << " (" << p.label << "): ";
     std::string values;
-    for (std::size_t i = 0; i < bests.size(); ++i)
-      values += (i ? ", " : "") + bests[i].first + " " + format_number(bests[i].second, 8) + " " + unit;
-    if (bests.size() + missing.size() < 2) {
+    for (std::size_t i = 0; i < a.bests.size(); ++i)
+      values += (i ? ", " : "") + a.bests[i].first + " " + format_number(a.bests[i].second, 8) + " " + unit;
+    if (!a.applicable) {
       out << "solvers agree: n/a (" << (study.solvers.size() < 2 ? "one solver" : "only one solver ran");
       if (!values.empty()) out << ": " << values;
       out << ")\n";
-      continue;
-    }
-    double lo = 0.0, hi = 0.0;
-    if (!bests.empty()) {
-      lo = hi = bests.front().second;
-      for (const auto& [name, v] : bests) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-    }
-    const double rel = bests.empty() ? 0.0 : std::abs(hi - lo) / std::max({std::abs(hi), std::abs(lo), 1e-300});
-    if (!missing.empty()) {
+    } else if (!a.missing.empty()) {
       out << "solvers agree: **no**: no feasible result from ";
-      for (std::size_t i = 0; i < missing.size(); ++i) out << (i ? ", " : "") << missing[i];
+      for (std::size_t i = 0; i < a.missing.size(); ++i) out << (i ? ", " : "") << a.missing[i];
       if (!values.empty()) out << " (" << values << ")";
       out << "\n";
-    } else if (rel <= study.agreement_tolerance) {
-      out << "solvers agree: **yes** (" << values << "; largest relative difference " << format_number(rel, 2) << " <= "
-          << format_number(study.agreement_tolerance) << ")\n";
     } else {
-      out << "solvers agree: **no** (" << values << "; largest relative difference " << format_number(rel, 2) << " > "
-          << format_number(study.agreement_tolerance) << ")\n";
+      out << "solvers agree: " << (a.agree ? "**yes**" : "**no**") << " (" << values << "; largest relative difference "
+          << format_number(a.relative_gap, 2) << (a.agree ? " <= " : " > ") << format_number(study.agreement_tolerance) << ")\n";
     }
   }
 
@@ -395,6 +369,7 @@ void write_summary(const StudyState& s) {
     out << "\n## Warnings\n\n";
     for (const std::string& w : s.warnings) out << "- " << w << "\n";
   }
+  out << "\n" << provenance_markdown(s.provenance);
   out << "\n## Files\n\n";
   for (const std::string& f : s.files) {
     if (f.size() > 4 && f.compare(f.size() - 4, 4, ".png") == 0)

@@ -5,15 +5,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
 
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/optim/multistart.hpp"
+#include "landergait/problems/provenance.hpp"
 #include "results_folder.hpp"
 #include "study_detail.hpp"
 #include "study_documents.hpp"
@@ -76,6 +82,64 @@ class Estimator {
   int n_ = 0;
 };
 
+/// The study file (as read) and every file it reads, in that order.
+std::vector<InputToRecord> study_inputs(const Study& study) {
+  std::vector<InputToRecord> inputs{{"study", study.source, &study.text}};
+  for (const std::string& f : study.input_files) inputs.push_back({f == study.lander_source ? "lander" : "problem file", f, nullptr});
+  return inputs;
+}
+
+/// Every solver's options as the runs get them (budgets and tolerances included).
+nlohmann::json solver_options_json(const Study& study) {
+  nlohmann::json solvers = nlohmann::json::array();
+  for (const StudySolver& v : study.solvers) {
+    optim::RunOptions run = v.options.run;
+    run.stop = nullptr;  // set per run: not an option
+    solvers.push_back({{"label", v.label},
+                       {"name", v.name},
+                       {"starts", v.starts},
+                       {"seed", v.seed},
+                       {"run", optim::to_json(run)},
+                       {"solver", optim::make_solver(v.name)->option_values(v.options)}});
+  }
+  return solvers;
+}
+
+/// The finished runs recorded in the folder's runs.json (a resume keeps
+/// them); runs that were stopped, or that this study does not have, run again.
+std::vector<StudyRun> finished_runs(const StudyState& s) {
+  std::vector<StudyRun> kept;
+  const fs::path file = s.out / "runs.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return kept;
+  nlohmann::json j;
+  try {
+    std::ifstream in(file);
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": --resume: unreadable run records: " + e.what() + " (run without --resume to start again)");
+  }
+  std::set<std::tuple<int, int, int>> seen;
+  for (const nlohmann::json& r : j.value("runs", nlohmann::json::array())) {
+    try {
+      StudyRun run;
+      run.point = r.at("sweep_point").get<int>() - 1;
+      const std::string label = r.at("label").get<std::string>();
+      run.solver = -1;
+      for (std::size_t i = 0; i < s.study->solvers.size(); ++i)
+        if (s.study->solvers[i].label == label) run.solver = static_cast<int>(i);
+      run.record = r.at("record").get<optim::RunRecord>();
+      const bool known = run.point >= 0 && run.point < static_cast<int>(s.points.size()) && run.solver >= 0 &&
+                         run.record.run_index >= 0 && run.record.run_index < s.study->solvers[static_cast<std::size_t>(run.solver)].starts;
+      if (!known || run.record.status == optim::Status::Stopped) continue;
+      if (seen.insert({run.point, run.solver, run.record.run_index}).second) kept.push_back(std::move(run));
+    } catch (const std::exception& e) {
+      throw InputError(file.string() + ": --resume: unreadable run record: " + e.what() + " (run without --resume to start again)");
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 void validate_study(const Study& study) {
@@ -108,6 +172,33 @@ void validate_study(const Study& study) {
       throw InputError(s.location + ": " + what);
     }
   }
+}
+
+std::string describe_study(const Study& study) {
+  const std::vector<SweepPoint> points = expand_sweeps(study);
+  int starts = 0;
+  for (const StudySolver& v : study.solvers) starts += v.starts;
+  std::ostringstream out;
+  out << "study " << study.name << " (" << study.source << ") is valid: " << study.problem->summary() << " on " << study.lander.name
+      << " (" << study.lander_source << "); " << points.size() << " sweep point" << (points.size() == 1 ? "" : "s");
+  if (!study.sweeps.empty()) {
+    out << " (";
+    for (std::size_t i = 0; i < study.sweeps.axes.size(); ++i)
+      out << (i ? " x " : "") << study.sweeps.axes[i].name << ": " << study.sweeps.axes[i].size() << " values";
+    out << ")";
+  }
+  out << " x " << starts << " start" << (starts == 1 ? "" : "s") << " = " << points.size() * static_cast<std::size_t>(starts)
+      << " runs, jobs " << study.jobs << "; solvers:";
+  for (std::size_t i = 0; i < study.solvers.size(); ++i) {
+    const StudySolver& v = study.solvers[i];
+    const optim::RunOptions& r = v.options.run;
+    out << (i ? ";" : "") << " " << v.label << (v.label != v.name ? " (" + v.name + ")" : "") << " x " << v.starts << ", seed " << v.seed
+        << ", max_evaluations " << (r.max_evaluations > 0 ? std::to_string(r.max_evaluations) : std::string("unlimited"))
+        << ", max_wall_time " << (r.max_wall_time > 0.0 ? detail::format_number(r.max_wall_time) + " s" : std::string("unlimited"))
+        << ", feasibility_tolerance " << detail::format_number(r.feasibility_tolerance);
+  }
+  out << ". Every sweep point gives a valid problem and every solver accepts its options; no solver ran and nothing was written.";
+  return out.str();
 }
 
 std::string format_progress(const StudyProgress& p) {
@@ -154,10 +245,30 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
 
   // Locked for this run; an earlier run's files are cleared (they would be
   // mistaken for this one's), another study's are refused unless forced.
+  // A resume clears nothing and keeps the finished runs of the same inputs.
   std::error_code ec;
-  const detail::ResultsFolder folder(s.out, study.name + " (" + fs::absolute(study.source, ec).lexically_normal().string() + ")", options.force);
+  const std::string identity = study.name + " (" + fs::absolute(study.source, ec).lexically_normal().string() + ")";
+  const std::vector<InputToRecord> inputs = study_inputs(study);
+  std::unique_ptr<detail::ResultsFolder> folder;
+  if (options.resume) {
+    folder = std::make_unique<detail::ResultsFolder>(s.out, identity, detail::ResultsFolder::Resume{});
+    const std::string changed = compare_inputs(recorded_inputs(s.out), inputs);
+    const bool has_runs = fs::exists(s.out / "runs.json", ec);
+    if (has_runs && !changed.empty() && !options.force)
+      throw InputError(s.out.string() + ": --resume: the inputs differ from those of the runs there (provenance.json): " + changed +
+                       "; use --force to resume anyway, or run without --resume to start again");
+    if (has_runs && !changed.empty()) s.warnings.push_back("resumed although the inputs differ (--force): " + changed);
+    s.runs = finished_runs(s);
+  } else {
+    folder = std::make_unique<detail::ResultsFolder>(s.out, identity, options.force);
+  }
   fs::create_directories(s.out / "trajectories", ec);
   if (ec) throw OutputError(s.out.string() + ": cannot create the results folder: " + ec.message());
+  const int resumed = static_cast<int>(s.runs.size());
+  s.provenance = current_provenance(options.command_line,
+                                    {{"solvers", solver_options_json(study)}, {"jobs", s.jobs}, {"resumed_runs", resumed}});
+  copy_inputs(s.out, inputs, s.provenance);
+  write_provenance(s.out, s.provenance);
 
   StudyProgress progress;
   progress.runs_total = s.runs_total;
@@ -168,6 +279,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   std::map<int, int> runs_left;
   for (std::size_t i = 0; i < study.solvers.size(); ++i)
     runs_left[static_cast<int>(i)] = study.solvers[i].starts * static_cast<int>(s.points.size());
+  for (const StudyRun& r : s.runs) runs_left[r.solver] -= 1;
+  progress.runs_done = resumed;
   const auto report = [&](StudyProgress::Event event) {
     progress.event = event;
     progress.elapsed_s = elapsed();
@@ -202,6 +315,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
       ms.runs = v.starts;
       ms.jobs = s.jobs;
       ms.base_seed = v.seed;
+      for (const StudyRun& r : s.runs)
+        if (r.point == point && r.solver == solver) ms.skip_runs.push_back(r.record.run_index);
       ms.on_run_finished = [&](const optim::RunRecord& r) {
         if (not_started(r)) return;  // stopped before it began: nothing to keep
         s.runs.push_back({point, solver, r});
@@ -245,6 +360,9 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   // best indices refer to the sorted order from here on
   for (auto& [key, b] : s.batches) b.best = detail::best_run(s.runs, key.first, key.second);
   detail::write_runs(s);
+  s.files.push_back("summary.json");
+  s.files.push_back("provenance.json");
+  for (const ProvenanceInput& i : s.provenance.inputs) s.files.push_back(i.copy);
   s.files.push_back("runs.csv");
   s.files.push_back("runs.json");
   for (const std::string& f : s.seed_files) s.files.push_back(f);
@@ -255,7 +373,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   s.files.insert(s.files.begin(), "summary.md");
   s.wall_time_s = elapsed();
   detail::write_summary(s);
-  folder.record(s.files);
+  detail::write_summary_json(s);
+  folder->record(s.files);
   report(StudyProgress::Event::Finished);
 
   StudyResult result;
@@ -265,6 +384,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   result.seeds = s.seeds;
   result.runs = s.runs;
   result.runs_total = s.runs_total;
+  result.resumed = resumed;
   result.interrupted = s.interrupted;
   result.wall_time_s = s.wall_time_s;
   result.files = s.files;

@@ -161,3 +161,39 @@ add_test(NAME cli_gait_hooke_reaction_columns COMMAND bash ${CMAKE_CURRENT_SOURC
          $<TARGET_FILE:lander-gait> ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml ${OUT}/gait_hooke)
 set_tests_properties(cli_gait_hooke_reaction_columns PROPERTIES PASS_REGULAR_EXPRESSION "ok: 144 Hooke reaction columns")
 include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench
+
+# Provenance, study --check, solvers, --quiet (issue 15: 1, 6; docs/studies.md).
+# The folder's provenance is checked by an independent script (hashlib re-hashes the copied inputs).
+file(WRITE ${OUT}/provenance/with_lander.yaml "name: with_lander\nlander: ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml\n\
+problem: {type: swing_via_points, samples: 60, limit_samples: 20}\nenergy: {metric: positive_work}\n\
+solvers:\n  - {name: nlopt:slsqp, starts: 2, max_evaluations: 20}\n  - {name: ipopt, max_evaluations: 20}\nplots: false\n")
+cli_run(cli_study_provenance 0 "wrote .*summary.json, provenance.json" ARGS study ${OUT}/provenance/with_lander.yaml -o ${OUT}/provenance/out
+        CLEAN ${OUT}/provenance/out PRESENT ${OUT}/provenance/out/inputs/with_lander.yaml ${OUT}/provenance/out/inputs/reference_lander.yaml)
+add_test(NAME cli_study_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${OUT}/provenance/out study lander)
+set_tests_properties(cli_study_provenance_check PROPERTIES DEPENDS cli_study_provenance PASS_REGULAR_EXPRESSION "ok: provenance")
+cli_run(cli_gait_provenance 0 "wrote 328 samples" ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+        -o ${OUT}/provenance/gait CLEAN ${OUT}/provenance/gait)
+add_test(NAME cli_gait_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${OUT}/provenance/gait gait lander)
+set_tests_properties(cli_gait_provenance_check PROPERTIES DEPENDS cli_gait_provenance PASS_REGULAR_EXPRESSION "ok: provenance")
+add_test(NAME cli_fit_friction_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${CMAKE_CURRENT_BINARY_DIR}/friction_fit lander data)
+set_tests_properties(cli_fit_friction_provenance_check PROPERTIES DEPENDS cli_fit_friction PASS_REGULAR_EXPRESSION "ok: provenance")
+add_test(NAME cli_bench_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${CMAKE_CURRENT_BINARY_DIR}/bench/one suite problem)
+set_tests_properties(cli_bench_provenance_check PROPERTIES DEPENDS cli_bench_resume PASS_REGULAR_EXPRESSION "ok: provenance")
+# --check: a one-paragraph description and nothing written, or exit 2 with the error.
+cli_run(cli_study_check 0 "study quick \\(.*quick.yaml\\) is valid: .*1 sweep point x 1 start = 1 runs.*nlopt:slsqp x 1, seed 0, max_evaluations 20.*no solver ran and nothing was written"
+        ARGS study ${CLI_DATA}/quick.yaml --check -o ${OUT}/check CLEAN ${OUT}/check ABSENT ${OUT}/check)
+cli_run(cli_study_check_error 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
+        ARGS study ${CLI_DATA}/huge_step.yaml --check -o ${OUT}/check_bad CLEAN ${OUT}/check_bad ABSENT ${OUT}/check_bad)
+# solvers: from the registry (tests/optim/solver_listing_test.cpp checks the listing against it).
+cli_run(cli_solvers 0 "ipopt: Ipopt[^\n]*\n  kind: gradient-based, local[^\n]*\n  constraints: inequality and equality rows, native[^\n]*\n  options \\(defaults\\): tol = 1e-08.*nlopt:mlsl\\(SUB\\), e.g. nlopt:mlsl\\(slsqp\\).*every solver also takes: .*feasibility_tolerance = 1e-06"
+        ARGS solvers)
+cli_run(cli_solvers_json 0 "\"solvers\": \\[.*\"key\": \"nlopt:cobyla\".*\"kind\": \"derivative-free, local\"" ARGS solvers --json)
+# --quiet: nothing on stdout (the study still writes its folder).
+foreach(case "study;study ${CLI_DATA}/quick.yaml -o ${OUT}/quiet/study" "gait;gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/quiet/gait"
+        "bench;bench ${BENCH} -o ${OUT}/quiet/bench --no-plots"
+        "fit_friction;fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv --model coulomb-viscous -o ${OUT}/quiet/fit")
+  list(GET case 0 tag)
+  list(GET case 1 args)
+  add_test(NAME cli_quiet_${tag} COMMAND sh -c "rm -rf ${OUT}/quiet/${tag} && out=$('$<TARGET_FILE:lander-gait>' ${args} --quiet) && test -z \"$out\" && test -f ${OUT}/quiet/${tag}/provenance.json && echo ok-quiet")
+  set_tests_properties(cli_quiet_${tag} PROPERTIES PASS_REGULAR_EXPRESSION "^ok-quiet\n$")
+endforeach()

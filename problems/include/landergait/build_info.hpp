@@ -14,6 +14,7 @@ struct BuildInfo {
   std::string compiler;                    ///< e.g. "GNU 12.2.0"
   bool shared_libraries = false;           ///< built with BUILD_SHARED_LIBS
   std::string ipopt, nlopt, ceres, eigen;  ///< library versions the build was configured with
+  std::string yaml_cpp;                    ///< likewise
   std::string kernel;                      ///< the sample kernel that runs on this CPU ("avx2", "baseline")
   std::vector<std::string> kernels_built;  ///< every kernel compiled in
 };

@@ -42,6 +42,9 @@ struct MultiStartOptions {
   // An exception thrown by the hook is rethrown by run_multistart once every
   // run has finished (the hook is not called again after it threw).
   std::function<void(const RunRecord&)> on_run_finished;
+  // Run indices not to run (a resumed study: finished earlier). They are
+  // not passed to on_run_finished and come back as Stopped, "not run".
+  std::vector<int> skip_runs;
 };
 
 struct MultiStartResult {

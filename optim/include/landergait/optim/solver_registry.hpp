@@ -40,6 +40,13 @@ class Solver {
   /// std::invalid_argument naming the key when the solver does not accept
   /// it or its value: the check that runs before any run starts.
   virtual void apply_options(const nlohmann::json& settings, SolverOptions& options) const = 0;
+  /// The values in `options` of the keys apply_options accepts, as a flat
+  /// JSON object in its terms (defaults from SolverOptions{}; the options as
+  /// run for a record's provenance). Default: empty (not known).
+  virtual nlohmann::json option_values(const SolverOptions& options) const;
+  /// How it takes the problem's constraint rows, one line for listings
+  /// (e.g. "inequality and equality, native"). Default: "not stated".
+  virtual std::string constraint_handling() const { return "not stated"; }
   /// One solve, without active-set screening (optim::solve adds it).
   /// Never throws for problem or callback errors: they are the record's status.
   virtual RunRecord run(const Problem& problem, const SolverOptions& options) const = 0;
@@ -66,6 +73,13 @@ std::unique_ptr<Solver> make_solver(const std::string& name);
 std::vector<std::string> registered_solver_keys();
 std::vector<std::string> registered_solver_examples();
 std::string solver_description(const std::string& key);
+
+/// Every registered solver with its kind, constraint handling and options
+/// with defaults (what `lander-gait solvers --json` prints):
+/// {"solvers": [{key, example, takes_subsidiary, description, kind,
+/// gradient_based, global, stochastic, thread_safe, constraints, options}],
+/// "common_options": {max_evaluations, max_wall_time, feasibility_tolerance}}.
+nlohmann::json describe_registered_solvers();
 
 /// Splits "key(argument)" (outer parentheses only; spaces trimmed).
 void split_solver_name(const std::string& name, std::string& key, std::string& argument);

@@ -78,6 +78,7 @@ struct Study {
   double agreement_tolerance = 1e-4;  ///< relative, between the solvers' best objectives
   bool plots = true;
   std::string smoothing_location;     ///< "file:line" of 'energy.smoothing' when the file sets it, for messages
+  std::vector<std::string> input_files;  ///< the files it reads besides itself (lander, problem files), resolved, sorted
 };
 
 /// At most this many sweep points: each runs every solver's starts.
@@ -166,6 +167,11 @@ struct StudyRunOptions {
   /// Write into a folder that holds another study's results or other files
   /// (the files an earlier study wrote there are cleared first).
   bool force = false;
+  /// Continue the study in output_dir: its finished runs (runs.json) are
+  /// kept, only the others run. Refused for a folder of another study, and
+  /// (unless `force`) when an input's SHA-256 differs from provenance.json's.
+  bool resume = false;
+  std::string command_line;                 ///< for provenance.json
 };
 
 /// The best run of one (sweep point, solver) pair that ran.
@@ -181,11 +187,16 @@ struct StudyResult {
   std::vector<SeedReference> seeds;  ///< one per evaluated sweep point
   std::vector<StudyRun> runs;        ///< finished runs, ordered by (point, solver, run index)
   int runs_total = 0;
+  int resumed = 0;                   ///< finished runs kept from the folder (resume)
   bool interrupted = false;
   double wall_time_s = 0.0;
   std::vector<std::string> files;    ///< written, relative to the output folder
   std::vector<std::string> warnings; ///< e.g. gnuplot missing
 };
+
+/// What a study would run, for `study --check`: one paragraph naming the
+/// sweep points, the runs and every solver with its options.
+std::string describe_study(const Study& study);
 
 /// Check everything that can be checked before running: every sweep point
 /// gives a valid problem, every solver accepts its options (an unknown

@@ -1,0 +1,122 @@
+// summary.json: summary.md's results for programs (docs/studies.md,
+// "summary.json"): per sweep point the reference and every solver's best
+// run, and the solvers' agreement with its gap.
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "landergait/common/file_output.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "study_detail.hpp"
+
+namespace landergait::problems::detail {
+
+namespace {
+
+nlohmann::json number(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+}
+
+nlohmann::json quantity(double v, const std::string& unit) { return {{"value", number(v)}, {"unit", unit}}; }
+
+}  // namespace
+
+Agreement agreement_at(const StudyState& s, int point) {
+  Agreement a;
+  const Study& study = *s.study;
+  for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+    const Batch* b = s.find_batch(point, static_cast<int>(si));
+    if (!b || !b->started) continue;
+    a.ran = true;
+    const optim::RunRecord* best = best_record(s, point, static_cast<int>(si));
+    if (best && best->feasible)
+      a.bests.emplace_back(study.solvers[si].label, best->best_objective);
+    else
+      a.missing.push_back(study.solvers[si].label);
+  }
+  a.applicable = a.bests.size() + a.missing.size() >= 2;
+  if (!a.bests.empty()) {
+    double lo = a.bests.front().second, hi = lo;
+    for (const auto& [label, v] : a.bests) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    a.relative_gap = std::abs(hi - lo) / std::max({std::abs(hi), std::abs(lo), 1e-300});
+  }
+  a.agree = a.applicable && a.missing.empty() && a.relative_gap <= study.agreement_tolerance;
+  return a;
+}
+
+void write_summary_json(const StudyState& s) {
+  const Study& study = *s.study;
+  const std::string unit = study.problem->objective_unit();
+  nlohmann::json points = nlohmann::json::array();
+  for (const SweepPoint& p : s.points) {
+    nlohmann::json solvers = nlohmann::json::array();
+    for (std::size_t si = 0; si < study.solvers.size(); ++si) {
+      const int solver = static_cast<int>(si);
+      const Batch* b = s.find_batch(p.index, solver);
+      if (!b || !b->started) continue;
+      int runs = 0, converged = 0, feasible = 0;
+      long evaluations = 0;
+      for (const StudyRun& r : s.runs) {
+        if (r.point != p.index || r.solver != solver) continue;
+        ++runs;
+        converged += optim::is_converged(r.record.status) ? 1 : 0;
+        feasible += r.record.feasible ? 1 : 0;
+        evaluations += r.record.objective_evaluations;
+      }
+      nlohmann::json entry = {{"label", study.solvers[si].label},
+                              {"solver", study.solvers[si].name},
+                              {"runs", runs},
+                              {"runs_converged", converged},
+                              {"runs_feasible", feasible},
+                              {"objective_evaluations_all_runs", evaluations}};
+      const optim::RunRecord* best = best_record(s, p.index, solver);
+      if (best) {
+        entry["best"] = {{"run_index", best->run_index},
+                         {"status", std::string(optim::to_string(best->status))},
+                         {"feasible", best->feasible},
+                         {"objective", quantity(best->best_objective, unit)},
+                         {"objective_exact", quantity(b->best_exact, unit)},
+                         {"max_violation", number(best->max_violation)},
+                         {"objective_evaluations", best->objective_evaluations},
+                         {"gradient_evaluations", best->gradient_evaluations},
+                         {"trajectory", b->trajectory}};
+      } else {
+        entry["best"] = nullptr;
+      }
+      solvers.push_back(entry);
+    }
+    nlohmann::json reference = nullptr;
+    if (const SeedReference* r = reference_of(s, p.index))
+      reference = {{"name", study.problem->reference_name()},
+                   {"objective", quantity(r->objective, unit)},
+                   {"objective_exact", quantity(r->exact_energy, unit)},
+                   {"max_violation", number(r->max_violation)},
+                   {"feasible", r->feasible}};
+    const Agreement a = agreement_at(s, p.index);
+    nlohmann::json agreement = {{"verdict", !a.ran ? "not run" : !a.applicable ? "n/a" : a.agree ? "yes" : "no"},
+                                {"relative_gap", a.bests.size() >= 2 ? number(a.relative_gap) : nlohmann::json(nullptr)},
+                                {"tolerance", study.agreement_tolerance},
+                                {"without_feasible_result", a.missing}};
+    points.push_back({{"sweep_point", p.index + 1},
+                      {"label", p.label},
+                      {"reference", reference},
+                      {"solvers", solvers},
+                      {"agreement", agreement}});
+  }
+  nlohmann::json j = {{"study", study.name},
+                      {"problem_type", study.problem_type},
+                      {"objective", {{"name", metric_name(study.energy.metric)}, {"unit", unit}, {"smoothed", study.energy.smoothing.enabled}}},
+                      {"interrupted", s.interrupted},
+                      {"complete", s.complete},
+                      {"runs_total", s.runs_total},
+                      {"runs_finished", s.runs.size()},
+                      {"sweep_points", points}};
+  write_file_atomically((s.out / "summary.json").string(), j.dump(1) + "\n");
+}
+
+}  // namespace landergait::problems::detail
