@@ -72,7 +72,8 @@ void run_fit_friction(const FitFrictionOptions& o) {
     if (!a.covariance_message.empty()) out << "  covariance: " << a.covariance_message << "\n";
   }
   for (const std::string& n : summary.notes) out << "note: " << n << "\n";
-  out << "wrote " << report.string() << ", " << lander_copy.string() << ", provenance.json, inputs/";
+  out << "wrote " << report.string() << ", " << lander_copy.string() << ", " << (fs::path(o.output) / "provenance.json").string() << ", "
+      << (fs::path(o.output) / "inputs").string() << "/";
   for (const std::string& p : plots) out << ", " << p;
   out << "\n";
 }

@@ -140,7 +140,7 @@ std::string provenance_markdown(const Provenance& p) {
   out << "- inputs (copied into `inputs/`):\n";
   for (const ProvenanceInput& i : p.inputs)
     out << "  - " << i.role << ": `" << i.source << "` -> `" << i.copy << "`, SHA-256 `" << i.sha256 << "`\n";
-  out << "- every solver's options as run: `provenance.json`, key `options`\n";
+  out << "- options as run (every solver's, tolerances included): `provenance.json`, key `options`\n";
   return out.str();
 }
 

@@ -73,6 +73,14 @@ void write_summary(const StudyState& s);
 /// summary.json: the per-point, per-solver bests and the agreement (study_summary_json.cpp).
 void write_summary_json(const StudyState& s);
 
+/// Counts over the finished runs of one (sweep point, solver) batch.
+struct BatchCounts {
+  int runs = 0, converged = 0, feasible = 0;
+  long evaluations = 0;  ///< objective evaluations, summed
+  double wall_time_s = 0.0;
+};
+BatchCounts batch_counts(const StudyState& s, int point, int solver);
+
 /// The solvers' agreement at one sweep point (summary.md and summary.json).
 struct Agreement {
   bool ran = false;                                    ///< some solver ran at the point

@@ -255,17 +255,10 @@ void write_summary(const StudyState& s) {
       const int solver = static_cast<int>(si);
       const detail::Batch* b = s.find_batch(p.index, solver);
       if (!b || !b->started) continue;
-      int runs = 0, converged = 0, feasible = 0;
-      long evals = 0;
-      double wall = 0.0;
-      for (const StudyRun& r : s.runs) {
-        if (r.point != p.index || r.solver != solver) continue;
-        ++runs;
-        converged += optim::is_converged(r.record.status) ? 1 : 0;
-        feasible += r.record.feasible ? 1 : 0;
-        evals += r.record.objective_evaluations;
-        wall += r.record.wall_time_s;
-      }
+      const BatchCounts counts = batch_counts(s, p.index, solver);
+      const int runs = counts.runs, converged = counts.converged, feasible = counts.feasible;
+      const long evals = counts.evaluations;
+      const double wall = counts.wall_time_s;
       const StudySolver& v = study.solvers[si];
       out << "| " << p.index + 1 << " " << md(p.label) << " | " << md(v.label) << " | ";
       const optim::RunRecord* best = b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;

@@ -93,13 +93,13 @@ std::vector<InputToRecord> study_inputs(const Study& study) {
 nlohmann::json solver_options_json(const Study& study) {
   nlohmann::json solvers = nlohmann::json::array();
   for (const StudySolver& v : study.solvers) {
-    optim::RunOptions run = v.options.run;
-    run.stop = nullptr;  // set per run: not an option
+    nlohmann::json run = optim::to_json(v.options.run);
+    for (const char* per_run : {"seed", "run_index", "has_stop_flag", "custom_start"}) run.erase(per_run);  // set per run from the seed below
     solvers.push_back({{"label", v.label},
                        {"name", v.name},
                        {"starts", v.starts},
                        {"seed", v.seed},
-                       {"run", optim::to_json(run)},
+                       {"run", run},
                        {"solver", optim::make_solver(v.name)->option_values(v.options)}});
   }
   return solvers;

@@ -23,6 +23,19 @@ nlohmann::json quantity(double v, const std::string& unit) { return {{"value", n
 
 }  // namespace
 
+BatchCounts batch_counts(const StudyState& s, int point, int solver) {
+  BatchCounts c;
+  for (const StudyRun& r : s.runs) {
+    if (r.point != point || r.solver != solver) continue;
+    ++c.runs;
+    c.converged += optim::is_converged(r.record.status) ? 1 : 0;
+    c.feasible += r.record.feasible ? 1 : 0;
+    c.evaluations += r.record.objective_evaluations;
+    c.wall_time_s += r.record.wall_time_s;
+  }
+  return c;
+}
+
 Agreement agreement_at(const StudyState& s, int point) {
   Agreement a;
   const Study& study = *s.study;
@@ -59,21 +72,13 @@ void write_summary_json(const StudyState& s) {
       const int solver = static_cast<int>(si);
       const Batch* b = s.find_batch(p.index, solver);
       if (!b || !b->started) continue;
-      int runs = 0, converged = 0, feasible = 0;
-      long evaluations = 0;
-      for (const StudyRun& r : s.runs) {
-        if (r.point != p.index || r.solver != solver) continue;
-        ++runs;
-        converged += optim::is_converged(r.record.status) ? 1 : 0;
-        feasible += r.record.feasible ? 1 : 0;
-        evaluations += r.record.objective_evaluations;
-      }
+      const BatchCounts counts = batch_counts(s, p.index, solver);
       nlohmann::json entry = {{"label", study.solvers[si].label},
                               {"solver", study.solvers[si].name},
-                              {"runs", runs},
-                              {"runs_converged", converged},
-                              {"runs_feasible", feasible},
-                              {"objective_evaluations_all_runs", evaluations}};
+                              {"runs", counts.runs},
+                              {"runs_converged", counts.converged},
+                              {"runs_feasible", counts.feasible},
+                              {"objective_evaluations_all_runs", counts.evaluations}};
       const optim::RunRecord* best = best_record(s, p.index, solver);
       if (best) {
         entry["best"] = {{"run_index", best->run_index},

@@ -185,7 +185,7 @@ cli_run(cli_study_check 0 "study quick \\(.*quick.yaml\\) is valid: .*1 sweep po
 cli_run(cli_study_check_error 2 "huge_step.yaml:17: 'problem.step_length': 1000 m is out of range"
         ARGS study ${CLI_DATA}/huge_step.yaml --check -o ${OUT}/check_bad CLEAN ${OUT}/check_bad ABSENT ${OUT}/check_bad)
 # solvers: from the registry (tests/optim/solver_listing_test.cpp checks the listing against it).
-cli_run(cli_solvers 0 "ipopt: Ipopt[^\n]*\n  kind: gradient-based, local[^\n]*\n  constraints: inequality and equality rows, native[^\n]*\n  options \\(defaults\\): tol = 1e-08.*nlopt:mlsl\\(SUB\\), e.g. nlopt:mlsl\\(slsqp\\).*every solver also takes: .*feasibility_tolerance = 1e-06"
+cli_run(cli_solvers 0 "ipopt: Ipopt[^\n]*\n  kind: gradient-based, local[^\n]*\n  constraints: inequality and equality rows, native[^\n]*\n  options \\(defaults\\): [^\n]*max_iter = 3000[^\n]*, tol = 1e-08\n.*nlopt:mlsl\\(SUB\\), e.g. nlopt:mlsl\\(slsqp\\).*every solver also takes: .*feasibility_tolerance = 1e-06"
         ARGS solvers)
 cli_run(cli_solvers_json 0 "\"solvers\": \\[.*\"key\": \"nlopt:cobyla\".*\"kind\": \"derivative-free, local\"" ARGS solvers --json)
 # --quiet: nothing on stdout (the study still writes its folder).
