@@ -168,7 +168,13 @@ void run_study_command(const StudyOptions& o) {
   const lp::Study study = lp::load_study(o.file);
   lp::validate_study(study);  // every error before anything is written
   if (o.check) {
-    if (!o.quiet) std::cout << lp::describe_study(study) << "\n";
+    // With --resume, also whether the folder's recorded inputs are these (as the resume would check).
+    const std::string folder = o.output.empty() ? "results/" + study.name : o.output;
+    const std::string changed = o.resume ? lp::check_resume(study, folder, o.force) : std::string();
+    if (!o.quiet)
+      std::cout << lp::describe_study(study)
+                << (!o.resume ? "" : changed.empty() ? " " + folder + " can be resumed: its recorded inputs are these." : " --force resumes " + folder + " although: " + changed)
+                << "\n";
     return;
   }
   const std::vector<lp::SweepPoint> points = lp::expand_sweeps(study);
@@ -248,7 +254,8 @@ void add_study_command(CLI::App& app) {
               "Write into a folder holding another study's results or other files (lander-gait's earlier files there are cleared)");
   c->add_flag("--resume", o->resume,
               "Continue an interrupted study in its folder: finished runs are kept, only the others run (refused if an input changed, unless --force)");
-  c->add_flag("--check", o->check, "Validate the study (files, keys, sweeps, the problem at every point, solver options); run and write nothing");
+  c->add_flag("--check", o->check,
+              "Validate the study (files, keys, sweeps, the problem at every point, solver options; with --resume, the folder's inputs); run and write nothing");
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o, c] {
     o->jobs_given = c->count("--jobs") > 0;

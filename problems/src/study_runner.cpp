@@ -174,6 +174,16 @@ void validate_study(const Study& study) {
   }
 }
 
+std::string check_resume(const Study& study, const std::string& folder, bool force) {
+  std::error_code ec;
+  if (!fs::exists(fs::path(folder) / "runs.json", ec)) return "";
+  const std::string changed = compare_inputs(recorded_inputs(folder), study_inputs(study));
+  if (!changed.empty() && !force)
+    throw InputError(folder + ": --resume: the inputs differ from those of the runs there (provenance.json): " + changed +
+                     "; use --force to resume anyway, or run without --resume to start again");
+  return changed;
+}
+
 std::string describe_study(const Study& study) {
   const std::vector<SweepPoint> points = expand_sweeps(study);
   int starts = 0;
@@ -252,12 +262,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   std::unique_ptr<detail::ResultsFolder> folder;
   if (options.resume) {
     folder = std::make_unique<detail::ResultsFolder>(s.out, identity, detail::ResultsFolder::Resume{});
-    const std::string changed = compare_inputs(recorded_inputs(s.out), inputs);
-    const bool has_runs = fs::exists(s.out / "runs.json", ec);
-    if (has_runs && !changed.empty() && !options.force)
-      throw InputError(s.out.string() + ": --resume: the inputs differ from those of the runs there (provenance.json): " + changed +
-                       "; use --force to resume anyway, or run without --resume to start again");
-    if (has_runs && !changed.empty()) s.warnings.push_back("resumed although the inputs differ (--force): " + changed);
+    const std::string changed = check_resume(study, s.out.string(), options.force);
+    if (!changed.empty()) s.warnings.push_back("resumed although the inputs differ (--force): " + changed);
     s.runs = finished_runs(s);
   } else {
     folder = std::make_unique<detail::ResultsFolder>(s.out, identity, options.force);

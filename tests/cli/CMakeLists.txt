@@ -191,9 +191,18 @@ cli_run(cli_solvers_json 0 "\"solvers\": \\[.*\"key\": \"nlopt:cobyla\".*\"kind\
 # --quiet: nothing on stdout (the study still writes its folder).
 foreach(case "study;study ${CLI_DATA}/quick.yaml -o ${OUT}/quiet/study" "gait;gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml -o ${OUT}/quiet/gait"
         "bench;bench ${BENCH} -o ${OUT}/quiet/bench --no-plots"
-        "fit_friction;fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv --model coulomb-viscous -o ${OUT}/quiet/fit")
+        "fit_friction;fit-friction --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml --data ${DATA}/friction_small.csv --model coulomb-viscous -o ${OUT}/quiet/fit_friction")
   list(GET case 0 tag)
   list(GET case 1 args)
   add_test(NAME cli_quiet_${tag} COMMAND sh -c "rm -rf ${OUT}/quiet/${tag} && out=$('$<TARGET_FILE:lander-gait>' ${args} --quiet) && test -z \"$out\" && test -f ${OUT}/quiet/${tag}/provenance.json && echo ok-quiet")
   set_tests_properties(cli_quiet_${tag} PROPERTIES PASS_REGULAR_EXPRESSION "^ok-quiet\n$")
 endforeach()
+# --check --resume agrees with provenance: the folder written above resumes with its own inputs, not with edited ones.
+cli_run(cli_study_check_resume 0 "is valid: .*provenance/out can be resumed: its recorded inputs are these"
+        ARGS study ${OUT}/provenance/with_lander.yaml -o ${OUT}/provenance/out --check --resume)
+set_tests_properties(cli_study_check_resume PROPERTIES DEPENDS cli_study_provenance)
+file(WRITE ${OUT}/provenance/edited/with_lander.yaml "# edited\n")
+cli_run(cli_study_check_resume_changed 2 "provenance/out: --resume: the inputs differ from those of the runs there \\(provenance.json\\): study .*edited/with_lander.yaml: SHA-256 .*use --force"
+        SETUP sh -c "cat ${OUT}/provenance/with_lander.yaml >> ${OUT}/provenance/edited/with_lander.yaml"
+        ARGS study ${OUT}/provenance/edited/with_lander.yaml -o ${OUT}/provenance/out --check --resume)
+set_tests_properties(cli_study_check_resume_changed PROPERTIES DEPENDS cli_study_provenance)

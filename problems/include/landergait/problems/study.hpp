@@ -198,6 +198,11 @@ struct StudyResult {
 /// sweep points, the runs and every solver with its options.
 std::string describe_study(const Study& study);
 
+/// Whether `folder` can be resumed with this study's inputs: empty when it
+/// holds no runs or its provenance.json records the same input hashes; else,
+/// with `force`, what differs, and without it throws InputError saying so.
+std::string check_resume(const Study& study, const std::string& folder, bool force);
+
 /// Check everything that can be checked before running: every sweep point
 /// gives a valid problem, every solver accepts its options (an unknown
 /// solver, an Ipopt option Ipopt rejects, a global NLopt algorithm without a
