@@ -201,8 +201,7 @@ endforeach()
 cli_run(cli_study_check_resume 0 "is valid: .*provenance/out can be resumed: its recorded inputs are these"
         ARGS study ${OUT}/provenance/with_lander.yaml -o ${OUT}/provenance/out --check --resume)
 set_tests_properties(cli_study_check_resume PROPERTIES DEPENDS cli_study_provenance)
-file(WRITE ${OUT}/provenance/edited/with_lander.yaml "# edited\n")
 cli_run(cli_study_check_resume_changed 2 "provenance/out: --resume: the inputs differ from those of the runs there \\(provenance.json\\): study .*edited/with_lander.yaml: SHA-256 .*use --force"
-        SETUP sh -c "cat ${OUT}/provenance/with_lander.yaml >> ${OUT}/provenance/edited/with_lander.yaml"
+        SETUP sh -c "mkdir -p ${OUT}/provenance/edited && { echo '# edited'; cat ${OUT}/provenance/with_lander.yaml; } > ${OUT}/provenance/edited/with_lander.yaml"
         ARGS study ${OUT}/provenance/edited/with_lander.yaml -o ${OUT}/provenance/out --check --resume)
 set_tests_properties(cli_study_check_resume_changed PROPERTIES DEPENDS cli_study_provenance)
