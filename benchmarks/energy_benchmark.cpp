@@ -89,7 +89,7 @@ BENCHMARK(BM_LegDynamicsOnly);
 static void BM_SwingStepEnergy(benchmark::State& state, const std::string& isa) {
   EnergyOptions o;
   o.instruction_set = isa;
-  const LegEnergyEvaluator ev(lander(), 0, o);
+  const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
   const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).total);
 }
@@ -100,7 +100,7 @@ static void BM_SwingStepGradient(benchmark::State& state, const std::string& isa
   EnergyOptions o;
   o.instruction_set = isa;
   o.gradient = true;
-  const LegEnergyEvaluator ev(lander(), 0, o);
+  const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
   const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).gradient(0));
 }
@@ -112,7 +112,7 @@ static void BM_SwingStepGradientAndLimitJacobian(benchmark::State& state) {
   o.gradient = true;
   o.margin_jacobian = true;
   for (int k = 0; k < 50; ++k) o.jacobian_samples.push_back(static_cast<int>(std::lround(k * 399.0 / 49.0)));
-  const LegEnergyEvaluator ev(lander(), 0, o);
+  const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
   const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).margin_jacobian(0, 0));
 }

@@ -14,7 +14,7 @@ int main() {
   EnergyOptions options;
   options.metric = EnergyMetric::Electrical;                // battery energy of the three motors
   options.gradient = true;
-  const LegEnergyEvaluator energy(lander, /*leg=*/0, options);
+  const LegEnergyEvaluator energy(lander, LegNumber(1), options);
   const FootPath<double> step = seed_swing_step();          // 100 s, 0.1 m forward, 0.05 m up
   const EnergyReport r = energy.evaluate(parametrize_in_leg(step, step_frame(lander, 0), 400));
   std::printf("energy %.6f J (exact %.6f J), feasible %s\n", r.total, r.total_exact, r.feasible() ? "yes" : "no");

@@ -53,7 +53,7 @@ evaluator = lg.LegEnergyEvaluator(study.lander, study.leg, metric=study.metric, 
 steps = {"seed": study.path(np.array(seed["x"])), "optimised": study.path(np.array(best["record"]["best_x"]))}
 reports = {name: evaluator.evaluate(path, samples=study.samples) for name, path in steps.items()}
 print(f"seed step: {reports['seed'].total:.6f} J")
-print(f"optimised step: {reports['optimised'].total:.6f} J ({best['label']}, {study.metric}, leg {study.leg + 1})")
+print(f"optimised step: {reports['optimised'].total:.6f} J ({best['label']}, {study.metric}, leg {study.leg})")
 for name, path in steps.items():
     print(f"  {name} via points:", ", ".join(f"({v.time:.2f} s, {v.forward:.4f} m, {v.height:.4f} m)"
                                             for v in path.via_points))

@@ -5,7 +5,7 @@
 // at their prismatic joints are written side by side as CSV, plotted with
 // gnuplot, and the largest model/prototype deviation of every curve is printed.
 //
-//   seed_section4 [lander.yaml] [--out DIR] [--leg I] [--duration T] [--samples N] [--no-plots]
+//   seed_section4 [lander.yaml] [--out DIR] [--leg 1..4] [--duration T] [--samples N] [--no-plots]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 #include "landergait/trajectory/foot_path.hpp"
 #include "landergait/model/lander_io.hpp"
 #include "landergait/model/leg.hpp"
+#include "landergait/model/leg_number.hpp"
 #include "landergait/virtual_prototype.hpp"
 
 using namespace landergait;
@@ -71,7 +72,7 @@ void write_csv(const std::filesystem::path& file, const Curves& c, const LanderM
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
   out << "# seed_section4: joint forces at the prismatic joints of links 1, 3, 5 (seed Figs. 7-9)\n"
-      << "# lander: " << lander.name << " (" << lander.source << "), leg " << leg << " ("
+      << "# lander: " << lander.name << " (" << lander.source << "), leg " << leg + 1 << " ("
       << lander.legs[static_cast<std::size_t>(leg)].name << "), seed swing step, T = " << duration << " s, "
       << c.t.size() << " samples\n"
       << "# F_12, F_34, F_56: force ON the sliding part (link 2, 4, 6) BY the fixed part (link 1, 3, 5), N,\n"
@@ -163,13 +164,13 @@ int main(int argc, char** argv) {
   CLI::App app{"Seed section 4: model vs Simbody virtual prototype, joint forces of links 1, 3, 5"};
   std::string lander_file;
   std::string out_dir = "seed_section4_out";
-  int leg = 0;
+  int leg_number = 1;  // 1..4, as everywhere (docs/conventions.md)
   double duration = kSeedStepDuration;
   int samples = kSeedSampleCount;
   bool no_plots = false;
   app.add_option("lander", lander_file, "lander file (YAML); default: the reference lander");
   app.add_option("-o,--out", out_dir, "output folder")->capture_default_str();
-  app.add_option("-l,--leg", leg, "swing leg index 0..3")->check(CLI::Range(0, 3))->capture_default_str();
+  app.add_option("-l,--leg", leg_number, "swing leg 1..4")->check(CLI::Range(1, 4))->capture_default_str();
   app.add_option("-T,--duration", duration, "step duration in s (seed: 100; the seed's times are scaled)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -178,6 +179,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    const int leg = LegNumber(leg_number).index();
     const LanderModel lander = lander_file.empty() ? default_lander() : load_lander(lander_file);
     const FootPath<double> path = fast_seed_swing_step(duration);
     const FootMotion motion = step_foot_motion(lander, leg, path);
@@ -212,7 +214,7 @@ int main(int argc, char** argv) {
     const std::string csv_name = "seed_section4_leg" + std::to_string(leg) + ".csv";
     write_csv(dir / csv_name, c, lander, leg, duration);
 
-    std::cout << "seed section 4: " << lander.name << ", leg " << leg << ", T = " << duration << " s, " << samples
+    std::cout << "seed section 4: " << lander.name << ", leg " << leg + 1 << ", T = " << duration << " s, " << samples
               << " samples\n"
               << "prototype foot vs commanded path: max " << format("%.2e", c.foot_error) << " m\n"
               << "largest deviation, model vs virtual prototype (force on link 2/4/6 by link 1/3/5, link frame):\n";
@@ -228,7 +230,7 @@ int main(int argc, char** argv) {
     std::cout << "CSV: " << (dir / csv_name).string() << "\n";
     if (!no_plots) {
       std::ostringstream subtitle;
-      subtitle << lander.name << ", leg " << leg << " (" << lander.legs[static_cast<std::size_t>(leg)].name
+      subtitle << lander.name << ", leg " << leg + 1 << " (" << lander.legs[static_cast<std::size_t>(leg)].name
                << "), seed swing step, T = " << duration << " s";
       if (plot(dir, csv_name, c, dev, duration, subtitle.str())) {
         std::cout << "plots: " << (dir / "fig7_link1.png").string() << ", fig8_link3.png, fig9_link5.png\n";

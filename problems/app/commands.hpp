@@ -4,6 +4,7 @@
 
 namespace landergait::app {
 void add_bench_command(CLI::App& app);
+void add_energy_command(CLI::App& app);
 void add_fit_friction_command(CLI::App& app);
 void add_forces_command(CLI::App& app);
 void add_study_command(CLI::App& app);

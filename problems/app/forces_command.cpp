@@ -13,6 +13,8 @@
 #include "landergait/model/leg.hpp"
 #include "landergait/kinematics/leg_limits.hpp"
 #include "landergait/energy/leg_report.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/friction_label.hpp"
 
 namespace landergait::app {
 
@@ -89,6 +91,23 @@ void run_forces(const ForcesOptions& o) {
   if (violation_count > 0) {
     std::cerr << "warning: " << violation_count << " limit violation(s); first ones:\n";
     for (const LimitViolation& v : first_violations) std::cerr << "  " << v.describe() << "\n";
+  }
+  // The same step with friction, as `energy` and the studies count it (no
+  // time series: memory stays that of the trajectory).
+  try {
+    const EnergyReport e = LegEnergyEvaluator(lander, LegNumber(o.leg)).evaluate(tr);
+    double positive = 0.0, electrical = 0.0;
+    for (const ActuatorEnergyReport& a : e.actuators) {
+      positive += a.positive_work;
+      electrical += a.electrical;
+    }
+    std::cout << "  drive + friction (friction included: " << friction_label(leg.model()) << "):\n"
+              << "    positive work [J]: b1 " << format_number(e.actuators[0].positive_work, 6) << ", b2 "
+              << format_number(e.actuators[1].positive_work, 6) << ", b3 " << format_number(e.actuators[2].positive_work, 6)
+              << ", total " << format_number(positive, 6) << "; electrical " << format_number(electrical, 6)
+              << " J (`lander-gait energy` gives every metric and the split)\n";
+  } catch (const InputError& e) {
+    std::cout << "  drive + friction: not evaluated: " << e.what() << "\n";
   }
   std::cout << "wrote " << tr.size() << " samples x " << leg_csv_columns().size() << " columns to " << o.output << "\n";
 }

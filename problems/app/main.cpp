@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add_gait_command(app);
   add_fit_friction_command(app);
   add_bench_command(app);
+  add_energy_command(app);
   // CLI11 reads an unknown first word as a stray argument ("A subcommand is
   // required"); name it for what it is.
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands({}).size() > 0) {

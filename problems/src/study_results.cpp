@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/friction_label.hpp"
 #include "landergait/common/file_output.hpp"
 #include "landergait/common/input_error.hpp"
 #include "study_detail.hpp"
@@ -227,6 +228,7 @@ void write_summary(const StudyState& s) {
                                            format_number(energy.smoothing.velocity) + " m/s"
                                      : std::string("off"))
       << "\n";
+  out << "- friction included: " << friction_label(study.lander) << "\n";
   out << "- solvers:";
   for (std::size_t i = 0; i < study.solvers.size(); ++i) {
     const StudySolver& v = study.solvers[i];

@@ -51,7 +51,7 @@ std::vector<int> spread_samples(int samples, int wanted) {
 SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
     : lander_(lander), options_(std::move(options)),
       limit_samples_(spread_samples(options_.samples, options_.limit_samples)),
-      evaluator_(lander_, checked_leg(options_),
+      evaluator_(lander_, LegNumber::from_index(checked_leg(options_)),
                  [&] {
                    EnergyOptions e = options_.energy;
                    e.gradient = true;
@@ -235,7 +235,7 @@ namespace {
 struct SwingCache {
   SwingCache(std::shared_ptr<const SwingSetup> s)
       : setup(std::move(s)),
-        values_only(setup->lander(), setup->options().leg, [&] {
+        values_only(setup->lander(), LegNumber::from_index(setup->options().leg), [&] {
           EnergyOptions o = setup->evaluator().options();
           o.gradient = false;
           o.margin_jacobian = false;
@@ -423,7 +423,7 @@ EnergyReport evaluate_swing(const SwingSetup& setup, const Eigen::VectorXd& x, b
   o.gradient = false;
   o.margin_jacobian = false;
   o.time_series = time_series;
-  const LegEnergyEvaluator ev(setup.lander(), setup.options().leg, o);
+  const LegEnergyEvaluator ev(setup.lander(), LegNumber::from_index(setup.options().leg), o);
   return ev.evaluate(sample_in_leg(setup.decode(x).path, step_frame(setup.lander(), setup.options().leg), setup.options().samples));
 }
 

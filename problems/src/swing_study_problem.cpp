@@ -261,22 +261,31 @@ double SwingStudyProblem::write_solution(const std::filesystem::path& file, cons
   const FootSamples<double> samples = c.path.sample(n);
   const EnergySeries& e = report.series;
   if (static_cast<int>(e.time.size()) != n) throw InputError("trajectory: the energy report has " + std::to_string(e.time.size()) + " samples, expected " + std::to_string(n));
+  // The foot in the leg's base frame O0 too, so that `forces` and `energy`
+  // read the file back (foot_trajectory.hpp), in 17 digits: the same step
+  // exactly (so is t). The step-frame columns are for plots and reading (10 digits).
+  const FootTrajectory in_leg = setup.trajectory(x).samples;
   std::ostringstream out;
   out << "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],"
-         "f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A]\n";
+         "f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A],"
+         "foot_x@O0[m],foot_y@O0[m],foot_z@O0[m],foot_vx@O0[m/s],foot_vy@O0[m/s],foot_vz@O0[m/s],"
+         "foot_ax@O0[m/s^2],foot_ay@O0[m/s^2],foot_az@O0[m/s^2]\n";
   char buf[64];
-  const auto put = [&](double v, bool last = false) {
-    std::snprintf(buf, sizeof buf, "%.10g", v);
+  const auto put = [&](double v, bool last = false, bool exact = false) {
+    std::snprintf(buf, sizeof buf, exact ? "%.17g" : "%.10g", v);
     out << buf << (last ? '\n' : ',');
   };
   for (int i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
-    put(samples.t(i));
+    put(samples.t(i), false, true);  // the time is the trajectory's too
     for (int a = 0; a < 3; ++a) put(samples.position(a, i));
     put(setup.options().ground.height(samples.position(0, i)));
     for (int a = 0; a < 3; ++a) put(e.force[k][static_cast<std::size_t>(a)]);
     for (int a = 0; a < 3; ++a) put(e.power[k][static_cast<std::size_t>(a)]);
-    for (int a = 0; a < 3; ++a) put(e.current[k][static_cast<std::size_t>(a)], a == 2);
+    for (int a = 0; a < 3; ++a) put(e.current[k][static_cast<std::size_t>(a)]);
+    const FootSample<double>& f = in_leg[k];
+    for (const Vec3* v : {&f.position, &f.velocity, &f.acceleration})
+      for (int a = 0; a < 3; ++a) put((*v)(a), v == &f.acceleration && a == 2, true);
   }
   write_file_atomically(file.string(), out.str());
   return report.total_exact;

@@ -92,7 +92,7 @@ void bind_energy(py::module_& m) {
       .def_readonly("energy", &PhaseEnergy::energy);
 
   py::class_<LimitViolation>(m, "LimitViolation")
-      .def_readonly("leg", &LimitViolation::leg)
+      .def_property_readonly("leg", [](const LimitViolation& v) { return v.leg + 1; }, "1..4")
       .def_readonly("time", &LimitViolation::time)
       .def_readonly("limit", &LimitViolation::limit)
       .def_readonly("value", &LimitViolation::value)
@@ -100,7 +100,7 @@ void bind_energy(py::module_& m) {
       .def("__str__", &LimitViolation::describe);
 
   py::class_<EnergyReport>(m, "EnergyReport", "The result of one evaluation (docs/energy.md).")
-      .def_readonly("leg", &EnergyReport::leg)
+      .def_property_readonly("leg", [](const EnergyReport& r) { return r.leg + 1; }, "1..4")
       .def_property_readonly("metric", [](const EnergyReport& r) { return metric_name(r.metric); })
       .def_readonly("total", &EnergyReport::total, "J, the cost (smoothed when smoothing is on)")
       .def_readonly("total_exact", &EnergyReport::total_exact, "J, the same with exact terms")
@@ -133,19 +133,19 @@ void bind_energy(py::module_& m) {
           "time (N,) and per-actuator force, friction, power, current, electrical (N, 3); needs time_series=True");
 
   py::class_<LegEvaluator>(m, "LegEnergyEvaluator",
-                           "Actuator energy of one swing leg (leg 0..3, as in C++). Immutable; evaluate "
+                           "Actuator energy of one swing leg (leg 1..4, as everywhere). Immutable; evaluate "
                            "as often as wanted.")
       .def(py::init([](const LanderModel& lander, int leg, const std::string& metric, bool smoothing,
                        const py::dict& smoothing_scales, bool gradient, bool margins, bool margin_jacobian,
                        bool time_series, const std::string& instruction_set) {
-             if (leg < 0 || leg > 3) throw InputError("leg " + std::to_string(leg) + ": must be 0..3");
-             return LegEvaluator{LegEnergyEvaluator(lander, leg,
+             const LegNumber number(leg);  // throws InputError unless 1..4
+             return LegEvaluator{LegEnergyEvaluator(lander, number,
                                                     make_options(metric, smoothing, smoothing_scales, gradient,
                                                                  margins, margin_jacobian, time_series,
                                                                  instruction_set)),
-                                 step_frame(lander, leg)};
+                                 step_frame(lander, number.index())};
            }),
-           py::arg("lander"), py::arg("leg") = 0, py::kw_only(), py::arg("metric") = "electrical",
+           py::arg("lander"), py::arg("leg") = 1, py::kw_only(), py::arg("metric") = "electrical",
            py::arg("smoothing") = true, py::arg("smoothing_scales") = py::dict(), py::arg("gradient") = false, py::arg("margins") = false,
            py::arg("margin_jacobian") = false, py::arg("time_series") = false, py::arg("instruction_set") = "auto")
       .def_property_readonly("leg", [](const LegEvaluator& e) { return e.evaluator.leg().index(); })

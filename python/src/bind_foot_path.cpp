@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "landergait/model/leg_number.hpp"
 #include "landergait/trajectory/foot_path.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/kinematics/step_frame.hpp"
@@ -30,7 +31,7 @@ void bind_foot_path(py::module_& m) {
   // mistaken for an (x, y, z) triple.
   py::class_<Via>(m, "ViaPoint", "One interior via point of a step, in the step frame (s, m).")
       .def(py::init([](double time, double forward, double height, double lateral) {
-             return Via{time, forward, height, lateral};
+             return Via::at(time).with_forward(forward).with_height(height).with_lateral(lateral);
            }),
            py::kw_only(), py::arg("time"), py::arg("forward"), py::arg("height"), py::arg("lateral") = 0.0)
       .def_readwrite("time", &Via::time, "s, strictly inside (0, duration)")
@@ -75,8 +76,7 @@ void bind_foot_path(py::module_& m) {
   m.def(
       "step_frame",
       [](const LanderModel& lander, int leg) {
-        if (leg < 0 || leg > 3) throw InputError("leg " + std::to_string(leg) + ": must be 0..3");
-        const StepFrame f = step_frame(lander, leg);
+        const StepFrame f = step_frame(lander, LegNumber(leg).index());  // legs 1..4
         return py::make_tuple(Vec3(f.origin), Mat3(f.rotation));
       },
       py::arg("lander"), py::arg("leg"),

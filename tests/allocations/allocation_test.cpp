@@ -104,7 +104,7 @@ TEST(Allocations, EvaluatorAllocationsDoNotGrowWithSamples) {
     o.gradient = gradient;
     o.margin_jacobian = gradient;
     o.time_series = true;
-    const LegEnergyEvaluator ev(m, 0, o);
+    const LegEnergyEvaluator ev(m, LegNumber(1), o);
     long count[2];
     int k = 0;
     for (int n : {100, 400}) {

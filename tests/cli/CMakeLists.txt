@@ -2,7 +2,7 @@
 set(LG $<TARGET_FILE:lander-gait>)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
 add_test(NAME cli_forces_seed_step COMMAND ${LG} forces --output ${CMAKE_CURRENT_BINARY_DIR}/seed.csv)
-set_tests_properties(cli_forces_seed_step PROPERTIES PASS_REGULAR_EXPRESSION "wrote 400 samples x 94 columns")
+set_tests_properties(cli_forces_seed_step PROPERTIES PASS_REGULAR_EXPRESSION "wrote 400 samples x 100 columns")
 add_test(NAME cli_forces_csv_trajectory COMMAND ${LG} forces --trajectory ${DATA}/three_samples.csv --leg 2
          --output ${CMAKE_CURRENT_BINARY_DIR}/three.csv)
 set_tests_properties(cli_forces_csv_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "wrote 3 samples")
@@ -145,7 +145,7 @@ foreach(case "TERM;143" "INT INT;130" "KILL;137")
                    ${OUT}/signal_${tag} "${signals}" ${code})
   set_tests_properties(cli_signal_${tag}_no_worker_survives PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "ok: SIG")
 endforeach()
-# A long trajectory is streamed: peak memory far below the 94-column result held in memory.
+# A long trajectory is streamed: peak memory far below the 100-column result held in memory.
 add_test(NAME cli_forces_long_trajectory_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_test.sh $<TARGET_FILE:lander-gait>
          ${OUT}/memory 60000 120)
 # --version: program version and commit, build, sample kernel, library versions (docs/packaging.md).
@@ -160,4 +160,21 @@ set_tests_properties(cli_version_commit_without_git PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME cli_gait_hooke_reaction_columns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gait_hooke_columns_test.sh
          $<TARGET_FILE:lander-gait> ${CMAKE_CURRENT_SOURCE_DIR}/../../data/gaits/crawl.yaml ${OUT}/gait_hooke)
 set_tests_properties(cli_gait_hooke_reaction_columns PROPERTIES PASS_REGULAR_EXPRESSION "ok: 144 Hooke reaction columns")
+# energy (docs/energy.md, "The energy command"): every input form gives the same step's numbers, the trajectory
+# files the program writes read back, the study's exact energy equals the command's; bad input is named.
+add_test(NAME cli_energy_input_forms_and_round_trips COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/energy_test.sh
+         $<TARGET_FILE:lander-gait> ${CLI_DATA}/quick.yaml ${OUT}/energy_forms)
+set_tests_properties(cli_energy_input_forms_and_round_trips PROPERTIES PASS_REGULAR_EXPRESSION "every input form and round trip agrees")
+cli_run(cli_energy_needs_one_input 2 "error: energy: give exactly one of --via \\(repeated\\), --via-file, --study or --trajectory, got 0" ARGS energy)
+cli_run(cli_energy_via_unknown_key 2 "error: --via 't=40,x=0.1,height=0.02': unknown key 'x' \\(keys: t, forward, height, lateral\\)"
+        ARGS energy --via t=40,x=0.1,height=0.02)
+cli_run(cli_energy_via_outside_step 2 "error: FootPath: via point 1 time = 140 lies outside \\(0, 100\\)"
+        ARGS energy --via t=140,forward=0.1,height=0.02)
+cli_run(cli_energy_study_not_results 2 "error: .*/runs.json: cannot open file \\(is .* a study's results folder\\?\\)"
+        ARGS energy --study ${CLI_DATA})
+cli_run(cli_energy_study_owns_the_leg 2 "error: energy --study: --leg is the study's" ARGS energy --study ${OUT}/energy_forms/study --leg 2)
+cli_run(cli_energy_json_prints_friction 0 "friction included: b1: Coulomb \\+ Stribeck \\+ viscous \\+ load-dependent.*energy \\(electrical, exact\\).*wrote .*energy.json"
+        ARGS energy --via t=1,forward=0.05,height=0.03 --duration 2 --json ${OUT}/energy.json PRESENT ${OUT}/energy.json)
+cli_run(cli_forces_friction_labels 0 "drive force only, no friction.*drive \\+ friction \\(friction included: b1: Coulomb"
+        ARGS forces -o ${OUT}/forces_labels.csv)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench

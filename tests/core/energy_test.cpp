@@ -28,7 +28,7 @@ TEST(Energy, FrictionlessNetWorkIsTheChangeOfMechanicalEnergy) {
   const LanderModel m = frictionless(reference_lander());
   EnergyOptions o;
   o.metric = EnergyMetric::NetWork;
-  const LegEnergyEvaluator ev(m, 0, o);
+  const LegEnergyEvaluator ev(m, LegNumber(1), o);
   const FootTrajectory tr = fast_step(m, 4001);
   const EnergyReport r = ev.evaluate(tr);
   LegSample<double> a, b;
@@ -48,12 +48,12 @@ TEST(Energy, FrictionAlwaysCostsWork) {
   EnergyOptions o;
   o.metric = EnergyMetric::NetWork;
   const FootTrajectory tr = fast_step(m, 801);
-  const double with = LegEnergyEvaluator(m, 0, o).evaluate(tr).total_exact;
-  const double without = LegEnergyEvaluator(frictionless(m), 0, o).evaluate(tr).total_exact;
+  const double with = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr).total_exact;
+  const double without = LegEnergyEvaluator(frictionless(m), LegNumber(1), o).evaluate(tr).total_exact;
   EXPECT_GT(with - without, 0.0);
   // The dissipated work is the integral of F_friction * v, each term >= 0.
   o.time_series = true;
-  const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
   double dissipated = 0;
   for (std::size_t i = 0; i + 1 < tr.size(); ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
@@ -76,7 +76,7 @@ TEST(Energy, HoldingAtRestCostsCopperLossesUnlessBraked) {
   EnergyOptions o;
   o.metric = EnergyMetric::Electrical;
   o.smoothing.enabled = false;
-  const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(still);
+  const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(still);
   LegSample<double> s;
   Leg(m, 0).evaluate(still[0], s);
   double expected = 0;
@@ -92,7 +92,7 @@ TEST(Energy, HoldingAtRestCostsCopperLossesUnlessBraked) {
   EXPECT_NEAR(r.total_exact, expected, 1e-12 * expected);
   for (auto& leg : m.legs)
     for (auto& st : leg.struts) st.actuator.drive.holding_brake = true;
-  EXPECT_EQ(LegEnergyEvaluator(m, 0, o).evaluate(still).total_exact, 0.0);
+  EXPECT_EQ(LegEnergyEvaluator(m, LegNumber(1), o).evaluate(still).total_exact, 0.0);
 }
 
 TEST(Energy, TrapezoidalRuleConvergesAtSecondOrder) {
@@ -103,7 +103,7 @@ TEST(Energy, TrapezoidalRuleConvergesAtSecondOrder) {
   // sharper smoothing the order shows only once h resolves the transitions.
   o.smoothing.power = 1.0;
   o.smoothing.velocity = 1e-2;
-  const LegEnergyEvaluator ev(m, 0, o);
+  const LegEnergyEvaluator ev(m, LegNumber(1), o);
   // A segment of the step that does not start or end at rest, so the
   // integrand's end slopes do not vanish and the h^2 term shows.
   auto energy = [&](int intervals) {
@@ -133,7 +133,7 @@ TEST(Energy, SmoothCostApproachesExactAsSmoothingShrinks) {
   for (double eps : {1e-2, 1e-3, 1e-4}) {
     o.smoothing.power = eps;
     o.smoothing.velocity = eps * 0.1;
-    const EnergyReport r = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+    const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
     const double gap = std::abs(r.total - r.total_exact);
     EXPECT_LT(gap, previous);
     previous = gap;
@@ -153,7 +153,7 @@ TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
   // enough for finite differences to be accurate.
   o.smoothing.power = 1e-2;
   o.smoothing.velocity = 1e-3;
-  const LegEnergyEvaluator ev(m, 0, o);
+  const LegEnergyEvaluator ev(m, LegNumber(1), o);
   const StepFrame frame = step_frame(m, 0);
   const std::vector<FootViaPoint<double>> base = seed_swing_via_points<double>(2.0);
   auto at = [&](const Eigen::VectorXd& theta) {
@@ -194,7 +194,7 @@ TEST(Energy, BatchedEvaluationMatchesTheOneSampleModel) {
     EnergyOptions o;
     o.metric = metric;
     o.margins = true;
-    const LegEnergyEvaluator ev(m, 1, o);
+    const LegEnergyEvaluator ev(m, LegNumber(2), o);
     Smoothing exact = o.smoothing;
     exact.enabled = false;
     for (int n : {2, 3, 5, 8, 9, 31}) {
@@ -232,11 +232,11 @@ TEST(Energy, MarginJacobianForChosenSamples) {
   EnergyOptions o;
   o.margin_jacobian = true;
   const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), 41);
-  const EnergyReport all = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  const EnergyReport all = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
   ASSERT_EQ(all.margin_jacobian.rows(), kMarginsPerSample * 41);
   EXPECT_EQ(all.gradient.size(), 0) << "the cost gradient was not asked for";
   o.jacobian_samples = {0, 7, 40};
-  const EnergyReport some = LegEnergyEvaluator(m, 0, o).evaluate(tr);
+  const EnergyReport some = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
   ASSERT_EQ(some.margin_jacobian.rows(), kMarginsPerSample * 3);
   EXPECT_EQ(some.jacobian_samples, o.jacobian_samples);
   for (int k = 0; k < 3; ++k)
@@ -244,7 +244,7 @@ TEST(Energy, MarginJacobianForChosenSamples) {
               all.margin_jacobian.middleRows<kMarginsPerSample>(kMarginsPerSample * o.jacobian_samples[static_cast<std::size_t>(k)]));
   for (const std::vector<int>& bad : {std::vector<int>{3, 3}, std::vector<int>{5, 2}, std::vector<int>{41}, std::vector<int>{-1}}) {
     o.jacobian_samples = bad;
-    EXPECT_THROW(LegEnergyEvaluator(m, 0, o).evaluate(tr), InputError);
+    EXPECT_THROW(LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr), InputError);
   }
 }
 
@@ -252,7 +252,7 @@ TEST(Energy, ConcurrentEvaluationsAgreeWithSerial) {
   const LanderModel m = reference_lander();
   EnergyOptions o;
   o.time_series = true;
-  const LegEnergyEvaluator ev(m, 0, o);
+  const LegEnergyEvaluator ev(m, LegNumber(1), o);
   const FootTrajectory tr = fast_step(m, 400);
   const EnergyReport serial = ev.evaluate(tr);
   std::vector<EnergyReport> out(4);
@@ -270,7 +270,7 @@ TEST(EnergyErrors, NaNSampleNamesTheTime) {
   FootTrajectory tr = fast_step(m, 50);
   tr[17].velocity.y() = std::nan("");
   try {
-    LegEnergyEvaluator(m, 0).evaluate(tr);
+    LegEnergyEvaluator(m, LegNumber(1)).evaluate(tr);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sample 17 (t = "), std::string::npos) << e.what();
@@ -281,7 +281,7 @@ TEST(EnergyErrors, LeavingTheWorkspaceIsFlaggedWithLegAndTime) {
   const LanderModel m = reference_lander();
   FootTrajectory tr = fast_step(m, 50);
   for (auto& f : tr) f.position += 0.4 * f.position.normalized() * (f.time > 1.0 ? 1.0 : 0.0);
-  const EnergyReport r = LegEnergyEvaluator(m, 0).evaluate(tr);
+  const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1)).evaluate(tr);
   ASSERT_FALSE(r.feasible());
   EXPECT_EQ(r.violations.front().limit, "stroke b1 (max)");
   EXPECT_GT(r.violations.front().time, 1.0);
@@ -293,8 +293,8 @@ TEST(EnergyErrors, BadSmoothingAndTooFewSamples) {
   const LanderModel m = reference_lander();
   EnergyOptions o;
   o.smoothing.power = -1.0;
-  EXPECT_THROW(LegEnergyEvaluator(m, 0, o), InputError);
+  EXPECT_THROW(LegEnergyEvaluator(m, LegNumber(1), o), InputError);
   FootTrajectory one(1);
-  EXPECT_THROW(LegEnergyEvaluator(m, 0).evaluate(one), InputError);
+  EXPECT_THROW(LegEnergyEvaluator(m, LegNumber(1)).evaluate(one), InputError);
   EXPECT_THROW(metric_from_name("joules"), InputError);
 }

@@ -5,6 +5,8 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -138,12 +140,27 @@ TEST(SeedSwingStep, FastStepIsTheSamePathOnAScaledClock) {
 
 // ---- the general path ---------------------------------------------------------------
 
+// Issue 15: positional {t, x, z, y} no longer compiles; fields go by name.
+static_assert(!std::is_aggregate<FootViaPoint<double>>::value, "FootViaPoint must not be an aggregate");
+static_assert(!std::is_constructible<FootViaPoint<double>, double, double, double, double>::value,
+              "FootViaPoint must not take positional coordinates");
+
+TEST(FootPath, ViaPointIsBuiltByName) {
+  const FootViaPoint<double> p = FootViaPoint<double>::at(40.0).with_lateral(0.01).with_height(0.2).with_forward(0.1);
+  EXPECT_EQ(p.time, 40.0);
+  EXPECT_EQ(p.forward, 0.1);
+  EXPECT_EQ(p.height, 0.2);
+  EXPECT_EQ(p.lateral, 0.01);
+  EXPECT_EQ(FootViaPoint<double>::at(1.0).lateral, 0.0);
+}
+
 TEST(FootPath, PassesThroughItsViaPointsOnEveryAxis) {
-  const std::vector<FootViaPoint<double>> points{{0.3, 0.01, 0.03, 0.002},
-                                                 {0.7, 0.05, 0.06, -0.001},
-                                                 {1.1, 0.09, 0.04, 0.0},
-                                                 {1.4, 0.11, 0.02, 0.001},
-                                                 {1.7, 0.12, 0.01, 0.0}};
+  using Via = FootViaPoint<double>;
+  const std::vector<Via> points{Via::at(0.3).with_forward(0.01).with_height(0.03).with_lateral(0.002),
+                                Via::at(0.7).with_forward(0.05).with_height(0.06).with_lateral(-0.001),
+                                Via::at(1.1).with_forward(0.09).with_height(0.04),
+                                Via::at(1.4).with_forward(0.11).with_height(0.02).with_lateral(0.001),
+                                Via::at(1.7).with_forward(0.12).with_height(0.01)};
   const Vec3 end(0.13, 0.0, 0.005);  // a step onto slightly higher ground
   const FootPath<double> path(2.0, end, points);
   EXPECT_EQ(path.via_point_count(), 5);

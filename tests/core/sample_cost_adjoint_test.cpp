@@ -587,7 +587,7 @@ TEST(SampleMarginJacobian, EvaluatorRowsAreForwardModeThroughTheTrajectoryJacobi
     o.margin_jacobian = true;
     o.smoothing.enabled = smooth;
     o.jacobian_samples = {0, 3, 5, 6, 7, 12, 21, 38, 39, 40};
-    const LegEnergyEvaluator ev(m, 2, o);
+    const LegEnergyEvaluator ev(m, LegNumber(3), o);
     const EnergyReport r = ev.evaluate(tr);
     ASSERT_EQ(r.margin_jacobian.rows(), kMarginsPerSample * static_cast<Eigen::Index>(o.jacobian_samples.size()));
     for (std::size_t k = 0; k < o.jacobian_samples.size(); ++k) {

@@ -133,12 +133,14 @@ TEST(StudyRun, ResultsFolder) {
   // trajectories: header and one row per sample
   const std::vector<std::string> traj = lines(out / "trajectories/p1_ipopt.csv");
   ASSERT_EQ(traj.size(), 101u);
-  EXPECT_EQ(traj[0], "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A]");
+  EXPECT_EQ(traj[0], "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A],"
+            "foot_x@O0[m],foot_y@O0[m],foot_z@O0[m],foot_vx@O0[m/s],foot_vy@O0[m/s],foot_vz@O0[m/s],foot_ax@O0[m/s^2],foot_ay@O0[m/s^2],foot_az@O0[m/s^2]");
   EXPECT_EQ(traj[100].rfind("100,0.1,", 0), 0u) << traj[100];
 
   // summary: the table and the agreement line
   const std::string md = read(out / "summary.md");
   EXPECT_NE(md.find("# Study `tiny`"), std::string::npos);
+  EXPECT_NE(md.find("- friction included: b1: Coulomb + Stribeck + viscous + load-dependent (Fc = 15 N"), std::string::npos) << md;
   EXPECT_NE(md.find("| point | solver | best energy [J] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | ipopt | "), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | nlopt:slsqp | "), std::string::npos) << md;

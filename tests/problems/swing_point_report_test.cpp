@@ -36,7 +36,9 @@ TEST(SwingPointReport, ViaTimesAndActiveBoundsInTheUsersTerms) {
   o.samples = 41;
   const double T = o.duration, gap = o.min_time_gap * T;
   // t1 at the smallest gap from the start, z2 at the height bound.
-  o.start = {{gap, 0.0, 0.02}, {0.5 * T, 0.0, o.max_height}, {0.8 * T, 0.0, 0.03}};
+  using Via = FootViaPoint<double>;
+  o.start = {Via::at(gap).with_forward(0.0).with_height(0.02), Via::at(0.5 * T).with_forward(0.0).with_height(o.max_height),
+             Via::at(0.8 * T).with_forward(0.0).with_height(0.03)};
   const SwingSetup setup(lander(), o);
   const SwingPointReport r = describe_swing_point(setup, setup.start());
 
@@ -66,7 +68,7 @@ TEST(SwingPointReport, ActiveLimitNamedByActuatorAndTimeAtAnySample) {
   EnergyOptions eo = probe.evaluator().options();
   eo.gradient = eo.margin_jacobian = false;
   eo.margins = true;  // at every sample
-  const LegEnergyEvaluator ev(lander(), o.leg, eo);
+  const LegEnergyEvaluator ev(lander(), LegNumber::from_index(o.leg), eo);
   const EnergyReport e = ev.evaluate(sample_in_leg(probe.decode(probe.start()).path, step_frame(lander(), o.leg), o.samples));
   ASSERT_EQ(e.margins.size(), kMarginsPerSample * o.samples);
   // Put the stroke margin (one value for every stroke limit) exactly at the

@@ -184,7 +184,9 @@ TEST(SwingProblemErrors, BadOptionsNameTheKey) {
   o.duration_min = 120;
   expect(o, "'duration_bounds'");
   o = {};
-  o.start = {{50.0, 0.05, 0.03, 0.0}, {40.0, 0.06, 0.03, 0.0}, {80.0, 0.09, 0.02, 0.0}};
+  using Via = FootViaPoint<double>;
+  o.start = {Via::at(50.0).with_forward(0.05).with_height(0.03), Via::at(40.0).with_forward(0.06).with_height(0.03),
+             Via::at(80.0).with_forward(0.09).with_height(0.02)};
   expect(o, "'start'");
   EXPECT_THROW(Obstacle::box(0.05, 0.02, 0.01), InputError);
   EXPECT_THROW(Obstacle::profile({0.0, 0.0}, {0.0, 0.01}), InputError);

@@ -14,6 +14,8 @@
 #include "landergait/model/lander_io.hpp"
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_problem.hpp"
+#include "landergait/problems/swing_study_problem.hpp"
+#include "landergait/trajectory/foot_trajectory.hpp"
 #include "landergait/common/yaml_reader.hpp"
 
 using namespace landergait;
@@ -159,9 +161,18 @@ TEST(SwingStudyProblemType, SolutionFileIntegratesToTheExactEnergy) {
     std::vector<double> row;
     std::stringstream cells(line);
     for (std::string c; std::getline(cells, c, ',');) row.push_back(std::stod(c));
-    ASSERT_EQ(row.size(), 14u);
+    ASSERT_EQ(row.size(), 23u);  // 14 step-frame and energy columns, 9 of the foot in O0
     rows.push_back(row);
   }
+  // The file reads back as a trajectory (the O0 columns, 17 digits): the same energy.
+  const auto* swing = dynamic_cast<const SwingStudyProblem*>(p.get());
+  ASSERT_NE(swing, nullptr);
+  const FootTrajectory back = read_foot_trajectory_csv(file.string());
+  const SwingSetup& setup = *swing->setup();
+  EnergyOptions options = setup.evaluator().options();
+  options.gradient = options.margin_jacobian = false;  // values only, as `energy --trajectory`
+  const double reread = LegEnergyEvaluator(setup.lander(), LegNumber::from_index(setup.options().leg), options).evaluate(back).total_exact;
+  EXPECT_NEAR(reread, written, 1e-9 * std::abs(written));
   fs::remove(file);
   ASSERT_EQ(rows.size(), 120u);
   EXPECT_EQ(rows.front()[0], 0.0);

@@ -16,18 +16,18 @@ int main() {
   nlohmann::json out = nlohmann::json::array();
   struct Case {
     const char* path;
-    int leg, samples;
+    int leg, samples;  // leg 1..4
     FootPath<double> step;
   };
-  const Case cases[] = {{"seed", 0, kSeedSampleCount, seed_swing_step()},
-                        {"fast_seed", 2, 101, fast_seed_swing_step(2.0)}};
+  const Case cases[] = {{"seed", 1, kSeedSampleCount, seed_swing_step()},
+                        {"fast_seed", 3, 101, fast_seed_swing_step(2.0)}};
   for (const Case& c : cases) {
     for (const char* metric : {"positive_work", "absolute_work", "net_work", "electrical"}) {
       EnergyOptions options;
       options.metric = metric_from_name(metric);
       options.gradient = true;
-      const LegEnergyEvaluator evaluator(lander, c.leg, options);
-      const EnergyReport r = evaluator.evaluate(parametrize_in_leg(c.step, step_frame(lander, c.leg), c.samples));
+      const LegEnergyEvaluator evaluator(lander, LegNumber(c.leg), options);
+      const EnergyReport r = evaluator.evaluate(parametrize_in_leg(c.step, step_frame(lander, c.leg - 1), c.samples));
       nlohmann::json actuators = nlohmann::json::array();
       for (const ActuatorEnergyReport& a : r.actuators)
         actuators.push_back({{"energy", a.energy}, {"positive_work", a.positive_work}, {"negative_work", a.negative_work},

@@ -46,9 +46,9 @@ class MatchesCpp(unittest.TestCase):
                 np.testing.assert_allclose(r.gradient, c["gradient"], rtol=1e-12, atol=1e-15)
 
     def test_seed_step_energy_as_the_outside_program(self):
-        # The outside C++ program's figure (examples/outside_project): electrical, leg 0, 400 samples.
+        # The outside C++ program's figure (examples/outside_project): electrical, leg 1, 400 samples.
         c = next(c for c in reference_values() if c["path"] == "seed" and c["metric"] == "electrical")
-        r = lg.LegEnergyEvaluator(lg.default_lander(), 0).evaluate(lg.seed_swing_step())
+        r = lg.LegEnergyEvaluator(lg.default_lander(), 1).evaluate(lg.seed_swing_step())
         self.assertAlmostEqual(r.total, c["total"], delta=1e-12 * c["total"])
         self.assertGreater(r.total, 0.0)
 
@@ -58,7 +58,7 @@ class Gradient(unittest.TestCase):
         # As tests/core/energy_test.cpp: smoothing scaled to the fast step's
         # power levels, steps whose truncation error is below 1e-6 relative.
         lander = lg.default_lander()
-        ev = lg.LegEnergyEvaluator(lander, 0, metric="electrical", gradient=True,
+        ev = lg.LegEnergyEvaluator(lander, 1, metric="electrical", gradient=True,
                                    smoothing_scales={"power": 1e-2, "velocity": 1e-3})
         path = lg.fast_seed_swing_step(2.0)
         theta = path.parameters()
@@ -80,7 +80,7 @@ class Gradient(unittest.TestCase):
 
     def test_bad_smoothing_scale(self):
         with self.assertRaisesRegex(lg.InputError, "unknown key 'powr'"):
-            lg.LegEnergyEvaluator(lg.default_lander(), 0, smoothing_scales={"powr": 1.0})
+            lg.LegEnergyEvaluator(lg.default_lander(), 1, smoothing_scales={"powr": 1.0})
 
 
 class FootPathTest(unittest.TestCase):
@@ -122,22 +122,22 @@ class Samples(unittest.TestCase):
     def test_sampled_motion_in_o0_equals_the_path(self):
         lander = lg.default_lander()
         path = lg.fast_seed_swing_step(2.0)
-        ev = lg.LegEnergyEvaluator(lander, 1, metric="electrical")
-        origin, rotation = lg.step_frame(lander, 1)
+        ev = lg.LegEnergyEvaluator(lander, 2, metric="electrical")
+        origin, rotation = lg.step_frame(lander, 2)
         s = path.sample(51)
         r = ev.evaluate_samples(s["t"], origin + s["position"] @ rotation.T, s["velocity"] @ rotation.T,
                                 s["acceleration"] @ rotation.T)
         self.assertAlmostEqual(r.total, ev.evaluate(path, samples=51).total, delta=1e-12 * r.total)
 
     def test_time_series(self):
-        ev = lg.LegEnergyEvaluator(lg.default_lander(), 0, time_series=True, smoothing=False)
+        ev = lg.LegEnergyEvaluator(lg.default_lander(), 1, time_series=True, smoothing=False)
         r = ev.evaluate(lg.fast_seed_swing_step(2.0), samples=51)
         self.assertEqual(r.series["force"].shape, (51, 3))
         np.testing.assert_allclose(r.series["power"], r.series["power"])  # finite, no NaN
         self.assertTrue(np.all(np.isfinite(r.series["current"])))
 
     def test_bad_arrays_are_errors(self):
-        ev = lg.LegEnergyEvaluator(lg.default_lander(), 0)
+        ev = lg.LegEnergyEvaluator(lg.default_lander(), 1)
         t = np.linspace(0, 1, 5)
         with self.assertRaisesRegex(lg.InputError, "position is 5 x 2"):
             ev.evaluate_samples(t, np.zeros((5, 2)), np.zeros((5, 3)), np.zeros((5, 3)))
@@ -145,10 +145,12 @@ class Samples(unittest.TestCase):
         p[2, 1] = math.nan
         with self.assertRaisesRegex(lg.InputError, "t = 0.5 s"):
             ev.evaluate_samples(t, p, np.zeros((5, 3)), np.zeros((5, 3)))
-        with self.assertRaisesRegex(lg.InputError, "leg 4"):
-            lg.LegEnergyEvaluator(lg.default_lander(), 4)
+        with self.assertRaisesRegex(lg.InputError, "leg number 0: must be 1..4"):
+            lg.LegEnergyEvaluator(lg.default_lander(), 0)  # legs are 1..4 everywhere
+        with self.assertRaisesRegex(lg.InputError, "leg number 5: must be 1..4"):
+            lg.LegEnergyEvaluator(lg.default_lander(), 5)
         with self.assertRaisesRegex(lg.InputError, "metric"):
-            lg.LegEnergyEvaluator(lg.default_lander(), 0, metric="joules")
+            lg.LegEnergyEvaluator(lg.default_lander(), 1, metric="joules")
 
 
 class Lander(unittest.TestCase):
@@ -156,8 +158,8 @@ class Lander(unittest.TestCase):
         from_file = lg.load_lander(os.path.join(DATA, "reference_lander.yaml"))
         embedded = lg.default_lander()
         self.assertEqual(from_file.name, embedded.name)
-        e1 = lg.LegEnergyEvaluator(from_file, 0).evaluate(lg.seed_swing_step()).total
-        e2 = lg.LegEnergyEvaluator(embedded, 0).evaluate(lg.seed_swing_step()).total
+        e1 = lg.LegEnergyEvaluator(from_file, 1).evaluate(lg.seed_swing_step()).total
+        e2 = lg.LegEnergyEvaluator(embedded, 1).evaluate(lg.seed_swing_step()).total
         self.assertEqual(e1, e2)
         again = lg.parse_lander(lg.default_lander_text(), "text")
         self.assertEqual(again.name, embedded.name)

@@ -45,7 +45,7 @@ class StudyTest(unittest.TestCase):
 
     def test_study_fields(self):
         self.assertEqual(self.study.name, "python_quick")
-        self.assertEqual(self.study.leg, 1)  # the file's leg 2, 0-based
+        self.assertEqual(self.study.leg, 2)  # the file's leg 2: 1..4 everywhere
         self.assertEqual(self.study.samples, 60)
         self.assertEqual(self.study.metric, "positive_work")
         self.assertEqual(self.study.solvers, ["nlopt:slsqp"])

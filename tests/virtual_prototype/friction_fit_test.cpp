@@ -225,7 +225,7 @@ std::vector<double> held_out_energy_errors(const LanderModel& lander, const Fric
     for (const fitting::ActuatorFrictionFit& a : s.actuators) leg.struts[static_cast<std::size_t>(a.actuator - 1)].actuator.friction = a.parameters;
   EnergyOptions eo;
   eo.metric = EnergyMetric::AbsoluteWork;
-  const LegEnergyEvaluator evaluator(fitted, 0, eo);
+  const LegEnergyEvaluator evaluator(fitted, LegNumber(1), eo);
   std::vector<double> errors;
   for (const auto& [name, path] : {std::make_pair(std::string("seed"), seed_swing_step()), std::make_pair(std::string("fast-seed"), fast_seed_swing_step(2.0))}) {
     const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kSeedSampleCount));

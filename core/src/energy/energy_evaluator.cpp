@@ -48,8 +48,8 @@ EnergyMetric metric_from_name(const std::string& name) {
   throw InputError("unknown energy metric '" + name + "' (positive_work, absolute_work, net_work, electrical)");
 }
 
-LegEnergyEvaluator::LegEnergyEvaluator(const LanderModel& lander, int leg, EnergyOptions options)
-    : leg_(lander, leg), limits_(lander.limits), options_(options),
+LegEnergyEvaluator::LegEnergyEvaluator(const LanderModel& lander, LegNumber leg, EnergyOptions options)
+    : leg_(lander, leg.index()), limits_(lander.limits), options_(options),
       kernel_(&detail::sample_kernel(options_.instruction_set)) {
   const Smoothing& s = options_.smoothing;
   if (!(s.velocity > 0.0) || !(s.power > 0.0) || !(s.force > 0.0) || !std::isfinite(s.velocity + s.power + s.force))

@@ -23,6 +23,13 @@ const std::vector<Column>& columns() {
     for (int i = 0; i < 3; ++i) {
       c.push_back({std::string("foot_") + axis[i] + "@O0[m]", [i](const LegSample<double>& s) { return s.foot.position(i); }});
     }
+    // The foot's rates too, so that the file reads back as a trajectory (foot_trajectory.hpp).
+    for (int i = 0; i < 3; ++i) {
+      c.push_back({std::string("foot_v") + axis[i] + "@O0[m/s]", [i](const LegSample<double>& s) { return s.foot.velocity(i); }});
+    }
+    for (int i = 0; i < 3; ++i) {
+      c.push_back({std::string("foot_a") + axis[i] + "@O0[m/s^2]", [i](const LegSample<double>& s) { return s.foot.acceleration(i); }});
+    }
     for (std::size_t j = 0; j < 3; ++j) {
       const std::string ta = "theta" + std::to_string(2 * j + 1), tb = "theta" + std::to_string(2 * j + 2);
       const std::string b = "b" + std::to_string(j + 1);
@@ -100,7 +107,7 @@ std::vector<std::string> leg_csv_columns() {
 void write_leg_csv_header(std::ostream& out) {
   const auto& cols = columns();
   for (std::size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i].name;
-  out << '\n' << std::setprecision(12);
+  out << '\n' << std::setprecision(17);  // reads back exactly
 }
 
 void write_leg_csv_row(std::ostream& out, const LegSample<double>& s) {
@@ -153,6 +160,8 @@ void print_leg_summary(std::ostream& out, const std::string& title, const LegPea
   const LegPeaks& p = t.peaks();
   out << title << " (" << t.count() << " samples, t = " << t.first_time() << " .. " << t.last_time() << " s)\n";
   out << std::fixed << std::setprecision(3);
+  // f, P and the work are the Newton-Euler drive force's alone: no friction (docs/energy.md, "Friction labels").
+  out << "  drive force only, no friction:\n";
   out << "  strut      peak |f| [N]   peak |P| [W]   positive work [J]   peak |F_J| [N]   peak |M_body| [N m]\n";
   static const char* const kName[3] = {"main  b1", "aux   b2", "aux   b3"};
   for (std::size_t j = 0; j < 3; ++j) {

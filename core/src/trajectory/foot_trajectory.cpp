@@ -1,5 +1,7 @@
 #include "landergait/trajectory/foot_trajectory.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +14,18 @@
 namespace landergait {
 
 namespace {
-const char* const kColumns[10] = {"t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az"};
+// The two namings of a foot trajectory's columns: the short one of
+// write_foot_trajectory_csv, and the one of the forces CSV and the study's
+// trajectories (leg_report.cpp, swing_study_problem.cpp).
+const char* const kShortColumns[10] = {"t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az"};
+const char* const kLeg0Columns[10] = {"t",          "foot_x@O0",  "foot_y@O0",  "foot_z@O0",  "foot_vx@O0",
+                                      "foot_vy@O0", "foot_vz@O0", "foot_ax@O0", "foot_ay@O0", "foot_az@O0"};
+
+std::string scheme_text(const char* const* scheme) {
+  std::string s;
+  for (int c = 0; c < 10; ++c) s += (c ? "," : "") + std::string(scheme[c]);
+  return s;
+}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -76,41 +89,83 @@ FootTrajectory read_foot_trajectory_csv(const std::string& path) {
 
 FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& path) {
   std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ": empty file (expected a header t,px,py,pz,vx,vy,vz,ax,ay,az)");
+  if (!std::getline(in, line)) throw InputError(path + ": empty file (expected a header " + scheme_text(kShortColumns) + ")");
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
+  // The header's names without units ("t[s]" -> "t"); the ten columns are
+  // found by name in either naming, other columns are ignored.
+  std::vector<std::string> names;
   {
     std::stringstream h(line);
     std::string cell;
-    for (int c = 0; c < 10; ++c) {
-      if (!std::getline(h, cell, ',')) throw InputError(path + ":1: header has " + std::to_string(c) + " columns, expected 10: t,px,py,pz,vx,vy,vz,ax,ay,az");
+    while (std::getline(h, cell, ',')) {
       cell = trim(cell);
-      const std::size_t bracket = cell.find('[');  // allow units: t[s]
-      const std::string name = trim(cell.substr(0, bracket));
-      if (name != kColumns[c]) throw InputError(path + ":1: column " + std::to_string(c + 1) + " is '" + name + "', expected '" + kColumns[c] + "'");
+      names.push_back(trim(cell.substr(0, cell.find('['))));
     }
-    if (std::getline(h, cell, ',')) throw InputError(path + ":1: header has more than 10 columns");
+    if (!line.empty() && line.back() == ',') names.push_back("");
+  }
+  std::array<std::size_t, 10> index{};
+  std::array<std::string, 10> column_name{};
+  {
+    const char* const* best_scheme = kShortColumns;
+    std::string best_missing;
+    int best_found = -1;
+    bool matched = false;
+    for (const char* const* scheme : {kShortColumns, kLeg0Columns}) {
+      int found = 0;
+      std::string missing, duplicate;
+      for (int c = 0; c < 10; ++c) {
+        const auto at = std::find(names.begin(), names.end(), scheme[c]);
+        if (at == names.end()) {
+          if (missing.empty()) missing = scheme[c];
+          continue;
+        }
+        if (std::find(at + 1, names.end(), scheme[c]) != names.end()) duplicate = scheme[c];
+        index[static_cast<std::size_t>(c)] = static_cast<std::size_t>(at - names.begin());
+        column_name[static_cast<std::size_t>(c)] = scheme[c];
+        ++found;
+      }
+      if (!duplicate.empty()) throw InputError(path + ":1: column '" + duplicate + "' appears more than once in the header");
+      if (found == 10) {
+        matched = true;
+        break;
+      }
+      if (found > best_found) {
+        best_found = found;
+        best_scheme = scheme;
+        best_missing = missing;
+      }
+    }
+    if (!matched)
+      throw InputError(path + ":1: header has no column '" + best_missing + "'; a foot trajectory (in O0) needs the columns " +
+                       scheme_text(best_scheme) + (best_scheme == kShortColumns ? " or " + scheme_text(kLeg0Columns) : std::string()) +
+                       " (units in brackets allowed; other columns are ignored)");
   }
   FootTrajectory out;
   int line_no = 1;
+  std::vector<std::string> cells;
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
-    std::stringstream row(line);
-    std::string cell;
+    cells.clear();
+    {
+      std::stringstream row(line);
+      std::string cell;
+      while (std::getline(row, cell, ',')) cells.push_back(trim(cell));
+      if (line.back() == ',') cells.push_back("");
+    }
+    if (cells.size() != names.size())
+      throw InputError(path + ":" + std::to_string(line_no) + ": has " + std::to_string(cells.size()) + " fields, the header has " +
+                       std::to_string(names.size()));
     double v[10];
     for (int c = 0; c < 10; ++c) {
-      const auto where = [&] {
+      const std::string problem = detail::parse_finite_number(cells[index[static_cast<std::size_t>(c)]], v[c]);
+      if (!problem.empty()) {
         std::ostringstream w;
-        w << path << ":" << line_no << ": column '" << kColumns[c] << "'";
+        w << path << ":" << line_no << ": column '" << column_name[static_cast<std::size_t>(c)] << "'";
         if (c > 0) w << " (t = " << v[0] << " s)";
-        return w.str();
-      };
-      if (!std::getline(row, cell, ',')) throw InputError(where() + ": missing value (expected 10 columns)");
-      cell = trim(cell);
-      const std::string problem = detail::parse_finite_number(cell, v[c]);
-      if (!problem.empty()) throw InputError(where() + ": " + problem);
+        throw InputError(w.str() + ": " + problem);
+      }
     }
-    if (std::getline(row, cell, ',')) throw InputError(path + ":" + std::to_string(line_no) + ": more than 10 columns");
     FootSample<double> f;
     f.time = v[0];
     f.position = Vec3(v[1], v[2], v[3]);

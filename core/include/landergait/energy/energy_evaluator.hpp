@@ -12,6 +12,7 @@
 #include "landergait/trajectory/foot_trajectory.hpp"
 #include "landergait/model/lander_model.hpp"
 #include "landergait/model/leg.hpp"
+#include "landergait/model/leg_number.hpp"
 #include "landergait/kinematics/leg_limits.hpp"
 #include "landergait/energy/sample_terms.hpp"
 
@@ -89,8 +90,8 @@ struct EnergyReport {
 
 class LegEnergyEvaluator {
  public:
-  /// Throws InputError for an out-of-range option.
-  LegEnergyEvaluator(const LanderModel& lander, int leg, EnergyOptions options = {});
+  /// The evaluator of leg `leg` (1..4). Throws InputError for an out-of-range option.
+  LegEnergyEvaluator(const LanderModel& lander, LegNumber leg, EnergyOptions options = {});
 
   const EnergyOptions& options() const { return options_; }
   const Leg& leg() const { return leg_; }

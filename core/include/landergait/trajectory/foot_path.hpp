@@ -15,9 +15,35 @@
 
 namespace landergait {
 
-/// One interior via point of a step, in the step frame.
+/// One interior via point of a step, in the step frame. Not an aggregate:
+/// `{t, x, z, y}` does not compile, so no axis order can be guessed wrong.
+/// Build one by name, `FootViaPoint<double>::at(t).with_forward(x).with_height(z)`
+/// (lateral 0 unless `.with_lateral(y)`), or set the fields by name.
 template <class Scalar>
 struct FootViaPoint {
+  FootViaPoint() {}  // user-provided: keeps the type from being an aggregate
+
+  static FootViaPoint at(const Scalar& t) {
+    FootViaPoint p;
+    p.time = t;
+    return p;
+  }
+  FootViaPoint with_forward(const Scalar& x) const {
+    FootViaPoint p = *this;
+    p.forward = x;
+    return p;
+  }
+  FootViaPoint with_height(const Scalar& z) const {
+    FootViaPoint p = *this;
+    p.height = z;
+    return p;
+  }
+  FootViaPoint with_lateral(const Scalar& y) const {
+    FootViaPoint p = *this;
+    p.lateral = y;
+    return p;
+  }
+
   Scalar time{0.0};     ///< s, strictly inside (0, duration)
   Scalar forward{0.0};  ///< m, x
   Scalar height{0.0};   ///< m, z
@@ -309,11 +335,9 @@ std::vector<FootViaPoint<Scalar>> seed_swing_via_points(const Scalar& duration) 
   std::vector<FootViaPoint<Scalar>> points;
   for (std::size_t k = 0; k < kSeedViaTimes.size(); ++k) {
     const double u = kSeedViaTimes[k] / kSeedStepDuration;
-    FootViaPoint<Scalar> p;
-    p.time = kSeedViaTimes[k] * (duration / kSeedStepDuration);  // exact for the seed's 100 s
-    p.forward = Scalar(kSeedStepLength * minimum_jerk_progress(u));
-    p.height = Scalar(kSeedViaHeights[k]);
-    points.push_back(p);
+    points.push_back(FootViaPoint<Scalar>::at(kSeedViaTimes[k] * (duration / kSeedStepDuration))  // exact for the seed's 100 s
+                         .with_forward(Scalar(kSeedStepLength * minimum_jerk_progress(u)))
+                         .with_height(Scalar(kSeedViaHeights[k])));
   }
   return points;
 }

@@ -35,13 +35,16 @@ ParametrizedTrajectory parametrize_in_leg(const FootPath<double>& path, const St
 /// Sample a step-frame path at `count` uniform times and map it into O0.
 FootTrajectory sample_in_leg(const FootPath<double>& path, const StepFrame& frame, int count);
 
-/// Read a CSV with header t,px,py,pz,vx,vy,vz,ax,ay,az (s, m, m/s, m/s^2,
-/// in O0). Throws InputError naming the file, line, column and sample time.
+/// Read a CSV whose header has the columns t,px,py,pz,vx,vy,vz,ax,ay,az or
+/// t,foot_x@O0,...,foot_vx@O0,...,foot_az@O0 (s, m, m/s, m/s^2, in O0; units
+/// in brackets allowed), found by name; other columns are ignored, so the
+/// forces CSV and a study's trajectories read back. Throws InputError naming
+/// the file, line, column and sample time.
 FootTrajectory read_foot_trajectory_csv(const std::string& path);
 /// The same from a stream; `source` names it in messages.
 FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& source);
 
-/// Write the same format.
+/// Write the short format, 17 significant digits (reads back exactly).
 void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& trajectory);
 
 /// Replace velocities and accelerations by second-order finite differences
