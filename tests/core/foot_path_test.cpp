@@ -140,6 +140,8 @@ TEST(SeedSwingStep, FastStepIsTheSamePathOnAScaledClock) {
 
 // ---- the general path ---------------------------------------------------------------
 
+using Via = FootViaPoint<double>;
+
 // Issue 15: positional {t, x, z, y} no longer compiles; fields go by name.
 static_assert(!std::is_aggregate<FootViaPoint<double>>::value, "FootViaPoint must not be an aggregate");
 static_assert(!std::is_constructible<FootViaPoint<double>, double, double, double, double>::value,
@@ -155,7 +157,6 @@ TEST(FootPath, ViaPointIsBuiltByName) {
 }
 
 TEST(FootPath, PassesThroughItsViaPointsOnEveryAxis) {
-  using Via = FootViaPoint<double>;
   const std::vector<Via> points{Via::at(0.3).with_forward(0.01).with_height(0.03).with_lateral(0.002),
                                 Via::at(0.7).with_forward(0.05).with_height(0.06).with_lateral(-0.001),
                                 Via::at(1.1).with_forward(0.09).with_height(0.04),
@@ -333,27 +334,27 @@ TEST(FootPath, RejectsBadDurations) {
 TEST(FootPath, RejectsViaTimesOutsideTheStep) {
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string late = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {120.0, 0.05, 0.05}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(120.0).with_forward(0.05).with_height(0.05)});
   });
   EXPECT_TRUE(contains(late, "via point 2 time = 120")) << late;
   EXPECT_TRUE(contains(late, "outside (0, 100)")) << late;
   const std::string early = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{-5.0, 0.01, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(-5.0).with_forward(0.01).with_height(0.02)});
   });
   EXPECT_TRUE(contains(early, "via point 1 time = -5")) << early;
   // The ends themselves are fixed knots, not via points.
-  EXPECT_THROW(FootPath<double>(100.0, end, {{0.0, 0.0, 0.01}}), landergait::InputError);
-  EXPECT_THROW(FootPath<double>(100.0, end, {{100.0, 0.1, 0.01}}), landergait::InputError);
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(0.0).with_forward(0.0).with_height(0.01)}), landergait::InputError);
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(100.0).with_forward(0.1).with_height(0.01)}), landergait::InputError);
 }
 
 TEST(FootPath, RejectsViaTimesNotStrictlyIncreasing) {
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string message = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {60.0, 0.05, 0.05}, {40.0, 0.09, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(60.0).with_forward(0.05).with_height(0.05), Via::at(40.0).with_forward(0.09).with_height(0.02)});
   });
   EXPECT_TRUE(contains(message, "via point 3 time = 40")) << message;
   EXPECT_TRUE(contains(message, "strictly increasing")) << message;
-  EXPECT_THROW(FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {20.0, 0.05, 0.05}}),
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(20.0).with_forward(0.05).with_height(0.05)}),
                landergait::InputError);
 }
 
@@ -362,15 +363,15 @@ TEST(FootPath, RejectsNonFiniteCoordinates) {
   const double inf = std::numeric_limits<double>::infinity();
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string forward = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, nan, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(nan).with_height(0.02)});
   });
   EXPECT_TRUE(contains(forward, "via point 1 forward x = nan")) << forward;
   const std::string height = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {50.0, 0.05, inf}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(50.0).with_forward(0.05).with_height(inf)});
   });
   EXPECT_TRUE(contains(height, "via point 2 height z = inf")) << height;
   const std::string time = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{nan, 0.01, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(nan).with_forward(0.01).with_height(0.02)});
   });
   EXPECT_TRUE(contains(time, "via point 1 time = nan")) << time;
   const std::string end_z =
