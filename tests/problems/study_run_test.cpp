@@ -135,7 +135,9 @@ TEST(StudyRun, ResultsFolder) {
   ASSERT_EQ(traj.size(), 101u);
   EXPECT_EQ(traj[0], "t[s],foot_x@step[m],foot_y@step[m],foot_z@step[m],ground_h@step[m],f1[N],f2[N],f3[N],P1[W],P2[W],P3[W],I1[A],I2[A],I3[A],"
             "foot_x@O0[m],foot_y@O0[m],foot_z@O0[m],foot_vx@O0[m/s],foot_vy@O0[m/s],foot_vz@O0[m/s],foot_ax@O0[m/s^2],foot_ay@O0[m/s^2],foot_az@O0[m/s^2]");
-  EXPECT_EQ(traj[100].rfind("100,0.1,", 0), 0u) << traj[100];
+  // t in 17 digits (the trajectory's own times: the last is 100 s up to round-off), then x = 0.1 m.
+  EXPECT_NEAR(std::stod(traj[100]), 100.0, 1e-12) << traj[100];
+  EXPECT_EQ(traj[100].find(",0.1,"), traj[100].find(',')) << traj[100];
 
   // summary: the table and the agreement line
   const std::string md = read(out / "summary.md");
