@@ -8,6 +8,7 @@ namespace landergait::app {
 /// The command line as typed (main.cpp), for provenance.json.
 const std::string& command_line();
 void add_bench_command(CLI::App& app);
+void add_energy_command(CLI::App& app);
 void add_fit_friction_command(CLI::App& app);
 void add_forces_command(CLI::App& app);
 void add_study_command(CLI::App& app);

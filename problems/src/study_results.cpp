@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/friction_label.hpp"
 #include "landergait/common/file_output.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/optim/multistart.hpp"
@@ -321,6 +322,7 @@ void write_summary(const StudyState& s) {
                                   ", tightened after each solve until smoothed and exact agree to 0.1 %"
                             : std::string("off"))
       << "\n";
+  out << "- friction included: " << friction_label(study.lander) << "\n";
   out << "- solvers:";
   for (std::size_t i = 0; i < study.solvers.size(); ++i) {
     const StudySolver& v = study.solvers[i];

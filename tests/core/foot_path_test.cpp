@@ -5,6 +5,8 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -138,12 +140,28 @@ TEST(SeedSwingStep, FastStepIsTheSamePathOnAScaledClock) {
 
 // ---- the general path ---------------------------------------------------------------
 
+using Via = FootViaPoint<double>;
+
+// Issue 15: positional {t, x, z, y} no longer compiles; fields go by name.
+static_assert(!std::is_aggregate<FootViaPoint<double>>::value, "FootViaPoint must not be an aggregate");
+static_assert(!std::is_constructible<FootViaPoint<double>, double, double, double, double>::value,
+              "FootViaPoint must not take positional coordinates");
+
+TEST(FootPath, ViaPointIsBuiltByName) {
+  const FootViaPoint<double> p = FootViaPoint<double>::at(40.0).with_lateral(0.01).with_height(0.2).with_forward(0.1);
+  EXPECT_EQ(p.time, 40.0);
+  EXPECT_EQ(p.forward, 0.1);
+  EXPECT_EQ(p.height, 0.2);
+  EXPECT_EQ(p.lateral, 0.01);
+  EXPECT_EQ(FootViaPoint<double>::at(1.0).lateral, 0.0);
+}
+
 TEST(FootPath, PassesThroughItsViaPointsOnEveryAxis) {
-  const std::vector<FootViaPoint<double>> points{{0.3, 0.01, 0.03, 0.002},
-                                                 {0.7, 0.05, 0.06, -0.001},
-                                                 {1.1, 0.09, 0.04, 0.0},
-                                                 {1.4, 0.11, 0.02, 0.001},
-                                                 {1.7, 0.12, 0.01, 0.0}};
+  const std::vector<Via> points{Via::at(0.3).with_forward(0.01).with_height(0.03).with_lateral(0.002),
+                                Via::at(0.7).with_forward(0.05).with_height(0.06).with_lateral(-0.001),
+                                Via::at(1.1).with_forward(0.09).with_height(0.04),
+                                Via::at(1.4).with_forward(0.11).with_height(0.02).with_lateral(0.001),
+                                Via::at(1.7).with_forward(0.12).with_height(0.01)};
   const Vec3 end(0.13, 0.0, 0.005);  // a step onto slightly higher ground
   const FootPath<double> path(2.0, end, points);
   EXPECT_EQ(path.via_point_count(), 5);
@@ -316,27 +334,27 @@ TEST(FootPath, RejectsBadDurations) {
 TEST(FootPath, RejectsViaTimesOutsideTheStep) {
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string late = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {120.0, 0.05, 0.05}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(120.0).with_forward(0.05).with_height(0.05)});
   });
   EXPECT_TRUE(contains(late, "via point 2 time = 120")) << late;
   EXPECT_TRUE(contains(late, "outside (0, 100)")) << late;
   const std::string early = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{-5.0, 0.01, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(-5.0).with_forward(0.01).with_height(0.02)});
   });
   EXPECT_TRUE(contains(early, "via point 1 time = -5")) << early;
   // The ends themselves are fixed knots, not via points.
-  EXPECT_THROW(FootPath<double>(100.0, end, {{0.0, 0.0, 0.01}}), landergait::InputError);
-  EXPECT_THROW(FootPath<double>(100.0, end, {{100.0, 0.1, 0.01}}), landergait::InputError);
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(0.0).with_forward(0.0).with_height(0.01)}), landergait::InputError);
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(100.0).with_forward(0.1).with_height(0.01)}), landergait::InputError);
 }
 
 TEST(FootPath, RejectsViaTimesNotStrictlyIncreasing) {
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string message = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {60.0, 0.05, 0.05}, {40.0, 0.09, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(60.0).with_forward(0.05).with_height(0.05), Via::at(40.0).with_forward(0.09).with_height(0.02)});
   });
   EXPECT_TRUE(contains(message, "via point 3 time = 40")) << message;
   EXPECT_TRUE(contains(message, "strictly increasing")) << message;
-  EXPECT_THROW(FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {20.0, 0.05, 0.05}}),
+  EXPECT_THROW(FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(20.0).with_forward(0.05).with_height(0.05)}),
                landergait::InputError);
 }
 
@@ -345,15 +363,15 @@ TEST(FootPath, RejectsNonFiniteCoordinates) {
   const double inf = std::numeric_limits<double>::infinity();
   const Vec3 end(0.1, 0.0, 0.0);
   const std::string forward = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, nan, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(nan).with_height(0.02)});
   });
   EXPECT_TRUE(contains(forward, "via point 1 forward x = nan")) << forward;
   const std::string height = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{20.0, 0.01, 0.02}, {50.0, 0.05, inf}});
+    FootPath<double>(100.0, end, {Via::at(20.0).with_forward(0.01).with_height(0.02), Via::at(50.0).with_forward(0.05).with_height(inf)});
   });
   EXPECT_TRUE(contains(height, "via point 2 height z = inf")) << height;
   const std::string time = invalid_argument_message([&] {
-    FootPath<double>(100.0, end, {{nan, 0.01, 0.02}});
+    FootPath<double>(100.0, end, {Via::at(nan).with_forward(0.01).with_height(0.02)});
   });
   EXPECT_TRUE(contains(time, "via point 1 time = nan")) << time;
   const std::string end_z =
