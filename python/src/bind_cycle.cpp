@@ -105,9 +105,9 @@ void bind_cycle(py::module_& m) {
       .def_readonly("samples_per_phase", &GaitSpec::samples_per_phase)
       .def_property_readonly("swing_order", [](const GaitSpec& g) {
         std::vector<int> legs;
-        for (const GaitStep& s : g.steps) legs.push_back(s.leg);
+        for (const GaitStep& s : g.steps) legs.push_back(s.leg + 1);
         return legs;
-      }, "lander leg indices 0..3 in swing order")
+      }, "leg numbers 1..4 in swing order (docs/conventions.md)")
       .def_property_readonly("parameter_names", &gait_parameter_names, "the free parameters, in parameters() order")
       .def("parameters", &gait_parameters, "the free parameters (start offset, shifts, durations, via points)")
       .def("with_parameters", [](const GaitSpec& g, const Eigen::VectorXd& theta) {
@@ -123,7 +123,9 @@ void bind_cycle(py::module_& m) {
 
   py::class_<CyclePhase>(m, "CyclePhase")
       .def_readonly("name", &CyclePhase::name)
-      .def_readonly("swing_leg", &CyclePhase::swing_leg, "-1: four feet down")
+      .def_property_readonly("swing_leg", [](const CyclePhase& p) -> py::object {
+        return p.swing_leg < 0 ? py::object(py::none()) : py::object(py::int_(p.swing_leg + 1));
+      }, "the swinging leg's number 1..4; None: four feet down")
       .def_readonly("start", &CyclePhase::start)
       .def_readonly("end", &CyclePhase::end)
       .def_readonly("first_sample", &CyclePhase::first_sample)
@@ -140,7 +142,7 @@ void bind_cycle(py::module_& m) {
       .def_readonly("dimensionless", &CycleEnergy::dimensionless, "E / (m g d)");
 
   py::class_<ContactFlag>(m, "ContactFlag", "A stance foot that pulls on the ground or slips.")
-      .def_readonly("leg", &ContactFlag::leg)
+      .def_property_readonly("leg", [](const ContactFlag& f) { return f.leg + 1; }, "1..4")
       .def_readonly("time", &ContactFlag::time)
       .def_property_readonly("normal_force", [](const ContactFlag& f) { return f.margins.normal_force; })
       .def_property_readonly("tangential_force", [](const ContactFlag& f) { return f.margins.tangential_force; })

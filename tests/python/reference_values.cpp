@@ -52,7 +52,7 @@ nlohmann::json cycle_values(const std::string& gait_file) {
   }
   nlohmann::json flags = nlohmann::json::array();
   for (const ContactFlag& f : r.contact_flags)
-    flags.push_back({{"leg", f.leg}, {"time", f.time}, {"friction_margin", f.margins.friction_margin}, {"pulling", f.pulling}, {"slipping", f.slipping}});
+    flags.push_back({{"leg", f.leg + 1}, {"time", f.time}, {"friction_margin", f.margins.friction_margin}, {"pulling", f.pulling}, {"slipping", f.slipping}});
   const CycleEnergyGradient g = cycle.energy_gradient(EnergyMetric::Electrical, Smoothing{});
   return {{"duration", r.duration}, {"distance", r.distance}, {"mass", r.mass}, {"min_stability_margin", r.min_stability_margin},
           {"phases", r.phases.size()}, {"energy", energy}, {"samples", samples}, {"contact_flags", flags},

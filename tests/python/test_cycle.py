@@ -49,7 +49,7 @@ class CycleMatchesCpp(unittest.TestCase):
         for key in ("duration", "distance", "mass", "min_stability_margin"):
             self.close(getattr(r, key), self.cpp[key], key)
         self.assertEqual(len(r.phases), self.cpp["phases"])
-        self.assertEqual(r.phases[0].swing_leg, -1)
+        self.assertIsNone(r.phases[0].swing_leg)
         self.assertEqual(r.phases[1].swing_leg, self.gait.swing_order[0])
 
     def test_per_sample_report(self):
