@@ -27,12 +27,6 @@ constexpr std::array<NloptAlgorithmInfo, 15> kAlgorithms{{
     {"auglag_eq",  nlopt::AUGLAG_EQ,     false, false, true,  true,  true,  false, false},
 }};
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
 }  // namespace
 
 const NloptAlgorithmInfo* find_nlopt_algorithm(std::string_view key) {
@@ -49,10 +43,10 @@ std::vector<std::string> nlopt_algorithm_names() {
 
 std::vector<const NloptAlgorithmInfo*> parse_nlopt_chain(const std::string& text) {
   std::vector<const NloptAlgorithmInfo*> chain;
-  std::string rest = trim(text);
+  std::string rest = text;  // exact: make_solver trimmed the name
   while (true) {
     const auto open = rest.find('(');
-    const std::string key = trim(open == std::string::npos ? rest : rest.substr(0, open));
+    const std::string key = open == std::string::npos ? rest : rest.substr(0, open);
     const NloptAlgorithmInfo* info = find_nlopt_algorithm(key);
     if (!info) {
       std::string known;
@@ -74,7 +68,7 @@ std::vector<const NloptAlgorithmInfo*> parse_nlopt_chain(const std::string& text
     if (!info->subsidiary)
       throw std::invalid_argument("'nlopt:" + text + "': " + key + " takes no subsidiary solver");
     if (rest.back() != ')') throw std::invalid_argument("'nlopt:" + text + "': unbalanced parentheses");
-    rest = trim(rest.substr(open + 1, rest.size() - open - 2));
+    rest = rest.substr(open + 1, rest.size() - open - 2);
   }
 }
 

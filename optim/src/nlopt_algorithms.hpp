@@ -25,7 +25,8 @@ struct NloptAlgorithmInfo {
 const NloptAlgorithmInfo* find_nlopt_algorithm(std::string_view key);
 std::vector<std::string> nlopt_algorithm_names();
 
-// Outermost first. Throws std::invalid_argument naming the problem.
+// Outermost first; names are exact (no white space: make_solver trims the
+// whole name). Throws std::invalid_argument naming the problem.
 std::vector<const NloptAlgorithmInfo*> parse_nlopt_chain(const std::string& text);
 
 // "AUGLAG(LD_LBFGS)" style description of a chain.

@@ -4,6 +4,7 @@
 #include "landergait/optim/solver_registry.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -15,10 +16,14 @@ namespace landergait::optim {
 
 namespace {
 
+// Strips what std::isspace calls white space (the same idiom as core's CSV
+// reader; the layers stay independent). The only trim in optim: names are
+// trimmed here, at the registry, and parsed exactly below it).
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+  const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+  const auto b = std::find_if_not(s.begin(), s.end(), space);
+  const auto e = std::find_if_not(s.rbegin(), s.rend(), space).base();
+  return b < e ? std::string(b, e) : std::string();
 }
 
 std::string join(const std::vector<std::string>& items) {

@@ -1,5 +1,7 @@
 #include "landergait/trajectory/foot_trajectory.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,11 +16,13 @@ namespace landergait {
 namespace {
 const char* const kColumns[10] = {"t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az"};
 
+// Strips what std::isspace calls white space (the same idiom as optim's
+// solver-name trim; the layers stay independent).
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+  const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+  const auto b = std::find_if_not(s.begin(), s.end(), space);
+  const auto e = std::find_if_not(s.rbegin(), s.rend(), space).base();
+  return b < e ? std::string(b, e) : std::string();
 }
 }  // namespace
 
