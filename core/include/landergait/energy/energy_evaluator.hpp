@@ -31,6 +31,9 @@ struct EnergyOptions {
   /// supports), "baseline" (x86-64 SSE2, 2 lanes) or "avx2" (AVX2 + FMA, 4
   /// lanes). Results agree to round-off (docs/energy.md).
   std::string instruction_set = "auto";
+  /// Name of the one phase in EnergyReport::phases (non-empty): what the
+  /// samples are, e.g. a swing or a stance phase.
+  std::string phase = "swing";
 };
 
 namespace detail {
