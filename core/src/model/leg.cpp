@@ -37,9 +37,9 @@ double leg_balance_residual(const LegModel& leg, const LegKinematics<double>& k,
     const Vec3 Fb = d.base_force[j], Mb = d.base_moment[j] + U.cross(d.base_force[j]);
     const Vec3 Fj = d.hooke_force[j], Mj = d.hooke_moment[j] + bearing.cross(d.hooke_force[j]);
     const Vec3 Fp = d.prismatic_force[j], Mp = d.prismatic_moment[j] + fixed_end.cross(d.prismatic_force[j]);
-    const Wrench<double>& Dc = d.inertial[3 * j];
-    const Wrench<double>& Df = d.inertial[3 * j + 1];
-    const Wrench<double>& Ds = d.inertial[3 * j + 2];
+    const Wrench<double>& Dc = d.inertial[cross_body(j)];
+    const Wrench<double>& Df = d.inertial[fixed_body(j)];
+    const Wrench<double>& Ds = d.inertial[sliding_body(j)];
     // Cross: body pushes on it, it pushes on the fixed part.
     check(Fb - Fj - Dc.force);
     check(Mb - Mj - Dc.moment);

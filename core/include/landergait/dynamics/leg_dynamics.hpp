@@ -21,6 +21,17 @@ enum BodyIndex : int {
   kBodyCount = 9
 };
 
+/// The bodies of strut j (0 = main, 1, 2 = auxiliary) in BodyIndex order.
+constexpr std::size_t cross_body(std::size_t j) { return 3 * j; }
+constexpr std::size_t fixed_body(std::size_t j) { return 3 * j + 1; }
+constexpr std::size_t sliding_body(std::size_t j) { return 3 * j + 2; }
+
+/// The inertia of body b (BodyIndex).
+inline const RigidBodyInertia& body_inertia(const LegModel& leg, std::size_t b) {
+  const std::size_t j = b / 3;
+  return (b % 3 == 0) ? leg.hooke[j].cross : (b % 3 == 1) ? leg.struts[j].fixed_part : leg.struts[j].sliding_part;
+}
+
 /// Absolute motion of the leg base frame O0 and gravity, all in O0
 /// coordinates. Zero motion is the swing phase (body at rest).
 template <class S> struct BaseMotion {
@@ -138,6 +149,87 @@ template <class S> Vec3T<S> moment_about(const Wrench<S>& w, const Vec3T<S>& p) 
   return w.moment - p.cross(w.force);
 }
 
+// ---- The three 2x2 solves of the ball forces, shared with their reverse
+// (core/internal/landergait/dynamics/leg_dynamics_adjoint.hpp), which
+// recomputes them from the primal and so gets the same intermediates. ----
+
+/// [m11 m12; m21 m22] x = r by Cramer's rule; solve_transposed is the
+/// reverse sweep's M^-T.
+template <class S> struct Solve2x2 {
+  S m11, m12, m21, m22, det;
+  Solve2x2(const S& a11, const S& a12, const S& a21, const S& a22)
+      : m11(a11), m12(a12), m21(a21), m22(a22), det(a11 * a22 - a12 * a21) {}
+  std::array<S, 2> solve(const S& r1, const S& r2) const { return {{(m22 * r1 - m12 * r2) / det, (m11 * r2 - m21 * r1) / det}}; }
+  std::array<S, 2> solve_transposed(const S& r1, const S& r2) const {
+    return {{(m22 * r1 - m21 * r2) / det, (m11 * r2 - m12 * r1) / det}};
+  }
+};
+
+/// Auxiliary strut j's two revolute conditions (second axis: cross -> fixed
+/// part, first axis: body -> cross; no moment about either) on its ball
+/// force: c1 . F = z_b . M_strut, c2 . F = z_a . (M_strut + M_cross), moments
+/// about U_j. They fix the part across the strut, x1 c1 + x2 c2, with G x = r
+/// and G the Gram matrix of (c1, c2).
+template <class S> struct AuxiliaryBallSolve {
+  Vec3T<S> U, r;        ///< Hooke centre, U -> ball
+  Vec3T<S> m_strut;     ///< inertial moment of the strut's links about U
+  Vec3T<S> c1, c2;      ///< z_b x r, z_a x r
+  S r1, r2;             ///< right-hand sides
+  Solve2x2<S> gram;     ///< of (c1, c2)
+  std::array<S, 2> x;   ///< G^-1 (r1, r2)
+  Vec3T<S> across() const { return x[0] * c1 + x[1] * c2; }
+  /// 1 = orthogonal rows, 0 = Hooke singularity.
+  S conditioning() const { return gram.det / (gram.m11 * gram.m22); }
+};
+template <class S>
+AuxiliaryBallSolve<S> auxiliary_ball_solve(const LegModel& leg, const StrutState<S>& s,
+                                           const std::array<Wrench<S>, kBodyCount>& D, std::size_t j) {
+  const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
+  const Vec3T<S> r = s.tip - U;
+  Wrench<S> strut;  // the strut's links (fixed + sliding)
+  strut.force = D[fixed_body(j)].force + D[sliding_body(j)].force;
+  strut.moment = D[fixed_body(j)].moment + D[sliding_body(j)].moment;
+  const Vec3T<S> m_strut = moment_about(strut, U);
+  const Vec3T<S> m_cross = moment_about(D[cross_body(j)], U);
+  const Vec3T<S> c1 = s.axis_b.cross(r), c2 = s.axis_a.cross(r);
+  const S r1 = s.axis_b.dot(m_strut), r2 = s.axis_a.dot(m_strut + m_cross);
+  const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
+  const Solve2x2<S> gram(g11, g12, g12, g22);
+  return {U, r, m_strut, c1, c2, r1, r2, gram, gram.solve(r1, r2)};
+}
+
+/// The main strut's two revolute conditions on F_14 = across_0 + l0 u_2,
+/// F_16 = across_1 + l1 u_3: M (l0, l1) = (rb, ra) fixes the parts along the
+/// auxiliary struts.
+template <class S> struct MainBallSolve {
+  Vec3T<S> m_links;         ///< moment of links 1, 2 about O0 less the foot force's
+  Vec3T<S> b0, b1, a0, a1;  ///< z_b x S_k, z_a x S_k
+  S rb, ra;
+  Solve2x2<S> M;            ///< [b0 . along0, b1 . along1; a0 . along0, a1 . along1]
+  std::array<S, 2> l;
+  /// 1 = orthogonal columns, 0 = singular.
+  S conditioning() const {
+    using std::abs;
+    using std::sqrt;
+    return abs(M.det) / sqrt((M.m11 * M.m11 + M.m21 * M.m21) * (M.m12 * M.m12 + M.m22 * M.m22));
+  }
+};
+template <class S>
+MainBallSolve<S> main_ball_solve(const LegKinematics<S>& k, const std::array<Wrench<S>, kBodyCount>& D,
+                                 const Vec3T<S>& foot_force, const std::array<Vec3T<S>, 2>& across,
+                                 const std::array<Vec3T<S>, 2>& along) {
+  const StrutState<S>& s = k.struts[kMain];
+  const Vec3T<S> m_links = D[kLink1].moment + D[kLink2].moment - s.tip.cross(foot_force);
+  const Vec3T<S>& zb = s.axis_b;
+  const Vec3T<S>& za = s.axis_a;
+  const Vec3T<S> b0 = zb.cross(k.ball[0]), b1 = zb.cross(k.ball[1]);
+  const Vec3T<S> a0 = za.cross(k.ball[0]), a1 = za.cross(k.ball[1]);
+  const S rb = -zb.dot(m_links) - b0.dot(across[0]) - b1.dot(across[1]);
+  const S ra = -za.dot(m_links + D[kCross1].moment) - a0.dot(across[0]) - a1.dot(across[1]);
+  const Solve2x2<S> M(b0.dot(along[0]), b1.dot(along[1]), a0.dot(along[0]), a1.dot(along[1]));
+  return {m_links, b0, b1, a0, a1, rb, ra, M, M.solve(rb, ra)};
+}
+
 }  // namespace detail
 
 /// Absolute motion of every body of the leg.
@@ -152,10 +244,10 @@ void leg_body_motions(const LegModel& leg, const LegKinematics<S>& k, const Base
     const StrutModel& st = leg.struts[j];
     const Vec3T<S> U = h.position.template cast<S>();
     detail::body_motion(base, at_rest, h.cross, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
-                        Vec3T<S>(s.acc_a * s.axis_a), out[3 * j]);
-    detail::body_motion(base, at_rest, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[3 * j + 1]);
+                        Vec3T<S>(s.acc_a * s.axis_a), out[cross_body(j)]);
+    detail::body_motion(base, at_rest, st.fixed_part, s.rotation, U, zero, zero, s.omega, s.alpha, out[fixed_body(j)]);
     detail::body_motion(base, at_rest, st.sliding_part, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
-                        s.omega, s.alpha, out[3 * j + 2]);
+                        s.omega, s.alpha, out[sliding_body(j)]);
   }
 }
 
@@ -166,16 +258,10 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
                         const Vec3T<S>& foot_force, LegDynamics<S>& out) {
   leg_body_motions(leg, k, base, out.bodies);
   out.base_at_rest = base_at_rest(base);
-  for (std::size_t b = 0; b < kBodyCount; ++b) {
-    const std::size_t j = b / 3;
-    const RigidBodyInertia& m = (b % 3 == 0)   ? leg.hooke[j].cross
-                                : (b % 3 == 1) ? leg.struts[j].fixed_part
-                                               : leg.struts[j].sliding_part;
-    out.inertial[b] = detail::inertial_wrench(m, out.bodies[b], base.gravity);
-  }
+  for (std::size_t b = 0; b < kBodyCount; ++b)
+    out.inertial[b] = detail::inertial_wrench(body_inertia(leg, b), out.bodies[b], base.gravity);
   out.foot_force = foot_force;
   const auto& D = out.inertial;
-  const Vec3T<S> foot = k.struts[kMain].tip;
 
   // Unknowns: the ball forces F_14, F_16 (link 1 on links 4 and 6). Each
   // auxiliary strut's two revolute conditions fix the part of its ball force
@@ -184,48 +270,18 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
   // (docs/dynamics.md, section 3).
   std::array<Vec3T<S>, 2> across, along;
   S conditioning{1};
-  for (int a = 0; a < 2; ++a) {
-    const std::size_t j = static_cast<std::size_t>(a + 1);
-    const StrutState<S>& s = k.struts[j];
-    const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
-    const Vec3T<S> r = s.tip - U;
-    // Moment about U of the strut's links (fixed + sliding) and of its cross.
-    Wrench<S> strut;
-    strut.force = D[3 * j + 1].force + D[3 * j + 2].force;
-    strut.moment = D[3 * j + 1].moment + D[3 * j + 2].moment;
-    const Vec3T<S> m_strut = detail::moment_about(strut, U);
-    const Vec3T<S> m_cross = detail::moment_about(D[3 * j], U);
-    // Second axis (cross -> fixed part) and first axis (body -> cross) carry no moment:
-    // c1 . F = z_b . M_strut, c2 . F = z_a . (M_strut + M_cross).
-    const Vec3T<S> c1 = s.axis_b.cross(r), c2 = s.axis_a.cross(r);
-    const S r1 = s.axis_b.dot(m_strut), r2 = s.axis_a.dot(m_strut + m_cross);
-    // F_across = g1 c1 + g2 c2 with the Gram matrix of (c1, c2).
-    const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
-    const S det = g11 * g22 - g12 * g12;
-    across[static_cast<std::size_t>(a)] = ((g22 * r1 - g12 * r2) / det) * c1 + ((g11 * r2 - g12 * r1) / det) * c2;
-    along[static_cast<std::size_t>(a)] = s.rotation.col(0);
-    const S q = det / (g11 * g22);  // 1 = orthogonal rows, 0 = Hooke singularity
-    conditioning = min_of(q, conditioning);
+  for (std::size_t a = 0; a < 2; ++a) {
+    const StrutState<S>& s = k.struts[a + 1];
+    const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(leg, s, D, a + 1);
+    across[a] = aux.across();
+    along[a] = s.rotation.col(0);
+    conditioning = min_of(aux.conditioning(), conditioning);
   }
   {
-    const StrutState<S>& s = k.struts[kMain];
-    const Vec3T<S> m_links = D[kLink1].moment + D[kLink2].moment - foot.cross(foot_force);
-    const Vec3T<S>& zb = s.axis_b;
-    const Vec3T<S>& za = s.axis_a;
-    // Rows of the main Hooke conditions acting on F_14 = across_0 + l0 u_2, F_16 = across_1 + l1 u_3.
-    const Vec3T<S> b0 = zb.cross(k.ball[0]), b1 = zb.cross(k.ball[1]);
-    const Vec3T<S> a0 = za.cross(k.ball[0]), a1 = za.cross(k.ball[1]);
-    const S rb = -zb.dot(m_links) - b0.dot(across[0]) - b1.dot(across[1]);
-    const S ra = -za.dot(m_links + D[kCross1].moment) - a0.dot(across[0]) - a1.dot(across[1]);
-    const S m11 = b0.dot(along[0]), m12 = b1.dot(along[1]), m21 = a0.dot(along[0]), m22 = a1.dot(along[1]);
-    const S det = m11 * m22 - m12 * m21;
-    const S l0 = (m22 * rb - m12 * ra) / det, l1 = (m11 * ra - m21 * rb) / det;
-    out.ball_force[0] = across[0] + l0 * along[0];
-    out.ball_force[1] = across[1] + l1 * along[1];
-    using std::abs;
-    using std::sqrt;
-    const S q = abs(det) / sqrt((m11 * m11 + m21 * m21) * (m12 * m12 + m22 * m22));
-    conditioning = min_of(q, conditioning);
+    const detail::MainBallSolve<S> main = detail::main_ball_solve(k, D, foot_force, across, along);
+    out.ball_force[0] = across[0] + main.l[0] * along[0];
+    out.ball_force[1] = across[1] + main.l[1] * along[1];
+    conditioning = min_of(main.conditioning(), conditioning);
   }
   out.solve_conditioning = conditioning;
 
@@ -234,7 +290,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     const HookeJointModel& h = leg.hooke[j];
     const Vec3T<S> U = h.position.template cast<S>();
     // Sliding part: W_fixed->sliding = D_sliding - (external load at the tip).
-    Wrench<S> w_slide = D[3 * j + 2];
+    Wrench<S> w_slide = D[sliding_body(j)];
     const Vec3T<S> tip_load = (j == 0) ? foot_force : out.ball_force[j - 1];
     w_slide.force -= tip_load;
     w_slide.moment -= s.tip.cross(tip_load);
@@ -243,7 +299,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     out.prismatic_moment[j] = detail::moment_about(w_slide, fixed_end);
     out.drive_force[j] = s.rotation.col(0).dot(w_slide.force);
     // Fixed part: W_cross->fixed = D_fixed + W_fixed->sliding (+ ball reactions on link 1).
-    Wrench<S> w_hooke = D[3 * j + 1];
+    Wrench<S> w_hooke = D[fixed_body(j)];
     w_hooke.force += w_slide.force;
     w_hooke.moment += w_slide.moment;
     if (j == 0) {
@@ -255,7 +311,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
     out.hooke_force[j] = w_hooke.force;
     out.hooke_moment[j] = detail::moment_about(w_hooke, Vec3T<S>(U + S(h.force_offset) * s.axis_b));
     // Cross: W_body->cross = D_cross + W_cross->fixed.
-    Wrench<S> w_base = D[3 * j];
+    Wrench<S> w_base = D[cross_body(j)];
     w_base.force += w_hooke.force;
     w_base.moment += w_hooke.moment;
     out.base_force[j] = w_base.force;

@@ -7,6 +7,9 @@
 //   drive and transverse forces -> prismatic forces -> ball forces (the three
 //   2x2 solves) -> inertial wrenches -> body motions -> auxiliary strut
 //   kinematics -> ball kinematics -> main strut kinematics.
+// The dynamic stages (up to the body motions) are the sibling of the forward
+// Newton-Euler pass, dynamics/leg_dynamics_adjoint.hpp; the kinematic ones
+// are here.
 // leg_reverse_sweep does that for any seeds (adjoints of each strut's drive
 // force, transverse force, extension rate, extension and angles); on top of
 // it, sample_cost_gradient gives the gradient of the summed energy integrand
@@ -31,6 +34,7 @@
 #include <array>
 #include <cmath>
 
+#include "landergait/dynamics/leg_dynamics_adjoint.hpp"
 #include "landergait/energy/energy_model.hpp"
 #include "landergait/model/leg.hpp"
 #include "landergait/energy/sample_terms.hpp"
@@ -38,34 +42,8 @@
 
 namespace landergait {
 
-/// Adjoints of one strut's kinematic outputs (StrutState), accumulated by the
-/// later stages; strut_adjoint turns them into the adjoints of its inputs.
-template <class S> struct StrutAdjoint {
-  Vec3T<S> tau = Vec3T<S>::Zero();               ///< of the strut frame R (rotation vector, O0)
-  S angle_a{0};                                  ///< of theta_a, directly and through the cross frame C
-  S angle_b{0}, extension{0};
-  S rate_a{0}, acc_a{0}, extension_rate{0};
-  Vec3T<S> omega = Vec3T<S>::Zero(), alpha = Vec3T<S>::Zero();
-  /// Of the end point's position, velocity and acceleration: on exit from
-  /// strut_adjoint, the full adjoint of the strut's inputs p, v, a.
-  Vec3T<S> tip = Vec3T<S>::Zero(), tip_velocity = Vec3T<S>::Zero(), tip_acceleration = Vec3T<S>::Zero();
-};
-
-/// The seeds of a reverse sweep for one strut: adjoints of what the energy
-/// terms and the margins read from it (sample_terms.hpp).
-template <class S> struct StrutSeed {
-  S drive_force{0};                        ///< f_j = u_j . P_j, the Newton-Euler drive force
-  S transverse_y{0}, transverse_z{0};      ///< (F_y, F_z) = (y_j, z_j) . P_j, the transverse force in the link frame
-  S extension_rate{0};                     ///< b_j'
-  S extension{0}, angle_a{0}, angle_b{0};  ///< b_j, theta_a, theta_b (position level)
-};
-template <class S> using LegSeeds = std::array<StrutSeed<S>, 3>;
-
 /// Everything the reverse sweep accumulates; fixed size, reused across samples.
-template <class S> struct CostAdjointWorkspace {
-  std::array<StrutAdjoint<S>, 3> struts;
-  std::array<Vec3T<S>, kBodyCount> force;   ///< adjoint of inertial[b].force
-  std::array<Vec3T<S>, kBodyCount> moment;  ///< adjoint of inertial[b].moment
+template <class S> struct CostAdjointWorkspace : LegDynamicsAdjointWorkspace<S> {
   std::array<S, 3> integrand{{S(0), S(0), S(0)}};  ///< per actuator, as actuator_sample(...).integrand
 };
 
@@ -74,8 +52,6 @@ namespace adjoint_detail {
 /// Throws std::logic_error: the swing sweep was handed a stance-phase primal.
 /// Out of line, so the SIMD kernels that inline the sweep carry no exception code.
 [[noreturn]] void refuse_moving_base();
-
-template <class S> Vec3T<S> zero3() { return Vec3T<S>::Zero(); }
 
 /// What actuator_sample reads from strut j (sample_terms.hpp): the drive
 /// force, the rate and the transverse force (link frame y, z).
@@ -261,39 +237,6 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
   return integrand;
 }
 
-/// Reverse of detail::inertial_wrench and detail::body_motion (at rest) for
-/// one body. Adds the adjoint of the body's frame to tau and of its angular
-/// velocity and acceleration to w_bar, al_bar; returns through com_bar and
-/// acc_bar the adjoints of its frame origin and the origin's acceleration.
-template <class S>
-void body_adjoint(const RigidBodyInertia& m, const BodyMotion<S>& b, const Wrench<S>& D, const Vec3T<S>& origin,
-                  const Vec3T<S>& force_bar, const Vec3T<S>& moment_bar, Vec3T<S>& tau, Vec3T<S>& w_bar,
-                  Vec3T<S>& al_bar, Vec3T<S>& com_bar, Vec3T<S>& acc_bar) {
-  const Mat3T<S>& R = b.rotation;
-  const Vec3T<S>& w = b.angular_velocity;
-  const Vec3T<S>& al = b.angular_acceleration;
-  const Mat3T<S> I = m.inertia.template cast<S>();
-  // inertial_wrench: d.moment = R (I al_l + w_l x I w_l) + com x d.force
-  const Vec3T<S> Rh = D.moment - b.com.cross(D.force);
-  const Vec3T<S> h_bar = R.transpose() * moment_bar;
-  const Vec3T<S> wl = R.transpose() * w;
-  const Vec3T<S> Iwl = I * wl;
-  //   w_l = R^T w, al_l = R^T al: the gyroscopic and Euler terms
-  const Vec3T<S> W_bar = R * Vec3T<S>(Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(wl)));
-  const Vec3T<S> A_bar = R * Vec3T<S>(I.transpose() * h_bar);
-  //   + com x force; d.force = m (a_c - g)
-  com_bar = D.force.cross(moment_bar);
-  acc_bar = S(m.mass) * (force_bar + moment_bar.cross(b.com));
-  // body_motion: com = o + c, a_c = a_o + al x c + w x (w x c), c = R c_local
-  const Vec3T<S> c = b.com - origin;
-  const Vec3T<S> wc = w.cross(c);
-  const Vec3T<S> wc_bar = acc_bar.cross(w);
-  const Vec3T<S> c_bar = com_bar + acc_bar.cross(al) + wc_bar.cross(w);
-  w_bar += W_bar + wc.cross(acc_bar) + c.cross(wc_bar);
-  al_bar += A_bar + c.cross(acc_bar);
-  tau += Rh.cross(moment_bar) + W_bar.cross(w) + A_bar.cross(al) + c.cross(c_bar);
-}
-
 /// The adjoint of a strut's end point p from the adjoints of its frame (tau),
 /// of L = |p - U|, of L cos theta_b and of its two angles: dL = u . dp,
 /// d(L cos_b) = (cos_b u - sin_b y) . dp with sin_b = -za . u,
@@ -367,149 +310,6 @@ template <class S> void strut_adjoint(const StrutState<S>& s, StrutAdjoint<S>& b
   // The frame R = [u y zb] from the direction; extension b = L - B.
   const Vec3T<S> tau = b.tau + u.cross(u_bar) + y.cross(y_bar) + zb.cross(zb_bar);
   b.tip += tip_position_adjoint(s, tau, S(L_bar + b.extension), Lcb_bar, b.angle_a, b.angle_b);
-}
-
-/// The sweep's dynamic stages: from the force seeds (drive and transverse
-/// forces) through the prismatic and ball forces, the inertial wrenches and
-/// the body motions to the adjoints of the struts' kinematic outputs, added
-/// to ws.struts.
-template <class S>
-void dynamics_adjoint(const Leg& leg, const LegSample<S>& primal, const LegSeeds<S>& seeds,
-                      CostAdjointWorkspace<S>& ws) {
-  const LegModel& m = leg.model();
-  const LegKinematics<S>& K = primal.kinematics;
-  const LegDynamics<S>& D = primal.dynamics;
-  std::array<StrutAdjoint<S>, 3>& sa = ws.struts;
-  ws.force.fill(zero3<S>());
-  ws.moment.fill(zero3<S>());
-  std::array<Vec3T<S>, 3> P_bar;
-
-  // ---- drive and transverse forces: f_j = u_j . P_j, (fy, fz) = (y_j, zb_j) . P_j: P_bar = R_j (f, fy, fz)_bar ----
-  for (std::size_t j = 0; j < 3; ++j) {
-    const Mat3T<S>& R = K.struts[j].rotation;
-    const StrutSeed<S>& e = seeds[j];
-    P_bar[j] = e.drive_force * R.col(0) + e.transverse_y * R.col(1) + e.transverse_z * R.col(2);
-    sa[j].tau += P_bar[j].cross(D.prismatic_force[j]);
-  }
-
-  // ---- prismatic forces: P_0 = D_2.force, P_j = D_{3j+2}.force - F_ball[j-1] ----
-  for (std::size_t j = 0; j < 3; ++j) ws.force[3 * j + 2] += P_bar[j];
-  const std::array<Vec3T<S>, 2> ball_bar{{Vec3T<S>(-P_bar[1]), Vec3T<S>(-P_bar[2])}};
-
-  // ---- ball forces: F_ball[a] = across_a + l_a along_a, along_a = u_{a+1} ----
-  // across_a is normal to u_{a+1}, so l_a = u_{a+1} . F_ball[a].
-  std::array<Vec3T<S>, 2> across, along, across_bar;
-  std::array<S, 2> l, l_bar;
-  for (std::size_t a = 0; a < 2; ++a) {
-    const StrutState<S>& s = K.struts[a + 1];
-    along[a] = s.rotation.col(0);
-    l[a] = along[a].dot(D.ball_force[a]);
-    across[a] = D.ball_force[a] - l[a] * along[a];
-    across_bar[a] = ball_bar[a];
-    l_bar[a] = along[a].dot(ball_bar[a]);
-    sa[a + 1].tau += l[a] * along[a].cross(ball_bar[a]);  // along_bar = l_a F_ball_bar
-  }
-
-  // ---- main strut's 2x2 solve: [m11 m12; m21 m22] (l0, l1) = (rb, ra) ----
-  {
-    const StrutState<S>& s = K.struts[kMain];
-    const Vec3T<S>& zb = s.axis_b;
-    const Vec3T<S>& za = s.axis_a;
-    const Vec3T<S> m_links = D.inertial[kLink1].moment + D.inertial[kLink2].moment;  // foot force zero
-    const Vec3T<S> b0 = zb.cross(K.ball[0]), b1 = zb.cross(K.ball[1]);
-    const Vec3T<S> a0 = za.cross(K.ball[0]), a1 = za.cross(K.ball[1]);
-    const S m11 = b0.dot(along[0]), m12 = b1.dot(along[1]), m21 = a0.dot(along[0]), m22 = a1.dot(along[1]);
-    const S det = m11 * m22 - m12 * m21;
-    // lambda = M^-T l_bar: rhs_bar = lambda, M_bar = -lambda l^T
-    const S rb_bar = (m22 * l_bar[0] - m21 * l_bar[1]) / det;
-    const S ra_bar = (m11 * l_bar[1] - m12 * l_bar[0]) / det;
-    const S m11_bar = -rb_bar * l[0], m12_bar = -rb_bar * l[1], m21_bar = -ra_bar * l[0], m22_bar = -ra_bar * l[1];
-    // m11 = b0 . along0, m12 = b1 . along1, m21 = a0 . along0, m22 = a1 . along1
-    sa[1].tau += along[0].cross(Vec3T<S>(m11_bar * b0 + m21_bar * a0));
-    sa[2].tau += along[1].cross(Vec3T<S>(m12_bar * b1 + m22_bar * a1));
-    // rb = -zb . m_links - b0 . across0 - b1 . across1
-    // ra = -za . (m_links + n_cross1) - a0 . across0 - a1 . across1
-    const Vec3T<S> b0_bar = m11_bar * along[0] - rb_bar * across[0];
-    const Vec3T<S> b1_bar = m12_bar * along[1] - rb_bar * across[1];
-    const Vec3T<S> a0_bar = m21_bar * along[0] - ra_bar * across[0];
-    const Vec3T<S> a1_bar = m22_bar * along[1] - ra_bar * across[1];
-    across_bar[0] -= rb_bar * b0 + ra_bar * a0;
-    across_bar[1] -= rb_bar * b1 + ra_bar * a1;
-    const Vec3T<S> m_links_bar = -rb_bar * zb - ra_bar * za;
-    ws.moment[kCross1] -= ra_bar * za;
-    ws.moment[kLink1] += m_links_bar;
-    ws.moment[kLink2] += m_links_bar;
-    // b_k = zb x S_k, a_k = za x S_k (za fixed in the body)
-    const Vec3T<S> zb_bar = -rb_bar * m_links + K.ball[0].cross(b0_bar) + K.ball[1].cross(b1_bar);
-    sa[kMain].tau += zb.cross(zb_bar);
-    sa[1].tip += b0_bar.cross(zb) + a0_bar.cross(za);
-    sa[2].tip += b1_bar.cross(zb) + a1_bar.cross(za);
-  }
-
-  // ---- auxiliary struts' 2x2 solves: across = x1 c1 + x2 c2, G x = (r1, r2) ----
-  for (std::size_t a = 0; a < 2; ++a) {
-    const std::size_t j = a + 1;
-    const StrutState<S>& s = K.struts[j];
-    const Vec3T<S> U = m.hooke[j].position.template cast<S>();
-    const Vec3T<S> r = s.tip - U;
-    const Vec3T<S>& zb = s.axis_b;
-    const Vec3T<S>& za = s.axis_a;
-    const Vec3T<S> Fs = D.inertial[3 * j + 1].force + D.inertial[3 * j + 2].force;
-    const Vec3T<S> m_strut = D.inertial[3 * j + 1].moment + D.inertial[3 * j + 2].moment - U.cross(Fs);
-    const Vec3T<S> m_cross = D.inertial[3 * j].moment - U.cross(D.inertial[3 * j].force);
-    const Vec3T<S> c1 = zb.cross(r), c2 = za.cross(r);
-    const S r1 = zb.dot(m_strut), r2 = za.dot(m_strut + m_cross);
-    const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
-    const S det = g11 * g22 - g12 * g12;
-    const S x1 = (g22 * r1 - g12 * r2) / det, x2 = (g11 * r2 - g12 * r1) / det;
-    // across = x1 c1 + x2 c2
-    const S x1_bar = c1.dot(across_bar[a]), x2_bar = c2.dot(across_bar[a]);
-    // x = G^-1 (r1, r2), G symmetric: mu = G^-1 x_bar, r_bar = mu, G_bar = -mu x^T
-    const S mu1 = (g22 * x1_bar - g12 * x2_bar) / det, mu2 = (g11 * x2_bar - g12 * x1_bar) / det;
-    const S g11_bar = -mu1 * x1, g22_bar = -mu2 * x2, g12_bar = -(mu1 * x2 + mu2 * x1);
-    // g11 = c1 . c1, g12 = c1 . c2, g22 = c2 . c2
-    const Vec3T<S> c1_bar = x1 * across_bar[a] + (S(2) * g11_bar) * c1 + g12_bar * c2;
-    const Vec3T<S> c2_bar = x2 * across_bar[a] + (S(2) * g22_bar) * c2 + g12_bar * c1;
-    // r1 = zb . m_strut, r2 = za . (m_strut + m_cross)
-    const Vec3T<S> ms_bar = mu1 * zb + mu2 * za;
-    const Vec3T<S> mc_bar = mu2 * za;
-    // c1 = zb x r, c2 = za x r, r = S - U
-    sa[j].tau += zb.cross(Vec3T<S>(mu1 * m_strut + r.cross(c1_bar)));
-    sa[j].tip += c1_bar.cross(zb) + c2_bar.cross(za);
-    // m_strut = n_fixed + n_slide - U x (f_fixed + f_slide), m_cross = n_cross - U x f_cross
-    const Vec3T<S> Fs_bar = U.cross(ms_bar);
-    ws.moment[3 * j + 1] += ms_bar;
-    ws.moment[3 * j + 2] += ms_bar;
-    ws.force[3 * j + 1] += Fs_bar;
-    ws.force[3 * j + 2] += Fs_bar;
-    ws.moment[3 * j] += mc_bar;
-    ws.force[3 * j] += U.cross(mc_bar);
-  }
-
-  // ---- inertial wrenches and body motions (leg_body_motions at rest) ----
-  for (std::size_t j = 0; j < 3; ++j) {
-    const StrutState<S>& s = K.struts[j];
-    StrutAdjoint<S>& b = sa[j];
-    const Vec3T<S> U = m.hooke[j].position.template cast<S>();
-    Vec3T<S> com_bar, acc_bar;
-    // Cross: frame C, origin U fixed, w = rate_a za, al = acc_a za.
-    {
-      Vec3T<S> tau_c = zero3<S>(), w_bar = zero3<S>(), al_bar = zero3<S>();
-      adjoint_detail::body_adjoint(m.hooke[j].cross, D.bodies[3 * j], D.inertial[3 * j], U, ws.force[3 * j],
-                                   ws.moment[3 * j], tau_c, w_bar, al_bar, com_bar, acc_bar);
-      b.angle_a += s.axis_a.dot(tau_c);
-      b.rate_a += s.axis_a.dot(w_bar);
-      b.acc_a += s.axis_a.dot(al_bar);
-    }
-    // Fixed part: frame R, origin U fixed, (omega, alpha).
-    adjoint_detail::body_adjoint(m.struts[j].fixed_part, D.bodies[3 * j + 1], D.inertial[3 * j + 1], U,
-                                 ws.force[3 * j + 1], ws.moment[3 * j + 1], b.tau, b.omega, b.alpha, com_bar, acc_bar);
-    // Sliding part: frame R, origin the tip moving with (v, a), (omega, alpha).
-    adjoint_detail::body_adjoint(m.struts[j].sliding_part, D.bodies[3 * j + 2], D.inertial[3 * j + 2], s.tip,
-                                 ws.force[3 * j + 2], ws.moment[3 * j + 2], b.tau, b.omega, b.alpha, com_bar, acc_bar);
-    b.tip += com_bar;
-    b.tip_acceleration += acc_bar;
-  }
 }
 
 /// The sweep's kinematic stages: adds the rate and position seeds to the
