@@ -8,6 +8,7 @@
 
 #include "landergait/kinematics/leg_limits.hpp"
 #include "asymmetric_leg.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -68,12 +69,12 @@ TEST(Statics, ActuatorForcesEqualVirtualWork) {
       const Vec3 b = actuator_extensions<double>(model, p);
       for (int i = 0; i < 3; ++i) {
         // Fourth-order central difference of the potential along b_i, the leg re-solved.
-        const double h = 1e-4;
-        Vec3 e = Vec3::Zero();
-        e(i) = h;
-        const double dV = (8 * (potential_at_extensions(leg, b + e) - potential_at_extensions(leg, b - e)) -
-                           (potential_at_extensions(leg, b + 2 * e) - potential_at_extensions(leg, b - 2 * e))) /
-                          (12 * h);
+        const auto potential = [&](double bi) {
+          Vec3 q = b;
+          q(i) = bi;
+          return potential_at_extensions(leg, q);
+        };
+        const double dV = numdiff::central_derivative(potential, b(i), 1e-4, numdiff::Stencil::FivePoint);
         const double f = s.dynamics.drive_force[static_cast<std::size_t>(i)];
         EXPECT_NEAR(f, dV, 1e-6 * std::abs(dV) + 1e-9) << "variant " << variant << " actuator " << i + 1;
         if (dp.norm() == 0.0) std::cout << "variant " << variant << ": f" << i + 1 << " = " << f << " N, dV/db = " << dV << " N\n";

@@ -7,6 +7,7 @@
 
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/common/input_error.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -165,20 +166,26 @@ TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
   const Eigen::VectorXd theta = path.parameters();
   const EnergyReport r = at(theta);
   ASSERT_EQ(r.gradient.size(), theta.size());
-  for (Eigen::Index k = 0; k < theta.size(); ++k) {
-    // Steps small enough that the truncation error of the sharp (smoothed)
-    // integrand is below 1e-6 relative: times in s, lengths in m.
-    const double h = (k < 3 ? 1e-6 : 1e-7);
-    Eigen::VectorXd tp = theta, tm = theta;
-    tp(k) += h;
-    tm(k) -= h;
-    const EnergyReport rp = at(tp), rm = at(tm);
-    const double fd = (rp.total - rm.total) / (2 * h);
-    EXPECT_NEAR(r.gradient(k), fd, 1e-6 * std::abs(fd) + 1e-9 * r.gradient.norm()) << path.parameter_names()[static_cast<std::size_t>(k)];
-    const Eigen::VectorXd mfd = (rp.margins - rm.margins) / (2 * h);
-    const double scale = r.margin_jacobian.col(k).cwiseAbs().maxCoeff();
-    EXPECT_LT((r.margin_jacobian.col(k) - mfd).cwiseAbs().maxCoeff(), 1e-6 * scale + 1e-10) << "margins, " << k;
-  }
+  // Steps small enough that the truncation error of the sharp (smoothed)
+  // integrand is below 1e-6 relative: times in s, lengths in m.
+  const auto step = [](Eigen::Index k, double) { return k < 3 ? 1e-6 : 1e-7; };
+  // Row 0 the total, then the margins: one evaluation per point.
+  const Eigen::MatrixXd fd = numdiff::central_jacobian(
+      [&](const Eigen::VectorXd& t) {
+        const EnergyReport e = at(t);
+        Eigen::VectorXd out(1 + e.margins.size());
+        out << e.total, e.margins;
+        return out;
+      },
+      theta, step);
+  const double gnorm = r.gradient.norm();
+  const numdiff::Mismatch g = numdiff::worst_mismatch(
+      r.gradient.transpose(), fd.topRows(1), [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * std::abs(d) + 1e-9 * gnorm; });
+  EXPECT_TRUE(g.ok()) << "gradient: " << g << " (" << path.parameter_names()[static_cast<std::size_t>(g.col)] << ")";
+  const numdiff::Mismatch mj = numdiff::worst_mismatch(r.margin_jacobian, fd.bottomRows(fd.rows() - 1), [&](Eigen::Index, Eigen::Index c, double, double) {
+    return 1e-6 * r.margin_jacobian.col(c).cwiseAbs().maxCoeff() + 1e-10;
+  });
+  EXPECT_TRUE(mj.ok()) << "margins: " << mj;
 }
 
 INSTANTIATE_TEST_SUITE_P(Metrics, EnergyGradient,

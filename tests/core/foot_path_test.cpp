@@ -1,6 +1,7 @@
 // FootPath: the seed paper's swing step (section 4), its time-scaled fast
 // variant, the general constructor, parameter derivatives and bad input.
 #include "landergait/trajectory/foot_path.hpp"
+#include "numdiff.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -190,17 +191,9 @@ TEST(FootPath, ParametersAreTimesThenForwardThenHeight) {
 
 // ---- derivatives ----------------------------------------------------------------------
 
+// Column-wise relative error: max_j ||a_j - b_j||_inf / ||b_j||_inf (absolute where b_j = 0).
 double column_relative_error(const Matrix& a, const Matrix& b) {
-  double worst = 0.0;
-  for (int j = 0; j < a.cols(); ++j) {
-    const double scale = b.col(j).cwiseAbs().maxCoeff();
-    if (scale == 0.0) {
-      worst = std::max(worst, a.col(j).cwiseAbs().maxCoeff());
-      continue;
-    }
-    worst = std::max(worst, (a.col(j) - b.col(j)).cwiseAbs().maxCoeff() / scale);
-  }
-  return worst;
+  return numdiff::column_relative_error(a, b, 0.0);
 }
 
 // Stack the 3 x N samples column by column into rows 3 i + axis.
@@ -216,20 +209,18 @@ TEST(FootPath, JacobianMatchesCentralDifferences) {
   const FootSampleJacobian<double> analytic = path.sample_jacobian(count);
   ASSERT_EQ(analytic.position.rows(), 3 * count);
   ASSERT_EQ(analytic.position.cols(), 9);
-  const double step = 1e-6;
-  Matrix dp(3 * count, 9), dv(3 * count, 9), da(3 * count, 9);
-  for (int j = 0; j < 9; ++j) {
-    FootPath<double> plus = path, minus = path;
-    Vector theta = path.parameters();
-    theta(j) += step;
-    plus.set_parameters(theta);
-    theta(j) -= 2 * step;
-    minus.set_parameters(theta);
-    const auto a = plus.sample(count), b = minus.sample(count);
-    dp.col(j) = (stacked(a.position) - stacked(b.position)) / (2 * step);
-    dv.col(j) = (stacked(a.velocity) - stacked(b.velocity)) / (2 * step);
-    da.col(j) = (stacked(a.acceleration) - stacked(b.acceleration)) / (2 * step);
-  }
+  // Rows: positions, then velocities, then accelerations (3 count each).
+  const Matrix fd = numdiff::central_jacobian(
+      [&](const Vector& theta) {
+        FootPath<double> moved = path;
+        moved.set_parameters(theta);
+        const auto s = moved.sample(count);
+        Vector out(9 * count);
+        out << stacked(s.position), stacked(s.velocity), stacked(s.acceleration);
+        return out;
+      },
+      path.parameters(), numdiff::fixed_step(1e-6));
+  const Matrix dp = fd.topRows(3 * count), dv = fd.middleRows(3 * count, 3 * count), da = fd.bottomRows(3 * count);
   EXPECT_LT(column_relative_error(analytic.position, dp), 1e-6);
   EXPECT_LT(column_relative_error(analytic.velocity, dv), 1e-6);
   EXPECT_LT(column_relative_error(analytic.acceleration, da), 1e-6);

@@ -13,6 +13,7 @@
 
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -42,28 +43,27 @@ void expect_rows_match_differences(const GaitSpec& g, const CycleRowOptions& opt
   EXPECT_LE((plain.values - exact.values).cwiseAbs().maxCoeff(), 1e-9);
   std::vector<std::string> legs;
   for (const auto& l : reference_lander().legs) legs.push_back(l.name);
-  int failures = 0;
+  const numdiff::StepRule step = numdiff::relative_step(1e-6);
+  // Row 0 the energy, then the rows: one evaluation per point.
+  const Eigen::MatrixXd fd = numdiff::central_jacobian(
+      [&](const Eigen::VectorXd& t) {
+        const CycleRowsResult c = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, t)).evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
+        Eigen::VectorXd out(1 + c.values.size());
+        out << c.energy, c.values;
+        return out;
+      },
+      theta, step);
   const double gscale = exact.energy_gradient.cwiseAbs().maxCoeff();
-  for (int k = 0; k < theta.size(); ++k) {
-    const double h = 1e-6 * (1.0 + std::abs(theta(k)));
-    Eigen::VectorXd plus = theta, minus = theta;
-    plus(k) += h;
-    minus(k) -= h;
-    const CycleRowsResult p = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, plus)).evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
-    const CycleRowsResult m = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, minus)).evaluate_rows(EnergyMetric::Electrical, sm, layout, false);
-    const double fde = (p.energy - m.energy) / (2 * h);
-    EXPECT_NEAR(exact.energy_gradient(k), fde, 1e-6 * (gscale + std::abs(fde))) << "energy / " << names[static_cast<std::size_t>(k)];
-    for (Eigen::Index r = 0; r < J.rows(); ++r) {
-      const double fd = (p.values(r) - m.values(r)) / (2 * h);
-      const double tol = 1e-6 * (std::abs(fd) + J.row(r).cwiseAbs().maxCoeff()) +
-                        64 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(exact.values(r))) / h;
-      if (std::abs(J(r, k) - fd) > tol && ++failures <= 10)
-        ADD_FAILURE() << layout.row_what(static_cast<int>(r), legs) << " (phase " << layout.rows[static_cast<std::size_t>(r)].phase << ", sample "
-                      << layout.rows[static_cast<std::size_t>(r)].sample << ") / " << names[static_cast<std::size_t>(k)] << ": exact " << J(r, k)
-                      << ", differences " << fd;
-    }
-  }
-  EXPECT_EQ(failures, 0);
+  const numdiff::Mismatch energy = numdiff::worst_mismatch(
+      exact.energy_gradient.transpose(), fd.topRows(1), [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * (gscale + std::abs(d)); });
+  EXPECT_TRUE(energy.ok()) << "energy: " << energy << " (" << names[static_cast<std::size_t>(energy.col)] << ")";
+  const numdiff::Mismatch rows = numdiff::worst_mismatch(J, fd.bottomRows(J.rows()), [&](Eigen::Index r, Eigen::Index k, double, double d) {
+    return 1e-6 * (std::abs(d) + J.row(r).cwiseAbs().maxCoeff()) +
+           64 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(exact.values(r))) / step(k, theta(k));
+  });
+  const auto r = static_cast<std::size_t>(std::max<Eigen::Index>(rows.row, 0));
+  EXPECT_TRUE(rows.ok()) << rows << ": " << layout.row_what(static_cast<int>(r), legs) << " (phase " << layout.rows[r].phase
+                         << ", sample " << layout.rows[r].sample << ") / " << names[static_cast<std::size_t>(std::max<Eigen::Index>(rows.col, 0))];
 }
 
 }  // namespace

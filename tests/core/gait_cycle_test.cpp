@@ -13,6 +13,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -213,17 +214,14 @@ TEST(GaitCycleGradient, MatchesCentralDifferencesOnEveryGaitParameter) {
     ASSERT_EQ(grad.gradient.size(), theta.size());
     ASSERT_EQ(grad.names.size(), static_cast<std::size_t>(theta.size()));
     const double scale = grad.gradient.cwiseAbs().maxCoeff();
-    for (int k = 0; k < theta.size(); ++k) {
-      const double h = 1e-6 * (1.0 + std::abs(theta(k)));
-      Eigen::VectorXd plus = theta, minus = theta;
-      plus(k) += h;
-      minus(k) -= h;
-      const double ep = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, plus)).smoothed_energy(metric, sm);
-      const double em = GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, minus)).smoothed_energy(metric, sm);
-      const double fd = (ep - em) / (2 * h);
-      EXPECT_NEAR(grad.gradient(k), fd, 1e-6 * scale + 1e-6 * std::abs(fd))
-          << grad.names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
-    }
+    const Eigen::VectorXd fd = numdiff::central_gradient(
+        [&](const Eigen::VectorXd& t) {
+          return GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, t)).smoothed_energy(metric, sm);
+        },
+        theta, numdiff::relative_step(1e-6));
+    const numdiff::Mismatch worst = numdiff::worst_mismatch(
+        grad.gradient, fd, [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * scale + 1e-6 * std::abs(d); });
+    EXPECT_TRUE(worst.ok()) << worst << ": " << grad.names[static_cast<std::size_t>(worst.row)] << " (" << metric_name(metric) << ")";
     // Every kind of parameter matters.
     for (const char* name : {"start_sideways", "shift_forward2", "shift_duration1", "swing_duration3", "via_height2"}) {
       const auto at = std::find(grad.names.begin(), grad.names.end(), name) - grad.names.begin();

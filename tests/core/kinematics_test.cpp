@@ -7,6 +7,7 @@
 #include <random>
 
 #include "landergait/kinematics/leg_limits.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -96,13 +97,10 @@ TEST(ActuatorSpace, JacobianMatchesFiniteDifferences) {
   const LegModel& leg = reference_lander().legs[0];
   const Vec3 p = leg.home_foot + Vec3(0.03, -0.02, 0.04);
   const Mat3 J = actuator_jacobian(leg, solve_at(leg, p));
-  const double h = 1e-5;
-  for (int c = 0; c < 3; ++c) {
-    Vec3 e = Vec3::Zero();
-    e(c) = h;
-    const Vec3 fd = (actuator_extensions<double>(leg, p + e) - actuator_extensions<double>(leg, p - e)) / (2 * h);
-    EXPECT_LT((fd - J.col(c)).norm(), 1e-9) << "column " << c;
-  }
+  const Eigen::MatrixXd fd = numdiff::central_jacobian(
+      [&](const Eigen::VectorXd& q) { return Eigen::VectorXd(actuator_extensions<double>(leg, Vec3(q))); },
+      Eigen::VectorXd(p), numdiff::fixed_step(1e-5));
+  for (int c = 0; c < 3; ++c) EXPECT_LT((fd.col(c) - J.col(c)).norm(), 1e-9) << "column " << c;
 }
 
 // The closed-form condition number against the singular values of a full SVD,
@@ -136,10 +134,7 @@ TEST(ActuatorSpace, ConditionNumberMatchesTheSingularValues) {
 
 // Eighth-order central differences of f along t.
 template <class F> double fd8(F f, double t, double h) {
-  static const double c[4] = {4.0 / 5, -1.0 / 5, 4.0 / 105, -1.0 / 280};
-  double s = 0;
-  for (int k = 1; k <= 4; ++k) s += c[k - 1] * (f(t + k * h) - f(t - k * h));
-  return s / h;
+  return numdiff::central_derivative(f, t, h, numdiff::Stencil::NinePoint);
 }
 
 TEST(ExactRates, MatchHighOrderFiniteDifferencesAlongASmoothStep) {

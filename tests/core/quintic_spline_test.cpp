@@ -2,6 +2,7 @@
 // continuity, exactness on quintics, parameter derivatives (against central
 // differences and ceres::Jet) and the errors for bad input.
 #include "landergait/trajectory/quintic_spline.hpp"
+#include "numdiff.hpp"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -283,23 +284,25 @@ SampleJacobian central_differences(const std::function<QuinticSpline<double>(int
   fd.dydot.resize(count, columns);
   fd.dyddot.resize(count, columns);
   for (int j = 0; j < columns; ++j) {
-    const auto plus = perturb(j, step).sample(count);
-    const auto minus = perturb(j, -step).sample(count);
-    fd.dy.col(j) = (plus.y - minus.y) / (2 * step);
-    fd.dydot.col(j) = (plus.ydot - minus.ydot) / (2 * step);
-    fd.dyddot.col(j) = (plus.yddot - minus.yddot) / (2 * step);
+    // Rows: y, then ydot, then yddot.
+    const Vector d = numdiff::central_derivative(
+        [&](double offset) {
+          const auto s = perturb(j, offset).sample(count);
+          Vector out(3 * count);
+          out << s.y, s.ydot, s.yddot;
+          return out;
+        },
+        0.0, step);
+    fd.dy.col(j) = d.head(count);
+    fd.dydot.col(j) = d.segment(count, count);
+    fd.dyddot.col(j) = d.tail(count);
   }
   return fd;
 }
 
 // Column-wise relative error: max_j ||a_j - b_j||_inf / max(||b_j||_inf, 1).
 double column_relative_error(const Matrix& a, const Matrix& b) {
-  double worst = 0.0;
-  for (int j = 0; j < a.cols(); ++j) {
-    const double scale = std::max(1.0, b.col(j).cwiseAbs().maxCoeff());
-    worst = std::max(worst, (a.col(j) - b.col(j)).cwiseAbs().maxCoeff() / scale);
-  }
-  return worst;
+  return numdiff::column_relative_error(a, b, 1.0);
 }
 
 // 21 samples on [0, 5] land every 0.25 s, so knots at t = 0.5, 2.0, 4.0 get a sample
@@ -446,17 +449,13 @@ TEST(QuinticSpline, JacobianOfTheSeedScaleSplineMatchesCentralDifferences) {
   const auto analytic = spline.sample_jacobian(count);
   const std::vector<double> steps{1e-4, 1e-4, 1e-4, 1e-7, 1e-7, 1e-7};  // ~1e-6 of each scale
   SampleJacobian fd;
-  fd.dy.resize(count, 6);
-  for (int j = 0; j < 6; ++j) {
-    Vector plus = spline.parameters(), minus = spline.parameters();
-    plus(j) += steps[static_cast<std::size_t>(j)];
-    minus(j) -= steps[static_cast<std::size_t>(j)];
-    QuinticSpline<double> a = spline, b = spline;
-    a.set_parameters(plus);
-    b.set_parameters(minus);
-    fd.dy.col(j) =
-        (a.sample(count).y - b.sample(count).y) / (2 * steps[static_cast<std::size_t>(j)]);
-  }
+  fd.dy = numdiff::central_jacobian(
+      [&](const Vector& theta) {
+        QuinticSpline<double> moved = spline;
+        moved.set_parameters(theta);
+        return Vector(moved.sample(count).y);
+      },
+      spline.parameters(), [&](Eigen::Index j, double) { return steps[static_cast<std::size_t>(j)]; });
   for (int j = 0; j < 6; ++j) {
     const double scale = analytic.dy.col(j).cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 0.0);
@@ -491,14 +490,18 @@ TEST(QuinticSpline, JetThroughZeroValuedCoordinatesMatchesCentralDifferences) {
   const auto samples = build(jet_theta).sample(kSampleCount);
   const Matrix dy = jet_derivatives<P>(samples.y), dydot = jet_derivatives<P>(samples.ydot),
                dyddot = jet_derivatives<P>(samples.yddot);
-  const double h = 1e-5;
+  // Rows: y, then ydot, then yddot.
+  const Matrix fd_all = numdiff::central_jacobian(
+      [&](const Vector& t) {
+        const auto s = build(std::vector<double>(t.data(), t.data() + t.size())).sample(kSampleCount);
+        Vector out(3 * kSampleCount);
+        out << s.y, s.ydot, s.yddot;
+        return out;
+      },
+      Eigen::Map<const Vector>(theta.data(), P), numdiff::fixed_step(1e-5));
   for (int k = 0; k < P; ++k) {
-    std::vector<double> plus = theta, minus = theta;
-    plus[static_cast<std::size_t>(k)] += h;
-    minus[static_cast<std::size_t>(k)] -= h;
-    const auto a = build(plus).sample(kSampleCount), b = build(minus).sample(kSampleCount);
-    const Vector fd_y = (a.y - b.y) / (2 * h), fd_ydot = (a.ydot - b.ydot) / (2 * h),
-                 fd_yddot = (a.yddot - b.yddot) / (2 * h);
+    const Vector fd_y = fd_all.col(k).head(kSampleCount), fd_ydot = fd_all.col(k).segment(kSampleCount, kSampleCount),
+                 fd_yddot = fd_all.col(k).tail(kSampleCount);
     const Vector* fd[3] = {&fd_y, &fd_ydot, &fd_yddot};
     const Matrix* jet[3] = {&dy, &dydot, &dyddot};
     for (int d = 0; d < 3; ++d) {

@@ -16,6 +16,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/energy/sample_cost_adjoint.hpp"
 #include "landergait/simd/simd_batch.hpp"
+#include "numdiff.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -417,7 +418,7 @@ TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
             else f.acceleration(k - 6) += t;
             return primal_value(leg, metric, sm, f);
           };
-          fd(k) = (8.0 * (at(h) - at(-h)) - (at(2 * h) - at(-2 * h))) / (12.0 * h);
+          fd(k) = numdiff::central_derivative(at, 0.0, h, numdiff::Stencil::FivePoint);
         }
         const double scale = g.cwiseAbs().maxCoeff();
         const double err = (g - fd).cwiseAbs().maxCoeff();
@@ -477,7 +478,7 @@ TEST(SampleCostAdjoint, RunsOnAJetScalarGivingHessianVectorProducts) {
         adjoint_gradient(leg, metric, sm, s, out);
         return out;
       };
-      const Vec9 hfd = (8.0 * (grad_at(h) - grad_at(-h)) - (grad_at(2 * h) - grad_at(-2 * h))) / (12.0 * h);
+      const Vec9 hfd = numdiff::central_derivative(grad_at, 0.0, h, numdiff::Stencil::FivePoint);
       EXPECT_LE((hv - hfd).cwiseAbs().maxCoeff(), 1e-5 * hfd.cwiseAbs().maxCoeff())
           << metric_name(metric) << ", t = " << tr[i].time << "\n Hd " << hv.transpose() << "\n fd " << hfd.transpose();
     }

@@ -13,6 +13,7 @@
 #include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/gait_timing_problem.hpp"
+#include "numdiff.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;
@@ -68,25 +69,25 @@ TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
   for (int k = 0; k < st.nonzeros(); ++k) sparse(st.rows[static_cast<std::size_t>(k)], st.cols[static_cast<std::size_t>(k)]) += values(k);
   EXPECT_LE((sparse - J).cwiseAbs().maxCoeff(), 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
   EXPECT_LT(st.nonzeros(), J.size() / 4) << "a phase's rows depend on its phase's variables only";
-  int failures = 0;
+  const numdiff::StepRule step = numdiff::relative_step(1e-6);
+  // Row 0 the objective, then the constraints.
+  const Eigen::MatrixXd fd = numdiff::central_jacobian(
+      [&](const Eigen::VectorXd& y) {
+        Eigen::VectorXd out(1 + J.rows());
+        out << problem->objective(y), problem->constraints(y);
+        return out;
+      },
+      x, step);
   const double gscale = grad.cwiseAbs().maxCoeff();
-  for (Eigen::Index k = 0; k < x.size(); ++k) {
-    const double h = 1e-6 * (1.0 + std::abs(x(k)));
-    Eigen::VectorXd p = x, m = x;
-    p(k) += h;
-    m(k) -= h;
-    const double fd = (problem->objective(p) - problem->objective(m)) / (2 * h);
-    EXPECT_NEAR(grad(k), fd, 1e-6 * (gscale + std::abs(fd))) << problem->variable_name(static_cast<int>(k));
-    const Eigen::VectorXd gp = problem->constraints(p), gm = problem->constraints(m);
-    for (Eigen::Index r = 0; r < J.rows(); ++r) {
-      const double d = (gp(r) - gm(r)) / (2 * h);
-      const double tol = 1e-6 * (std::abs(d) + J.row(r).cwiseAbs().maxCoeff()) + 64 * std::numeric_limits<double>::epsilon() * (1 + std::abs(g0(r))) / h;
-      if (std::abs(J(r, k) - d) > tol && ++failures <= 10)
-        ADD_FAILURE() << problem->constraint_name(static_cast<int>(r)) << " / " << problem->variable_name(static_cast<int>(k)) << ": exact " << J(r, k)
-                      << ", differences " << d;
-    }
-  }
-  EXPECT_EQ(failures, 0);
+  const numdiff::Mismatch objective = numdiff::worst_mismatch(
+      grad.transpose(), fd.topRows(1), [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * (gscale + std::abs(d)); });
+  EXPECT_TRUE(objective.ok()) << "objective: " << objective << " (" << problem->variable_name(static_cast<int>(objective.col)) << ")";
+  const numdiff::Mismatch rows = numdiff::worst_mismatch(J, fd.bottomRows(J.rows()), [&](Eigen::Index r, Eigen::Index k, double, double d) {
+    return 1e-6 * (std::abs(d) + J.row(r).cwiseAbs().maxCoeff()) +
+           64 * std::numeric_limits<double>::epsilon() * (1 + std::abs(g0(r))) / step(k, x(k));
+  });
+  EXPECT_TRUE(rows.ok()) << rows << ": " << problem->constraint_name(static_cast<int>(std::max<Eigen::Index>(rows.row, 0))) << " / "
+                         << problem->variable_name(static_cast<int>(std::max<Eigen::Index>(rows.col, 0)));
 }
 
 TEST(GaitTimingProblem, BaselineHasEqualPhasesAndMidRangeShifts) {

@@ -10,6 +10,7 @@
 #include "landergait/optim/multistart.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/swing_problem.hpp"
+#include "numdiff.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;
@@ -34,33 +35,38 @@ const LanderModel& lander() {
 void check_derivatives(const optim::Problem& p, const Eigen::VectorXd& x) {
   const Eigen::VectorXd g = p.gradient(x);
   const Eigen::MatrixXd J = p.jacobian(x);
-  for (Eigen::Index k = 0; k < x.size(); ++k) {
-    // Steps in each variable's unit (s for gaps, m for heights) small enough
-    // for the truncation error of the smoothed integrand.
-    const double h = std::abs(x(k)) > 1.0 ? 1e-6 * std::abs(x(k)) : 1e-7;
-    Eigen::VectorXd a = x, b = x;
-    a(k) += h;
-    b(k) -= h;
-    const double fd = (p.objective(a) - p.objective(b)) / (2 * h);
-    EXPECT_NEAR(g(k), fd, 1e-6 * std::abs(fd) + 1e-8 * g.norm()) << p.variable_name(static_cast<int>(k));
-    const Eigen::VectorXd c0 = p.constraints(x);
-    // Magnitude of each constraint set's values: the round-off of a value
-    // scales with its set's magnitude, not with the (possibly tiny) value.
-    std::map<std::string, double> magnitude;
-    auto set_of = [&](Eigen::Index r) {
-      const std::string n = p.constraint_name(static_cast<int>(r));
-      return n.substr(0, n.find('.'));
-    };
-    for (Eigen::Index r = 0; r < c0.size(); ++r) magnitude[set_of(r)] = std::max(magnitude[set_of(r)], std::abs(c0(r)));
-    const Eigen::VectorXd cfd = (p.constraints(a) - p.constraints(b)) / (2 * h);
-    for (Eigen::Index r = 0; r < J.rows(); ++r) {
-      const double scale = J.row(r).cwiseAbs().maxCoeff();
-      // Round-off of the difference quotient: a few ulps of the set's magnitude over h.
-      const double roundoff = 8 * std::numeric_limits<double>::epsilon() * magnitude[set_of(r)] / h;
-      ASSERT_NEAR(J(r, k), cfd(r), 1e-6 * std::abs(cfd(r)) + 1e-8 * scale + roundoff + 1e-12)
-          << p.constraint_name(static_cast<int>(r)) << " / " << p.variable_name(static_cast<int>(k));
-    }
-  }
+  // Steps in each variable's unit (s for gaps, m for heights) small enough
+  // for the truncation error of the smoothed integrand.
+  const numdiff::StepRule step = [](Eigen::Index, double xk) { return std::abs(xk) > 1.0 ? 1e-6 * std::abs(xk) : 1e-7; };
+  // Row 0 the objective, then the constraints.
+  const Eigen::MatrixXd fd = numdiff::central_jacobian(
+      [&](const Eigen::VectorXd& y) {
+        Eigen::VectorXd out(1 + J.rows());
+        out << p.objective(y), p.constraints(y);
+        return out;
+      },
+      x, step);
+  const double gnorm = g.norm();
+  const numdiff::Mismatch objective = numdiff::worst_mismatch(
+      g.transpose(), fd.topRows(1), [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * std::abs(d) + 1e-8 * gnorm; });
+  EXPECT_TRUE(objective.ok()) << "objective: " << objective << " (" << p.variable_name(static_cast<int>(objective.col)) << ")";
+  const Eigen::VectorXd c0 = p.constraints(x);
+  // Magnitude of each constraint set's values: the round-off of a value
+  // scales with its set's magnitude, not with the (possibly tiny) value.
+  std::map<std::string, double> magnitude;
+  auto set_of = [&](Eigen::Index r) {
+    const std::string n = p.constraint_name(static_cast<int>(r));
+    return n.substr(0, n.find('.'));
+  };
+  for (Eigen::Index r = 0; r < c0.size(); ++r) magnitude[set_of(r)] = std::max(magnitude[set_of(r)], std::abs(c0(r)));
+  const numdiff::Mismatch rows = numdiff::worst_mismatch(J, fd.bottomRows(J.rows()), [&](Eigen::Index r, Eigen::Index k, double, double d) {
+    const double scale = J.row(r).cwiseAbs().maxCoeff();
+    // Round-off of the difference quotient: a few ulps of the set's magnitude over h.
+    const double roundoff = 8 * std::numeric_limits<double>::epsilon() * magnitude[set_of(r)] / step(k, x(k));
+    return 1e-6 * std::abs(d) + 1e-8 * scale + roundoff + 1e-12;
+  });
+  EXPECT_TRUE(rows.ok()) << rows << ": " << p.constraint_name(static_cast<int>(std::max<Eigen::Index>(rows.row, 0))) << " / "
+                         << p.variable_name(static_cast<int>(std::max<Eigen::Index>(rows.col, 0)));
 }
 
 }  // namespace
@@ -209,7 +215,7 @@ TEST(ClearanceEnvelope, ContinuousWithContinuousSlopeAndNeverBelowTheClearance) 
   double max_curvature = 0.0;
   for (double x = 0.0; x <= 0.1; x += dx * 97) {
     // The slope is the derivative of the height (central differences) ...
-    const double fd = (e.height(x + dx) - e.height(x - dx)) / (2 * dx);
+    const double fd = numdiff::central_derivative([&](double y) { return e.height(y); }, x, dx);
     // (to the differences' own error, curvature (< 1e4 /m) x dx, where a rounding starts or ends)
     EXPECT_NEAR(e.slope(x), fd, 1e-6 * (1.0 + std::abs(fd)) + 1e4 * dx) << "x = " << x;
     // ... and itself continuous: its change over dx stays bounded by the sharpest rounding.

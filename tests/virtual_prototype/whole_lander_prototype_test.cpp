@@ -29,6 +29,7 @@
 #include "landergait/model/leg.hpp"
 #include "landergait/virtual_prototype.hpp"
 #include "landergait/whole_lander_prototype.hpp"
+#include "numdiff.hpp"
 
 using namespace landergait;
 
@@ -374,25 +375,21 @@ TEST(WholeLanderPrototype, MomentumAndEnergyRatesAreTimeDerivatives) {
   WholeLanderPrototype vp(lander);
   drive(vp, lander, g);
   const FootForces zero{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-  struct Values {
-    Vec3 P, H;
-    double E;
-  };
+  // (P, H, E) stacked.
   auto values = [&](double t) {
     const WholeLanderSample s = vp.evaluate(t, zero);
-    return Values{s.linear_momentum, s.angular_momentum, s.kinetic_energy + s.potential_energy};
+    Eigen::Matrix<double, 7, 1> v;
+    v << s.linear_momentum, s.angular_momentum, s.kinetic_energy + s.potential_energy;
+    return v;
   };
-  auto central = [&](double t, double h) {
-    const Values a = values(t - h), b = values(t + h);
-    return Values{(b.P - a.P) / (2 * h), (b.H - a.H) / (2 * h), (b.E - a.E) / (2 * h)};
-  };
-  const double h = 1e-3;
+  // Richardson on steps 1e-3 and 5e-4: the five-point stencil at 5e-4.
+  const double h = 5e-4;
   double worst = 0.0;
   for (double t : {0.3, 0.9, 1.55}) {
     const WholeLanderSample s = vp.evaluate(t, zero);
-    const Values coarse = central(t, h), fine = central(t, h / 2);
-    const Vec3 dP = (4 * fine.P - coarse.P) / 3, dH = (4 * fine.H - coarse.H) / 3;
-    const double dE = (4 * fine.E - coarse.E) / 3;
+    const Eigen::Matrix<double, 7, 1> d = numdiff::central_derivative(values, t, h, numdiff::Stencil::FivePoint);
+    const Vec3 dP = d.head<3>(), dH = d.segment<3>(3);
+    const double dE = d(6);
     const double eP = (dP - s.linear_momentum_rate).norm() / s.linear_momentum_rate.norm();
     const double eH = (dH - s.angular_momentum_rate).norm() / s.angular_momentum_rate.norm();
     const double eE = std::abs(dE - s.energy_rate) / std::abs(s.energy_rate);
@@ -538,11 +535,11 @@ TEST(WholeLanderInputs, ZyxPoseRatesAreExact) {
   };
   const double h = 1e-5;
   for (double t : {0.0, 0.4, 1.7}) {
-    const BodyPose<double> p = pose(t), a = pose(t - h), b = pose(t + h);
+    const BodyPose<double> p = pose(t);
     EXPECT_LT((p.rotation.transpose() * p.rotation - Mat3::Identity()).norm(), 1e-14);
-    const Mat3 W = (b.rotation - a.rotation) / (2 * h) * p.rotation.transpose();  // [w]x
+    const Mat3 W = numdiff::central_derivative([&](double u) { return pose(u).rotation; }, t, h) * p.rotation.transpose();  // [w]x
     EXPECT_LT((Vec3(W(2, 1), W(0, 2), W(1, 0)) - p.angular_velocity).norm(), 1e-8) << "t = " << t;
-    EXPECT_LT(((b.angular_velocity - a.angular_velocity) / (2 * h) - p.angular_acceleration).norm(), 1e-8)
+    EXPECT_LT((numdiff::central_derivative([&](double u) { return pose(u).angular_velocity; }, t, h) - p.angular_acceleration).norm(), 1e-8)
         << "t = " << t;
   }
   // Angles (roll, pitch, yaw) = R_WB = Rz(yaw) Ry(pitch) Rx(roll).
@@ -561,14 +558,14 @@ TEST(WholeLanderInputs, StanceFootRelativeMotionIsExact) {
   EXPECT_LT((foot(0.0).position - leg.home_foot).norm(), 1e-14);
   const double h = 1e-5;
   for (double t : {0.2, 0.8, 1.3}) {
-    const FootSample<double> s = foot(t), a = foot(t - h), b = foot(t + h);
-    const LegBaseFrame f = leg_base_frame(leg, body(t)), fa = leg_base_frame(leg, body(t - h)),
-                       fb = leg_base_frame(leg, body(t + h));
+    const FootSample<double> s = foot(t);
+    const LegBaseFrame f = leg_base_frame(leg, body(t));
+    const auto rate = [&](auto&& of) { return numdiff::central_derivative(of, t, h); };
     EXPECT_LT((f.origin + f.rotation * s.position - P).norm(), 1e-14) << "the foot stays at P";
-    EXPECT_LT(((b.position - a.position) / (2 * h) - s.velocity).norm(), 1e-9) << "t = " << t;
-    EXPECT_LT(((b.velocity - a.velocity) / (2 * h) - s.acceleration).norm(), 1e-8) << "t = " << t;
-    EXPECT_LT(((fb.origin - fa.origin) / (2 * h) - f.velocity).norm(), 1e-9) << "t = " << t;
-    EXPECT_LT(((fb.velocity - fa.velocity) / (2 * h) - f.acceleration).norm(), 1e-8) << "t = " << t;
+    EXPECT_LT((rate([&](double u) { return foot(u).position; }) - s.velocity).norm(), 1e-9) << "t = " << t;
+    EXPECT_LT((rate([&](double u) { return foot(u).velocity; }) - s.acceleration).norm(), 1e-8) << "t = " << t;
+    EXPECT_LT((rate([&](double u) { return leg_base_frame(leg, body(u)).origin; }) - f.velocity).norm(), 1e-9) << "t = " << t;
+    EXPECT_LT((rate([&](double u) { return leg_base_frame(leg, body(u)).velocity; }) - f.acceleration).norm(), 1e-8) << "t = " << t;
   }
 }
 
