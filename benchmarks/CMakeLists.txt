@@ -15,3 +15,12 @@ add_executable(bench_gait_timing gait_timing_benchmark.cpp)
 target_link_libraries(bench_gait_timing PRIVATE landergait_problems benchmark::benchmark)
 target_compile_definitions(bench_gait_timing PRIVATE LANDERGAIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 landergait_warnings(bench_gait_timing)
+# simd_math.hpp against SLEEF (cmake/Sleef.cmake), built once per kernel
+# instruction set like the sample kernel: baseline x86-64 and AVX2 + FMA.
+if(TARGET Sleef::sleef)
+  add_executable(bench_simd_math simd_math_benchmark_baseline.cpp simd_math_benchmark_avx2.cpp)
+  target_link_libraries(bench_simd_math PRIVATE landergait_core_internal Sleef::sleef benchmark::benchmark)
+  target_compile_options(bench_simd_math PRIVATE -Wno-psabi)  # vectors by value never cross instruction sets here
+  set_source_files_properties(simd_math_benchmark_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  landergait_warnings(bench_simd_math)
+endif()

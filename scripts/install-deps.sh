@@ -7,6 +7,7 @@ packages=(build-essential cmake pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev gnuplot-nox
   procps time  # pgrep and /usr/bin/time for tests/cli
   pybind11-dev python3-pybind11 python3-numpy python3-dev
+  libsleef-dev  # optional: bench_simd_math and the SleefMath tests measure simd_math.hpp against SLEEF
   libopenmpi-dev openmpi-bin)  # optional: lander-gait bench over MPI
 missing=()
 for p in "${packages[@]}"; do

@@ -31,6 +31,12 @@ endfunction()
 
 # test_core checks the model with ceres::Jet and the internal kernels too.
 landergait_test_suite(test_core core landergait_core_internal Ceres::ceres)
+if(TARGET Sleef::sleef)  # simd_math_test.cpp measures SLEEF on its arguments too (cmake/Sleef.cmake)
+  target_sources(test_core PRIVATE core/sleef_avx2.cpp)
+  set_source_files_properties(core/sleef_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_link_libraries(test_core PRIVATE Sleef::sleef)
+  target_compile_definitions(test_core PRIVATE LANDERGAIT_HAVE_SLEEF)
+endif()
 landergait_test_suite(test_allocations allocations landergait_core)
 landergait_test_suite(test_optim optim landergait_optim landergait_core)
 landergait_test_suite(test_problems problems landergait_problems)

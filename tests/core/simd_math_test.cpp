@@ -14,6 +14,10 @@
 #include "landergait/simd/simd_math.hpp"
 
 #include <gtest/gtest.h>
+#ifdef LANDERGAIT_HAVE_SLEEF
+#include <immintrin.h>
+#include <sleef.h>
+#endif
 
 #include <cmath>
 #include <cstdint>
@@ -21,6 +25,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -229,7 +234,7 @@ struct Gen {
 
 // ---- accuracy tests --------------------------------------------------------
 
-TEST(SimdMath, ExpAccuracy) {
+std::vector<double> exp_arguments() {
   Gen g(1);
   std::vector<double> xs;
   for (int i = 0; i < 100000; ++i) xs.push_back(g.sign() * g.log_uniform(1e-300, 800.0));
@@ -243,11 +248,16 @@ TEST(SimdMath, ExpAccuracy) {
     const double n = std::floor(g.uniform(-1070.0, 1020.0));
     xs.push_back((n + 0.5) * 0.6931471805599453 + g.uniform(-1e-9, 1e-9));
   }
+  return xs;
+}
+
+TEST(SimdMath, ExpAccuracy) {
+  const std::vector<double> xs = exp_arguments();
   check1("exp", xs, [](const auto& v, auto& r) { r = simd::exp(v); }, [](double x) { return std::exp(x); },
          [](long double x) { return std::exp(x); });
 }
 
-TEST(SimdMath, LogAccuracy) {
+std::vector<double> log_arguments() {
   Gen g(2);
   std::vector<double> xs;
   for (int i = 0; i < 100000; ++i) xs.push_back(g.log_uniform2(-1074, 1024));  // incl. subnormals
@@ -260,11 +270,16 @@ TEST(SimdMath, LogAccuracy) {
   for (int i = 0; i < 40000; ++i) xs.push_back(std::fabs(g.bits()));
   for (double& x : xs)
     if (x == 0.0) x = 1.0;
+  return xs;
+}
+
+TEST(SimdMath, LogAccuracy) {
+  const std::vector<double> xs = log_arguments();
   check1("log", xs, [](const auto& v, auto& r) { r = simd::log(v); }, [](double x) { return std::log(x); },
          [](long double x) { return std::log(x); });
 }
 
-TEST(SimdMath, TanhAccuracy) {
+std::vector<double> tanh_arguments() {
   Gen g(3);
   std::vector<double> xs;
   for (int i = 0; i < 100000; ++i) xs.push_back(g.log_uniform2(-1074, 5));  // up to 32
@@ -275,11 +290,17 @@ TEST(SimdMath, TanhAccuracy) {
   for (int i = 0; i < 10000; ++i) xs.push_back(g.uniform(18.0, 21.0));                  // result -> 1
   for (int i = 0; i < 10000; ++i) xs.push_back(g.uniform(0.17, 0.18));  // 2x near ln2/2 (n: 0 -> 1)
   for (double& x : xs) x *= g.sign();
+  return xs;
+}
+
+TEST(SimdMath, TanhAccuracy) {
+  const std::vector<double> xs = tanh_arguments();
   check1("tanh", xs, [](const auto& v, auto& r) { r = simd::tanh(v); }, [](double x) { return std::tanh(x); },
          [](long double x) { return std::tanh(x); });
 }
 
-TEST(SimdMath, Atan2Accuracy) {
+/// (y, x) pairs.
+std::pair<std::vector<double>, std::vector<double>> atan2_arguments() {
   Gen g(4);
   std::vector<double> ys, xs;
   auto add = [&](double y, double x) {
@@ -303,12 +324,18 @@ TEST(SimdMath, Atan2Accuracy) {
   }
   for (int i = 0; i < 20000; ++i) add(g.log_uniform2(-1074, -1000), g.log_uniform2(-1074, -1000));
   for (int i = 0; i < 20000; ++i) add(g.bits(), g.bits());
+  return {ys, xs};
+}
+
+TEST(SimdMath, Atan2Accuracy) {
+  const auto [ys, xs] = atan2_arguments();
   check2("atan2", ys, xs, [](const auto& y, const auto& x, auto& r) { r = simd::atan2(y, x); },
          [](double y, double x) { return std::atan2(y, x); },
          [](long double y, long double x) { return std::atan2(y, x); });
 }
 
-TEST(SimdMath, PowAccuracy) {
+/// (x, y) pairs.
+std::pair<std::vector<double>, std::vector<double>> pow_arguments() {
   Gen g(5);
   std::vector<double> xs, ys;
   auto add = [&](double x, double y) { xs.push_back(x); ys.push_back(y); };
@@ -333,16 +360,26 @@ TEST(SimdMath, PowAccuracy) {
     add(-g.log_uniform(0.1, 10.0), std::floor(g.uniform(-300.0, 300.0)));
   }
   for (int i = 0; i < 10000; ++i) add(g.uniform(0.0, 1e3), std::floor(g.uniform(-8.0, 8.0)) * 0.5);
+  return {xs, ys};
+}
+
+TEST(SimdMath, PowAccuracy) {
+  const auto [xs, ys] = pow_arguments();
   check2("pow", xs, ys, [](const auto& x, const auto& y, auto& r) { r = simd::pow(x, y); },
          [](double x, double y) { return std::pow(x, y); },
          [](long double x, long double y) { return std::pow(x, y); });
 }
 
-TEST(SimdMath, SqrtAndAbsAreExact) {
+std::vector<double> sqrt_arguments() {
   Gen g(6);
   std::vector<double> xs = {0.0, -0.0, 1.0, -1.0, kDenorm, -kDenorm, kMin, kMax, kInf, -kInf, kNaN, 4.0};
   for (int i = 0; i < 100000; ++i) xs.push_back(g.bits());
   for (int i = 0; i < 20000; ++i) xs.push_back(g.log_uniform2(-1074, -1000));
+  return xs;
+}
+
+TEST(SimdMath, SqrtAndAbsAreExact) {
+  const std::vector<double> xs = sqrt_arguments();
   auto same_bits = [](double a, double b) {
     if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
     return std::memcmp(&a, &b, sizeof a) == 0;
@@ -450,5 +487,129 @@ TEST(SimdMath, LanesAreIndependent) {
   EXPECT_TRUE(std::isnan(p[3]));
   EXPECT_EQ(p[2], kInf);  // (-inf)^2
 }
+
+#ifdef LANDERGAIT_HAVE_SLEEF
+// ---- SLEEF on the same arguments (issue 10: measured, benchmarks/README.md) ----
+// SLEEF 3.5.1's 1-ulp functions (u10; sqrt: u05), its SSE2 (2 lanes) and
+// AVX2 (4 lanes, when this CPU has AVX2 and FMA) builds, measured like
+// simd_math above. The printed figures are the measurement; the bound
+// asserted is SLEEF's documented one (1.0 ulp, sqrt 0.5 ulp) for normal
+// results, and bit equality with glibc for sqrt.
+
+// SLEEF's SSE2 builds over arrays (n a multiple of 2; y unused by the
+// one-argument functions).
+#define LANDERGAIT_SLEEF_SSE2_1(name, fn)                                          \
+  void name(const double* x, const double*, double* r, std::size_t n) {           \
+    for (std::size_t i = 0; i < n; i += 2) _mm_storeu_pd(r + i, fn(_mm_loadu_pd(x + i))); \
+  }
+#define LANDERGAIT_SLEEF_SSE2_2(name, fn)                                                              \
+  void name(const double* x, const double* y, double* r, std::size_t n) {                            \
+    for (std::size_t i = 0; i < n; i += 2) _mm_storeu_pd(r + i, fn(_mm_loadu_pd(x + i), _mm_loadu_pd(y + i))); \
+  }
+LANDERGAIT_SLEEF_SSE2_1(sleef_sse2_exp, Sleef_expd2_u10sse2)
+LANDERGAIT_SLEEF_SSE2_1(sleef_sse2_log, Sleef_logd2_u10sse2)
+LANDERGAIT_SLEEF_SSE2_1(sleef_sse2_tanh, Sleef_tanhd2_u10sse2)
+LANDERGAIT_SLEEF_SSE2_1(sleef_sse2_sqrt, Sleef_sqrtd2_u05sse2)
+LANDERGAIT_SLEEF_SSE2_2(sleef_sse2_atan2, Sleef_atan2d2_u10sse2)
+LANDERGAIT_SLEEF_SSE2_2(sleef_sse2_pow, Sleef_powd2_u10sse2)
+#undef LANDERGAIT_SLEEF_SSE2_1
+#undef LANDERGAIT_SLEEF_SSE2_2
+
+using SleefEval = void (*)(const double*, const double*, double*, std::size_t);
+}  // namespace
+
+// SLEEF's AVX2 builds, from a translation unit built for AVX2 (sleef_avx2.cpp).
+namespace landergait::sleef_avx2 {
+void exp(const double*, const double*, double*, std::size_t);
+void log(const double*, const double*, double*, std::size_t);
+void tanh(const double*, const double*, double*, std::size_t);
+void sqrt(const double*, const double*, double*, std::size_t);
+void atan2(const double*, const double*, double*, std::size_t);
+void pow(const double*, const double*, double*, std::size_t);
+}  // namespace landergait::sleef_avx2
+
+namespace {
+namespace sleef_avx2 = landergait::sleef_avx2;
+
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }
+
+/// Worst errors of each SLEEF build over (xs, ys) (ys empty: one argument);
+/// want and truth are glibc's and the long double results.
+void measure_sleef(const char* name, const std::vector<double>& xs, const std::vector<double>& ys,
+                   const std::vector<double>& want, const std::vector<long double>& truth, SleefEval sse2,
+                   SleefEval avx2, double bound) {
+  // Padded to whole vectors with 1.0.
+  const std::size_t n = xs.size(), padded = (n + 3) / 4 * 4;
+  std::vector<double> x(xs), y(ys.empty() ? xs : ys), r(padded);
+  x.resize(padded, 1.0);
+  y.resize(padded, 1.0);
+  const std::pair<SleefEval, int> builds[2] = {{sse2, 2}, {avx2, 4}};
+  for (const auto& [eval, width] : builds) {
+    if (width == 4 && !cpu_has_avx2()) {
+      std::printf("  SLEEF %-6s 4 lanes: not measured, this CPU has no AVX2 + FMA\n", name);
+      continue;
+    }
+    eval(x.data(), y.data(), r.data(), padded);
+    Worst w;
+    for (std::size_t i = 0; i < n; ++i) account(w, r[i], want[i], truth[i], xs[i], ys.empty() ? 0.0 : ys[i]);
+    std::printf("  SLEEF");
+    report(name, width, w, n);
+    EXPECT_LE(w.normal_ulps, bound) << "SLEEF " << name << ", " << width << " lanes";
+  }
+}
+
+template <class LF, class RF>
+void measure_sleef1(const char* name, const std::vector<double>& xs, SleefEval sse2, SleefEval avx2, LF libm, RF ref,
+                    double bound) {
+  std::vector<double> want(xs.size());
+  std::vector<long double> truth(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    want[i] = libm(xs[i]);
+    truth[i] = ref(static_cast<long double>(xs[i]));
+  }
+  measure_sleef(name, xs, {}, want, truth, sse2, avx2, bound);
+}
+
+template <class LF, class RF>
+void measure_sleef2(const char* name, const std::vector<double>& xs, const std::vector<double>& ys, SleefEval sse2,
+                    SleefEval avx2, LF libm, RF ref, double bound) {
+  std::vector<double> want(xs.size());
+  std::vector<long double> truth(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    want[i] = libm(xs[i], ys[i]);
+    truth[i] = ref(static_cast<long double>(xs[i]), static_cast<long double>(ys[i]));
+  }
+  measure_sleef(name, xs, ys, want, truth, sse2, avx2, bound);
+}
+
+TEST(SleefMath, ExpMeasured) {
+  measure_sleef1("exp", exp_arguments(), sleef_sse2_exp, sleef_avx2::exp,
+                 [](double x) { return std::exp(x); }, [](long double x) { return std::exp(x); }, 1.0);
+}
+TEST(SleefMath, LogMeasured) {
+  measure_sleef1("log", log_arguments(), sleef_sse2_log, sleef_avx2::log,
+                 [](double x) { return std::log(x); }, [](long double x) { return std::log(x); }, 1.0);
+}
+TEST(SleefMath, TanhMeasured) {
+  measure_sleef1("tanh", tanh_arguments(), sleef_sse2_tanh, sleef_avx2::tanh,
+                 [](double x) { return std::tanh(x); }, [](long double x) { return std::tanh(x); }, 1.0);
+}
+TEST(SleefMath, Atan2Measured) {
+  const auto [ys, xs] = atan2_arguments();
+  measure_sleef2("atan2", ys, xs, sleef_sse2_atan2, sleef_avx2::atan2,
+                 [](double y, double x) { return std::atan2(y, x); },
+                 [](long double y, long double x) { return std::atan2(y, x); }, 1.0);
+}
+TEST(SleefMath, PowMeasured) {
+  const auto [xs, ys] = pow_arguments();
+  measure_sleef2("pow", xs, ys, sleef_sse2_pow, sleef_avx2::pow,
+                 [](double x, double y) { return std::pow(x, y); },
+                 [](long double x, long double y) { return std::pow(x, y); }, 1.0);
+}
+TEST(SleefMath, SqrtMeasured) {
+  measure_sleef1("sqrt", sqrt_arguments(), sleef_sse2_sqrt, sleef_avx2::sqrt,
+                 [](double x) { return std::sqrt(x); }, [](long double x) { return std::sqrt(x); }, 0.5);
+}
+#endif  // LANDERGAIT_HAVE_SLEEF
 
 }  // namespace
