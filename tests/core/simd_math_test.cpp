@@ -492,9 +492,11 @@ TEST(SimdMath, LanesAreIndependent) {
 // ---- SLEEF on the same arguments (issue 10: measured, benchmarks/README.md) ----
 // SLEEF 3.5.1's 1-ulp functions (u10; sqrt: u05), its SSE2 (2 lanes) and
 // AVX2 (4 lanes, when this CPU has AVX2 and FMA) builds, measured like
-// simd_math above. The printed figures are the measurement; the bound
-// asserted is SLEEF's documented one (1.0 ulp, sqrt 0.5 ulp) for normal
-// results, and bit equality with glibc for sqrt.
+// simd_math above. The printed figures are the measurement
+// (benchmarks/README.md); the bound asserted on normal results is SLEEF's
+// documented one (1.0 ulp, sqrt 0.5 ulp) where SLEEF 3.5.1 meets it, and the
+// measured deviation where it does not (exp near overflow, tanh at tiny x),
+// so a different SLEEF shows up here.
 
 // SLEEF's SSE2 builds over arrays (n a multiple of 2; y unused by the
 // one-argument functions).
@@ -582,9 +584,29 @@ void measure_sleef2(const char* name, const std::vector<double>& xs, const std::
   measure_sleef(name, xs, ys, want, truth, sse2, avx2, bound);
 }
 
+// SLEEF 3.5.1's exp returns inf from x = 709.78271114955758 on (measured by
+// bisection), where the true value is finite up to 709.782712893384: the top
+// 1.7e-6 of the range. Below it, its documented bound holds.
+constexpr double kSleefExpInfinityFrom = 709.78271114955758;
 TEST(SleefMath, ExpMeasured) {
-  measure_sleef1("exp", exp_arguments(), sleef_sse2_exp, sleef_avx2::exp,
-                 [](double x) { return std::exp(x); }, [](long double x) { return std::exp(x); }, 1.0);
+  std::vector<double> below, above;
+  for (double x : exp_arguments()) (x < kSleefExpInfinityFrom ? below : above).push_back(x);
+  measure_sleef1("exp", below, sleef_sse2_exp, sleef_avx2::exp, [](double x) { return std::exp(x); },
+                 [](long double x) { return std::exp(x); }, 1.0);
+  ASSERT_FALSE(above.empty());
+  const std::size_t n = above.size();
+  above.resize((n + 1) / 2 * 2, above.back());
+  std::vector<double> r(above.size());
+  sleef_sse2_exp(above.data(), nullptr, r.data(), above.size());
+  int infinite = 0, finite_in_glibc = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = std::isfinite(std::exp(above[i]));
+    finite_in_glibc += finite;
+    infinite += finite && std::isinf(r[i]);
+  }
+  std::printf("  SLEEF  exp    2 lanes: inf for %d of the %d arguments from %.17g on whose glibc result is finite\n",
+              infinite, finite_in_glibc, kSleefExpInfinityFrom);
+  EXPECT_GT(infinite, 0) << "SLEEF's exp no longer overflows early: measure it again (benchmarks/README.md)";
 }
 TEST(SleefMath, LogMeasured) {
   measure_sleef1("log", log_arguments(), sleef_sse2_log, sleef_avx2::log,
@@ -592,7 +614,8 @@ TEST(SleefMath, LogMeasured) {
 }
 TEST(SleefMath, TanhMeasured) {
   measure_sleef1("tanh", tanh_arguments(), sleef_sse2_tanh, sleef_avx2::tanh,
-                 [](double x) { return std::tanh(x); }, [](long double x) { return std::tanh(x); }, 1.0);
+                 [](double x) { return std::tanh(x); }, [](long double x) { return std::tanh(x); },
+                 1.001);  // measured: 1.0005 ulp at x = 1.24e-16 (documented: 1.0)
 }
 TEST(SleefMath, Atan2Measured) {
   const auto [ys, xs] = atan2_arguments();

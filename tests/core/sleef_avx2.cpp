@@ -12,21 +12,21 @@
 
 namespace landergait::sleef_avx2 {
 
-namespace {
-template <__m256d (*F)(__m256d)> void map1(const double* x, double* r, std::size_t n) {
-  for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(r + i, F(_mm256_loadu_pd(x + i)));
-}
-template <__m256d (*F)(__m256d, __m256d)> void map2(const double* x, const double* y, double* r, std::size_t n) {
-  for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(r + i, F(_mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i)));
-}
-}  // namespace
-
-// n a multiple of 4; y unused by the one-argument functions.
-void exp(const double* x, const double*, double* r, std::size_t n) { map1<Sleef_expd4_u10avx2>(x, r, n); }
-void log(const double* x, const double*, double* r, std::size_t n) { map1<Sleef_logd4_u10avx2>(x, r, n); }
-void tanh(const double* x, const double*, double* r, std::size_t n) { map1<Sleef_tanhd4_u10avx2>(x, r, n); }
-void sqrt(const double* x, const double*, double* r, std::size_t n) { map1<Sleef_sqrtd4_u05avx2>(x, r, n); }
-void atan2(const double* y, const double* x, double* r, std::size_t n) { map2<Sleef_atan2d4_u10avx2>(y, x, r, n); }
-void pow(const double* x, const double* y, double* r, std::size_t n) { map2<Sleef_powd4_u10avx2>(x, y, r, n); }
+// n a multiple of 4; y unused by the one-argument functions. (Macros, not
+// templates on a function pointer: sleef.h declares const return types.)
+#define LANDERGAIT_SLEEF_AVX2_1(name, fn)                                               \
+  void name(const double* x, const double*, double* r, std::size_t n) {                \
+    for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(r + i, fn(_mm256_loadu_pd(x + i))); \
+  }
+#define LANDERGAIT_SLEEF_AVX2_2(name, fn)                                                                     \
+  void name(const double* x, const double* y, double* r, std::size_t n) {                                   \
+    for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(r + i, fn(_mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i))); \
+  }
+LANDERGAIT_SLEEF_AVX2_1(exp, Sleef_expd4_u10avx2)
+LANDERGAIT_SLEEF_AVX2_1(log, Sleef_logd4_u10avx2)
+LANDERGAIT_SLEEF_AVX2_1(tanh, Sleef_tanhd4_u10avx2)
+LANDERGAIT_SLEEF_AVX2_1(sqrt, Sleef_sqrtd4_u05avx2)
+LANDERGAIT_SLEEF_AVX2_2(atan2, Sleef_atan2d4_u10avx2)
+LANDERGAIT_SLEEF_AVX2_2(pow, Sleef_powd4_u10avx2)
 
 }  // namespace landergait::sleef_avx2

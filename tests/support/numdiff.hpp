@@ -116,14 +116,7 @@ Mismatch worst_mismatch(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& dif
       const double ratio = pass ? (tol > 0.0 ? err / tol : 0.0)
                                 : (tol > 0.0 && !std::isnan(err) ? err / tol : std::numeric_limits<double>::infinity());
       if (!pass) ++worst.failures;
-      if (worst.row < 0 || ratio > worst.ratio) {
-        worst.row = r;
-        worst.col = c;
-        worst.exact = e;
-        worst.differences = d;
-        worst.tolerance = tol;
-        worst.ratio = ratio;
-      }
+      if (worst.row < 0 || ratio > worst.ratio) worst = {r, c, e, d, tol, ratio, worst.failures};
     }
   return worst;
 }
