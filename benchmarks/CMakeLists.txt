@@ -18,3 +18,12 @@ landergait_warnings(bench_gait_timing)
 add_executable(bench_swing_problem swing_problem_benchmark.cpp)
 target_link_libraries(bench_swing_problem PRIVATE landergait_problems benchmark::benchmark)
 landergait_warnings(bench_swing_problem)
+# simd_math.hpp against SLEEF (cmake/Sleef.cmake), built once per kernel
+# instruction set like the sample kernel: baseline x86-64 and AVX2 + FMA.
+if(TARGET Sleef::sleef)
+  add_executable(bench_simd_math simd_math_benchmark_baseline.cpp simd_math_benchmark_avx2.cpp)
+  target_link_libraries(bench_simd_math PRIVATE landergait_core_internal Sleef::sleef benchmark::benchmark)
+  target_compile_options(bench_simd_math PRIVATE -Wno-psabi)  # vectors by value never cross instruction sets here
+  set_source_files_properties(simd_math_benchmark_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  landergait_warnings(bench_simd_math)
+endif()

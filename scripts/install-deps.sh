@@ -8,6 +8,7 @@ packages=(build-essential cmake pkg-config git
   libssl-dev  # SHA-256 of the inputs a results folder copies
   procps time  # pgrep and /usr/bin/time for tests/cli
   pybind11-dev python3-pybind11 python3-numpy python3-dev
+  libsleef-dev  # optional: bench_simd_math and the SleefMath tests measure simd_math.hpp against SLEEF
   libopenmpi-dev openmpi-bin)  # optional: lander-gait bench over MPI
 missing=()
 for p in "${packages[@]}"; do

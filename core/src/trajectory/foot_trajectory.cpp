@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,11 +28,13 @@ std::string scheme_text(const char* const* scheme) {
   return s;
 }
 
+// Strips what std::isspace calls white space (the same idiom as optim's
+// solver-name trim; the layers stay independent).
 std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+  const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+  const auto b = std::find_if_not(s.begin(), s.end(), space);
+  const auto e = std::find_if_not(s.rbegin(), s.rend(), space).base();
+  return b < e ? std::string(b, e) : std::string();
 }
 }  // namespace
 
