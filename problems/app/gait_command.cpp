@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/friction_label.hpp"
 #include "landergait/common/format.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/model/lander_io.hpp"
@@ -35,6 +36,7 @@ void run_gait(const GaitOptions& o) {
   std::ostream& out = o.quiet ? null_stream : std::cout;
   out << "gait '" << r.gait << "' on " << lander.name << ": " << format_number(r.duration) << " s, "
             << format_number(r.distance) << " m\n";
+  out << "  friction included: " << friction_label(lander) << "\n";
   for (const CycleEnergy& e : r.energy)
     out << "  " << metric_name(e.metric) << ": " << format_number(e.total) << " J per cycle, "
               << format_number(e.per_metre) << " J/m, E/(m g d) = " << format_number(e.dimensionless) << "\n";

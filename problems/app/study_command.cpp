@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "landergait/energy/friction_label.hpp"
 #include "exit_codes.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/problems/study.hpp"
@@ -209,7 +210,7 @@ void run_study_command(const StudyOptions& o) {
   }
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
 
-  out << "\n";
+  out << "\nfriction included: " << friction_label(study.lander) << "\n";
   const std::string unit = study.problem->objective_unit();
   for (const lp::StudyBatch& b : result.batches) {
     const lp::SeedReference* seed = nullptr;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/friction_label.hpp"
 #include "landergait/common/file_output.hpp"
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
@@ -153,7 +154,8 @@ std::string gait_summary_markdown(const GaitCycleResult& r, const LanderModel& l
      << format_number(r.gravity) << " m/s^2.\n\n";
   md << "Cycle: " << format_number(r.duration) << " s, " << r.phases.size() << " phases, " << r.samples.size()
      << " samples; the body travels " << format_number(r.distance) << " m.\n\n";
-  md << "## Energy per cycle\n\n| metric | E (J) | E/d (J/m) | E/(m g d) |\n| --- | --- | --- | --- |\n";
+  md << "## Energy per cycle\n\nFriction included: " << friction_label(lander) << ".\n\n";
+  md << "| metric | E (J) | E/d (J/m) | E/(m g d) |\n| --- | --- | --- | --- |\n";
   for (const CycleEnergy& e : r.energy)
     md << "| " << metric_name(e.metric) << " | " << format_number(e.total) << " | " << format_number(e.per_metre) << " | "
        << format_number(e.dimensionless) << " |\n";

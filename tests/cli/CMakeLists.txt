@@ -184,11 +184,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench
 file(WRITE ${OUT}/provenance/with_lander.yaml "name: with_lander\nlander: ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml\n\
 problem: {type: swing_via_points, samples: 60, limit_samples: 20}\nenergy: {metric: positive_work}\n\
 solvers:\n  - {name: nlopt:slsqp, starts: 2, max_evaluations: 20}\n  - {name: ipopt, max_evaluations: 20}\nplots: false\n")
-cli_run(cli_study_provenance 0 "wrote .*summary.json, provenance.json" ARGS study ${OUT}/provenance/with_lander.yaml -o ${OUT}/provenance/out
+cli_run(cli_study_provenance 0 "friction included: b1: Coulomb \\+ Stribeck.*wrote .*summary.json, provenance.json" ARGS study ${OUT}/provenance/with_lander.yaml -o ${OUT}/provenance/out
         CLEAN ${OUT}/provenance/out PRESENT ${OUT}/provenance/out/inputs/with_lander.yaml ${OUT}/provenance/out/inputs/reference_lander.yaml)
 add_test(NAME cli_study_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${OUT}/provenance/out study lander)
 set_tests_properties(cli_study_provenance_check PROPERTIES DEPENDS cli_study_provenance PASS_REGULAR_EXPRESSION "ok: provenance")
-cli_run(cli_gait_provenance 0 "wrote 328 samples" ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
+cli_run(cli_gait_provenance 0 "friction included: b1: Coulomb \\+ Stribeck.*wrote 328 samples" ARGS gait ${PROJECT_SOURCE_DIR}/data/gaits/crawl.yaml --lander ${PROJECT_SOURCE_DIR}/data/reference_lander.yaml
         -o ${OUT}/provenance/gait CLEAN ${OUT}/provenance/gait)
 add_test(NAME cli_gait_provenance_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_results_folder.py ${OUT}/provenance/gait gait lander)
 set_tests_properties(cli_gait_provenance_check PROPERTIES DEPENDS cli_gait_provenance PASS_REGULAR_EXPRESSION "ok: provenance")
