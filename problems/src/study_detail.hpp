@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "landergait/common/format.hpp"
+#include "landergait/optim/multistart.hpp"
 #include "landergait/problems/smoothing_continuation.hpp"
 #include "landergait/problems/provenance.hpp"
 #include "landergait/problems/study.hpp"

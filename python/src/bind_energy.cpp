@@ -154,7 +154,7 @@ void bind_energy(py::module_& m) {
            py::arg("lander"), py::arg("leg") = 1, py::kw_only(), py::arg("metric") = "electrical",
            py::arg("smoothing") = true, py::arg("smoothing_scales") = py::dict(), py::arg("gradient") = false, py::arg("margins") = false,
            py::arg("margin_jacobian") = false, py::arg("time_series") = false, py::arg("instruction_set") = "auto")
-      .def_property_readonly("leg", [](const LegEvaluator& e) { return e.evaluator.leg().number(); }, "1..4")
+      .def_property_readonly("leg", [](const LegEvaluator& e) { return e.evaluator.leg().index() + 1; }, "1..4")
       .def_property_readonly("instruction_set", [](const LegEvaluator& e) { return e.evaluator.instruction_set(); })
       .def_property_readonly("metric", [](const LegEvaluator& e) { return metric_name(e.evaluator.options().metric); })
       .def(

@@ -64,7 +64,8 @@ TEST(SolverListing, EveryRegisteredSolverWithItsOptionsAndDefaults) {
 
 TEST(SolverListing, AUsersSolverIsListed) {
   lo::register_solver({"test:listed", "a solver registered by a test",
-                       [](const std::string&, const std::string&) -> std::unique_ptr<lo::Solver> { return std::make_unique<ListedSolver>(); }});
+                       [](const std::string&, const std::string&) -> std::unique_ptr<lo::Solver> { return std::make_unique<ListedSolver>(); },
+                       "test:listed"});
   const nlohmann::json l = lo::describe_registered_solvers();
   const nlohmann::json& last = l["solvers"].back();
   EXPECT_EQ(last["key"], "test:listed");
