@@ -238,6 +238,15 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
     if (x.empty())
       throw InputError(where + ": no feasible run" + (run.empty() ? std::string() : " of '" + run + "'") + " to evaluate");
     s.source = where + ", " + label + " run " + std::to_string(index) + " (best" + (run.empty() ? "" : " of " + label) + ")";
+    // The study reports (and writes the trajectory of) the smoothing
+    // continuation's final point when one ran from this best run.
+    if (j.contains("batches"))
+      for (const nlohmann::json& b : j.at("batches"))
+        if (b.at("sweep_point").get<int>() == point && b.at("label").get<std::string>() == label && b.contains("continuation") &&
+            b.at("continuation").contains("x")) {
+          x = b.at("continuation").at("x").get<std::vector<double>>();
+          s.source += ", after the smoothing continuation";
+        }
     s.study_exact_energy = problem->exact_objective(Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())));
   }
   const SwingSetup& setup = *swing->setup();

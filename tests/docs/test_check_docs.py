@@ -28,11 +28,16 @@ class DocsCheck(unittest.TestCase):
         self.assertEqual(code, 1)
         where = "tests/docs/fixtures/bad.md"
         # The subcommands lander-gait has (other branches add some): listed in the message, study among them.
-        self.assertRegex(problems[1] if len(problems) > 1 else "", r"\(it has: [a-z, -]*\bstudy\b[a-z, -]*\)$")
-        SUBCOMMANDS = problems[1].rsplit("(it has: ", 1)[1][:-1]
+        # A command whose subcommand has --check is also run with it (study does).
+        self.assertRegex(problems[2] if len(problems) > 2 else "", r"\(it has: [a-z, -]*\bstudy\b[a-z, -]*\)$")
+        SUBCOMMANDS = problems[2].rsplit("(it has: ", 1)[1][:-1]
         self.assertEqual(problems, [
+            f"{where}:3: 'lander-gait study data/studies/default.yaml --frobnicate --check' exits with 2: "
+            "lander-gait: error: The following argument was not expected: --frobnicate (see --help)",
             f"{where}:3: 'lander-gait study' has no option '--frobnicate' (see its --help)",
             f"{where}:4: lander-gait has no subcommand 'frobnicate' (it has: {SUBCOMMANDS})",
+            f"{where}:5: 'lander-gait study data/studies/no_such_study.yaml --check' exits with 2: "
+            "lander-gait: error: data/studies/no_such_study.yaml: cannot open file",
             f"{where}:5: names 'data/studies/no_such_study.yaml', which is not in the repository",
             f"{where}:6: 'lander-gait study' has no option '--bogus-flag' (see its --help)",
             f"{where}:7: 'scripts/no_such_script.sh' is not in the repository",

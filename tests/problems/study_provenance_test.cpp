@@ -151,7 +151,16 @@ TEST(Provenance, SummaryJsonAgreesWithRunsJson) {
     EXPECT_EQ(b["objective_evaluations"], best->objective_evaluations);
     EXPECT_EQ(entry["objective_evaluations_all_runs"], all);
     EXPECT_EQ(entry["runs"], 2);
-    if (best->feasible) bests.push_back(best->best_objective);
+    if (best->feasible) {
+      // The agreement is on exact energies: the continuation's final point's,
+      // as runs.json's batch records it.
+      const double exact = b["objective_exact"]["value"].get<double>();
+      for (const nlohmann::json& batch : runs["batches"])
+        if (batch["label"] == entry["label"] && batch.contains("continuation")) {
+          EXPECT_EQ(batch["continuation"]["exact"].get<double>(), exact);
+        }
+      bests.push_back(exact);
+    }
   }
   // The agreement verdict and its gap from the same bests.
   const nlohmann::json& a = point["agreement"];

@@ -313,10 +313,15 @@ TEST(StudyProblemTypes, TheRunnerUsesTheTypesReferenceAndUnitAndWritesTheSweepPl
       for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell == "NaN" ? NAN : std::stod(cell));
       ASSERT_EQ(cells.size(), 3u);
       EXPECT_NEAR(cells[0], r.points[static_cast<std::size_t>(point)].gravity.vector.norm(), 1e-12);
-      EXPECT_NEAR(cells[1], r.seeds[static_cast<std::size_t>(point)].objective, 1e-9 * std::abs(cells[1]));
+      // Exact (unsmoothed) energies, as the summary's sweep table.
+      EXPECT_NEAR(cells[1], r.seeds[static_cast<std::size_t>(point)].exact_energy, 1e-9 * std::abs(cells[1]));
       const landergait::optim::RunRecord& rec = r.runs[static_cast<std::size_t>(point)].record;
       if (rec.feasible) {
-        EXPECT_NEAR(cells[2], rec.best_objective, 1e-9 * std::abs(rec.best_objective));
+        const landergait::problems::StudyBatch* batch = nullptr;
+        for (const auto& b : r.batches)
+          if (b.point == point && b.solver == 0) batch = &b;
+        ASSERT_NE(batch, nullptr);
+        EXPECT_NEAR(cells[2], batch->best_exact, 1e-9 * std::abs(batch->best_exact));
       } else {
         EXPECT_TRUE(std::isnan(cells[2]));
       }
