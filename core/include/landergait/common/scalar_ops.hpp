@@ -8,6 +8,16 @@
 // needs Ceres only where a user differentiates with it (and includes ceres/jet.h).
 #include <utility>
 
+/// Inlines a helper that returns a struct of intermediates. Without it the
+/// compiler may keep such a helper out of line, and then every member of a
+/// SIMD batch goes through memory although the caller reads only a few: the
+/// AVX2 kernel lost 4-9 % that way (benchmarks/README.md, "House").
+#if defined(__GNUC__) || defined(__clang__)
+#define LANDERGAIT_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define LANDERGAIT_ALWAYS_INLINE inline
+#endif
+
 namespace landergait {
 
 /// m ? a : b, per lane for a batch.

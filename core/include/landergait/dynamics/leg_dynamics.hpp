@@ -157,6 +157,7 @@ template <class S> Vec3T<S> moment_about(const Wrench<S>& w, const Vec3T<S>& p) 
 /// reverse sweep's M^-T.
 template <class S> struct Solve2x2 {
   S m11, m12, m21, m22, det;
+  Solve2x2() = default;
   Solve2x2(const S& a11, const S& a12, const S& a21, const S& a22)
       : m11(a11), m12(a12), m21(a21), m22(a22), det(a11 * a22 - a12 * a21) {}
   std::array<S, 2> solve(const S& r1, const S& r2) const { return {{(m22 * r1 - m12 * r2) / det, (m11 * r2 - m21 * r1) / det}}; }
@@ -181,21 +182,28 @@ template <class S> struct AuxiliaryBallSolve {
   /// 1 = orthogonal rows, 0 = Hooke singularity.
   S conditioning() const { return gram.det / (gram.m11 * gram.m22); }
 };
+// The helpers fill their result in place (no aggregate of copies): a
+// Vec3T<Batch> copied into a struct is not always scalarised again.
 template <class S>
-AuxiliaryBallSolve<S> auxiliary_ball_solve(const LegModel& leg, const StrutState<S>& s,
-                                           const std::array<Wrench<S>, kBodyCount>& D, std::size_t j) {
-  const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
-  const Vec3T<S> r = s.tip - U;
+LANDERGAIT_ALWAYS_INLINE AuxiliaryBallSolve<S> auxiliary_ball_solve(const LegModel& leg, const StrutState<S>& s,
+                                                                    const std::array<Wrench<S>, kBodyCount>& D,
+                                                                    std::size_t j) {
+  AuxiliaryBallSolve<S> a;
+  a.U = leg.hooke[j].position.template cast<S>();
+  a.r = s.tip - a.U;
   Wrench<S> strut;  // the strut's links (fixed + sliding)
   strut.force = D[fixed_body(j)].force + D[sliding_body(j)].force;
   strut.moment = D[fixed_body(j)].moment + D[sliding_body(j)].moment;
-  const Vec3T<S> m_strut = moment_about(strut, U);
-  const Vec3T<S> m_cross = moment_about(D[cross_body(j)], U);
-  const Vec3T<S> c1 = s.axis_b.cross(r), c2 = s.axis_a.cross(r);
-  const S r1 = s.axis_b.dot(m_strut), r2 = s.axis_a.dot(m_strut + m_cross);
-  const S g11 = c1.dot(c1), g12 = c1.dot(c2), g22 = c2.dot(c2);
-  const Solve2x2<S> gram(g11, g12, g12, g22);
-  return {U, r, m_strut, c1, c2, r1, r2, gram, gram.solve(r1, r2)};
+  a.m_strut = moment_about(strut, a.U);
+  const Vec3T<S> m_cross = moment_about(D[cross_body(j)], a.U);
+  a.c1 = s.axis_b.cross(a.r);
+  a.c2 = s.axis_a.cross(a.r);
+  a.r1 = s.axis_b.dot(a.m_strut);
+  a.r2 = s.axis_a.dot(a.m_strut + m_cross);
+  const S g12 = a.c1.dot(a.c2);
+  a.gram = Solve2x2<S>(a.c1.dot(a.c1), g12, g12, a.c2.dot(a.c2));
+  a.x = a.gram.solve(a.r1, a.r2);
+  return a;
 }
 
 /// The main strut's two revolute conditions on F_14 = across_0 + l0 u_2,
@@ -215,19 +223,25 @@ template <class S> struct MainBallSolve {
   }
 };
 template <class S>
-MainBallSolve<S> main_ball_solve(const LegKinematics<S>& k, const std::array<Wrench<S>, kBodyCount>& D,
-                                 const Vec3T<S>& foot_force, const std::array<Vec3T<S>, 2>& across,
-                                 const std::array<Vec3T<S>, 2>& along) {
+LANDERGAIT_ALWAYS_INLINE MainBallSolve<S> main_ball_solve(const LegKinematics<S>& k,
+                                                          const std::array<Wrench<S>, kBodyCount>& D,
+                                                          const Vec3T<S>& foot_force,
+                                                          const std::array<Vec3T<S>, 2>& across,
+                                                          const std::array<Vec3T<S>, 2>& along) {
   const StrutState<S>& s = k.struts[kMain];
-  const Vec3T<S> m_links = D[kLink1].moment + D[kLink2].moment - s.tip.cross(foot_force);
   const Vec3T<S>& zb = s.axis_b;
   const Vec3T<S>& za = s.axis_a;
-  const Vec3T<S> b0 = zb.cross(k.ball[0]), b1 = zb.cross(k.ball[1]);
-  const Vec3T<S> a0 = za.cross(k.ball[0]), a1 = za.cross(k.ball[1]);
-  const S rb = -zb.dot(m_links) - b0.dot(across[0]) - b1.dot(across[1]);
-  const S ra = -za.dot(m_links + D[kCross1].moment) - a0.dot(across[0]) - a1.dot(across[1]);
-  const Solve2x2<S> M(b0.dot(along[0]), b1.dot(along[1]), a0.dot(along[0]), a1.dot(along[1]));
-  return {m_links, b0, b1, a0, a1, rb, ra, M, M.solve(rb, ra)};
+  MainBallSolve<S> m;
+  m.m_links = D[kLink1].moment + D[kLink2].moment - s.tip.cross(foot_force);
+  m.b0 = zb.cross(k.ball[0]);
+  m.b1 = zb.cross(k.ball[1]);
+  m.a0 = za.cross(k.ball[0]);
+  m.a1 = za.cross(k.ball[1]);
+  m.rb = -zb.dot(m.m_links) - m.b0.dot(across[0]) - m.b1.dot(across[1]);
+  m.ra = -za.dot(m.m_links + D[kCross1].moment) - m.a0.dot(across[0]) - m.a1.dot(across[1]);
+  m.M = Solve2x2<S>(m.b0.dot(along[0]), m.b1.dot(along[1]), m.a0.dot(along[0]), m.a1.dot(along[1]));
+  m.l = m.M.solve(m.rb, m.ra);
+  return m;
 }
 
 }  // namespace detail

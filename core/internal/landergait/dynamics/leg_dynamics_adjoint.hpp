@@ -3,13 +3,15 @@
 // the swing phase (base at rest, no foot force), Pinocchio style: a sibling
 // of the forward pass that recomputes the forward's three 2x2 solves with the
 // same named helpers (detail::auxiliary_ball_solve, main_ball_solve,
-// Solve2x2) and reverses them stage by stage:
+// Solve2x2), each just before its reverse, and reverses them stage by stage:
 //   drive and transverse forces -> prismatic forces -> the main strut's 2x2
 //   solve -> the auxiliary struts' 2x2 solves -> inertial wrenches and body
 //   motions,
 // ending in the adjoints of the struts' kinematic outputs (StrutAdjoint);
 // energy/sample_cost_adjoint.hpp reverses the kinematics from there.
 // Rotation adjoints are carried as rotation vectors tau (see that file).
+// The stages are always inlined into dynamics_adjoint: as separate calls they
+// cost the AVX2 kernel a few per cent (benchmarks/README.md, "House").
 // Templated on the scalar, branch-free on values; allocation-free.
 #include <array>
 
@@ -85,26 +87,11 @@ void body_adjoint(const RigidBodyInertia& m, const BodyMotion<S>& b, const Wrenc
   tau += Rh.cross(moment_bar) + W_bar.cross(w) + A_bar.cross(al) + c.cross(c_bar);
 }
 
-/// The forward's ball-force solves, recomputed from the primal.
-template <class S> struct BallForceTape {
-  std::array<detail::AuxiliaryBallSolve<S>, 2> aux;
-  std::array<Vec3T<S>, 2> across, along;  ///< F_ball[a] = across_a + l_a along_a, along_a = u_{a+1}
-  detail::MainBallSolve<S> main;
-};
-template <class S>
-BallForceTape<S> ball_force_tape(const LegModel& m, const LegKinematics<S>& K, const LegDynamics<S>& D) {
-  const std::array<detail::AuxiliaryBallSolve<S>, 2> aux{{detail::auxiliary_ball_solve(m, K.struts[1], D.inertial, 1),
-                                                         detail::auxiliary_ball_solve(m, K.struts[2], D.inertial, 2)}};
-  const std::array<Vec3T<S>, 2> across{{aux[0].across(), aux[1].across()}};
-  const std::array<Vec3T<S>, 2> along{{K.struts[1].rotation.col(0), K.struts[2].rotation.col(0)}};
-  return {aux, across, along, detail::main_ball_solve(K, D.inertial, D.foot_force, across, along)};
-}
-
 /// Drive and transverse forces, f_j = u_j . P_j, (fy, fz) = (y_j, zb_j) . P_j,
 /// so P_bar = R_j (f, fy, fz)_bar; then the prismatic forces P_0 = D_2.force,
 /// P_j = D_{sliding j}.force - F_ball[j-1]. Returns the ball forces' adjoints.
 template <class S>
-std::array<Vec3T<S>, 2> prismatic_force_adjoint(const LegKinematics<S>& K, const LegDynamics<S>& D,
+LANDERGAIT_ALWAYS_INLINE std::array<Vec3T<S>, 2> prismatic_force_adjoint(const LegKinematics<S>& K, const LegDynamics<S>& D,
                                                 const LegSeeds<S>& seeds, LegDynamicsAdjointWorkspace<S>& ws) {
   std::array<Vec3T<S>, 3> P_bar;
   for (std::size_t j = 0; j < 3; ++j) {
@@ -119,15 +106,22 @@ std::array<Vec3T<S>, 2> prismatic_force_adjoint(const LegKinematics<S>& K, const
 
 /// Reverse of F_ball[a] = across_a + l_a along_a and of the main strut's 2x2
 /// solve M (l0, l1) = (rb, ra): adds to the strut adjoints and the inertial
-/// moments' adjoints; returns the adjoints of across_0, across_1.
+/// moments' adjoints; returns the adjoints of across_0, across_1. across_a
+/// is normal to along_a = u_{a+1}, so l_a = along_a . F_ball[a] and across_a
+/// follow from the forward's ball forces; the solve's rows are recomputed by
+/// the forward's own helper (its solution is not needed, and inlining drops it).
 template <class S>
-std::array<Vec3T<S>, 2> main_ball_adjoint(const LegKinematics<S>& K, const BallForceTape<S>& tape,
+LANDERGAIT_ALWAYS_INLINE std::array<Vec3T<S>, 2> main_ball_adjoint(const LegKinematics<S>& K, const LegDynamics<S>& D,
                                           const std::array<Vec3T<S>, 2>& ball_bar, LegDynamicsAdjointWorkspace<S>& ws) {
   std::array<StrutAdjoint<S>, 3>& sa = ws.struts;
-  const std::array<Vec3T<S>, 2>& across = tape.across;
-  const std::array<Vec3T<S>, 2>& along = tape.along;
-  const detail::MainBallSolve<S>& ms = tape.main;
-  const std::array<S, 2>& l = ms.l;
+  std::array<Vec3T<S>, 2> across, along;
+  std::array<S, 2> l;
+  for (std::size_t a = 0; a < 2; ++a) {
+    along[a] = K.struts[a + 1].rotation.col(0);
+    l[a] = along[a].dot(D.ball_force[a]);
+    across[a] = D.ball_force[a] - l[a] * along[a];
+  }
+  const detail::MainBallSolve<S> ms = detail::main_ball_solve(K, D.inertial, D.foot_force, across, along);
   std::array<Vec3T<S>, 2> across_bar = ball_bar;
   std::array<S, 2> l_bar;
   for (std::size_t a = 0; a < 2; ++a) {
@@ -168,8 +162,9 @@ std::array<Vec3T<S>, 2> main_ball_adjoint(const LegKinematics<S>& K, const BallF
 
 /// Reverse of auxiliary strut j's 2x2 solve: across = x1 c1 + x2 c2, G x = (r1, r2).
 template <class S>
-void auxiliary_ball_adjoint(const StrutState<S>& s, std::size_t j, const detail::AuxiliaryBallSolve<S>& aux,
+LANDERGAIT_ALWAYS_INLINE void auxiliary_ball_adjoint(const LegModel& m, const LegDynamics<S>& D, const StrutState<S>& s, std::size_t j,
                             const Vec3T<S>& across_bar, LegDynamicsAdjointWorkspace<S>& ws) {
+  const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(m, s, D.inertial, j);
   const Vec3T<S>& zb = s.axis_b;
   const Vec3T<S>& za = s.axis_a;
   const Vec3T<S>&U = aux.U, &r = aux.r, &c1 = aux.c1, &c2 = aux.c2;
@@ -204,7 +199,7 @@ void auxiliary_ball_adjoint(const StrutState<S>& s, std::size_t j, const detail:
 
 /// Reverse of the inertial wrenches and body motions (leg_body_motions at rest).
 template <class S>
-void body_motions_adjoint(const LegModel& m, const LegKinematics<S>& K, const LegDynamics<S>& D,
+LANDERGAIT_ALWAYS_INLINE void body_motions_adjoint(const LegModel& m, const LegKinematics<S>& K, const LegDynamics<S>& D,
                           LegDynamicsAdjointWorkspace<S>& ws) {
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = K.struts[j];
@@ -244,10 +239,9 @@ void dynamics_adjoint(const Leg& leg, const LegSample<S>& primal, const LegSeeds
   const LegDynamics<S>& D = primal.dynamics;
   ws.force.fill(zero3<S>());
   ws.moment.fill(zero3<S>());
-  const BallForceTape<S> tape = ball_force_tape(m, K, D);
   const std::array<Vec3T<S>, 2> ball_bar = prismatic_force_adjoint(K, D, seeds, ws);
-  const std::array<Vec3T<S>, 2> across_bar = main_ball_adjoint(K, tape, ball_bar, ws);
-  for (std::size_t a = 0; a < 2; ++a) auxiliary_ball_adjoint(K.struts[a + 1], a + 1, tape.aux[a], across_bar[a], ws);
+  const std::array<Vec3T<S>, 2> across_bar = main_ball_adjoint(K, D, ball_bar, ws);
+  for (std::size_t a = 0; a < 2; ++a) auxiliary_ball_adjoint(m, D, K.struts[a + 1], a + 1, across_bar[a], ws);
   body_motions_adjoint(m, K, D, ws);
 }
 
