@@ -42,6 +42,10 @@ void run_gait(const GaitOptions& o) {
               << format_number(e.per_metre) << " J/m, E/(m g d) = " << format_number(e.dimensionless) << "\n";
   out << "  minimum static stability margin " << format_number(r.min_stability_margin) << " m; "
             << r.contact_flags.size() << " pulling or slipping stance-foot samples\n";
+  int active_facets = 0;
+  for (const CycleSample& s : r.samples) active_facets += s.distribution.active_facets;
+  out << "  foot-force distribution: " << distribution_method_name(gait.distribution.method) << ", " << active_facets
+      << " active friction-pyramid facets over the samples\n";
   for (const std::string& w : files.warnings) std::cerr << "warning: " << w << "\n";
   out << "wrote " << r.samples.size() << " samples x " << problems::gait_csv_columns().size() << " columns and "
             << files.written.size() + recorded.size() << " files to " << o.output << "\n";

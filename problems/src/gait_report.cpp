@@ -38,6 +38,7 @@ const std::vector<Column>& columns() {
       c.push_back({std::string("com_") + axis[i] + "@W[m]", [i](const CycleSample& s) { return s.mass_centre(i); }});
     c.push_back({"stability_margin[m]", [](const CycleSample& s) { return s.stability_margin; }});
     c.push_back({"distribution_conditioning", [](const CycleSample& s) { return s.distribution.conditioning; }});
+    c.push_back({"distribution_active_facets", [](const CycleSample& s) { return static_cast<double>(s.distribution.active_facets); }});
     for (std::size_t l = 0; l < static_cast<std::size_t>(kLegCount); ++l) {
       const std::string L = "L" + std::to_string(l + 1) + "_";
       c.push_back({L + "stance", [l](const CycleSample& s) { return s.lander.feet[l].stance ? 1.0 : 0.0; }});
@@ -193,6 +194,13 @@ std::string gait_summary_markdown(const GaitCycleResult& r, const LanderModel& l
   md << "- peak actuator force: " << format_number(peak_force) << " N\n";
   md << "- stance feet: minimum normal force " << format_number(min_normal) << " N, minimum friction-cone margin "
      << format_number(min_friction) << " N\n";
+  int active_facets = 0, active_normals = 0;
+  for (const CycleSample& s : r.samples) {
+    active_facets += s.distribution.active_facets;
+    active_normals += s.distribution.active_normals;
+  }
+  md << "- foot-force distribution: active friction-pyramid facets " << active_facets << ", feet at the minimum normal force "
+     << active_normals << " (summed over the samples; 0 for least squares)\n";
   md << "- pulling or slipping stance feet: " << r.contact_flags.size() << " (leg, sample)\n";
   for (std::size_t k = 0; k < std::min<std::size_t>(r.contact_flags.size(), 20); ++k) {
     const ContactFlag& f = r.contact_flags[k];

@@ -185,6 +185,86 @@ TEST(FootForceDistribution, TwoFeetCannotBalanceTheLander) {
   EXPECT_THROW(distribute_foot_forces(m, bad, r), InputError);
 }
 
+TEST(FootForceDistribution, FrictionAwareWithoutActiveConesIsLeastSquares) {
+  // Four feet at rest on level ground with a wide cone: nothing binds, the
+  // same KKT solve. (With three feet at rest the centre of mass lies over a
+  // diagonal and the third foot carries nothing: its minimum normal force binds.)
+  const LanderModel& m = reference_lander();
+  LanderSample<double> ls = at_rest(m), fa = at_rest(m);
+  DistributionOptions o;
+  o.ground.friction_coefficient = 2.0;
+  distribute_foot_forces(m, o, ls);
+  o.method = DistributionMethod::FrictionAware;
+  const DistributionSummary sum = distribute_foot_forces(m, o, fa);
+  EXPECT_EQ(sum.active_facets + sum.active_normals, 0);
+  for (std::size_t i = 0; i < fa.feet.size(); ++i) EXPECT_LE((fa.feet[i].force - ls.feet[i].force).norm(), 1e-12 * weight(m)) << "leg " << i;
+}
+
+TEST(FootForceDistribution, FrictionAwareHoldsTheLanderOnTiltedGroundWithKkt) {
+  // The ground normal tilted 20 degrees from gravity: least squares slips at
+  // mu = 0.45; the friction-aware forces stay inside the pyramids, balance the
+  // lander and meet the KKT conditions.
+  const LanderModel& m = reference_lander();
+  DistributionOptions o;
+  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
+  o.ground.friction_coefficient = 0.45;
+  o.min_normal_force = 20.0;
+  LanderSample<double> ls = at_rest(m);
+  distribute_foot_forces(m, o, ls);
+  std::vector<ContactFlag> flags;
+  flag_contacts(ls, o.ground, flags);
+  EXPECT_FALSE(flags.empty());
+  o.method = DistributionMethod::FrictionAware;
+  LanderSample<double> s = at_rest(m);
+  const DistributionSummary sum = distribute_foot_forces(m, o, s);
+  EXPECT_GT(sum.active_facets, 0);
+  EXPECT_LT(sum.wrench_residual, 1e-9 * weight(m));
+  for (const LanderFoot<double>& f : s.feet)
+    if (f.stance) {
+      const ContactMargins c = contact_margins(f.force, o.ground);
+      EXPECT_GE(c.friction_margin, 0.0);
+      EXPECT_GE(c.normal_force, o.min_normal_force - 1e-9 * weight(m));
+    }
+  const DistributionProblem p = distribution_problem(m, o, s);
+  const ConeRows cones = cone_rows(p.stance_count, o);
+  const ActiveSetSearch search = find_active_set(p, cones, o);
+  const DistributionSolution x = solve_distribution(p, cones, search.active);
+  const int n = 3 * p.stance_count;
+  const Eigen::MatrixXd J = p.drive_jacobian.topLeftCorner(n, n);
+  const Eigen::VectorXd w = p.weights.head(n);
+  const Eigen::VectorXd grad = 2.0 * J.transpose() * w.asDiagonal() * (p.drive_at_zero.head(n) + J * x.forces);
+  Eigen::VectorXd dual = p.balance.leftCols(n).transpose() * x.balance_multipliers;
+  for (int j = 0; j < search.active.count; ++j) {
+    const int row = search.active.rows[static_cast<std::size_t>(j)];
+    dual += cones.C.row(row).head(n).transpose() * x.cone_multipliers(j);
+    EXPECT_GE(x.cone_multipliers(j), 0.0) << "row " << row;
+    EXPECT_NEAR(cones.C.row(row).head(n).dot(x.forces), cones.d(row), 1e-9 * weight(m)) << "row " << row;
+  }
+  EXPECT_LE((grad - dual).norm(), 1e-9 * grad.norm());
+  EXPECT_GE((cones.C.leftCols(n) * x.forces - cones.d).minCoeff(), -1e-9 * weight(m));
+}
+
+TEST(FootForceDistribution, NoFrictionAwareDistributionNamesTimeAndLegs) {
+  // mu = 0.05 on ground tilted 10 degrees: no feet can hold the weight.
+  const LanderModel& m = reference_lander();
+  DistributionOptions o;
+  o.method = DistributionMethod::FrictionAware;
+  o.ground.normal = Vec3(0, -std::sin(0.1745), std::cos(0.1745));
+  o.ground.friction_coefficient = 0.05;
+  LanderSample<double> s = at_rest(m, 3);
+  s.time = 2.5;
+  try {
+    distribute_foot_forces(m, o, s);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const std::string part : {"t = 2.5 s", "'" + m.legs[0].name + "'", "'" + m.legs[2].name + "'", "friction cones", "mu = 0.05"})
+      EXPECT_NE(what.find(part), std::string::npos) << part << " not in: " << what;
+  }
+  o.friction_facets = 2;
+  EXPECT_THROW(distribute_foot_forces(m, o, s), InputError);
+}
+
 TEST(GroundContact, MarginsAndFlags) {
   GroundContact ground;
   ground.friction_coefficient = 0.4;

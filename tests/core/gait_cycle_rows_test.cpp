@@ -76,6 +76,23 @@ TEST(GaitCycleRows, MatchCentralDifferencesOnEveryRowAndParameter) {
   expect_rows_match_differences(g, o, Smoothing());
 }
 
+TEST(GaitCycleRows, FrictionAwareOnATenDegreeSlopeMatchCentralDifferences) {
+  // Cones bind at many samples; at this gait no active set changes within the
+  // differences' steps, so the fixed-active-set derivative is exact.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  g.ground.slope = 10.0 * M_PI / 180.0;
+  g.distribution.method = DistributionMethod::FrictionAware;
+  g.distribution.min_normal_force = 10.0;
+  int active = 0;
+  for (const CycleSample& s : GaitCycleEvaluator(reference_lander(), g).evaluate().samples)
+    active += s.distribution.active_facets + s.distribution.active_normals;
+  EXPECT_GT(active, 0);
+  CycleRowOptions o;
+  o.clearance_height = 0.02;
+  expect_rows_match_differences(g, o, Smoothing());
+}
+
 TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   // Step 2 has five own via points: its swing has 20 local variables, two passes of 14 lanes.
   GaitSpec g = default_gait();

@@ -134,6 +134,7 @@ TEST(GaitCycle, SlippingFeetAreFlaggedWithLegTimeAndMargin) {
   g.ground.friction_coefficient = 0.5;
   g.samples_per_phase = 4;
   const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  ASSERT_EQ(g.distribution.method, DistributionMethod::LeastSquares);
   ASSERT_FALSE(r.contact_flags.empty());
   for (const ContactFlag& f : r.contact_flags) {
     EXPECT_TRUE(f.slipping);
@@ -141,6 +142,78 @@ TEST(GaitCycle, SlippingFeetAreFlaggedWithLegTimeAndMargin) {
     EXPECT_LT(f.margins.friction_margin, 0.0);
     EXPECT_NEAR(f.margins.friction_margin, 0.5 * f.margins.normal_force - f.margins.tangential_force, 1e-9);
   }
+}
+
+TEST(GaitCycle, FrictionAwareEqualsLeastSquaresWhereNoConeBinds) {
+  // Level ground, mu = 2: no facet or minimum normal force is active, and
+  // every sample's foot forces are least squares' to 1e-12.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  g.ground.friction_coefficient = 2.0;
+  const GaitCycleResult ls = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  g.distribution.method = DistributionMethod::FrictionAware;
+  const GaitCycleResult fa = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  ASSERT_EQ(ls.samples.size(), fa.samples.size());
+  const double weight = fa.mass * fa.gravity;
+  for (std::size_t k = 0; k < fa.samples.size(); ++k) {
+    EXPECT_EQ(fa.samples[k].distribution.active_facets + fa.samples[k].distribution.active_normals, 0);
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      EXPECT_LE((fa.samples[k].lander.feet[i].force - ls.samples[k].lander.feet[i].force).norm(), 1e-12 * weight);
+  }
+  EXPECT_NEAR(fa.energy_of(EnergyMetric::Electrical).total, ls.energy_of(EnergyMetric::Electrical).total,
+              1e-12 * ls.energy_of(EnergyMetric::Electrical).total);
+}
+
+TEST(GaitCycle, FrictionAwareFeetHoldOnATenDegreeSlopeWithKkt) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 8;
+  g.ground.slope = 10.0 * M_PI / 180.0;
+  const GaitCycleResult ls = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  EXPECT_FALSE(ls.contact_flags.empty());  // least squares slips here
+  g.distribution.method = DistributionMethod::FrictionAware;
+  g.distribution.min_normal_force = 10.0;
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g).evaluate();
+  EXPECT_TRUE(r.contact_flags.empty());
+  LanderModel lander = reference_lander();
+  lander.gravity_world = g.gravity;
+  DistributionOptions o = g.distribution;
+  o.ground.normal = g.ground.normal();
+  o.ground.friction_coefficient = g.ground.friction_coefficient;
+  const double weight = r.mass * r.gravity;
+  int active = 0;
+  for (const CycleSample& cs : r.samples) {
+    const LanderSample<double>& s = cs.lander;
+    EXPECT_LT(cs.distribution.wrench_residual, 1e-9 * weight) << "t = " << s.time;
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      if (s.feet[i].stance) {
+        EXPECT_GE(cs.contacts[i].friction_margin, 0.0) << "t = " << s.time << ", leg " << i;
+        EXPECT_GE(cs.contacts[i].normal_force, o.min_normal_force - 1e-9 * weight) << "t = " << s.time << ", leg " << i;
+      }
+    // KKT of the QP at this sample: stationarity, feasibility, complementarity, multipliers >= 0.
+    const DistributionProblem p = distribution_problem(lander, o, s);
+    const ConeRows cones = cone_rows(p.stance_count, o);
+    const ActiveSetSearch search = find_active_set(p, cones, o);
+    ASSERT_TRUE(search.feasible);
+    active += search.active.count;
+    const DistributionSolution x = solve_distribution(p, cones, search.active);
+    const int n = 3 * p.stance_count;
+    for (int k = 0; k < p.stance_count; ++k)
+      EXPECT_LE((x.forces.segment<3>(3 * k) - s.feet[static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)])].force).norm(), 1e-9 * weight);
+    const Eigen::MatrixXd J = p.drive_jacobian.topLeftCorner(n, n);
+    const Eigen::VectorXd w = p.weights.head(n);
+    const Eigen::VectorXd grad = 2.0 * J.transpose() * w.asDiagonal() * (p.drive_at_zero.head(n) + J * x.forces);
+    Eigen::VectorXd dual = p.balance.leftCols(n).transpose() * x.balance_multipliers;
+    const double nu_scale = std::max(1.0, x.cone_multipliers.size() ? x.cone_multipliers.cwiseAbs().maxCoeff() : 0.0);
+    for (int j = 0; j < search.active.count; ++j) {
+      const int row = search.active.rows[static_cast<std::size_t>(j)];
+      dual += cones.C.row(row).head(n).transpose() * x.cone_multipliers(j);
+      EXPECT_GE(x.cone_multipliers(j), -1e-9 * nu_scale) << "t = " << s.time << ", row " << row;
+      EXPECT_NEAR(cones.C.row(row).head(n).dot(x.forces), cones.d(row), 1e-9 * weight) << "t = " << s.time << ", row " << row;
+    }
+    EXPECT_LE((grad - dual).norm(), 1e-9 * grad.norm()) << "t = " << s.time;
+    EXPECT_GE((cones.C.leftCols(n) * x.forces - cones.d).minCoeff(), -1e-9 * weight) << "t = " << s.time;
+  }
+  EXPECT_GT(active, 0);
 }
 
 TEST(GaitCycle, FrictionlessActuatorWorkIsTheChangeOfPotentialEnergy) {

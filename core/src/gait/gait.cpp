@@ -126,6 +126,17 @@ GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
       s.reject_unknown_keys();
     }
   }
+  if (r.has("distribution")) {
+    YamlReader m = r.child("distribution");
+    if (!parse_distribution_method(m.as_text(), g.distribution.method))
+      m.fail("unknown distribution '" + m.as_text() + "' (least-squares or friction-aware)");
+  }
+  g.distribution.friction_facets = r.integer_or("distribution_facets", g.distribution.friction_facets);
+  if (g.distribution.friction_facets < 3 || g.distribution.friction_facets > 32)
+    r.fail_at("distribution_facets", "must lie in [3, 32], got " + std::to_string(g.distribution.friction_facets));
+  g.distribution.min_normal_force = r.number_or("distribution_min_normal_force", g.distribution.min_normal_force);
+  if (!(g.distribution.min_normal_force >= 0.0))
+    r.fail_at("distribution_min_normal_force", "must be >= 0 N, got " + format_number(g.distribution.min_normal_force));
   if (r.has("distribution_weights")) {
     YamlReader w = r.child("distribution_weights");
     for (std::size_t i = 0; i < lander.legs.size(); ++i) {

@@ -22,6 +22,8 @@ GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait,
   validate_gait(gait_, lander_);
   if (gait_.has_gravity) lander_.gravity_world = gait_.gravity;
   const GaitGround& ground = gait_.ground;
+  gait_.distribution.ground.normal = ground.normal();  // the friction-aware distribution's cones
+  gait_.distribution.ground.friction_coefficient = ground.friction_coefficient;
   // Ground points: the home feet of the body at rest and level at W's origin,
   // moved along z onto the ground plane through their centroid.
   std::array<Vec3, kLegCount> feet;

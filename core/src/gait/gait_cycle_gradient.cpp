@@ -96,6 +96,31 @@ LocalMap local_map(const ParameterIndex& ix, int ph) {
   return m;
 }
 
+double value_of(double x) { return x; }
+template <int L> double value_of(const ceres::Jet<double, L>& x) { return x.a; }
+
+/// The distribution's foot forces: least squares, or the friction-aware
+/// QP's active set found in double and then held fixed in S (exact
+/// derivatives wherever the active set does not change).
+template <class S>
+Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<S>& problem, const DistributionOptions& options) {
+  if (options.method != DistributionMethod::FrictionAware) return solve_distribution(problem);
+  DistributionProblem values;
+  values.stance_count = problem.stance_count;
+  values.stance_legs = problem.stance_legs;
+  values.drive_at_zero = problem.drive_at_zero.unaryExpr([](const S& x) { return value_of(x); });
+  values.drive_jacobian = problem.drive_jacobian.unaryExpr([](const S& x) { return value_of(x); });
+  values.weights = problem.weights;
+  values.moment_point = problem.moment_point.unaryExpr([](const S& x) { return value_of(x); });
+  values.balance = problem.balance.unaryExpr([](const S& x) { return value_of(x); });
+  values.required = problem.required.unaryExpr([](const S& x) { return value_of(x); });
+  const ConeRows cones = cone_rows(problem.stance_count, options);
+  const ActiveSetSearch search = find_active_set(values, cones, options);
+  if (!search.feasible)
+    throw InputError("friction-aware foot-force distribution: no foot forces hold the lander inside the friction cones");
+  return solve_distribution(problem, cones, search.active).forces;
+}
+
 /// What every sample's rows read besides the motion.
 struct RowContext {
   const LanderModel& lander;
@@ -124,7 +149,7 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
     const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
     phase_motion(p, S(0), tau, s);
     const DistributionProblemT<S> problem = distribution_problem<S>(c.lander, c.gait.distribution, s);
-    const auto F = solve_distribution(problem);
+    const auto F = distributed_forces(problem, c.gait.distribution);
     for (int j = 0; j < problem.stance_count; ++j)
       s.feet[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].force = F.template segment<3>(3 * j);
     solve_lander_dynamics(c.lander, s);

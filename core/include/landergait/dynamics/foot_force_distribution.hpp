@@ -8,14 +8,32 @@
 // solved in closed form from its KKT system. Templated on the scalar (the
 // cycle gradient runs it with ceres::Jet); the double entry point adds the
 // conditioning check.
+//
+// The friction-aware method adds every stance foot's friction cone, as an
+// inscribed pyramid (conservative), and a minimum normal force: a small
+// convex QP. Its active set is found in double (a dual active-set method,
+// foot_force_distribution.cpp); the solution is the equality-constrained
+// KKT solve with that active set fixed, in any scalar, so its derivative is
+// exact wherever the active set does not change (docs/dynamics.md, section 6).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <string>
 #include <utility>
 
+#include "landergait/dynamics/ground_contact.hpp"
 #include "landergait/dynamics/lander_dynamics.hpp"
 
 namespace landergait {
+
+enum class DistributionMethod {
+  LeastSquares,   ///< the wrench balance only: the feet may pull or slip (flagged)
+  FrictionAware,  ///< plus each stance foot's friction pyramid and a minimum normal force
+};
+/// "least-squares", "friction-aware"
+const char* distribution_method_name(DistributionMethod m);
+/// false if `name` is none of distribution_method_name's values
+bool parse_distribution_method(const std::string& name, DistributionMethod& m);
 
 struct DistributionOptions {
   /// Weight of each actuator's squared drive force (1/N^2), per leg (lander
@@ -24,6 +42,16 @@ struct DistributionOptions {
   /// Below this conditioning of the wrench balance (DistributionSummary) the
   /// support cannot balance the lander (fewer than three feet, or feet on a line).
   double min_conditioning = 1e-12;
+  /// Least squares by default: see docs/dynamics.md, section 6, for why.
+  DistributionMethod method = DistributionMethod::LeastSquares;
+  /// The ground's normal and friction coefficient (the gait cycle sets them from
+  /// the gait's ground); the friction-aware method keeps every foot inside its cone.
+  GroundContact ground;
+  /// Facets of the pyramid inscribed in each friction cone (>= 3): its
+  /// tangential reach is at least mu F_n cos(pi / facets), 92 % of mu F_n for 8.
+  int friction_facets = 8;
+  double min_normal_force = 1.0;  ///< N, every stance foot presses at least this hard (friction-aware)
+  int max_iterations = 200;        ///< active-set steps before the QP reports non-convergence
 };
 
 /// The affine maps at one sample, for checks and for derivatives.
@@ -112,41 +140,116 @@ Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1> solve_dense(Eigen::Matrix<S, Eige
 }
 }  // namespace detail
 
-/// The KKT solution of min (f0 + J F)^T W (f0 + J F) s.t. A F = b:
-///   [H A^T; A 0] [F; lambda] = [-g; b],  H = 2 J^T W J,  g = 2 J^T W f0,
-/// with H and g scaled by the largest diagonal of H so both blocks are O(1).
-/// Returns F (3 per stance foot). No conditioning check: see distribute_foot_forces.
-template <class S> Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> solve_distribution(const DistributionProblemT<S>& p) {
-  using Kkt = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, 18, 18>;
-  using KktVector = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 18, 1>;
-  const int n = 3 * p.stance_count;
+/// The friction-aware method's inequalities C F >= d (they depend only on the
+/// ground and the stance layout, so they are double for every scalar). Per
+/// stance block k, rows (facets + 1) k + 0: the normal force n.F_k >= F_min;
+/// rows (facets + 1) k + 1 + j: facet j of the inscribed pyramid,
+/// (mu cos(pi/m) n - cos(phi_j) t1 - sin(phi_j) t2).F_k >= 0, phi_j = 2 pi (j + 1/2) / m.
+struct ConeRows {
+  static constexpr int kMaxRows = 4 * 33;  ///< up to 32 facets per foot
+  int per_foot = 0;                        ///< facets + 1
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, 12> C;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1> d;
+};
+ConeRows cone_rows(int stance_count, const DistributionOptions& options);
+
+/// Rows of ConeRows held as equalities, at most 12.
+struct ActiveSet {
+  int count = 0;
+  std::array<int, 12> rows{};
+};
+
+/// F, and the multipliers with H F + g = A^T lambda + C_a^T nu (nu >= 0 at the
+/// optimum), H = 2 J^T W J, g = 2 J^T W f0 (N^2 / N units).
+template <class S> struct DistributionSolutionT {
+  Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> forces;
+  Eigen::Matrix<S, 6, 1> balance_multipliers;
+  Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> cone_multipliers;  ///< one per active row
+};
+using DistributionSolution = DistributionSolutionT<double>;
+
+namespace detail {
+template <class S> using KktMatrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 30>;
+template <class S> using KktVector = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 30, 1>;
+
+/// The KKT matrix and right-hand side of solve_distribution; returns the
+/// Hessian's scale (its largest diagonal).
+template <class S>
+S distribution_kkt(const DistributionProblemT<S>& p, const ConeRows& cones, const ActiveSet& active, KktMatrix<S>& K, KktVector<S>& rhs) {
+  const int n = 3 * p.stance_count, a = active.count;
   const auto J = p.drive_jacobian.topLeftCorner(n, n);
   const Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> w = p.weights.head(n).template cast<S>();
-  const Kkt H = S(2) * J.transpose() * w.asDiagonal() * J;
-  const KktVector g = S(2) * J.transpose() * (w.asDiagonal() * p.drive_at_zero.head(n));
+  const KktMatrix<S> H = S(2) * J.transpose() * w.asDiagonal() * J;
+  const KktVector<S> g = S(2) * J.transpose() * (w.asDiagonal() * p.drive_at_zero.head(n));
   S scale(1);
   for (int k = 0; k < n; ++k) scale = k == 0 ? H(0, 0) : max_of(scale, H(k, k));
-  Kkt K = Kkt::Zero(n + 6, n + 6);
+  K = KktMatrix<S>::Zero(n + 6 + a, n + 6 + a);
   K.topLeftCorner(n, n) = H / scale;
-  K.topRightCorner(n, 6) = p.balance.leftCols(n).transpose();
-  K.bottomLeftCorner(6, n) = p.balance.leftCols(n);
-  KktVector rhs(n + 6);
+  K.block(0, n, n, 6) = p.balance.leftCols(n).transpose();
+  K.block(n, 0, 6, n) = p.balance.leftCols(n);
+  rhs.resize(n + 6 + a);
   rhs.head(n) = -g / scale;
-  rhs.tail(6) = p.required;
-  const KktVector x = detail::solve_dense(K, rhs);
-  return x.head(n);
+  rhs.segment(n, 6) = p.required;
+  for (int r = 0; r < a; ++r) {
+    const auto row = active.rows[static_cast<std::size_t>(r)];
+    for (int c = 0; c < n; ++c) K(n + 6 + r, c) = K(c, n + 6 + r) = S(cones.C(row, c));
+    rhs(n + 6 + r) = S(cones.d(row));
+  }
+  return scale;
 }
+}  // namespace detail
+
+/// The KKT solution of min (f0 + J F)^T W (f0 + J F) s.t. A F = b and the
+/// `active` cone rows as equalities C_a F = d_a:
+///   [H A^T C_a^T; A 0 0; C_a 0 0] [F; -lambda; -nu] = [-g; b; d_a],
+/// with H and g scaled by the largest diagonal of H so the blocks are O(1).
+/// No conditioning check: see distribute_foot_forces.
+template <class S>
+DistributionSolutionT<S> solve_distribution(const DistributionProblemT<S>& p, const ConeRows& cones, const ActiveSet& active) {
+  const int n = 3 * p.stance_count, a = active.count;
+  detail::KktMatrix<S> K;
+  detail::KktVector<S> rhs;
+  const S scale = detail::distribution_kkt(p, cones, active, K, rhs);
+  const detail::KktVector<S> x = detail::solve_dense(K, rhs);
+  DistributionSolutionT<S> out;
+  out.forces = x.head(n);
+  out.balance_multipliers = -scale * x.segment(n, 6);
+  out.cone_multipliers = -scale * x.segment(n + 6, a);
+  return out;
+}
+
+/// The least-squares distribution's F (3 per stance foot): no cone rows.
+template <class S> Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> solve_distribution(const DistributionProblemT<S>& p) {
+  return solve_distribution(p, ConeRows(), ActiveSet()).forces;
+}
+
+/// Outcome of the active-set search (double).
+struct ActiveSetSearch {
+  ActiveSet active;
+  bool feasible = true;  ///< false: no F meets the balance and every cone row
+  int iterations = 0;
+};
+
+/// The optimal active set of the friction-aware QP by the dual active-set
+/// method of Goldfarb and Idnani (from the least-squares solution, adding the
+/// most violated cone row and dropping rows whose multiplier would turn
+/// negative), each step an exact KKT solve. Throws ResultError after
+/// options.max_iterations steps.
+ActiveSetSearch find_active_set(const DistributionProblem& p, const ConeRows& cones, const DistributionOptions& options);
 
 struct DistributionSummary {
   int stance_count = 0;
   double conditioning = 0.0;      ///< of the support: sigma_min / sigma_max of A (moment rows per largest lever arm), in [0, 1]
   double cost = 0.0;              ///< N^2, sum of weighted squared drive forces of the stance legs
   double wrench_residual = 0.0;   ///< |body_required| after the distribution (N and N m), ~round-off
+  int active_facets = 0;          ///< friction-pyramid facets held (friction-aware)
+  int active_normals = 0;         ///< stance feet held at the minimum normal force (friction-aware)
 };
 
 /// Set the stance feet's forces of `sample` to the distribution and re-solve
 /// it. Throws InputError naming the time when the support cannot balance the
-/// lander.
+/// lander, or (friction-aware) when no foot forces within the cones can, with
+/// the stance legs.
 DistributionSummary distribute_foot_forces(const LanderModel& lander, const DistributionOptions& options,
                                            LanderSample<double>& sample);
 
