@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 #include <random>
+#include <vector>
 
 #include "landergait/dynamics/foot_force_distribution.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
@@ -222,7 +223,7 @@ TEST(FootForceDistribution, FrictionAwareHoldsTheLanderOnTiltedGroundWithKkt) {
   for (const LanderFoot<double>& f : s.feet)
     if (f.stance) {
       const ContactMargins c = contact_margins(f.force, o.ground);
-      EXPECT_GE(c.friction_margin, 0.0);
+      EXPECT_GE(c.friction_margin, -1e-9 * weight(m));  // 0 to round-off at a pyramid edge (on the cone)
       EXPECT_GE(c.normal_force, o.min_normal_force - 1e-9 * weight(m));
     }
   const DistributionProblem p = distribution_problem(m, o, s);
@@ -258,7 +259,7 @@ TEST(FootForceDistribution, NoFrictionAwareDistributionNamesTimeAndLegs) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    for (const std::string part : {"t = 2.5 s", "'" + m.legs[0].name + "'", "'" + m.legs[2].name + "'", "friction cones", "mu = 0.05"})
+    for (const std::string& part : std::vector<std::string>{"t = 2.5 s", "'" + m.legs[0].name + "'", "'" + m.legs[2].name + "'", "friction cones", "mu = 0.05"})
       EXPECT_NE(what.find(part), std::string::npos) << part << " not in: " << what;
   }
   o.friction_facets = 2;

@@ -186,7 +186,7 @@ TEST(GaitCycle, FrictionAwareFeetHoldOnATenDegreeSlopeWithKkt) {
     EXPECT_LT(cs.distribution.wrench_residual, 1e-9 * weight) << "t = " << s.time;
     for (std::size_t i = 0; i < kLegCount; ++i)
       if (s.feet[i].stance) {
-        EXPECT_GE(cs.contacts[i].friction_margin, 0.0) << "t = " << s.time << ", leg " << i;
+        EXPECT_GE(cs.contacts[i].friction_margin, -1e-9 * weight) << "t = " << s.time << ", leg " << i;  // round-off at a pyramid edge
         EXPECT_GE(cs.contacts[i].normal_force, o.min_normal_force - 1e-9 * weight) << "t = " << s.time << ", leg " << i;
       }
     // KKT of the QP at this sample: stationarity, feasibility, complementarity, multipliers >= 0.
