@@ -259,6 +259,11 @@ TEST(GaitCycle, BadGaitsNamePhaseLegAndTime) {
   has(error_of(edited("[0.025,  0.30]", "[0.025,  0.20]")), {"sideways shifts add up to -0.1"});
   has(error_of(edited("{time: 0.8,", "{time: 1.2,")), {"via_points", "time", "inside (0, 1)"});
   has(error_of(edited("samples_per_phase: 40", "samples_per_phase: 40\nspeed: 3")), {"speed", "unknown key"});
+  has(error_of(edited("samples_per_phase: 40", "samples_per_phase: 40\ndistribution: friction")),
+      {"distribution", "unknown distribution 'friction'", "friction-aware"});
+  has(error_of(edited("samples_per_phase: 40", "samples_per_phase: 40\ndistribution_facets: 2")), {"distribution_facets", "[3, 32]"});
+  has(error_of(edited("samples_per_phase: 40", "samples_per_phase: 40\ndistribution_min_normal_force: -1")),
+      {"distribution_min_normal_force", ">= 0 N"});
   // The centre of mass outside the triangle: shifts the wrong way.
   has(error_of(edited({{"start_offset: [0.0, -0.15]", "start_offset: [0.0, 0.15]"},
                        {"[0.025,  0.30]", "[0.025, -0.3X]"},
