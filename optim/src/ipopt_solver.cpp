@@ -23,8 +23,9 @@ const std::vector<IpoptOptionField>& ipopt_option_fields() {
       {"max_iter", nullptr, &O::max_iter, nullptr, 0},
       {"print_level", nullptr, &O::print_level, nullptr, 0},
       {"linear_solver", nullptr, nullptr, &O::linear_solver},
-      // Problem provides no Hessian, so only Ipopt's own approximation works.
-      {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"limited-memory"}},
+      // Problem provides no Hessian: Ipopt's own limited-memory approximation,
+      // or a dense damped BFGS matrix of ours through eval_h (docs/optimisation.md §9).
+      {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"limited-memory", "dense-bfgs"}},
       {"limited_memory_max_history", nullptr, &O::limited_memory_max_history, nullptr, 1},
       {"nlp_scaling_method", nullptr, nullptr, &O::nlp_scaling_method, 0, {"user-scaling", "gradient-based", "none"}},
   };
@@ -129,6 +130,12 @@ Status map_status(Ipopt::ApplicationReturnStatus s) {
   return Status::Failed;
 }
 
+// What Ipopt is told for a named text option: our dense BFGS is, to Ipopt, an exact Hessian.
+std::string ipopt_value(const IpoptOptionField& f, const std::string& value) {
+  if (f.text == &IpoptOptions::hessian_approximation && value == "dense-bfgs") return "exact";
+  return value;
+}
+
 // Sets every option on `opts`; empty when all were accepted, else the first rejected "key=value".
 std::string set_options(Ipopt::OptionsList& opts, const IpoptOptions& o) {
   std::string rejected;
@@ -145,7 +152,7 @@ std::string set_options(Ipopt::OptionsList& opts, const IpoptOptions& o) {
   for (const IpoptOptionField& f : ipopt_option_fields()) {
     if (f.number) num(f.name, o.*f.number);
     if (f.integer) integer(f.name, o.*f.integer);
-    if (f.text) str(f.name, o.*f.text);
+    if (f.text) str(f.name, ipopt_value(f, o.*f.text));
   }
   for (const auto& [k, v] : o.string_options) str(k, v);
   for (const auto& [k, v] : o.numeric_options) num(k, v);
@@ -180,13 +187,16 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
       r.solver_status = status_name(init);
       return detail::invalid_input_record(tracker, r, std::string("Ipopt initialisation failed: ") + status_name(init));
     }
-    Ipopt::SmartPtr<detail::TrackedTnlp> tnlp = new detail::TrackedTnlp(tracker);
+    Ipopt::SmartPtr<detail::TrackedTnlp> tnlp = new detail::TrackedTnlp(tracker, o.hessian_approximation == "dense-bfgs");
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     r.solver_status = status_name(status);
     detail::finish_record(tracker, map_status(status), r);
     if (r.message.empty())
       r.message = std::string("Ipopt: ") + status_name(status) + " after " + std::to_string(tnlp->iterations()) +
                   " iterations";
+    if (o.hessian_approximation == "dense-bfgs")
+      r.message += " (dense BFGS: " + std::to_string(tnlp->bfgs_updates()) + " updates, " +
+                   std::to_string(tnlp->bfgs_damped_updates()) + " damped)";
   } catch (const Ipopt::IpoptException& e) {  // not a std::exception
     tracker.fail("Ipopt threw: " + e.Message());
     detail::finish_record(tracker, Status::Failed, r);

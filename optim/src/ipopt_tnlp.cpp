@@ -29,12 +29,14 @@ bool guarded(EvaluationTracker& tracker, const char* where, F&& body) {
 }
 }  // namespace
 
-TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker)
+TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs)
     : tracker_(tracker),
       n_(tracker.problem().num_variables()),
       m_(tracker.problem().num_constraints()),
       x_(n_),
-      structure_(tracker.problem().jacobian_structure()) {}
+      structure_(tracker.problem().jacobian_structure()) {
+  if (dense_bfgs) bfgs_.emplace(tracker.problem().variable_scales());
+}
 
 void TrackedTnlp::load(const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n_); }
 
@@ -43,7 +45,7 @@ bool TrackedTnlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_
   n = n_;
   m = m_;
   nnz_jac_g = structure_.nonzeros();
-  nnz_h_lag = 0;
+  nnz_h_lag = bfgs_ ? n_ * (n_ + 1) / 2 : 0;  // dense lower triangle
   index_style = C_STYLE;
   return true;
 }
@@ -98,6 +100,7 @@ bool TrackedTnlp::eval_grad_f(Index, const Number* x, bool, Number* grad_f) {
   return guarded(tracker_, "eval_grad_f", [&] {
     load(x);
     if (!tracker_.gradient(x_, grad_)) return false;
+    grad_at_ = x_;
     Eigen::Map<Eigen::VectorXd>(grad_f, n_) = grad_;
     return true;
   });
@@ -124,7 +127,60 @@ bool TrackedTnlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index* 
     }
     load(x);
     if (!tracker_.jacobian_values(x_, structure_, jac_values_)) return false;
+    jac_at_ = x_;
     Eigen::Map<Eigen::VectorXd>(values, structure_.nonzeros()) = jac_values_;
+    return true;
+  });
+}
+
+bool TrackedTnlp::derivatives_at_x() {
+  if (grad_at_.size() != n_ || grad_at_ != x_) {
+    if (!tracker_.gradient(x_, grad_)) return false;
+    grad_at_ = x_;
+  }
+  if (m_ > 0 && (jac_at_.size() != n_ || jac_at_ != x_)) {
+    if (!tracker_.jacobian_values(x_, structure_, jac_values_)) return false;
+    jac_at_ = x_;
+  }
+  return true;
+}
+
+bool TrackedTnlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+                         Index, Index* iRow, Index* jCol, Number* values) {
+  return guarded(tracker_, "eval_h", [&] {
+    if (!bfgs_) return false;
+    if (values == nullptr) {  // structure call: the dense lower triangle, row by row
+      Index k = 0;
+      for (Index i = 0; i < n_; ++i)
+        for (Index j = 0; j <= i; ++j, ++k) {
+          iRow[k] = i;
+          jCol[k] = j;
+        }
+      return true;
+    }
+    load(x);
+    if (!derivatives_at_x()) return false;
+    // y = change of the Lagrangian's gradient, obj_factor * grad f + J' lambda,
+    // between the last pair's point and x, both with this call's multipliers.
+    const bool have_pair = pair_x_.size() == n_;
+    const bool moved = !have_pair || pair_x_ != x_;
+    if (have_pair && moved) {
+      lagrangian_change_ = obj_factor * (grad_ - pair_grad_);
+      for (int k = 0; k < structure_.nonzeros(); ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        lagrangian_change_[structure_.cols[kk]] += (jac_values_[k] - pair_jac_[k]) * lambda[structure_.rows[kk]];
+      }
+      bfgs_->update(x_ - pair_x_, lagrangian_change_);
+    }
+    if (moved) {
+      pair_x_ = x_;
+      pair_grad_ = grad_;
+      pair_jac_ = m_ > 0 ? jac_values_ : Eigen::VectorXd();
+    }
+    const Eigen::MatrixXd h = bfgs_->hessian();
+    Index k = 0;
+    for (Index i = 0; i < n_; ++i)
+      for (Index j = 0; j <= i; ++j, ++k) values[k] = h(i, j);
     return true;
   });
 }

@@ -1,10 +1,14 @@
 #pragma once
 // Ipopt::TNLP over an EvaluationTracker: sparse Jacobian (the problem's
-// declared structure), the problem's scaling, no Hessian (Ipopt's
-// limited-memory approximation is used), every callback exception-safe.
+// declared structure), the problem's scaling, every callback exception-safe.
+// Hessian: none (Ipopt's limited-memory approximation), or with
+// `dense_bfgs` a damped BFGS matrix of the Lagrangian through eval_h.
+
+#include <optional>
 
 #include <coin/IpTNLP.hpp>
 
+#include "landergait/optim/damped_bfgs.hpp"
 #include "landergait/optim/evaluation_tracker.hpp"
 
 namespace landergait::optim::detail {
@@ -14,7 +18,7 @@ class TrackedTnlp : public Ipopt::TNLP {
   using Index = Ipopt::Index;
   using Number = Ipopt::Number;
 
-  explicit TrackedTnlp(EvaluationTracker& tracker);
+  TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs);
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -28,6 +32,8 @@ class TrackedTnlp : public Ipopt::TNLP {
   bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override;
   bool eval_jac_g(Index n, const Number* x, bool new_x, Index m, Index nele_jac, Index* iRow,
                   Index* jCol, Number* values) override;
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index m, const Number* lambda,
+              bool new_lambda, Index nele_hess, Index* iRow, Index* jCol, Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
                          const Number* z_U, Index m, const Number* g, const Number* lambda,
                          Number obj_value, const Ipopt::IpoptData* ip_data,
@@ -39,9 +45,14 @@ class TrackedTnlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   int iterations() const { return iterations_; }
+  // Secant pairs taken and how many of them were damped (dense BFGS only).
+  int bfgs_updates() const { return bfgs_ ? bfgs_->updates() : 0; }
+  int bfgs_damped_updates() const { return bfgs_ ? bfgs_->damped_updates() : 0; }
 
  private:
   void load(const Number* x);
+  // Gradient and Jacobian values at x_, reusing the last ones computed there.
+  bool derivatives_at_x();
 
   EvaluationTracker& tracker_;
   const int n_, m_;
@@ -49,6 +60,12 @@ class TrackedTnlp : public Ipopt::TNLP {
   JacobianStructure structure_;
   Eigen::VectorXd jac_values_;
   int iterations_ = 0;
+  // Dense BFGS: the matrix, the point of the last pair with its gradient and
+  // Jacobian values, and the point the cached derivatives belong to.
+  std::optional<DampedBfgs> bfgs_;
+  Eigen::VectorXd grad_at_, jac_at_;
+  Eigen::VectorXd pair_x_, pair_grad_, pair_jac_;
+  Eigen::VectorXd lagrangian_change_;
 };
 
 }  // namespace landergait::optim::detail
