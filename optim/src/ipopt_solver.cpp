@@ -27,6 +27,7 @@ const std::vector<IpoptOptionField>& ipopt_option_fields() {
       // or a dense damped BFGS matrix of ours through eval_h (docs/optimisation.md §9).
       {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"limited-memory", "dense-bfgs"}},
       {"limited_memory_max_history", nullptr, &O::limited_memory_max_history, nullptr, 1},
+      {"mu_strategy", nullptr, nullptr, &O::mu_strategy, 0, {"adaptive", "monotone"}},
       {"nlp_scaling_method", nullptr, nullptr, &O::nlp_scaling_method, 0, {"user-scaling", "gradient-based", "none"}},
   };
   return fields;

@@ -1,5 +1,6 @@
 #pragma once
-// Ipopt backend (TNLP): exact first derivatives from Problem, limited-memory Hessian.
+// Ipopt backend (TNLP): exact first derivatives from Problem; Hessian: Ipopt's
+// limited-memory approximation or our dense damped BFGS (DampedBfgs).
 
 #include <map>
 #include <string>
@@ -22,8 +23,16 @@ struct IpoptOptions {
   int max_iter = 3000;
   int print_level = 0;  // 0: silent; >0 also creates the console journal
   std::string linear_solver = "mumps";
+  // "limited-memory" (Ipopt's L-BFGS) or "dense-bfgs": a dense damped BFGS
+  // matrix of the Lagrangian (DampedBfgs) supplied through eval_h, which
+  // Ipopt sees as hessian_approximation=exact (docs/optimisation.md §9).
   std::string hessian_approximation = "limited-memory";
   int limited_memory_max_history = 6;
+  // Set explicitly: Ipopt 3.11 picks "adaptive" by itself only with its
+  // limited-memory Hessian and "monotone" with any other, which with the
+  // dense BFGS matrix cost 2.3x the evaluations and lost the best basin on
+  // the default study (docs/optimisation.md §9).
+  std::string mu_strategy = "adaptive";
   // "gradient-based" (Ipopt's default; measured best on the swing problem,
   // docs/optimisation.md), "user-scaling": the problem's own variable, row
   // and objective scales (Problem::variable_scales etc.), or "none".
