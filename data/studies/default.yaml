@@ -26,6 +26,10 @@ energy:
 solvers:
   - name: ipopt
     starts: 3
+    # Dense damped BFGS through eval_h (adaptive mu): 691 objective
+    # evaluations over the 3 starts against 1176 with L-BFGS, every start in
+    # the best basin (docs/optimisation.md section 9).
+    ipopt: {hessian_approximation: dense-bfgs}
   - name: nlopt:slsqp
     starts: 3
 
