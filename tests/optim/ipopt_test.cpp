@@ -31,6 +31,7 @@ TEST(Ipopt, Hs071ReachesKnownOptimum) {
   ASSERT_FALSE(r.history.empty());
   EXPECT_DOUBLE_EQ(r.history.back().best_feasible_objective, r.best_objective);
   EXPECT_EQ(r.options.at("ipopt").at("hessian_approximation"), "limited-memory");
+  EXPECT_EQ(r.options.at("ipopt").at("mu_strategy"), "adaptive");
   // The reported objective is the objective at the reported point.
   EXPECT_DOUBLE_EQ(p->objective(Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), 4)), r.best_objective);
 }
@@ -62,6 +63,12 @@ TEST(Ipopt, RejectedOptionIsInvalidInput) {
   lo::SolverOptions exact;
   exact.ipopt.hessian_approximation = "exact";
   EXPECT_EQ(lo::solve("ipopt", *p, exact).status, lo::Status::InvalidInput);
+
+  lo::SolverOptions mu;
+  mu.ipopt.mu_strategy = "probing";  // a mu_oracle value, not a mu_strategy
+  const lo::RunRecord bad_mu = lo::solve("ipopt", *p, mu);
+  EXPECT_EQ(bad_mu.status, lo::Status::InvalidInput);
+  EXPECT_NE(bad_mu.message.find("mu_strategy"), std::string::npos) << bad_mu.message;
 }
 
 TEST(Ipopt, TwoSidedRowsAndEqualities) {
