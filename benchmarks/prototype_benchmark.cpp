@@ -27,10 +27,10 @@ double sample_time(int i) { return kDuration * i / (kSamples - 1); }
 
 }  // namespace
 
-// One sample of the swing-leg prototype (9 bodies) along the fast seed step.
+// One sample of the swing-leg prototype (9 bodies) along the fast paper step.
 static void BM_SwingPrototypeSample(benchmark::State& state) {
   VirtualPrototype vp(lander(), 0);
-  vp.set_foot_motion(step_foot_motion(lander(), 0, fast_seed_swing_step(kDuration)));
+  vp.set_foot_motion(step_foot_motion(lander(), 0, fast_paper_swing_step(kDuration)));
   int i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(vp.evaluate(sample_time(i)).drive_force[0]);
@@ -41,7 +41,7 @@ static void BM_SwingPrototypeSample(benchmark::State& state) {
 BENCHMARK(BM_SwingPrototypeSample);
 
 // One sample of the whole-lander prototype (37 bodies): the body sways and
-// turns, legs 0-2 stand (feet fixed in W), leg 3 swings the fast seed step.
+// turns, legs 0-2 stand (feet fixed in W), leg 3 swings the fast paper step.
 static void BM_WholeLanderSample(benchmark::State& state) {
   const LanderModel& l = lander();
   const double h = -(l.legs[0].mount_position + l.legs[0].mount_rotation * l.legs[0].home_foot).z();
@@ -57,7 +57,7 @@ static void BM_WholeLanderSample(benchmark::State& state) {
     const LegModel& leg = l.legs[static_cast<std::size_t>(i)];
     FootMotion foot;
     if (i == 3) {
-      foot = step_foot_motion(l, i, fast_seed_swing_step(kDuration));
+      foot = step_foot_motion(l, i, fast_paper_swing_step(kDuration));
     } else {
       const LegBaseFrame f = leg_base_frame(leg, body(0.0));
       foot = stance_foot_motion(leg, body, f.origin + f.rotation * leg.home_foot);

@@ -1,14 +1,14 @@
 # Example programs.
 
-# seed_section4: the seed's section-4 comparison (model vs the Simbody virtual
+# paper_section4: the paper's section-4 comparison (model vs the Simbody virtual
 # prototype, Figs. 7-9). The prototype library is defined with the tests
 # (tests/virtual_prototype), so this example needs LANDERGAIT_BUILD_TESTS=ON.
 if(TARGET landergait_virtual_prototype)
-  add_executable(seed_section4 seed_section4/main.cpp)
-  target_link_libraries(seed_section4 PRIVATE landergait_virtual_prototype landergait_core CLI11::CLI11)
-  landergait_warnings(seed_section4)
+  add_executable(paper_section4 paper_section4/main.cpp)
+  target_link_libraries(paper_section4 PRIVATE landergait_virtual_prototype landergait_core CLI11::CLI11)
+  landergait_warnings(paper_section4)
 else()
-  message(STATUS "examples: seed_section4 skipped (needs the virtual prototype: LANDERGAIT_BUILD_TESTS=ON)")
+  message(STATUS "examples: paper_section4 skipped (needs the virtual prototype: LANDERGAIT_BUILD_TESTS=ON)")
 endif()
 
 # optimise_swing: the swing via-point problem from C++ (Ipopt and SLSQP).
@@ -42,7 +42,7 @@ landergait_warnings(optimise_gait)
 # Every example prints its usage for --help and exits 0 at once (label docs;
 # optimise_swing once ignored the flag and ran its job).
 if(LANDERGAIT_BUILD_TESTS)
-  foreach(example optimise_swing optimise_gait walk_cycle fit_friction friction_rig seed_section4)
+  foreach(example optimise_swing optimise_gait walk_cycle fit_friction friction_rig paper_section4)
     if(TARGET ${example})
       add_test(NAME docs_example_help_${example}
         COMMAND sh -c "usage=$(\"$0\" --help) && printf '%s\\n' \"$usage\" | grep -q '^Usage:'" $<TARGET_FILE:${example}>)

@@ -1,13 +1,13 @@
 # One problem, many algorithms: Ipopt, the gradient-based SLSQP, the
 # derivative-free COBYLA and the global DIRECT-L (every variable of the swing
 # problem has finite bounds; a global algorithm also needs an evaluation
-# budget). One start each, from the seed's own via points, so the
+# budget). One start each, from the paper's own via points, so the
 # summary compares what each algorithm makes of the same start. Run it with
 #   lander-gait study data/studies/compare_solvers.yaml
 # Format: docs/studies.md.
 name: compare_solvers
 description: >-
-  Seed swing step over a 25 mm trapezoidal obstacle (200 samples): gradient-based,
+  The paper's swing step over a 25 mm trapezoidal obstacle (200 samples): gradient-based,
   derivative-free and global algorithms from the same start.
 
 lander: embedded

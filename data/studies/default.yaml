@@ -1,11 +1,11 @@
-# The default study: the seed's swing step (K = 3 via points, 100 s, 400
+# The default study: the paper's swing step (K = 3 via points, 100 s, 400
 # samples) over a 30 mm ridge, minimising the positive actuator work
 # with Ipopt and NLopt SLSQP, 3 starts each. Run it with
 #   lander-gait study data/studies/default.yaml
 # (its run time: docs/studies.md, "Measured"). Format: docs/studies.md.
 name: default
 description: >-
-  Seed swing step of leg 1 over a 30 mm ridge; Ipopt against SLSQP.
+  The paper's swing step of leg 1 over a 30 mm ridge; Ipopt against SLSQP.
 
 lander: embedded
 

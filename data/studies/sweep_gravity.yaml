@@ -1,4 +1,4 @@
-# The seed step over the default study's obstacle on the Moon, Mars and
+# The paper step over the default study's obstacle on the Moon, Mars and
 # Earth: the same lander and problem at three gravities (3 sweep points x
 # 2 solvers x 2 starts = 12 runs), with 200 samples to keep it quick.
 # Run it with
@@ -6,7 +6,7 @@
 # Format: docs/studies.md.
 name: sweep_gravity
 description: >-
-  Seed swing step of leg 1 over a 25 mm trapezoidal obstacle at lunar, Martian and
+  The paper's swing step of leg 1 over a 25 mm trapezoidal obstacle at lunar, Martian and
   terrestrial gravity (positive actuator work).
 
 lander: embedded

@@ -8,7 +8,7 @@
 # Format: docs/studies.md ("sweeps").
 name: sweep_key_paths
 description: >-
-  Seed swing step of leg 1 over a 30 mm ridge for three step durations and two
+  The paper's swing step of leg 1 over a 30 mm ridge for three step durations and two
   masses of the main struts' sliding parts (positive actuator work).
 
 lander: embedded

@@ -1,5 +1,5 @@
 // Your own C++ against the installed LanderGait package: the actuator energy
-// of the reference lander's front-left leg along the seed's swing step, and
+// of the reference lander's front-left leg along the paper's swing step, and
 // its exact gradient with respect to the step's via points; then a whole
 // crawl-gait cycle of the lander, its gait written in C++.
 #include <landergait/energy/energy_evaluator.hpp>
@@ -15,7 +15,7 @@ int main() {
   options.metric = EnergyMetric::Electrical;                // battery energy of the three motors
   options.gradient = true;
   const LegEnergyEvaluator energy(lander, LegNumber(1), options);
-  const FootPath<double> step = seed_swing_step();          // 100 s, 0.1 m forward, 0.05 m up
+  const FootPath<double> step = paper_swing_step();          // 100 s, 0.1 m forward, 0.05 m up
   const EnergyReport r = energy.evaluate(parametrize_in_leg(step, step_frame(lander, 0), 400));
   std::printf("energy %.6f J (exact %.6f J), feasible %s\n", r.total, r.total_exact, r.feasible() ? "yes" : "no");
   for (std::size_t j = 0; j < 3; ++j)
@@ -37,6 +37,6 @@ int main() {
   const CycleEnergy& walk = cycle.energy_of(EnergyMetric::Electrical);
   std::printf("gait cycle: %.3f J per cycle, %.2f J/m, stability margin >= %.3f m\n", walk.total, walk.per_metre,
               cycle.min_stability_margin);
-  std::printf("peak actuator force along the seed step: %.6f N\n", r.actuators[0].peak_force);
+  std::printf("peak actuator force along the paper step: %.6f N\n", r.actuators[0].peak_force);
   return 0;
 }

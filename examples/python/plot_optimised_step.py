@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Optimise a swing step with a study, read its records back and plot the
-optimised step against the seed paper's (notebook style: run it, or paste
+optimised step against the paper's (notebook style: run it, or paste
 the cells into a notebook).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/plot_optimised_step.py \
@@ -18,7 +18,7 @@ import numpy as np
 
 import landergait as lg
 
-# %% A small study for --quick (the seed's step, 60 samples, SLSQP only).
+# %% A small study for --quick (the paper's step, 60 samples, SLSQP only).
 QUICK = """
 name: python_example
 lander: embedded
@@ -49,13 +49,13 @@ records = lg.read_runs(results)
 best = lg.best_run(records)
 if best is None:
     sys.exit("no feasible run: nothing to plot")
-seed = records["seed_reference"][0]
+seed = records["reference_runs"][0]
 
 # %% Re-evaluate both steps with the time series, exactly as the study did.
 evaluator = lg.LegEnergyEvaluator(study.lander, study.leg, metric=study.metric, time_series=True)
 steps = {"seed": study.path(np.array(seed["x"])), "optimised": study.path(np.array(best["record"]["best_x"]))}
 reports = {name: evaluator.evaluate(path, samples=study.samples) for name, path in steps.items()}
-print(f"seed step: {reports['seed'].total:.6f} J")
+print(f"paper step: {reports['seed'].total:.6f} J")
 print(f"optimised step: {reports['optimised'].total:.6f} J ({best['label']}, {study.metric}, leg {study.leg})")
 for name, path in steps.items():
     print(f"  {name} via points:", ", ".join(f"({v.time:.2f} s, {v.forward:.4f} m, {v.height:.4f} m)"

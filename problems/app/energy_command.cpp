@@ -24,9 +24,9 @@ struct EnergyCommandOptions {
   std::string run;
   int point = 1;
   std::string trajectory;
-  double duration = kSeedStepDuration;
-  double step_length = kSeedStepLength;
-  int samples = kSeedSampleCount;
+  double duration = kPaperStepDuration;
+  double step_length = kPaperStepLength;
+  int samples = kPaperSampleCount;
   std::string metric = "electrical";
   std::string json;
 };

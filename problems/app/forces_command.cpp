@@ -26,7 +26,7 @@ struct ForcesOptions {
   std::string lander;
   int leg = 1;
   std::string trajectory = "seed";
-  int samples = kSeedSampleCount;
+  int samples = kPaperSampleCount;
   double duration = 2.0;
   std::string differentiation = "exact";
   std::string output = "forces.csv";
@@ -41,13 +41,13 @@ void run_forces(const ForcesOptions& o) {
     throw InputError("--samples: must lie in 2.." + std::to_string(kMaxSamples) + ", got " + std::to_string(o.samples));
   FootTrajectory tr;
   std::string what;
-  if (o.trajectory == "seed" || o.trajectory == "fast-seed") {
-    if (o.trajectory == "fast-seed" && !(o.duration >= kMinDuration && o.duration <= kMaxDuration))
+  if (o.trajectory == "seed" || o.trajectory == "fast-paper") {
+    if (o.trajectory == "fast-paper" && !(o.duration >= kMinDuration && o.duration <= kMaxDuration))
       throw InputError("--duration: must lie in [" + format_number(kMinDuration) + ", " + format_number(kMaxDuration) + "] s, got " +
                        format_number(o.duration));
-    const FootPath<double> path = o.trajectory == "seed" ? seed_swing_step() : fast_seed_swing_step(o.duration);
+    const FootPath<double> path = o.trajectory == "seed" ? paper_swing_step() : fast_paper_swing_step(o.duration);
     tr = sample_in_leg(path, step_frame(lander, li), o.samples);
-    what = o.trajectory == "seed" ? "seed swing step" : "fast seed swing step";
+    what = o.trajectory == "seed" ? "paper swing step" : "fast paper swing step";
   } else {
     tr = read_foot_trajectory_csv(o.trajectory);
     what = o.trajectory;
@@ -119,12 +119,12 @@ void add_forces_command(CLI::App& app) {
   c->add_option("--lander", o->lander, "Lander file (YAML); default: the embedded reference lander");
   c->add_option("--leg", o->leg, "Leg number 1..4")->capture_default_str();
   c->add_option("--trajectory", o->trajectory,
-                "'seed' (the seed's 100 s step), 'fast-seed' (same path, --duration), or a CSV file "
+                "'seed' (the paper's 100 s step), 'fast-paper' (same path, --duration), or a CSV file "
                 "t,px,py,pz,vx,vy,vz,ax,ay,az in O0")->capture_default_str();
   c->add_option("--samples", o->samples, "Samples of a built-in trajectory")->capture_default_str();
-  c->add_option("--duration", o->duration, "Duration of 'fast-seed' (s)")->capture_default_str();
+  c->add_option("--duration", o->duration, "Duration of 'fast-paper' (s)")->capture_default_str();
   c->add_option("--differentiation", o->differentiation,
-                "'exact' (default) or 'numerical' (finite differences of positions, as the seed)")->capture_default_str();
+                "'exact' (default) or 'numerical' (finite differences of positions, as the paper)")->capture_default_str();
   c->add_option("-o,--output", o->output, "CSV output file")->capture_default_str();
   c->add_flag("--strict", o->strict, "Fail when a joint limit or singularity is hit");
   c->callback([o] { run_forces(*o); });

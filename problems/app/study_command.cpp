@@ -213,7 +213,7 @@ void run_study_command(const StudyOptions& o) {
   out << "\nfriction included: " << friction_label(study.lander) << "\n";
   const std::string unit = study.problem->objective_unit();
   for (const lp::StudyBatch& b : result.batches) {
-    const lp::SeedReference* seed = nullptr;
+    const lp::ReferenceRun* seed = nullptr;
     for (const auto& s : result.seeds)
       if (s.point == b.point) seed = &s;
     std::ostringstream line;

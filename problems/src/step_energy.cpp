@@ -204,7 +204,7 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
   std::vector<double> x;
   const std::string where = folder + ", sweep point " + std::to_string(point);
   if (run == reference) {
-    for (const nlohmann::json& r : j.at("seed_reference"))
+    for (const nlohmann::json& r : j.at("reference_runs"))
       if (r.at("sweep_point").get<int>() == point) {
         x = r.at("x").get<std::vector<double>>();
         s.study_exact_energy = r.at("exact_energy").is_number() ? r.at("exact_energy").get<double>() : NAN;

@@ -38,8 +38,8 @@ struct StudyState {
   std::vector<SweepPoint> points;
   std::vector<std::shared_ptr<const StudyProblem>> problems;  ///< one per sweep point
   std::vector<std::string> solver_files;   ///< file-safe, unique per solver
-  std::vector<SeedReference> seeds;        ///< the reference point's, in point order, as evaluated
-  std::vector<std::string> seed_files;     ///< the reference's solution file per point
+  std::vector<ReferenceRun> seeds;        ///< the reference point's, in point order, as evaluated
+  std::vector<std::string> reference_files;     ///< the reference's solution file per point
   std::vector<StudyRun> runs;              ///< finished runs, completion order until sorted
   std::map<std::pair<int, int>, Batch> batches;
   int jobs = 1;
@@ -71,7 +71,7 @@ int best_run(const std::vector<StudyRun>& runs, int point, int solver);
 /// The best run's record of a (point, solver) batch, or nullptr.
 const optim::RunRecord* best_record(const StudyState& s, int point, int solver);
 /// The reference point's evaluation at a point, or nullptr when the point was not reached.
-const SeedReference* reference_of(const StudyState& s, int point);
+const ReferenceRun* reference_of(const StudyState& s, int point);
 
 /// Sort runs by (point, solver, run index).
 void sort_runs(std::vector<StudyRun>& runs);

@@ -78,8 +78,8 @@ struct SolverLine {
 struct PointPlot {
   StudyState& s;
   const std::string& terminal;
-  const SeedReference& seed;
-  std::string seed_file;       ///< the reference's trajectory CSV
+  const ReferenceRun& seed;
+  std::string reference_file;       ///< the reference's trajectory CSV
   std::string tag;             ///< "p1"
   std::string title_suffix;    ///< " - point 2: gravity=mars", empty without sweeps
   std::vector<SolverLine> lines;
@@ -88,9 +88,9 @@ struct PointPlot {
   const StudyProblem& problem() const { return *s.problems[static_cast<std::size_t>(seed.point)]; }
 };
 
-PointPlot point_plot(StudyState& s, const std::string& terminal, const SeedReference& seed) {
+PointPlot point_plot(StudyState& s, const std::string& terminal, const ReferenceRun& seed) {
   const int point = seed.point;
-  PointPlot p{s, terminal, seed, s.seed_files[static_cast<std::size_t>(&seed - s.seeds.data())], "p" + std::to_string(point + 1),
+  PointPlot p{s, terminal, seed, s.reference_files[static_cast<std::size_t>(&seed - s.seeds.data())], "p" + std::to_string(point + 1),
               s.points.size() > 1 ? " - point " + std::to_string(point + 1) + ": " + s.points[static_cast<std::size_t>(point)].label : "",
               {}};
   for (std::size_t si = 0; si < s.study->solvers.size(); ++si) {
@@ -107,7 +107,7 @@ SwingCandidate decode(const SwingSetup& setup, const std::vector<double>& x) {
 /// The y range of the energy plot: from the lowest energy reached to the
 /// reference's level with headroom (kReferenceHeadroom .. kTopCap); empty
 /// when there is nothing finite to show.
-std::string energy_yrange(double lowest, double highest_final, const SeedReference& seed) {
+std::string energy_yrange(double lowest, double highest_final, const ReferenceRun& seed) {
   double top = std::max(highest_final, seed.feasible ? kReferenceHeadroom * seed.objective : highest_final);
   if (std::isfinite(lowest) && lowest > 0.0)
     top = std::min(std::max(top, kLowestHeadroom * lowest), kTopCap * std::max(lowest, seed.feasible ? seed.objective : lowest));
@@ -228,7 +228,7 @@ std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
   if (!o.ground.empty() && o.clearance > 0.0)
     g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title "
       << gp_quote("obstacle + clearance " + format_number(kMillimetres * o.clearance, 3) + " mm");
-  g << ", \\\n     " << gp_quote(p.seed_file) << " using " << x << ":" << z << " with lines dt 2 lw 2 lc rgb 'black' title "
+  g << ", \\\n     " << gp_quote(p.reference_file) << " using " << x << ":" << z << " with lines dt 2 lw 2 lc rgb 'black' title "
     << gp_quote(ref + " via points (" + format_number(p.seed.exact_energy, 5) + " J exact)");
   g << ", \\\n     " << gp_quote(via) << " index 0 using 1:2 with points pt 6 ps 1.6 lc rgb 'black' notitle";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
@@ -285,7 +285,7 @@ std::string forces_plot(const PointPlot& p, const SwingSetup& setup) {
     g << "set title " << gp_quote(names[a]) << "\nset ylabel 'actuator force [N]'\n";
     g << (a == 2 ? "set xlabel 'time t [s]'\n" : "unset xlabel\n");
     const std::string f = trajectory_column(columns[a]);
-    g << "plot " << gp_quote(p.seed_file) << " using " << t << ":" << f << " with lines dt 2 lw 2 lc rgb 'black' title "
+    g << "plot " << gp_quote(p.reference_file) << " using " << t << ":" << f << " with lines dt 2 lw 2 lc rgb 'black' title "
       << gp_quote(p.problem().reference_name() + " via points");
     for (const SolverLine& l : p.lines) {
       if (l.trajectory.empty()) continue;
@@ -323,7 +323,7 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
       const int point = static_cast<int>(i * lines + c);
       const SweepPoint& p = s.points[static_cast<std::size_t>(point)];
       data << format_number(p.values.front().value, 10);
-      const SeedReference* seed = reference_of(s, point);
+      const ReferenceRun* seed = reference_of(s, point);
       // Exact (unsmoothed) energies, as in the summary's sweep table.
       data << "," << (seed && seed->feasible ? format_number(seed->exact_energy, 10) : std::string("NaN"));
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
@@ -396,7 +396,7 @@ void write_plots(StudyState& s, bool run_gnuplot) {
   const auto add = [&scripts](const std::string& script) {
     if (!script.empty()) scripts.push_back(script);
   };
-  for (const SeedReference& seed : s.seeds) {
+  for (const ReferenceRun& seed : s.seeds) {
     const PointPlot p = point_plot(s, terminal, seed);
     add(energy_plot(p));
     // The swing problem's own plots: its foot path and actuator forces.

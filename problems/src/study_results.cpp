@@ -201,8 +201,8 @@ const optim::RunRecord* best_record(const StudyState& s, int point, int solver) 
   return b && b->best >= 0 ? &s.runs[static_cast<std::size_t>(b->best)].record : nullptr;
 }
 
-const SeedReference* reference_of(const StudyState& s, int point) {
-  for (const SeedReference& r : s.seeds)
+const ReferenceRun* reference_of(const StudyState& s, int point) {
+  for (const ReferenceRun& r : s.seeds)
     if (r.point == point) return &r;
   return nullptr;
 }
@@ -249,9 +249,9 @@ void write_runs(const StudyState& s) {
   j["solvers"] = nlohmann::json::array();
   for (const StudySolver& v : study.solvers)
     j["solvers"].push_back({{"label", v.label}, {"name", v.name}, {"starts", v.starts}, {"seed", v.seed}});
-  j["seed_reference"] = nlohmann::json::array();
-  for (const SeedReference& r : s.seeds)
-    j["seed_reference"].push_back({{"sweep_point", r.point + 1},
+  j["reference_runs"] = nlohmann::json::array();
+  for (const ReferenceRun& r : s.seeds)
+    j["reference_runs"].push_back({{"sweep_point", r.point + 1},
                                    {"objective", number_json(r.objective)},
                                    {"exact_energy", number_json(r.exact_energy)},
                                    {"max_violation", number_json(r.max_violation)},
@@ -337,7 +337,7 @@ void write_summary(const StudyState& s) {
       << " metric, smoothed), at the best point after the smoothing continuation; *exact* is the same without smoothing, and "
          "every saving, table and comparison below uses the exact values. The "
       << ref << " is the problem's reference point"
-      << (ref == "seed" ? " (the seed's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
+      << (ref == "seed" ? " (the paper's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
       << " exact - best exact) / " << ref << " exact.\n\n";
 
   out << "## Results\n\n";
@@ -346,8 +346,8 @@ void write_summary(const StudyState& s) {
          "evaluations (best run / all) | wall time [s] (all) | best point |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SweepPoint& p : s.points) {
-    const SeedReference* seed = nullptr;
-    for (const SeedReference& r : s.seeds)
+    const ReferenceRun* seed = nullptr;
+    for (const ReferenceRun& r : s.seeds)
       if (r.point == p.index) seed = &r;
     for (std::size_t si = 0; si < study.solvers.size(); ++si) {
       const int solver = static_cast<int>(si);
@@ -401,7 +401,7 @@ void write_summary(const StudyState& s) {
     for (const SweepPoint& p : s.points) {
       out << "| " << p.index + 1 << " |";
       for (const SweepValue& v : p.values) out << " " << md(v.kind == SweepAxis::Kind::Gravity ? v.text : format_number(v.value)) << " |";
-      const SeedReference* seed = reference_of(s, p.index);
+      const ReferenceRun* seed = reference_of(s, p.index);
       out << " " << (seed ? format_number(seed->exact_energy) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, p.index, static_cast<int>(si));
@@ -452,9 +452,9 @@ void write_summary(const StudyState& s) {
 
   write_continuation_and_basins(s, out);
 
-  out << "\n## Reference: the " << ref << (ref == "seed" ? " (the seed's own via points)" : "") << "\n\n";
+  out << "\n## Reference: the " << ref << (ref == "seed" ? " (the paper's own via points)" : "") << "\n\n";
   out << "| point | energy [" << unit << "] | exact [" << unit << "] | feasible | max violation |\n|---|---|---|---|---|\n";
-  for (const SeedReference& r : s.seeds)
+  for (const ReferenceRun& r : s.seeds)
     out << "| " << r.point + 1 << " " << md(s.points[static_cast<std::size_t>(r.point)].label) << " | " << format_number(r.objective)
         << " | " << format_number(r.exact_energy) << " | " << (r.feasible ? "yes" : "no") << " | "
         << format_number(r.max_violation, 3) << " |\n";

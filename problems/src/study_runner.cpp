@@ -41,8 +41,8 @@ std::shared_ptr<const StudyProblem> make_problem_at(const Study& study, const Sw
 
 bool not_started(const optim::RunRecord& r) { return r.status == optim::Status::Stopped && r.objective_evaluations == 0; }
 
-SeedReference evaluate_reference(const StudyProblem& problem, int point) {
-  SeedReference s;
+ReferenceRun evaluate_reference(const StudyProblem& problem, int point) {
+  ReferenceRun s;
   s.point = point;
   const Eigen::VectorXd x = problem.reference_point();
   s.x.assign(x.data(), x.data() + x.size());
@@ -306,9 +306,9 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
     s.seeds.push_back(evaluate_reference(problem, point));
     {
       const std::string file = "trajectories/p" + std::to_string(point + 1) + "_" + file_safe(problem.reference_name()) + ".csv";
-      const SeedReference& seed = s.seeds.back();
+      const ReferenceRun& seed = s.seeds.back();
       problem.write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
-      s.seed_files.push_back(file);
+      s.reference_files.push_back(file);
     }
     for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
       const int solver = static_cast<int>(si);
@@ -379,7 +379,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
   for (const ProvenanceInput& i : s.provenance.inputs) s.files.push_back(i.copy);
   s.files.push_back("runs.csv");
   s.files.push_back("runs.json");
-  for (const std::string& f : s.seed_files) s.files.push_back(f);
+  for (const std::string& f : s.reference_files) s.files.push_back(f);
   for (const auto& [key, b] : s.batches)
     if (!b.trajectory.empty()) s.files.push_back(b.trajectory);
   const bool plots = options.plots < 0 ? study.plots : options.plots > 0;

@@ -106,7 +106,7 @@ void write_summary_json(const StudyState& s) {
       solvers.push_back(entry);
     }
     nlohmann::json reference = nullptr;
-    if (const SeedReference* r = reference_of(s, p.index))
+    if (const ReferenceRun* r = reference_of(s, p.index))
       reference = {{"name", study.problem->reference_name()},
                    {"objective", quantity(r->objective, unit)},
                    {"objective_exact", quantity(r->exact_energy, unit)},

@@ -16,10 +16,10 @@ namespace {
 
 double min_jerk_slope(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
 
-/// The seed's via points scaled to `duration`, or K points sampled from it.
+/// The paper's via points scaled to `duration`, or K points sampled from it.
 std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
-  if (o.via_points == 3) return seed_swing_via_points<double>(o.duration);
-  const FootPath<double> seed(o.duration, Vec3(o.step_length, 0.0, 0.0), seed_swing_via_points<double>(o.duration));
+  if (o.via_points == 3) return paper_swing_via_points<double>(o.duration);
+  const FootPath<double> seed(o.duration, Vec3(o.step_length, 0.0, 0.0), paper_swing_via_points<double>(o.duration));
   std::vector<FootViaPoint<double>> v;
   for (int k = 1; k <= o.via_points; ++k) {
     FootViaPoint<double> p;

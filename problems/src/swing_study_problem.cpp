@@ -231,7 +231,7 @@ void SwingStudyProblem::check(const std::string& context) const {
   try {
     report = evaluate_swing(setup, setup.start(), false);
   } catch (const InputError& e) {
-    throw InputError(context + ": the start via points ('problem.start', or the seed's scaled): " + e.what());
+    throw InputError(context + ": the start via points ('problem.start', or the paper's scaled): " + e.what());
   }
   if (!std::isfinite(report.total) || !std::isfinite(report.total_exact))
     throw InputError(context + ": the start via points give a non-finite energy");

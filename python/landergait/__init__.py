@@ -15,7 +15,7 @@ from ._landergait import InputError, __version__  # noqa: F401
 def read_runs(results_dir):
     """The records of a study's results folder (its runs.json) as a dict:
     'runs' (each with 'sweep_point', 'label' and the solver's 'record'),
-    'seed_reference', 'solvers', 'sweep_points', 'interrupted', 'complete'.
+    'reference_runs', 'solvers', 'sweep_points', 'interrupted', 'complete'.
     Raises InputError when the folder holds no readable runs.json."""
     path = os.path.join(results_dir, "runs.json")
     try:

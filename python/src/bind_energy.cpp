@@ -165,7 +165,7 @@ void bind_energy(py::module_& m) {
             py::gil_scoped_release release;
             return e.evaluator.evaluate(tr);
           },
-          py::arg("path"), py::arg("samples") = kSeedSampleCount,
+          py::arg("path"), py::arg("samples") = kPaperSampleCount,
           "Energy along a step-frame FootPath sampled at `samples` uniform times; with gradient=True, "
           "the exact gradient with respect to path.parameter_names")
       .def(

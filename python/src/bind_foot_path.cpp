@@ -65,14 +65,14 @@ void bind_foot_path(py::module_& m) {
           },
           py::arg("t"), "(position, velocity, acceleration) at time t")
       .def("sample", [](const Path& p, int count) { return samples_dict(p.sample(count)); },
-           py::arg("count") = kSeedSampleCount,
+           py::arg("count") = kPaperSampleCount,
            "dict of t (N,) and position, velocity, acceleration (N, 3) at N uniform times");
 
-  m.def("seed_swing_step", &seed_swing_step, "The seed paper's step: 100 s, 0.1 m forward, via heights 20, 50, 20 mm.");
-  m.def("fast_seed_swing_step", &fast_seed_swing_step, py::arg("duration") = 2.0,
-        "The seed's step with its times scaled to `duration` (s).");
-  m.def("seed_swing_via_points", &seed_swing_via_points<double>, py::arg("duration") = kSeedStepDuration);
-  m.attr("SEED_SAMPLE_COUNT") = kSeedSampleCount;
+  m.def("paper_swing_step", &paper_swing_step, "The paper's step: 100 s, 0.1 m forward, via heights 20, 50, 20 mm.");
+  m.def("fast_paper_swing_step", &fast_paper_swing_step, py::arg("duration") = 2.0,
+        "The paper's step with its times scaled to `duration` (s).");
+  m.def("paper_swing_via_points", &paper_swing_via_points<double>, py::arg("duration") = kPaperStepDuration);
+  m.attr("PAPER_SAMPLE_COUNT") = kPaperSampleCount;
   m.def(
       "step_frame",
       [](const LanderModel& lander, int leg) {

@@ -1,8 +1,8 @@
 # The lander-gait executable as a user runs it.
 set(LG $<TARGET_FILE:lander-gait>)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
-add_test(NAME cli_forces_seed_step COMMAND ${LG} forces --output ${CMAKE_CURRENT_BINARY_DIR}/seed.csv)
-set_tests_properties(cli_forces_seed_step PROPERTIES PASS_REGULAR_EXPRESSION "wrote 400 samples x 100 columns")
+add_test(NAME cli_forces_paper_step COMMAND ${LG} forces --output ${CMAKE_CURRENT_BINARY_DIR}/seed.csv)
+set_tests_properties(cli_forces_paper_step PROPERTIES PASS_REGULAR_EXPRESSION "wrote 400 samples x 100 columns")
 add_test(NAME cli_forces_csv_trajectory COMMAND ${LG} forces --trajectory ${DATA}/three_samples.csv --leg 2
          --output ${CMAKE_CURRENT_BINARY_DIR}/three.csv)
 set_tests_properties(cli_forces_csv_trajectory PROPERTIES PASS_REGULAR_EXPRESSION "wrote 3 samples")
@@ -79,8 +79,8 @@ cli_run(cli_exit_5_strict 5 "limits violated \\(--strict\\).*no file written"
         ARGS forces --trajectory ${CLI_DATA}/beyond_stroke.csv --strict -o ${OUT}/strict.csv CLEAN ${OUT}/strict.csv ABSENT ${OUT}/strict.csv ${OUT}/strict.csv.tmp*)
 
 # Bad values of the forces command and its files (issue 16: 1, 11).
-cli_run(cli_forces_duration_zero 2 "error: --duration: must lie in \\[0.1, 3600\\] s, got 0" ARGS forces --trajectory fast-seed --duration 0)
-cli_run(cli_forces_duration_tiny 2 "error: --duration: must lie in" ARGS forces --trajectory fast-seed --duration 1e-300 -o ${OUT}/tiny.csv
+cli_run(cli_forces_duration_zero 2 "error: --duration: must lie in \\[0.1, 3600\\] s, got 0" ARGS forces --trajectory fast-paper --duration 0)
+cli_run(cli_forces_duration_tiny 2 "error: --duration: must lie in" ARGS forces --trajectory fast-paper --duration 1e-300 -o ${OUT}/tiny.csv
         CLEAN ${OUT}/tiny.csv ABSENT ${OUT}/tiny.csv)
 cli_run(cli_forces_numerical_tiny_steps 2 "numerical differentiation: sample 1 \\(t = 0 s\\): the finite difference is not finite"
         ARGS forces --trajectory ${CLI_DATA}/tiny_steps.csv --differentiation numerical --strict -o ${OUT}/tiny_steps.csv CLEAN ${OUT}/tiny_steps.csv ABSENT ${OUT}/tiny_steps.csv)
@@ -113,7 +113,7 @@ cli_run(cli_study_bad_key_path_value 2 "bad_key_path.yaml: sweep point 2 \\(prob
         ARGS study ${CLI_DATA}/bad_key_path.yaml -o ${OUT}/bad_key_path CLEAN ${OUT}/bad_key_path ABSENT ${OUT}/bad_key_path)
 cli_run(cli_study_key_path_sweep 0 "point 2 \\(lander.legs.leg.main.sliding_part.mass=4\\) nlopt:slsqp"
         ARGS study ${CLI_DATA}/quick_sweep.yaml -o ${OUT}/quick_sweep CLEAN ${OUT}/quick_sweep
-        PRESENT ${OUT}/quick_sweep/plots/sweep.gp ${OUT}/quick_sweep/plots/data/sweep.csv ${OUT}/quick_sweep/trajectories/p2_seed.csv)
+        PRESENT ${OUT}/quick_sweep/plots/sweep.gp ${OUT}/quick_sweep/plots/data/sweep.csv ${OUT}/quick_sweep/trajectories/p2_paper.csv)
 cli_run(cli_study_first_run 0 "wrote" ARGS study ${CLI_DATA}/quick_other.yaml -o ${OUT}/stale CLEAN ${OUT}/stale
         PRESENT ${OUT}/stale/trajectories/p1_other_label.csv)
 cli_run(cli_study_refuses_other_study 4 "holds the results of another study \\(quick_other.*use --force"

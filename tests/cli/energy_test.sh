@@ -24,10 +24,10 @@ via_points:
   - {time: 80, forward: 0.094208, height: 0.02}
 YAML
 "$LG" study "$QUICK" -o study > study.log
-"$LG" energy --study study --run seed --json study_seed.json
+"$LG" energy --study study --run paper --json study_paper.json
 "$LG" energy --study study --json study_best.json > best.txt
 grep -q "friction included: b1: Coulomb" best.txt
-"$LG" energy --trajectory study/trajectories/p1_seed.csv --metric positive_work --json csv_seed.json
+"$LG" energy --trajectory study/trajectories/p1_paper.csv --metric positive_work --json csv_paper.json
 "$LG" energy --trajectory study/trajectories/p1_nlopt-slsqp.csv --metric positive_work --json csv_best.json
 "$LG" energy "${VIA[@]}" --samples 60 --metric positive_work --json via_60.json
 "$LG" forces -o forces.csv > forces.txt
@@ -51,16 +51,16 @@ def same(a, b, rel, what):
         if abs(x - y) > rel * max(abs(x), abs(y)) + floor:
             bad.append(f"{what}: {k}: {a} {x!r} vs {b} {y!r}")
     if ja["leg"] != jb["leg"] or ja["samples"] != jb["samples"]: bad.append(f"{what}: leg or samples differ")
-same("study_seed.json", "csv_seed.json", 1e-12, "study reference vs its trajectory CSV")
-same("study_seed.json", "via_60.json", 1e-9, "study reference vs --via")
+same("study_paper.json", "csv_paper.json", 1e-12, "study reference vs its trajectory CSV")
+same("study_paper.json", "via_60.json", 1e-9, "study reference vs --via")
 same("study_best.json", "csv_best.json", 1e-12, "study best run vs its trajectory CSV")
 same("forces.json", "via_400.json", 1e-9, "forces CSV vs --via")
 same("via_400.json", "file_400.json", 1e-12, "--via vs --via-file")
 runs = load("study/runs.json")
-seed = runs["seed_reference"][0]["exact_energy"]
-mine = load("study_seed.json")
+seed = runs["reference_runs"][0]["exact_energy"]
+mine = load("study_paper.json")
 if mine["metric"] != "positive_work" or abs(mine["energy"] - seed) > 1e-12 * abs(seed):
-    bad.append(f"study's exact seed energy {seed!r} vs energy --study {mine['energy']!r} ({mine['metric']})")
+    bad.append(f"study's exact paper energy {seed!r} vs energy --study {mine['energy']!r} ({mine['metric']})")
 if abs(mine["metrics"]["positive_work"] - seed) > 1e-12 * abs(seed): bad.append("metrics.positive_work differs from the study's")
 print("\n".join(bad) if bad else "energy: every input form and round trip agrees")
 sys.exit(1 if bad else 0)

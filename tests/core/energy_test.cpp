@@ -21,7 +21,7 @@ LanderModel frictionless(LanderModel m) {
   return m;
 }
 
-FootTrajectory fast_step(const LanderModel& m, int n) { return sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), n); }
+FootTrajectory fast_step(const LanderModel& m, int n) { return sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, 0), n); }
 
 }  // namespace
 
@@ -108,7 +108,7 @@ TEST(Energy, TrapezoidalRuleConvergesAtSecondOrder) {
   // A segment of the step that does not start or end at rest, so the
   // integrand's end slopes do not vanish and the h^2 term shows.
   auto energy = [&](int intervals) {
-    const FootPath<double> path = fast_seed_swing_step(2.0);
+    const FootPath<double> path = fast_paper_swing_step(2.0);
     const StepFrame frame = step_frame(m, 0);
     FootTrajectory tr;
     for (int i = 0; i <= intervals; ++i) {
@@ -156,13 +156,13 @@ TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
   o.smoothing.velocity = 1e-3;
   const LegEnergyEvaluator ev(m, LegNumber(1), o);
   const StepFrame frame = step_frame(m, 0);
-  const std::vector<FootViaPoint<double>> base = seed_swing_via_points<double>(2.0);
+  const std::vector<FootViaPoint<double>> base = paper_swing_via_points<double>(2.0);
   auto at = [&](const Eigen::VectorXd& theta) {
-    FootPath<double> path = fast_seed_swing_step(2.0);
+    FootPath<double> path = fast_paper_swing_step(2.0);
     path.set_parameters(theta);
     return ev.evaluate(parametrize_in_leg(path, frame, 201));
   };
-  FootPath<double> path = fast_seed_swing_step(2.0);
+  FootPath<double> path = fast_paper_swing_step(2.0);
   const Eigen::VectorXd theta = path.parameters();
   const EnergyReport r = at(theta);
   ASSERT_EQ(r.gradient.size(), theta.size());
@@ -205,7 +205,7 @@ TEST(Energy, BatchedEvaluationMatchesTheOneSampleModel) {
     Smoothing exact = o.smoothing;
     exact.enabled = false;
     for (int n : {2, 3, 5, 8, 9, 31}) {
-      const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), n);
+      const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, 1), n);
       const EnergyReport r = ev.evaluate(tr);
       double total = 0.0, total_exact = 0.0, peak0 = 0.0, cond = 0.0;
       LegSample<double> s;
@@ -238,7 +238,7 @@ TEST(Energy, MarginJacobianForChosenSamples) {
   const LanderModel m = reference_lander();
   EnergyOptions o;
   o.margin_jacobian = true;
-  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), 41);
+  const ParametrizedTrajectory tr = parametrize_in_leg(fast_paper_swing_step(2.0), step_frame(m, 0), 41);
   const EnergyReport all = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
   ASSERT_EQ(all.margin_jacobian.rows(), kMarginsPerSample * 41);
   EXPECT_EQ(all.gradient.size(), 0) << "the cost gradient was not asked for";

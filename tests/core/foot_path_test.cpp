@@ -1,4 +1,4 @@
-// FootPath: the seed paper's swing step (section 4), its time-scaled fast
+// FootPath: the paper's swing step (section 4), its time-scaled fast
 // variant, the general constructor, parameter derivatives and bad input.
 #include "landergait/trajectory/foot_path.hpp"
 #include "numdiff.hpp"
@@ -41,10 +41,10 @@ bool contains(const std::string& text, const std::string& part) {
 // Positions are centimetres, times up to 100 s: 1e-12 m is round-off level.
 constexpr double kPositionTolerance = 1e-12;
 
-// ---- the seed step ----------------------------------------------------------------
+// ---- the paper step ----------------------------------------------------------------
 
-TEST(SeedSwingStep, HasThePapersViaPoints) {
-  const FootPath<double> path = seed_swing_step();
+TEST(PaperSwingStep, HasThePapersViaPoints) {
+  const FootPath<double> path = paper_swing_step();
   EXPECT_EQ(path.duration(), 100.0);
   EXPECT_EQ(path.via_point_count(), 3);
   const std::vector<double> knots{0.0, 20.0, 40.0, 80.0, 100.0};
@@ -53,7 +53,7 @@ TEST(SeedSwingStep, HasThePapersViaPoints) {
   for (std::size_t k = 0; k < knots.size(); ++k) {
     const Vec3 p = path.position(knots[k]);
     EXPECT_NEAR(p.z(), heights[k], kPositionTolerance) << "t = " << knots[k];
-    // Forward positions follow the minimum-jerk progress (the seed does not give them).
+    // Forward positions follow the minimum-jerk progress (the paper does not give them).
     EXPECT_NEAR(p.x(), 0.100 * minimum_jerk_progress(knots[k] / 100.0), kPositionTolerance);
     EXPECT_EQ(p.y(), 0.0);
   }
@@ -63,8 +63,8 @@ TEST(SeedSwingStep, HasThePapersViaPoints) {
   EXPECT_NEAR(path.via_points()[2].forward, 0.094208, 1e-15);
 }
 
-TEST(SeedSwingStep, Samples400PointsFromRestToRest) {
-  const FootPath<double> path = seed_swing_step();
+TEST(PaperSwingStep, Samples400PointsFromRestToRest) {
+  const FootPath<double> path = paper_swing_step();
   const FootSamples<double> samples = path.sample();  // 400 by default
   ASSERT_EQ(samples.t.size(), 400);
   ASSERT_EQ(samples.position.cols(), 400);
@@ -83,10 +83,10 @@ TEST(SeedSwingStep, Samples400PointsFromRestToRest) {
   }
 }
 
-TEST(SeedSwingStep, ForwardMotionIsTheMinimumJerkProfile) {
+TEST(PaperSwingStep, ForwardMotionIsTheMinimumJerkProfile) {
   // The min-jerk profile is a quintic at rest at both ends, so the spline
   // through its samples reproduces it exactly, not just at the via points.
-  const FootPath<double> path = seed_swing_step();
+  const FootPath<double> path = paper_swing_step();
   const FootSamples<double> samples = path.sample(400);
   double largest_forward = 0.0;
   for (int i = 0; i < 400; ++i) {
@@ -103,8 +103,8 @@ TEST(SeedSwingStep, ForwardMotionIsTheMinimumJerkProfile) {
   EXPECT_EQ(samples.position.row(1).cwiseAbs().maxCoeff(), 0.0);  // no lateral motion
 }
 
-TEST(SeedSwingStep, PeaksNearTheStepHeight) {
-  const FootPath<double> path = seed_swing_step();
+TEST(PaperSwingStep, PeaksNearTheStepHeight) {
+  const FootPath<double> path = paper_swing_step();
   const FootSamples<double> samples = path.sample(400);
   Eigen::Index peak_index = 0;
   const double peak = samples.position.row(2).maxCoeff(&peak_index);
@@ -118,9 +118,9 @@ TEST(SeedSwingStep, PeaksNearTheStepHeight) {
   EXPECT_GE(samples.position.row(2).minCoeff(), -1e-15);
 }
 
-TEST(SeedSwingStep, FastStepIsTheSamePathOnAScaledClock) {
-  const FootPath<double> slow = seed_swing_step();
-  const FootPath<double> fast = fast_seed_swing_step();  // 2 s
+TEST(PaperSwingStep, FastStepIsTheSamePathOnAScaledClock) {
+  const FootPath<double> slow = paper_swing_step();
+  const FootPath<double> fast = fast_paper_swing_step();  // 2 s
   EXPECT_EQ(fast.duration(), 2.0);
   const std::vector<double> knots{0.0, 0.4, 0.8, 1.6, 2.0};
   for (std::size_t k = 0; k < knots.size(); ++k) {
@@ -135,7 +135,7 @@ TEST(SeedSwingStep, FastStepIsTheSamePathOnAScaledClock) {
     EXPECT_LT((b.velocity.col(i) - a.velocity.col(i) / scale).norm(), 1e-9 * 0.1);
     EXPECT_LT((b.acceleration.col(i) - a.acceleration.col(i) / (scale * scale)).norm(), 1e-9);
   }
-  const FootPath<double> same = fast_seed_swing_step(100.0);
+  const FootPath<double> same = fast_paper_swing_step(100.0);
   EXPECT_EQ(same.knot_times(), slow.knot_times());
 }
 
@@ -192,7 +192,7 @@ TEST(FootPath, WithoutViaPointsIsOneMinimumJerkSegment) {
 }
 
 TEST(FootPath, ParametersAreTimesThenForwardThenHeight) {
-  FootPath<double> path = fast_seed_swing_step(2.0);
+  FootPath<double> path = fast_paper_swing_step(2.0);
   const std::vector<std::string> names{"t1", "t2", "t3", "x1", "x2", "x3", "z1", "z2", "z3"};
   EXPECT_EQ(path.parameter_names(), names);
   Vector expected(9);
@@ -222,7 +222,7 @@ Vector stacked(const Eigen::Matrix<double, 3, Eigen::Dynamic>& m) {
 TEST(FootPath, JacobianMatchesCentralDifferences) {
   // The 2 s step: times ~1 s, positions ~0.05 m. Step 1e-6: truncation
   // ~h^2 |y'''| ~ 1e-12, round-off ~eps |y| / h ~ 1e-11, far below 1e-6 relative.
-  const FootPath<double> path = fast_seed_swing_step(2.0);
+  const FootPath<double> path = fast_paper_swing_step(2.0);
   const int count = 50;
   const FootSampleJacobian<double> analytic = path.sample_jacobian(count);
   ASSERT_EQ(analytic.position.rows(), 3 * count);
@@ -253,7 +253,7 @@ TEST(FootPath, JacobianMatchesCentralDifferences) {
 TEST(FootPath, JacobianMatchesJet) {
   constexpr int P = 9;
   using J = ceres::Jet<double, P>;
-  const FootPath<double> path = fast_seed_swing_step(2.0);
+  const FootPath<double> path = fast_paper_swing_step(2.0);
   std::vector<FootViaPoint<J>> points;
   for (int k = 0; k < 3; ++k) {
     const auto& p = path.via_points()[static_cast<std::size_t>(k)];
@@ -263,7 +263,7 @@ TEST(FootPath, JacobianMatchesJet) {
     q.height = J(p.height, 6 + k);
     points.push_back(q);
   }
-  const FootPath<J> jet_path(J(2.0), Vec3T<J>(J(kSeedStepLength), J(0.0), J(0.0)), points);
+  const FootPath<J> jet_path(J(2.0), Vec3T<J>(J(kPaperStepLength), J(0.0), J(0.0)), points);
   const int count = 50;
   const FootSamples<J> samples = jet_path.sample(count);
   Matrix dp(3 * count, P), da(3 * count, P);
@@ -318,7 +318,7 @@ TEST(FootPath, RejectsBadDurations) {
     const std::string message =
         invalid_argument_message([&] { FootPath<double>(duration, end, {}); });
     EXPECT_TRUE(contains(message, "duration")) << message;
-    EXPECT_THROW(fast_seed_swing_step(duration), landergait::InputError);
+    EXPECT_THROW(fast_paper_swing_step(duration), landergait::InputError);
   }
 }
 
@@ -371,13 +371,13 @@ TEST(FootPath, RejectsNonFiniteCoordinates) {
 }
 
 TEST(FootPath, RejectsBadParametersAndSampleCounts) {
-  FootPath<double> path = seed_swing_step();
+  FootPath<double> path = paper_swing_step();
   EXPECT_THROW(path.set_parameters(Vector::Zero(4)), landergait::InputError);
   Vector theta = path.parameters();
   theta(1) = 150.0;  // t2 beyond the 100 s step
   const std::string late = invalid_argument_message([&] { path.set_parameters(theta); });
   EXPECT_TRUE(contains(late, "via point 2 time = 150")) << late;
-  EXPECT_EQ(path.parameters(), seed_swing_step().parameters());  // unchanged after the error
+  EXPECT_EQ(path.parameters(), paper_swing_step().parameters());  // unchanged after the error
   for (int count : {0, -1}) {
     EXPECT_THROW(path.sample(count), landergait::InputError);
     EXPECT_THROW(path.sample_jacobian(count), landergait::InputError);

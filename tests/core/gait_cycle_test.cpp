@@ -160,7 +160,7 @@ TEST(GaitCycle, FrictionlessActuatorWorkIsTheChangeOfPotentialEnergy) {
 }
 
 TEST(GaitCycle, GivenFootForcesAreUsed) {
-  // The seed's way (a): the feet get given forces; the body then needs an external wrench.
+  // The paper's way (a): the feet get given forces; the body then needs an external wrench.
   CycleOptions options;
   options.foot_forces = [](int leg, double) { return Vec3(0, 0, 200.0 + 10.0 * leg); };
   GaitSpec g = default_gait();

@@ -123,5 +123,5 @@ TEST(ErrorHierarchy, EveryKindIsALanderGaitError) {
   EXPECT_THROW(throw OutputError("x"), Error);
   EXPECT_THROW(throw ResultError("x"), Error);
   // The trajectory headers throw InputError too (they used std::invalid_argument).
-  EXPECT_THROW(fast_seed_swing_step(-1.0), InputError);
+  EXPECT_THROW(fast_paper_swing_step(-1.0), InputError);
 }

@@ -1,5 +1,5 @@
 // Kinematics of the hybrid leg: round trips, the auxiliary mapping against
-// direct distances (seed eqs 5-11 written out independently), and exact
+// direct distances (paper eqs 5-11 written out independently), and exact
 // rates against high-order finite differences.
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ TEST(MainStrutKinematics, ForwardInverseRoundTripOverTheWorkspace) {
   for (int i = 0; i < 2000; ++i) {
     const double a = t1(rng), b = t2(rng), e = b1(rng);
     const Vec3 p = strut_tip<double>(Mat3::Identity(), Vec3::Zero(), leg.struts[0].fixed_length, a, b, e);
-    // Seed eq. 3 written out.
+    // Paper eq. 3 written out.
     const double L = leg.struts[0].fixed_length + e;
     const Vec3 eq3(L * std::cos(a) * std::cos(b), L * std::sin(a) * std::cos(b), -L * std::sin(b));
     ASSERT_LT((p - eq3).norm(), 1e-14);
@@ -45,7 +45,7 @@ TEST(MainStrutKinematics, ForwardInverseRoundTripOverTheWorkspace) {
 }
 
 TEST(MainStrutKinematics, InverseIsRegularAtThetaTwoZero) {
-  // The seed's eq. 4 divides by sin(theta2); ours must not care.
+  // The paper's eq. 4 divides by sin(theta2); ours must not care.
   const LegModel& leg = reference_lander().legs[0];
   const Vec3 p = strut_tip<double>(Mat3::Identity(), Vec3::Zero(), 1.0, -0.5, 0.0, 0.5);
   const LegKinematics<double> k = solve_at(leg, p);
@@ -53,7 +53,7 @@ TEST(MainStrutKinematics, InverseIsRegularAtThetaTwoZero) {
   EXPECT_NEAR(k.struts[0].extension, 0.5, 1e-14);
 }
 
-TEST(AuxiliaryMapping, MatchesDirectDistancesAndSeedEquations) {
+TEST(AuxiliaryMapping, MatchesDirectDistancesAndPaperEquations) {
   const LegModel& leg = reference_lander().legs[0];
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> d(-0.12, 0.12);
@@ -65,13 +65,13 @@ TEST(AuxiliaryMapping, MatchesDirectDistancesAndSeedEquations) {
       const Vec3 s3 = leg.ball_in_o3[static_cast<std::size_t>(a)];
       const double x = s3.x(), y = s3.y(), z = s3.z();
       const double c1 = std::cos(t1), s1 = std::sin(t1), c2 = std::cos(t2), s2 = std::sin(t2);
-      // Seed eqs. 7 and 9 with the corrected sign of the (3,2) entry (docs/kinematics.md).
+      // Paper eqs. 7 and 9 with the corrected sign of the (3,2) entry (docs/kinematics.md).
       const Vec3 S((B1 + x) * c1 * c2 - y * c1 * s2 - z * s1, (B1 + x) * s1 * c2 - y * s1 * s2 + z * c1,
                    -(B1 + x) * s2 - y * c2);
       EXPECT_LT((S - k.ball[static_cast<std::size_t>(a)]).norm(), 1e-13);
       const auto j = static_cast<std::size_t>(a + 1);
       const Vec3 U = leg.hooke[j].position;
-      // Seed eqs. 10-11.
+      // Paper eqs. 10-11.
       EXPECT_NEAR(k.struts[j].extension, (S - U).norm() - leg.struts[j].fixed_length, 1e-13);
       // The auxiliary Hooke angles put the strut's end back on the ball.
       const Vec3 tip = strut_tip<double>(leg.hooke[j].rotation, U, leg.struts[j].fixed_length, k.struts[j].angle_a,

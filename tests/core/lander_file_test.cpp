@@ -60,7 +60,7 @@ TEST(LanderFile, ReferenceLanderLoadsFromDataAndEmbedded) {
   EXPECT_LT(mass, 500.0);
 }
 
-TEST(LanderFile, GravityInLegFrameIsSeedEquation14) {
+TEST(LanderFile, GravityInLegFrameIsPaperEquation14) {
   const LanderModel m = default_lander();
   const double g = 1.62, t0 = 21.0 * M_PI / 180.0;
   for (int i = 0; i < 4; ++i) {
@@ -173,8 +173,8 @@ TEST(LanderFileErrors, UnreachableHomePose) {
   expect_error(replace_once(ref(), "stroke: [0.25, 0.85]", "stroke: [0.65, 0.85]"), {"unreachable home pose", "stroke b1 (min)", "front_left"});
 }
 
-TEST(ReferenceLander, SeedSwingStepIsReachableWithStrokeMargin) {
-  // The seed's step (0.1 m forward, 0.05 m up) from the standing pose,
+TEST(ReferenceLander, PaperSwingStepIsReachableWithStrokeMargin) {
+  // The paper's step (0.1 m forward, 0.05 m up) from the standing pose,
   // checked on a grid over the step's box in the step frame for every leg.
   const LanderModel m = default_lander();
   for (std::size_t i = 0; i < 4; ++i) {

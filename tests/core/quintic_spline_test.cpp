@@ -442,8 +442,8 @@ TEST(QuinticSpline, KnotJacobianMatchesJet) {
             kJetTolerance);
 }
 
-TEST(QuinticSpline, JacobianOfTheSeedScaleSplineMatchesCentralDifferences) {
-  // Seed-like scales: times of tens of seconds, heights of centimetres.
+TEST(QuinticSpline, JacobianOfThePaperScaleSplineMatchesCentralDifferences) {
+  // Paper-like scales: times of tens of seconds, heights of centimetres.
   const QuinticSpline<double> spline({0.0, 20.0, 40.0, 80.0, 100.0}, {0.0, 0.02, 0.05, 0.02, 0.0});
   const int count = 41;
   const auto analytic = spline.sample_jacobian(count);

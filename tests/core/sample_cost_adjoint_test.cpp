@@ -319,7 +319,7 @@ FootTrajectory exactly_at_rest(const Vec3& home) {
 }
 
 /// Calls check(leg, trajectory, description) for the reference and the full
-/// friction model, brake on and off, all four legs, along the 100 s seed step
+/// friction model, brake on and off, all four legs, along the 100 s paper step
 /// (slow: rates near the smoothing scales), the fast 2 s step (ends at rest
 /// included) and the foot exactly at rest.
 template <class Check> void for_every_model_leg_and_step(const Check& check) {
@@ -332,8 +332,8 @@ template <class Check> void for_every_model_leg_and_step(const Check& check) {
       const StepFrame frame = step_frame(m, leg_index);
       std::ostringstream what;
       what << (full ? "full friction" : "reference friction") << (brake ? ", brake" : "") << ", leg " << leg_index;
-      check(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what.str() + ", seed step");
-      check(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 81), what.str() + ", fast step");
+      check(leg, every_kth(sample_in_leg(paper_swing_step(), frame, 400), 7), what.str() + ", paper step");
+      check(leg, sample_in_leg(fast_paper_swing_step(2.0), frame, 81), what.str() + ", fast step");
       check(leg, exactly_at_rest(m.legs[static_cast<std::size_t>(leg_index)].home_foot), what.str() + ", at rest");
     }
   }
@@ -348,8 +348,8 @@ template <class Check> void for_the_asymmetric_leg(const Check& check) {
       const LanderModel m = full ? full_friction(base, brake) : with_brake(base, brake);
       const Leg leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
       const StepFrame frame = step_frame(m, 0);
-      check(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 101), "asymmetric leg, fast step");
-      check(leg, sample_in_leg(fast_seed_swing_step(0.7), frame, 41), "asymmetric leg, 0.7 s step");
+      check(leg, sample_in_leg(fast_paper_swing_step(2.0), frame, 101), "asymmetric leg, fast step");
+      check(leg, sample_in_leg(fast_paper_swing_step(0.7), frame, 41), "asymmetric leg, 0.7 s step");
     }
   }
 }
@@ -382,8 +382,8 @@ TEST(SampleCostAdjoint, MatchesForwardModeWithAsymmetricFriction) {
       const Leg leg(m, leg_index);
       const StepFrame frame = step_frame(m, leg_index);
       const std::string what = std::string("asymmetric friction") + (brake ? ", brake" : "") + ", leg " + std::to_string(leg_index);
-      compare_along(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what + ", seed step", stats);
-      compare_along(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 81), what + ", fast step", stats);
+      compare_along(leg, every_kth(sample_in_leg(paper_swing_step(), frame, 400), 7), what + ", paper step", stats);
+      compare_along(leg, sample_in_leg(fast_paper_swing_step(2.0), frame, 81), what + ", fast step", stats);
       compare_along(leg, exactly_at_rest(m.legs[static_cast<std::size_t>(leg_index)].home_foot), what + ", at rest", stats);
     }
   }
@@ -402,7 +402,7 @@ TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
   for (int variant = 0; variant < 3; ++variant) {
     // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
     const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 13);
+    const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, leg.index()), 13);
     for (EnergyMetric metric : kMetrics) {
       for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
         Vec9 g;
@@ -440,7 +440,7 @@ TEST(SampleCostAdjoint, RunsOnAJetScalarGivingHessianVectorProducts) {
   sm.velocity = 1e-3;
   sm.power = 1e-2;
   const Leg leg(m, 2);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 9);
+  const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, 2), 9);
   Vec9 dir;
   dir << 0.3, -0.2, 0.5, 0.1, 0.4, -0.3, 2.0, -1.0, 1.5;
   for (EnergyMetric metric : kMetrics) {
@@ -564,7 +564,7 @@ TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
   for (int variant = 0; variant < 3; ++variant) {
     // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
     const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
+    const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, leg.index()), 41);
     for (bool smooth : {true, false}) {
       Smoothing sm;
       sm.enabled = smooth;
@@ -581,7 +581,7 @@ TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
 // from the evaluator's own primal, so to the bound of compare_margins_along.
 TEST(SampleMarginJacobian, EvaluatorRowsAreForwardModeThroughTheTrajectoryJacobian) {
   const LanderModel m = full_friction(reference_lander(), true);
-  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 41);
+  const ParametrizedTrajectory tr = parametrize_in_leg(fast_paper_swing_step(2.0), step_frame(m, 2), 41);
   double worst = 0.0;
   for (bool smooth : {true, false}) {
     EnergyOptions o;
@@ -620,7 +620,7 @@ TEST(LegReverseSweep, MatchesForwardModeForEveryStrutOutput) {
   double worst = 0.0;
   for (int variant = 0; variant < 5; ++variant) {
     const Leg leg = variant < 4 ? Leg(m, variant) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
+    const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, leg.index()), 41);
     for (std::size_t i = 0; i < tr.size(); ++i) {
       LegSample<Jet9> wj;
       jet_sample(leg, tr[i], wj);

@@ -8,7 +8,7 @@ add_test(NAME install_and_use_from_outside_project
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
 set_tests_properties(install_and_use_from_outside_project PROPERTIES TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "gait cycle: [0-9.]+ J per cycle, [0-9.]+ J/m, stability margin >= 0[.][0-9]+ m\npeak actuator force along the seed step: [-0-9.]+ N.*install test passed")
+  PASS_REGULAR_EXPRESSION "gait cycle: [0-9.]+ J per cycle, [0-9.]+ J/m, stability margin >= 0[.][0-9]+ m\npeak actuator force along the paper step: [-0-9.]+ N.*install test passed")
 if(NOT BUILD_SHARED_LIBS)
   add_test(NAME install_and_use_shared_libraries
     COMMAND ${CMAKE_COMMAND}
@@ -17,5 +17,5 @@ if(NOT BUILD_SHARED_LIBS)
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside-shared
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
   set_tests_properties(install_and_use_shared_libraries PROPERTIES TIMEOUT 2400 RUN_SERIAL ON
-    PASS_REGULAR_EXPRESSION "gait cycle: [0-9.]+ J per cycle, [0-9.]+ J/m, stability margin >= 0[.][0-9]+ m\npeak actuator force along the seed step: [-0-9.]+ N.*install test passed")
+    PASS_REGULAR_EXPRESSION "gait cycle: [0-9.]+ J per cycle, [0-9.]+ J/m, stability margin >= 0[.][0-9]+ m\npeak actuator force along the paper step: [-0-9.]+ N.*install test passed")
 endif()

@@ -28,8 +28,8 @@ namespace {
 
 constexpr int kLeg = 2;  // 1..4
 
-FootTrajectory paper_step(const LanderModel& lander, int samples = kSeedSampleCount) {
-  return sample_in_leg(fast_seed_swing_step(2.0), step_frame(lander, kLeg - 1), samples);
+FootTrajectory paper_step(const LanderModel& lander, int samples = kPaperSampleCount) {
+  return sample_in_leg(fast_paper_swing_step(2.0), step_frame(lander, kLeg - 1), samples);
 }
 
 double exact_energy(const LanderModel& lander, const FootTrajectory& tr, EnergyMetric metric) {
@@ -128,14 +128,14 @@ TEST(StepEnergy, ViaPointFileGivesThePathsEnergy) {
   {
     std::ofstream out(file);
     out.precision(17);
-    out << "duration: 2\nstep_length: " << kSeedStepLength << "\nvia_points:\n";
-    for (const FootViaPoint<double>& v : seed_swing_via_points(2.0))
+    out << "duration: 2\nstep_length: " << kPaperStepLength << "\nvia_points:\n";
+    for (const FootViaPoint<double>& v : paper_swing_via_points(2.0))
       out << "  - {time: " << v.time << ", height: " << v.height << ", forward: " << v.forward << "}\n";
   }
   const ViaPointStep step = read_via_point_step(file.string());
   fs::remove(file);
   ASSERT_EQ(step.via_points.size(), 3u);
-  const FootTrajectory tr = via_point_trajectory(lander, kLeg, step, kSeedSampleCount);
+  const FootTrajectory tr = via_point_trajectory(lander, kLeg, step, kPaperSampleCount);
   const double expected = exact_energy(lander, paper_step(lander), EnergyMetric::Electrical);
   EXPECT_NEAR(evaluate_step_energy(lander, kLeg, tr, EnergyOptions{}, "file").energy, expected, 1e-12 * expected);
 

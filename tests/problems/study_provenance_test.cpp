@@ -169,7 +169,7 @@ TEST(Provenance, SummaryJsonAgreesWithRunsJson) {
   EXPECT_DOUBLE_EQ(a["relative_gap"].get<double>(), gap);
   EXPECT_EQ(a["verdict"], gap <= study.agreement_tolerance ? "yes" : "no");
   EXPECT_EQ(point["reference"]["name"], "seed");
-  EXPECT_EQ(point["reference"]["objective"]["value"].get<double>(), runs["seed_reference"][0]["objective"].get<double>());
+  EXPECT_EQ(point["reference"]["objective"]["value"].get<double>(), runs["reference_runs"][0]["objective"].get<double>());
 }
 
 TEST(Provenance, ResumeAfterStopEqualsUninterruptedRun) {

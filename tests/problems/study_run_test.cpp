@@ -91,8 +91,8 @@ TEST(StudyRun, ResultsFolder) {
   ASSERT_EQ(r.runs.size(), 4u);
   ASSERT_EQ(r.seeds.size(), 1u);
   EXPECT_TRUE(r.seeds[0].feasible);
-  EXPECT_NEAR(r.seeds[0].objective, 2.73, 0.05);  // the seed's via points
-  for (const char* f : {"runs.csv", "runs.json", "summary.md", "trajectories/p1_seed.csv", "trajectories/p1_ipopt.csv",
+  EXPECT_NEAR(r.seeds[0].objective, 2.73, 0.05);  // the paper's via points
+  for (const char* f : {"runs.csv", "runs.json", "summary.md", "trajectories/p1_paper.csv", "trajectories/p1_ipopt.csv",
                         "trajectories/p1_nlopt-slsqp.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   if (o.plots == 1) {
@@ -119,7 +119,7 @@ TEST(StudyRun, ResultsFolder) {
   const lo::RunRecord rec = j["runs"][1]["record"].get<lo::RunRecord>();
   EXPECT_EQ(rec.run_index, 1);
   EXPECT_EQ(rec.solver, "ipopt");
-  EXPECT_EQ(j["seed_reference"][0]["feasible"], true);
+  EXPECT_EQ(j["reference_runs"][0]["feasible"], true);
   // the best point in the user's terms next to the raw vector, and its active set
   const nlohmann::json& bp = j["runs"][1]["best_point"];
   ASSERT_EQ(bp["best_x_names"].size(), rec.best_x.size());
@@ -150,7 +150,7 @@ TEST(StudyRun, ResultsFolder) {
   EXPECT_NE(md.find("| point | solver | smoothed [J] | exact [J] |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | ipopt | "), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 base | nlopt:slsqp | "), std::string::npos) << md;
-  EXPECT_NE(md.find("seed exact [J] | saving [%]"), std::string::npos);
+  EXPECT_NE(md.find("paper exact [J] | saving [%]"), std::string::npos);
   EXPECT_NE(md.find("## Smoothing continuation"), std::string::npos) << md;
   EXPECT_NE(md.find("## Multi-start basins"), std::string::npos) << md;
   EXPECT_NE(md.find("- point 1, `ipopt`: "), std::string::npos) << md;

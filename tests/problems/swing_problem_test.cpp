@@ -1,6 +1,6 @@
 // The swing via-point problem: exact derivatives of the cost and of every
 // constraint against finite differences, and the optimum it reaches on the
-// seed's step from Ipopt and SLSQP.
+// paper's step from Ipopt and SLSQP.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -17,7 +17,7 @@ using namespace landergait::problems;
 
 namespace {
 
-SwingProblemOptions seed_step_over_obstacle(int samples) {
+SwingProblemOptions paper_step_over_obstacle(int samples) {
   SwingProblemOptions o;
   o.samples = samples;
   o.ground = GroundProfile({Obstacle::profile({0.01, 0.05, 0.09}, {0.0, 0.03, 0.0})});
@@ -71,8 +71,8 @@ void check_derivatives(const optim::Problem& p, const Eigen::VectorXd& x) {
 
 }  // namespace
 
-TEST(SwingProblem, StartIsTheSeedsOwnViaPoints) {
-  const SwingSetup setup(lander(), seed_step_over_obstacle(400));
+TEST(SwingProblem, StartIsThePapersOwnViaPoints) {
+  const SwingSetup setup(lander(), paper_step_over_obstacle(400));
   const SwingCandidate c = setup.decode(setup.start());
   ASSERT_EQ(c.times.size(), 3u);
   EXPECT_NEAR(c.duration, 100.0, 1e-12);
@@ -84,7 +84,7 @@ TEST(SwingProblem, StartIsTheSeedsOwnViaPoints) {
 
 TEST(SwingProblem, ExactDerivativesOfCostAndConstraints) {
   for (int variant = 0; variant < 3; ++variant) {
-    SwingProblemOptions o = seed_step_over_obstacle(120);
+    SwingProblemOptions o = paper_step_over_obstacle(120);
     o.limit_samples = 20;
     // Smoothing wide enough that round-off in the rates at rest (1e-16 m/s,
     // amplified by the friction slope F_c / eps) stays below the differences.
@@ -104,20 +104,20 @@ TEST(SwingProblem, ExactDerivativesOfCostAndConstraints) {
     auto setup = std::make_shared<const SwingSetup>(lander(), o);
     const auto p = make_swing_problem(setup);
     Eigen::VectorXd x = p->start();
-    x(1) *= 1.1;  // off the seed's symmetric timing
+    x(1) *= 1.1;  // off the paper's symmetric timing
     x(0) *= 0.93;
     check_derivatives(*p, x);
   }
 }
 
-TEST(SwingProblem, IpoptAndSlsqpAgreeAndBeatTheSeedsViaPoints) {
-  // Nonconvex: several local minima. Each solver starts from the seed's own
-  // via points and from seeded random points, and both beat the seed's via
+TEST(SwingProblem, IpoptAndSlsqpAgreeAndBeatThePapersViaPoints) {
+  // Nonconvex: several local minima. Each solver starts from the paper's own
+  // via points and from seeded random points, and both beat the paper's via
   // points by a quarter.
-  auto setup = std::make_shared<const SwingSetup>(lander(), seed_step_over_obstacle(200));
+  auto setup = std::make_shared<const SwingSetup>(lander(), paper_step_over_obstacle(200));
   const optim::ProblemFactory factory = [setup] { return make_swing_problem(setup); };
   const auto p = factory();
-  const double seed_energy = p->objective(p->start());
+  const double paper_energy = p->objective(p->start());
   optim::SolverOptions so;
   // A budget in evaluations, not seconds: the result must not depend on the
   // machine's speed (or a sanitizer build's).
@@ -135,11 +135,11 @@ TEST(SwingProblem, IpoptAndSlsqpAgreeAndBeatTheSeedsViaPoints) {
     EXPECT_TRUE(r.best()->feasible);
     best[s] = r.best()->best_objective;
     xbest[s] = Eigen::Map<const Eigen::VectorXd>(r.best()->best_x.data(), static_cast<Eigen::Index>(r.best()->best_x.size()));
-    std::cout << solvers[s] << ": best " << best[s] << " J (seed's via points " << seed_energy << " J), x = "
+    std::cout << solvers[s] << ": best " << best[s] << " J (paper's via points " << paper_energy << " J), x = "
               << xbest[s].transpose() << "\n";
   }
-  EXPECT_LT(best[0], 0.75 * seed_energy);
-  EXPECT_LT(best[1], 0.75 * seed_energy);
+  EXPECT_LT(best[0], 0.75 * paper_energy);
+  EXPECT_LT(best[1], 0.75 * paper_energy);
   // Which basin a start falls into depends on round-off along the way; in
   // the best one found, both solvers started there stop at the same point:
   // neither improves on it by more than 1e-4, and their points agree (gaps to
@@ -232,7 +232,7 @@ TEST(ClearanceEnvelope, ContinuousWithContinuousSlopeAndNeverBelowTheClearance) 
 }
 
 TEST(SwingProblem, GroundRowsAndTheirJacobianAreContinuousAlongASweptViaPoint) {
-  auto setup = std::make_shared<const SwingSetup>(lander(), seed_step_over_obstacle(200));
+  auto setup = std::make_shared<const SwingSetup>(lander(), paper_step_over_obstacle(200));
   const auto p = make_swing_problem(setup);
   const int row0 = p->constraint_offset("ground_clearance");
   const int rows = p->constraint_set(1).rows();
@@ -265,7 +265,7 @@ TEST(SwingProblem, GroundRowsAndTheirJacobianAreContinuousAlongASweptViaPoint) {
 }
 
 TEST(SwingProblem, DeclaredJacobianStructureCoversEveryDerivative) {
-  SwingProblemOptions o = seed_step_over_obstacle(60);
+  SwingProblemOptions o = paper_step_over_obstacle(60);
   o.limit_samples = 10;
   auto setup = std::make_shared<const SwingSetup>(lander(), o);
   const auto p = make_swing_problem(setup);

@@ -1,4 +1,4 @@
-// The C++ side of the Python tests: the evaluator's figures for the seed's
+// The C++ side of the Python tests: the evaluator's figures for the paper's
 // step and its 2 s version on the reference lander, printed as JSON, so
 // test_bindings.py checks that Python gets exactly what C++ computes.
 // `python_reference_values cycle GAIT.yaml`: the same for a gait cycle
@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
     int leg, samples;  // leg 1..4
     FootPath<double> step;
   };
-  const Case cases[] = {{"seed", 1, kSeedSampleCount, seed_swing_step()},
-                        {"fast_seed", 3, 101, fast_seed_swing_step(2.0)}};
+  const Case cases[] = {{"seed", 1, kPaperSampleCount, paper_swing_step()},
+                        {"fast_paper", 3, 101, fast_paper_swing_step(2.0)}};
   for (const Case& c : cases) {
     for (const char* metric : {"positive_work", "absolute_work", "net_work", "electrical"}) {
       EnergyOptions options;

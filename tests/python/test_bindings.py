@@ -20,7 +20,7 @@ def reference_values():
 
 
 def path_of(name):
-    return lg.seed_swing_step() if name == "seed" else lg.fast_seed_swing_step(2.0)
+    return lg.paper_swing_step() if name == "seed" else lg.fast_paper_swing_step(2.0)
 
 
 class MatchesCpp(unittest.TestCase):
@@ -45,10 +45,10 @@ class MatchesCpp(unittest.TestCase):
                 self.assertIsInstance(r.gradient, np.ndarray)
                 np.testing.assert_allclose(r.gradient, c["gradient"], rtol=1e-12, atol=1e-15)
 
-    def test_seed_step_energy_as_the_outside_program(self):
+    def test_paper_step_energy_as_the_outside_program(self):
         # The outside C++ program's figure (examples/outside_project): electrical, leg 1, 400 samples.
         c = next(c for c in reference_values() if c["path"] == "seed" and c["metric"] == "electrical")
-        r = lg.LegEnergyEvaluator(lg.default_lander(), 1).evaluate(lg.seed_swing_step())
+        r = lg.LegEnergyEvaluator(lg.default_lander(), 1).evaluate(lg.paper_swing_step())
         self.assertAlmostEqual(r.total, c["total"], delta=1e-12 * c["total"])
         self.assertGreater(r.total, 0.0)
 
@@ -60,7 +60,7 @@ class Gradient(unittest.TestCase):
         lander = lg.default_lander()
         ev = lg.LegEnergyEvaluator(lander, 1, metric="electrical", gradient=True,
                                    smoothing_scales={"power": 1e-2, "velocity": 1e-3})
-        path = lg.fast_seed_swing_step(2.0)
+        path = lg.fast_paper_swing_step(2.0)
         theta = path.parameters()
         r = ev.evaluate(path, samples=201)
         self.assertEqual(r.gradient.shape, (len(path.parameter_names),))
@@ -101,7 +101,7 @@ class FootPathTest(unittest.TestCase):
         np.testing.assert_allclose(path.parameters(), [0.5, 1.5, 0.02, 0.08, 0.03, 0.01])
 
     def test_velocity_is_the_derivative_of_position(self):
-        path = lg.seed_swing_step()
+        path = lg.paper_swing_step()
         h = 1e-4
         for t in (10.0, 33.0, 71.0):
             p_plus, _, _ = path.evaluate(t + h)
@@ -121,7 +121,7 @@ class FootPathTest(unittest.TestCase):
 class Samples(unittest.TestCase):
     def test_sampled_motion_in_o0_equals_the_path(self):
         lander = lg.default_lander()
-        path = lg.fast_seed_swing_step(2.0)
+        path = lg.fast_paper_swing_step(2.0)
         ev = lg.LegEnergyEvaluator(lander, 2, metric="electrical")
         origin, rotation = lg.step_frame(lander, 2)
         s = path.sample(51)
@@ -131,7 +131,7 @@ class Samples(unittest.TestCase):
 
     def test_time_series(self):
         ev = lg.LegEnergyEvaluator(lg.default_lander(), 1, time_series=True, smoothing=False)
-        r = ev.evaluate(lg.fast_seed_swing_step(2.0), samples=51)
+        r = ev.evaluate(lg.fast_paper_swing_step(2.0), samples=51)
         self.assertEqual(r.series["force"].shape, (51, 3))
         np.testing.assert_allclose(r.series["power"], r.series["power"])  # finite, no NaN
         self.assertTrue(np.all(np.isfinite(r.series["current"])))
@@ -158,8 +158,8 @@ class Lander(unittest.TestCase):
         from_file = lg.load_lander(os.path.join(DATA, "reference_lander.yaml"))
         embedded = lg.default_lander()
         self.assertEqual(from_file.name, embedded.name)
-        e1 = lg.LegEnergyEvaluator(from_file, 1).evaluate(lg.seed_swing_step()).total
-        e2 = lg.LegEnergyEvaluator(embedded, 1).evaluate(lg.seed_swing_step()).total
+        e1 = lg.LegEnergyEvaluator(from_file, 1).evaluate(lg.paper_swing_step()).total
+        e2 = lg.LegEnergyEvaluator(embedded, 1).evaluate(lg.paper_swing_step()).total
         self.assertEqual(e1, e2)
         again = lg.parse_lander(lg.default_lander_text(), "text")
         self.assertEqual(again.name, embedded.name)

@@ -58,13 +58,13 @@ class StudyTest(unittest.TestCase):
         self.assertEqual(len(self.records["runs"]), 1)
         self.assertTrue(self.records["complete"])
 
-    def test_seed_reference_equals_the_evaluator(self):
-        seed = self.records["seed_reference"][0]
+    def test_paper_reference_equals_the_evaluator(self):
+        seed = self.records["reference_runs"][0]
         ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work", smoothing_scales=self.study.smoothing)
         r = ev.evaluate(self.study.path(np.array(seed["x"])), samples=60)
         self.assertAlmostEqual(r.total, seed["objective"], delta=1e-12 * seed["objective"])
         self.assertAlmostEqual(r.total_exact, seed["exact_energy"], delta=1e-12 * seed["exact_energy"])
-        # The seed's via points are the paper's: 20, 40, 80 s; 20, 50, 20 mm.
+        # The paper's via points are the paper's: 20, 40, 80 s; 20, 50, 20 mm.
         path = self.study.path(np.array(seed["x"]))
         np.testing.assert_allclose([v.time for v in path.via_points], [20, 40, 80], rtol=1e-12)
         np.testing.assert_allclose([v.height for v in path.via_points], [0.02, 0.05, 0.02], rtol=1e-12)
@@ -76,7 +76,7 @@ class StudyTest(unittest.TestCase):
         ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work", smoothing_scales=self.study.smoothing)
         r = ev.evaluate(self.study.path(np.array(rec["best_x"])), samples=60)
         self.assertAlmostEqual(r.total, rec["best_objective"], delta=1e-12 * rec["best_objective"])
-        self.assertLess(rec["best_objective"], self.records["seed_reference"][0]["objective"])
+        self.assertLess(rec["best_objective"], self.records["reference_runs"][0]["objective"])
 
     def test_errors(self):
         with self.assertRaisesRegex(lg.InputError, "x has 2 entries"):

@@ -96,7 +96,7 @@ TEST(FrictionRig, ElementAddsItsFrictionToTheDriveForceAndDissipatesIt) {
   PrototypeOptions with;
   with.joint_friction = true;
   VirtualPrototype rig(lander(), 0, with), plain(lander(), 0);
-  const FootMotion motion = step_foot_motion(lander(), 0, fast_seed_swing_step(2.0));
+  const FootMotion motion = step_foot_motion(lander(), 0, fast_paper_swing_step(2.0));
   rig.set_foot_motion(motion);
   plain.set_foot_motion(motion);
   const fitting::FrictionTruth truth = rig_truth(lander(), 0);
@@ -216,9 +216,9 @@ TEST(FrictionFit, RobustLossShrugsOffFivePercentOutliers) {
   EXPECT_LT(worst[2], 0.25 * worst[0]);
 }
 
-/// The held-out seed steps' energy: the evaluator's absolute work with the
+/// The held-out paper steps' energy: the evaluator's absolute work with the
 /// fitted friction (on `lander`) against the trapezoid of the data's own
-/// sum |F v|. Returns the relative error per motion (seed, fast-seed).
+/// sum |F v|. Returns the relative error per motion (seed, fast-paper).
 std::vector<double> held_out_energy_errors(const LanderModel& lander, const FrictionData& d, const FrictionFitSummary& s) {
   LanderModel fitted = lander;
   for (LegModel& leg : fitted.legs)
@@ -227,8 +227,8 @@ std::vector<double> held_out_energy_errors(const LanderModel& lander, const Fric
   eo.metric = EnergyMetric::AbsoluteWork;
   const LegEnergyEvaluator evaluator(fitted, LegNumber(1), eo);
   std::vector<double> errors;
-  for (const auto& [name, path] : {std::make_pair(std::string("seed"), seed_swing_step()), std::make_pair(std::string("fast-seed"), fast_seed_swing_step(2.0))}) {
-    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kSeedSampleCount));
+  for (const auto& [name, path] : {std::make_pair(std::string("seed"), paper_swing_step()), std::make_pair(std::string("fast-paper"), fast_paper_swing_step(2.0))}) {
+    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kPaperSampleCount));
     double reference = 0.0;
     for (int j = 1; j <= 3; ++j) {
       std::vector<const fitting::FrictionSample*> x;
@@ -248,7 +248,7 @@ TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
   FrictionData d = rig_data();
   add_rig_noise(d, {2.0, 0.0, 0.0, 11});
   FrictionFitOptions o = stribeck_with_load();
-  o.holdout = {"seed", "fast-seed"};
+  o.holdout = {"seed", "fast-paper"};
   for (double e : held_out_energy_errors(lander(), d, fitting::fit_friction(d, o))) EXPECT_LT(std::abs(e), 0.01);
 }
 
@@ -353,14 +353,14 @@ TEST(FrictionFit, AsymmetricNoiseFreeRigDataGiveEveryParameterToOneMillionth) {
 }
 
 TEST(FrictionFit, SymmetricFitOfAsymmetricDataShowsTheMisfit) {
-  // The seed steps held out. The asymmetric fit explains the data (to the
+  // The paper steps held out. The asymmetric fit explains the data (to the
   // noise) and predicts the held-out energy; a symmetric fit of the same
   // data cannot. Noise-free first (tolerances from numerics), then with
   // sigma = 2 N (the seed of EnergyWithFittedParametersMatchesTheHeldOutData:
   // the held-out data's own noisy |F v| moves their energy by up to about 1 %
   // between noise seeds, so the 1 % bound is for one realisation).
   FrictionFitOptions asym = asymmetric_fit(), sym = stribeck_with_load();
-  asym.holdout = sym.holdout = {"seed", "fast-seed"};
+  asym.holdout = sym.holdout = {"seed", "fast-paper"};
   for (const double sigma : {0.0, 2.0}) {
     FrictionData d = asymmetric_rig_data();
     add_rig_noise(d, {sigma, 0.0, 0.0, 11});

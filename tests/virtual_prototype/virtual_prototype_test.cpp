@@ -126,7 +126,7 @@ const LanderModel& reference_lander() {
 }
 
 FootPath<double> path_for(double duration) {
-  return duration == kSeedStepDuration ? seed_swing_step() : fast_seed_swing_step(duration);
+  return duration == kPaperStepDuration ? paper_swing_step() : fast_paper_swing_step(duration);
 }
 
 double peak(const std::vector<double>& v) {
@@ -160,7 +160,7 @@ TEST_P(PrototypeVsModel, ActuatorAndHookeForcesAgreeAtEverySample) {
   VirtualPrototype vp(lander, c.leg, options);
   vp.set_foot_motion(motion);
 
-  const int n = kSeedSampleCount;
+  const int n = kPaperSampleCount;
   std::vector<LegSample<double>> model(static_cast<std::size_t>(n));
   std::vector<PrototypeSample> proto(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -319,10 +319,10 @@ void expect_all_joint_forces_agree(const BothRuns& r, double tol, const char* la
               label, worst_force, angle, rate, energy);
 }
 
-TEST(PrototypeVsModelAllForces, FastSeedStepLeg0) {
+TEST(PrototypeVsModelAllForces, FastPaperStepLeg0) {
   const LanderModel& lander = reference_lander();
   VirtualPrototype vp(lander, 0);
-  const BothRuns r = run_both(Leg(lander, 0), vp, step_foot_motion(lander, 0, fast_seed_swing_step(2.0)), 2.0, 101);
+  const BothRuns r = run_both(Leg(lander, 0), vp, step_foot_motion(lander, 0, fast_paper_swing_step(2.0)), 2.0, 101);
   expect_all_joint_forces_agree(r, 1e-6, "reference leg 0, T = 2 s");
 }
 
@@ -333,7 +333,7 @@ TEST(PrototypeVsModelAllForces, AsymmetricLegFastStep) {
   const LegModel leg = asymmetric_leg(lander.legs[1]);
   const Vec3 g = lander.gravity_in_leg(1);
   VirtualPrototype vp(leg, g);
-  const BothRuns r = run_both(Leg(leg, g, 1), vp, step_foot_motion(lander, 1, fast_seed_swing_step(1.0)), 1.0, 101);
+  const BothRuns r = run_both(Leg(leg, g, 1), vp, step_foot_motion(lander, 1, fast_paper_swing_step(1.0)), 1.0, 101);
   double worst = 0.0;
   for (std::size_t j = 0; j < 3; ++j) {
     double pk = 0.0, dev = 0.0;
@@ -373,7 +373,7 @@ TEST(PrototypeVsModel, ComparisonDetectsSmallMassPropertyErrors) {
   const LanderModel& lander = reference_lander();
   const LegModel& leg = lander.legs[0];
   const Vec3 g = lander.gravity_in_leg(0);
-  const FootMotion motion = step_foot_motion(lander, 0, fast_seed_swing_step(2.0));
+  const FootMotion motion = step_foot_motion(lander, 0, fast_paper_swing_step(2.0));
   EXPECT_LT(worst_deviation(leg, leg, g, motion, 2.0), 1e-12);
   LegModel wrong = leg;
   wrong.hooke[0].cross.inertia *= 2.0;  // U1 cross inertia off by 100%
@@ -391,7 +391,7 @@ TEST(VirtualPrototype, EnergyBalanceFromSimbodyAlone) {
   // term from Simbody's own motion and forces.
   const LanderModel& lander = reference_lander();
   VirtualPrototype vp(lander, 0);
-  vp.set_foot_motion(step_foot_motion(lander, 0, fast_seed_swing_step(1.0)));
+  vp.set_foot_motion(step_foot_motion(lander, 0, fast_paper_swing_step(1.0)));
   double worst = 0.0, peak_power = 0.0;
   for (const PrototypeSample& p : vp.run(1.0, 201)) {
     worst = std::max(worst, std::abs(p.actuator_power - p.mechanical_power));
@@ -408,7 +408,7 @@ TEST(VirtualPrototype, EnergyIntegralMatchesSimbodyEnergies) {
   // Trapezoidal work on a fine grid.
   const LanderModel& lander = reference_lander();
   VirtualPrototype vp(lander, 0);
-  vp.set_foot_motion(step_foot_motion(lander, 0, fast_seed_swing_step(1.0)));
+  vp.set_foot_motion(step_foot_motion(lander, 0, fast_paper_swing_step(1.0)));
   const int n = 4001;
   const std::vector<PrototypeSample> s = vp.run(1.0, n);
   double work = 0.0;
@@ -427,7 +427,7 @@ TEST(VirtualPrototype, EnergyIntegralMatchesSimbodyEnergies) {
 TEST(VirtualPrototype, AssemblyDoesNotDependOnTheSeed) {
   // The Assembler finds the same configuration from a seed 0.05 rad off.
   const LanderModel& lander = reference_lander();
-  const FootMotion motion = step_foot_motion(lander, 0, seed_swing_step());
+  const FootMotion motion = step_foot_motion(lander, 0, paper_swing_step());
   VirtualPrototype exact(lander, 0);
   PrototypeOptions off;
   off.seed_perturbation = 0.05;
@@ -445,8 +445,8 @@ TEST(VirtualPrototype, AssemblyDoesNotDependOnTheSeed) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(SeedStep, PrototypeVsModel,
-                         testing::Values(Case{0, kSeedStepDuration}, Case{0, 2.0}, Case{2, kSeedStepDuration},
+INSTANTIATE_TEST_SUITE_P(PaperStep, PrototypeVsModel,
+                         testing::Values(Case{0, kPaperStepDuration}, Case{0, 2.0}, Case{2, kPaperStepDuration},
                                          Case{2, 2.0}),
                          case_name);
 

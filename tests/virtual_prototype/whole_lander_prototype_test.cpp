@@ -102,7 +102,7 @@ BodyPath body_at_rest(const LanderModel& lander) {
 }
 
 /// Each leg's foot motion relative to O0: stance feet stay at their world
-/// point at t = 0 (the home foot), the swing leg follows the fast seed step.
+/// point at t = 0 (the home foot), the swing leg follows the fast paper step.
 struct Gait {
   BodyPath body;
   std::array<FootMotion, 4> feet;
@@ -117,7 +117,7 @@ Gait make_gait(const LanderModel& lander, BodyPath body, int swing_leg, double s
   for (int i = 0; i < 4; ++i) {
     const LegModel& leg = lander.legs[static_cast<std::size_t>(i)];
     if (i == swing_leg) {
-      g.feet[static_cast<std::size_t>(i)] = step_foot_motion(lander, i, fast_seed_swing_step(step_duration));
+      g.feet[static_cast<std::size_t>(i)] = step_foot_motion(lander, i, fast_paper_swing_step(step_duration));
     } else {
       const LegBaseFrame f = leg_base_frame(leg, start);
       g.feet[static_cast<std::size_t>(i)] = stance_foot_motion(leg, body, f.origin + f.rotation * leg.home_foot);

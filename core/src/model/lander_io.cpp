@@ -74,7 +74,7 @@ void check_rotation(YamlReader& r, const std::string& key, const Mat3& R) {
   if (R.determinant() < 0.0) r.fail_at(key, "rotation has determinant -1 (a reflection, not a rotation)");
 }
 
-/// Mount frame of a leg at azimuth psi with the seed's tilt theta0:
+/// Mount frame of a leg at azimuth psi with the paper's tilt theta0:
 /// X0 outward and theta0 below horizontal, Y0 up-tilted, Z0 horizontal.
 Mat3 mount_rotation(double azimuth, double tilt) {
   Mat3 R0;

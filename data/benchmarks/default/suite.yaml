@@ -5,7 +5,7 @@
 name: default
 version: 1
 description: >-
-  Swing steps of leg 1 (the seed's step with 3 and 6 via points, over a box,
+  Swing steps of leg 1 (the paper's step with 3 and 6 via points, over a box,
   on a 10 degree slope, under Earth gravity): Ipopt against NLopt's SLSQP
   (gradient-based) and COBYLA (derivative-free). Add others with --solvers,
   e.g. --solvers ipopt,nlopt:mma,nlopt:ccsaq.

@@ -4,7 +4,7 @@
 name: swing_box_moon
 version: 1
 description: >-
-  The seed's swing step of leg 1 on the Moon over a 30 mm box obstacle between 30 and 70 mm of the step (5 mm clearance), K = 3 via points, 200 samples.
+  The paper's swing step of leg 1 on the Moon over a 30 mm box obstacle between 30 and 70 mm of the step (5 mm clearance), K = 3 via points, 200 samples.
 lander: embedded
 gravity: moon
 energy: {metric: positive_work}

@@ -4,7 +4,7 @@
 name: swing_k3_earth
 version: 1
 description: >-
-  The seed's swing step of leg 1 under Earth gravity (9.81 m/s^2, a ground test of the lander), K = 3 via points, 200 samples.
+  The paper's swing step of leg 1 under Earth gravity (9.81 m/s^2, a ground test of the lander), K = 3 via points, 200 samples.
 lander: embedded
 gravity: earth
 energy: {metric: positive_work}

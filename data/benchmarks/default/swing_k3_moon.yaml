@@ -4,7 +4,7 @@
 name: swing_k3_moon
 version: 1
 description: >-
-  The seed's swing step of leg 1 on the Moon: 0.1 m forward in 100 s, K = 3 via points (times and heights), 200 samples, positive actuator work; stroke, Hooke-angle, force and power limits and ground clearance.
+  The paper's swing step of leg 1 on the Moon: 0.1 m forward in 100 s, K = 3 via points (times and heights), 200 samples, positive actuator work; stroke, Hooke-angle, force and power limits and ground clearance.
 lander: embedded
 gravity: moon
 energy: {metric: positive_work}

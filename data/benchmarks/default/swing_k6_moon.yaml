@@ -4,7 +4,7 @@
 name: swing_k6_moon
 version: 1
 description: >-
-  The seed's swing step of leg 1 on the Moon with K = 6 via points (times and heights), 200 samples, positive actuator work.
+  The paper's swing step of leg 1 on the Moon with K = 6 via points (times and heights), 200 samples, positive actuator work.
 lander: embedded
 gravity: moon
 energy: {metric: positive_work}

@@ -4,7 +4,7 @@
 name: swing_slope10_moon
 version: 1
 description: >-
-  The seed's swing step of leg 1 on a 10 degree slope on the Moon: the lander stands with its body parallel to the ground, so in its frame gravity (1.62 m/s^2) leans 10 degrees towards world -x (downhill); K = 3 via points, 200 samples.
+  The paper's swing step of leg 1 on a 10 degree slope on the Moon: the lander stands with its body parallel to the ground, so in its frame gravity (1.62 m/s^2) leans 10 degrees towards world -x (downhill); K = 3 via points, 200 samples.
 lander: embedded
 gravity: [-0.281309, 0.0, -1.595386]   # m/s^2: 1.62 (-sin 10 deg, 0, -cos 10 deg)
 energy: {metric: positive_work}

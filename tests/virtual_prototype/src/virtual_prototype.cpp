@@ -67,7 +67,7 @@ class Driver {
 };
 
 /// Prescribed position-level motion of slider j: q = b_j(t), q' = b_j'(t),
-/// q'' = b_j''(t) (the seed's ADAMS motion driver on the prismatic joint).
+/// q'' = b_j''(t) (the paper's ADAMS motion driver on the prismatic joint).
 class StrutDriverMotion : public SimTK::Motion::Custom::Implementation {
  public:
   StrutDriverMotion(std::shared_ptr<const Driver> driver, int strut)

@@ -24,7 +24,7 @@ inline constexpr std::array<EnergyMetric, 4> kEnergyMetrics{
     {EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork, EnergyMetric::Electrical}};
 
 struct CycleOptions {
-  /// Foot forces given per leg and time (W, ground on foot), the seed's way;
+  /// Foot forces given per leg and time (W, ground on foot), the paper's way;
   /// empty: the distribution of GaitSpec::distribution.
   std::function<Vec3(int leg, double time)> foot_forces;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // Exact kinematics of the series-parallel hybrid leg from the foot's
 // position, velocity and acceleration in O0 (seed section 2, with exact
-// derivatives instead of the seed's numerical differentiation).
+// derivatives instead of the paper's numerical differentiation).
 #include <array>
 
 #include "landergait/model/lander_model.hpp"

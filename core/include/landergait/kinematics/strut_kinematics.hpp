@@ -86,7 +86,7 @@ void solve_strut(const Mat3& base, const Vec3& origin, double fixed_length, cons
   out.tip_acceleration = a;
 }
 
-/// Forward kinematics of one strut (seed eq. 3 generalised): the end point
+/// Forward kinematics of one strut (paper eq. 3 generalised): the end point
 /// for joint angles and extension.
 template <class S>
 Vec3T<S> strut_tip(const Mat3& base, const Vec3& origin, double fixed_length, const S& angle_a,

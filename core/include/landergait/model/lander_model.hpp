@@ -24,7 +24,7 @@ struct HookeJointModel {
   Mat3 rotation = Mat3::Identity();       ///< columns: the joint base frame's axes in O0
   std::array<double, 2> first_angle_limits{{-1.0, 1.0}};   ///< rad, theta_a
   std::array<double, 2> second_angle_limits{{-1.0, 1.0}};  ///< rad, theta_b
-  double force_offset = 0.0;              ///< m, seed's c: bearing point offset along the second axis
+  double force_offset = 0.0;              ///< m, paper's c: bearing point offset along the second axis
   RigidBodyInertia cross;                 ///< in the cross frame R_base * Rz(theta_a)
 };
 
@@ -75,7 +75,7 @@ struct LanderModel {
   BodyModel body;
   std::array<LegModel, 4> legs;
   Vec3 gravity_world = Vec3(0.0, 0.0, -1.62);  ///< m/s^2, world frame W (z up)
-  double frame_tilt = 0.0;                ///< rad, seed's theta0 (informational once legs are placed)
+  double frame_tilt = 0.0;                ///< rad, paper's theta0 (informational once legs are placed)
   KinematicLimits limits;
 
   /// Gravity in the base frame O0 of leg i, with the body level (swing phase).

@@ -32,7 +32,7 @@ class Leg {
   int index() const { return index_; }
   const Vec3& gravity() const { return gravity_; }
 
-  /// Swing phase: base at rest, no foot force (seed eq. 30).
+  /// Swing phase: base at rest, no foot force (paper eq. 30).
   template <class S> void evaluate(const FootSample<S>& foot, LegSample<S>& out) const {
     BaseMotion<S> base;
     base.gravity = gravity_.template cast<S>();

@@ -1,7 +1,7 @@
 #pragma once
 // The swing foot's path in the step frame: three quintic splines (x forward
 // along the ground, y lateral, z up; origin at the foot's start point; metres
-// and seconds) sharing knot times, plus the seed paper's step (section 4).
+// and seconds) sharing knot times, plus the paper's step (section 4).
 // Definitions and the choice of forward positions: docs/trajectories.md.
 #include <Eigen/Core>
 #include <array>
@@ -75,13 +75,13 @@ struct FootSampleJacobian {
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> acceleration;
 };
 
-// ---- the seed paper's step (section 4) ------------------------------------------
+// ---- the paper's step (section 4) ------------------------------------------
 
-inline constexpr double kSeedStepDuration = 100.0;  ///< s
-inline constexpr double kSeedStepLength = 0.100;    ///< m, forward
-inline constexpr int kSeedSampleCount = 400;        ///< samples the seed took along the path
-inline constexpr std::array<double, 3> kSeedViaTimes{{20.0, 40.0, 80.0}};       ///< s
-inline constexpr std::array<double, 3> kSeedViaHeights{{0.020, 0.050, 0.020}};  ///< m
+inline constexpr double kPaperStepDuration = 100.0;  ///< s
+inline constexpr double kPaperStepLength = 0.100;    ///< m, forward
+inline constexpr int kPaperSampleCount = 400;        ///< samples the paper took along the path
+inline constexpr std::array<double, 3> kPaperViaTimes{{20.0, 40.0, 80.0}};       ///< s
+inline constexpr std::array<double, 3> kPaperViaHeights{{0.020, 0.050, 0.020}};  ///< m
 
 /// Minimum-jerk progress s(u) = 10u^3 - 15u^4 + 6u^5 on u in [0, 1]: s(0) = 0,
 /// s(1) = 1, zero velocity and acceleration at both ends.
@@ -162,7 +162,7 @@ class FootPath {
   Vec3T<Scalar> position(const Scalar& t) const { return evaluate(t).position; }
 
   /// `count` uniformly spaced samples on [0, duration], both ends included.
-  FootSamples<Scalar> sample(int count = kSeedSampleCount) const {
+  FootSamples<Scalar> sample(int count = kPaperSampleCount) const {
     FootSamples<Scalar> samples;
     for (int a = 0; a < 3; ++a) {
       const SplineSamples<Scalar> s = axes_[static_cast<std::size_t>(a)].sample(count);
@@ -222,7 +222,7 @@ class FootPath {
   }
 
   /// Exact derivatives of sample(count) with respect to parameters().
-  FootSampleJacobian<Scalar> sample_jacobian(int count = kSeedSampleCount) const {
+  FootSampleJacobian<Scalar> sample_jacobian(int count = kPaperSampleCount) const {
     if (count < 2) {
       throw InputError("FootPath: sample count " + std::to_string(count) +
                                   " must be at least 2 (both ends are sampled)");
@@ -326,27 +326,27 @@ class FootPath {
 
 extern template class FootPath<double>;
 
-/// The seed's interior via points for a step of the given duration: the
-/// seed's times scaled by duration / 100 s, heights 20, 50, 20 mm, forward
+/// The paper's interior via points for a step of the given duration: the
+/// paper's times scaled by duration / 100 s, heights 20, 50, 20 mm, forward
 /// positions x_k = L s(t_k / T) with the minimum-jerk progress s (the seed does
 /// not state them; see docs/trajectories.md).
 template <class Scalar>
-std::vector<FootViaPoint<Scalar>> seed_swing_via_points(const Scalar& duration) {
+std::vector<FootViaPoint<Scalar>> paper_swing_via_points(const Scalar& duration) {
   std::vector<FootViaPoint<Scalar>> points;
-  for (std::size_t k = 0; k < kSeedViaTimes.size(); ++k) {
-    const double u = kSeedViaTimes[k] / kSeedStepDuration;
-    points.push_back(FootViaPoint<Scalar>::at(kSeedViaTimes[k] * (duration / kSeedStepDuration))  // exact for the seed's 100 s
-                         .with_forward(Scalar(kSeedStepLength * minimum_jerk_progress(u)))
-                         .with_height(Scalar(kSeedViaHeights[k])));
+  for (std::size_t k = 0; k < kPaperViaTimes.size(); ++k) {
+    const double u = kPaperViaTimes[k] / kPaperStepDuration;
+    points.push_back(FootViaPoint<Scalar>::at(kPaperViaTimes[k] * (duration / kPaperStepDuration))  // exact for the paper's 100 s
+                         .with_forward(Scalar(kPaperStepLength * minimum_jerk_progress(u)))
+                         .with_height(Scalar(kPaperViaHeights[k])));
   }
   return points;
 }
 
-/// The seed paper's step: 100 s, 0.100 m forward, heights 0, 20, 50, 20, 0 mm
+/// The paper's step: 100 s, 0.100 m forward, heights 0, 20, 50, 20, 0 mm
 /// at 0, 20, 40, 80, 100 s, at rest at both ends (sample it with 400 points).
-FootPath<double> seed_swing_step();
+FootPath<double> paper_swing_step();
 
-/// The seed's step with its times scaled to `duration` (s), where inertia matters.
-FootPath<double> fast_seed_swing_step(double duration = 2.0);
+/// The paper's step with its times scaled to `duration` (s), where inertia matters.
+FootPath<double> fast_paper_swing_step(double duration = 2.0);
 
 }  // namespace landergait

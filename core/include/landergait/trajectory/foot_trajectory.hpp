@@ -1,7 +1,7 @@
 #pragma once
 // A sampled foot trajectory in a leg's base frame O0: what the dynamics
 // consume. Built from a FootPath in the step frame, read from CSV, or
-// differentiated numerically (only to reproduce the seed's method).
+// differentiated numerically (only to reproduce the paper's method).
 #include <Eigen/Core>
 #include <iosfwd>
 #include <string>
@@ -48,7 +48,7 @@ FootTrajectory read_foot_trajectory_csv(std::istream& in, const std::string& sou
 void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& trajectory);
 
 /// Replace velocities and accelerations by second-order finite differences
-/// of the sampled positions (one-sided at the ends), as the seed did. For
+/// of the sampled positions (one-sided at the ends), as the paper did. For
 /// reproducing the seed only: the exact derivatives are the default.
 void differentiate_numerically(FootTrajectory& trajectory);
 

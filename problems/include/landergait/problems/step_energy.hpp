@@ -68,8 +68,8 @@ FootViaPoint<double> parse_via_point(const std::string& text);
 /// A step from a YAML file: duration (s), step_length (m) and via_points, a
 /// list of {time, forward, height[, lateral]}.
 struct ViaPointStep {
-  double duration = kSeedStepDuration;
-  double step_length = kSeedStepLength;
+  double duration = kPaperStepDuration;
+  double step_length = kPaperStepLength;
   std::vector<FootViaPoint<double>> via_points;
 };
 ViaPointStep read_via_point_step(const std::string& file);

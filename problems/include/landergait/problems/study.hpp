@@ -124,8 +124,8 @@ std::vector<SweepPoint> expand_sweeps(const Study& study);
 LanderModel lander_at(const Study& study, const SweepPoint& point);
 std::shared_ptr<const StudyProblem> problem_at(const Study& study, const SweepPoint& point);
 
-/// The problem's reference point at a sweep point (StudyProblem::reference_point(): the seed's via points, a baseline gait).
-struct SeedReference {
+/// The problem's reference point at a sweep point (StudyProblem::reference_point(): the paper's via points, a baseline gait).
+struct ReferenceRun {
   int point = 0;
   double objective = 0.0;       ///< the problem's objective (as the solvers see it), in the problem's unit
   double exact_energy = 0.0;    ///< the same without smoothing (StudyProblem::exact_objective)
@@ -188,7 +188,7 @@ struct StudyBatch {
 struct StudyResult {
   std::vector<SweepPoint> points;
   std::vector<StudyBatch> batches;
-  std::vector<SeedReference> seeds;  ///< one per evaluated sweep point
+  std::vector<ReferenceRun> seeds;  ///< one per evaluated sweep point
   std::vector<StudyRun> runs;        ///< finished runs, ordered by (point, solver, run index)
   int runs_total = 0;
   int resumed = 0;                   ///< finished runs kept from the folder (resume)

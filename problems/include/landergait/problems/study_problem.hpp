@@ -42,7 +42,7 @@ class StudyProblem {
   virtual void check(const std::string& context) const = 0;
 
   /// The point solutions are compared with, in make_problem()'s layout:
-  /// the seed's via points (swing), the hand-written baseline gait (gait timing).
+  /// the paper's via points (swing), the hand-written baseline gait (gait timing).
   virtual Eigen::VectorXd reference_point() const = 0;
   virtual std::string reference_name() const = 0;  ///< "seed", "baseline"
   /// Unit of the objective as reported ("J", "J/m").

@@ -20,12 +20,12 @@ namespace landergait::problems {
 struct SwingProblemOptions {
   int leg = 0;                           ///< 0..3
   int via_points = 3;                    ///< K, interior via points
-  double duration = kSeedStepDuration;   ///< s (the start value when optimised)
+  double duration = kPaperStepDuration;   ///< s (the start value when optimised)
   bool optimise_duration = false;
   double duration_min = 50.0, duration_max = 150.0;  ///< s
   bool optimise_forward = false;         ///< else forward positions follow the min-jerk profile of their times
-  double step_length = kSeedStepLength;  ///< m, forward
-  int samples = kSeedSampleCount;
+  double step_length = kPaperStepLength;  ///< m, forward
+  int samples = kPaperSampleCount;
   double min_time_gap = 0.05;            ///< fraction of the duration between via times (and the ends)
   double max_height = 0.15;              ///< m, bound on via heights
   GroundProfile ground;                  ///< obstacles (the start level is the ground)
@@ -38,7 +38,7 @@ struct SwingProblemOptions {
   /// interior-point KKT systems small; 0 = every sample.
   int limit_samples = 50;
   /// Starting via points in the step frame (time, forward, height); empty:
-  /// the seed's via points, scaled to the duration, repeated or thinned to K.
+  /// the paper's via points, scaled to the duration, repeated or thinned to K.
   std::vector<FootViaPoint<double>> start;
   EnergyOptions energy;
 };
@@ -69,7 +69,7 @@ class SwingSetup {
   /// Samples in O0 with derivatives with respect to the flat variables.
   ParametrizedTrajectory trajectory(const Eigen::VectorXd& x, Eigen::MatrixXd* step_position = nullptr,
                                     Eigen::MatrixXd* d_step_position = nullptr) const;
-  /// The seed's own via points as a flat variable vector (the reference to beat).
+  /// The paper's own via points as a flat variable vector (the reference to beat).
   Eigen::VectorXd start() const;
   int variable_count() const;
   /// Flat index of component k of a variable set (the problem's layout).

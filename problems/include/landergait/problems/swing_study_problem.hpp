@@ -1,7 +1,7 @@
 #pragma once
 // The swing via-point problem (swing_problem.hpp) as the study problem type
 // "swing_via_points": it reads its 'problem' section (docs/studies.md) and
-// adapts a SwingSetup to StudyProblem, with the seed's own via points as the
+// adapts a SwingSetup to StudyProblem, with the paper's own via points as the
 // reference.
 #include <filesystem>
 #include <memory>

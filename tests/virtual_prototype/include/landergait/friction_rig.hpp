@@ -26,8 +26,8 @@ struct RigMotion {
 /// The standard programme on leg `leg` (0-based): constant-velocity sweeps of
 /// the foot through its home position along each O0 axis, both directions, at
 /// 0.02, 0.05, 0.1 and 0.2 m/s ("sweep-x+0.05"); slow sinusoidal reversals
-/// through zero velocity along each axis ("reversal-x"); the seed step
-/// ("seed", 100 s) and the fast step ("fast-seed", 2 s).
+/// through zero velocity along each axis ("reversal-x"); the paper step
+/// ("seed", 100 s) and the fast step ("fast-paper", 2 s).
 std::vector<RigMotion> standard_rig_motions(const LanderModel& lander, int leg);
 /// Only the constant-velocity sweeps (data that cannot identify Stribeck terms).
 std::vector<RigMotion> sweep_rig_motions(const LanderModel& lander, int leg);

@@ -1,9 +1,9 @@
 #pragma once
 // The virtual prototype: an independent Simbody multibody model of one swing
-// leg (the seed's ADAMS check, section 4), built from the lander description
+// leg (the paper's ADAMS check, section 4), built from the lander description
 // alone. It never calls the project's Newton-Euler code; the only thing it
 // takes from the project's kinematics is the motion-driver input b_j(t),
-// b_j'(t), b_j''(t) of the three prismatic joints (the seed's ADAMS motion
+// b_j'(t), b_j''(t) of the three prismatic joints (the paper's ADAMS motion
 // drivers). Everything else -- the Hooke angles, the body motions and every
 // joint force -- comes from Simbody. See docs/virtual-prototype.md.
 //

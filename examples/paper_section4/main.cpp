@@ -1,11 +1,11 @@
-// seed_section4: the seed paper's section-4 check (its Figs. 7-9). The swing
+// paper_section4: the paper's section-4 check (its Figs. 7-9). The swing
 // step of the seed (100 s, 100 mm forward, 50 mm high, 400 samples) is run
 // through the project's Newton-Euler model (Leg::evaluate) and through the
 // independent Simbody virtual prototype; the joint forces of links 1, 3 and 5
 // at their prismatic joints are written side by side as CSV, plotted with
 // gnuplot, and the largest model/prototype deviation of every curve is printed.
 //
-//   seed_section4 [lander.yaml] [--out DIR] [--leg 1..4] [--duration T] [--samples N] [--no-plots]
+//   paper_section4 [lander.yaml] [--out DIR] [--leg 1..4] [--duration T] [--samples N] [--no-plots]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -71,9 +71,9 @@ void write_csv(const std::filesystem::path& file, const Curves& c, const LanderM
                double duration) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error("cannot write " + file.string());
-  out << "# seed_section4: joint forces at the prismatic joints of links 1, 3, 5 (seed Figs. 7-9)\n"
+  out << "# paper_section4: joint forces at the prismatic joints of links 1, 3, 5 (paper Figs. 7-9)\n"
       << "# lander: " << lander.name << " (" << lander.source << "), leg " << leg + 1 << " ("
-      << lander.legs[static_cast<std::size_t>(leg)].name << "), seed swing step, T = " << duration << " s, "
+      << lander.legs[static_cast<std::size_t>(leg)].name << "), paper swing step, T = " << duration << " s, "
       << c.t.size() << " samples\n"
       << "# F_12, F_34, F_56: force ON the sliding part (link 2, 4, 6) BY the fixed part (link 1, 3, 5), N,\n"
       << "# in the link frame of link 1, 3, 5: x along the strut towards its end (x = drive force),\n"
@@ -118,11 +118,11 @@ std::string gnuplot_text(const std::string& s) {
 
 bool plot(const std::filesystem::path& dir, const std::string& csv_name, const Curves& c,
           const std::array<std::array<Deviation, 3>, 3>& dev, double duration, const std::string& subtitle) {
-  const std::filesystem::path script = dir / "seed_section4.gp";
+  const std::filesystem::path script = dir / "paper_section4.gp";
   std::ofstream gp(script);
   if (!gp) return false;
   const std::size_t every = std::max<std::size_t>(1, c.t.size() / 40);
-  gp << "# gnuplot script written by seed_section4; run: gnuplot seed_section4.gp (in this folder)\n"
+  gp << "# gnuplot script written by paper_section4; run: gnuplot paper_section4.gp (in this folder)\n"
      << "set datafile separator ','\n"
      << "set datafile commentschars '#t'  # '#' notes and the 't_s,...' header line\n"
      << "set terminal pngcairo size 1000,1100 enhanced font 'DejaVu Sans,12' linewidth 1.5\n"
@@ -138,7 +138,7 @@ bool plot(const std::filesystem::path& dir, const std::string& csv_name, const C
     gp << "\nset output '" << png << "'\n"
        << "set multiplot layout 3,1 title 'Joint force of link " << kFixedLink[j] << " at its prismatic joint: F_{"
        << kFixedLink[j] << kSlidingLink[j] << "} on link " << kSlidingLink[j] << ", link-" << kFixedLink[j]
-       << " frame (cf. seed Fig. " << figure[j] << ")'.\"\\n\".'" << gnuplot_text(subtitle) << "' font ',13'\n";
+       << " frame (cf. paper Fig. " << figure[j] << ")'.\"\\n\".'" << gnuplot_text(subtitle) << "' font ',13'\n";
     for (std::size_t a = 0; a < 3; ++a) {
       // Columns: 1 = t; strut j occupies 6 columns from 2 + 6 j: model x,y,z then vp x,y,z.
       const std::size_t model_col = 2 + 6 * j + a, vp_col = model_col + 3;
@@ -154,24 +154,24 @@ bool plot(const std::filesystem::path& dir, const std::string& csv_name, const C
     gp << "unset multiplot\n";
   }
   gp.close();
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot seed_section4.gp";
+  const std::string cmd = "cd '" + dir.string() + "' && gnuplot paper_section4.gp";
   return std::system(cmd.c_str()) == 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Seed section 4: model vs Simbody virtual prototype, joint forces of links 1, 3, 5"};
+  CLI::App app{"Paper section 4: model vs Simbody virtual prototype, joint forces of links 1, 3, 5"};
   std::string lander_file;
-  std::string out_dir = "seed_section4_out";
+  std::string out_dir = "paper_section4_out";
   int leg_number = 1;  // 1..4, as everywhere (docs/conventions.md)
-  double duration = kSeedStepDuration;
-  int samples = kSeedSampleCount;
+  double duration = kPaperStepDuration;
+  int samples = kPaperSampleCount;
   bool no_plots = false;
   app.add_option("lander", lander_file, "lander file (YAML); default: the reference lander");
   app.add_option("-o,--out", out_dir, "output folder")->capture_default_str();
   app.add_option("-l,--leg", leg_number, "swing leg 1..4")->check(CLI::Range(1, 4))->capture_default_str();
-  app.add_option("-T,--duration", duration, "step duration in s (seed: 100; the seed's times are scaled)")
+  app.add_option("-T,--duration", duration, "step duration in s (seed: 100; the paper's times are scaled)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("-n,--samples", samples, "samples along the step")->check(CLI::Range(2, 1000000))->capture_default_str();
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   try {
     const int leg = LegNumber(leg_number).index();
     const LanderModel lander = lander_file.empty() ? default_lander() : load_lander(lander_file);
-    const FootPath<double> path = fast_seed_swing_step(duration);
+    const FootPath<double> path = fast_paper_swing_step(duration);
     const FootMotion motion = step_foot_motion(lander, leg, path);
     const Leg model(lander, leg);
     VirtualPrototype vp(lander, leg);
@@ -211,10 +211,10 @@ int main(int argc, char** argv) {
 
     const std::filesystem::path dir(out_dir);
     std::filesystem::create_directories(dir);
-    const std::string csv_name = "seed_section4_leg" + std::to_string(leg) + ".csv";
+    const std::string csv_name = "paper_section4_leg" + std::to_string(leg) + ".csv";
     write_csv(dir / csv_name, c, lander, leg, duration);
 
-    std::cout << "seed section 4: " << lander.name << ", leg " << leg + 1 << ", T = " << duration << " s, " << samples
+    std::cout << "paper section 4: " << lander.name << ", leg " << leg + 1 << ", T = " << duration << " s, " << samples
               << " samples\n"
               << "prototype foot vs commanded path: max " << format("%.2e", c.foot_error) << " m\n"
               << "largest deviation, model vs virtual prototype (force on link 2/4/6 by link 1/3/5, link frame):\n";
@@ -231,17 +231,17 @@ int main(int argc, char** argv) {
     if (!no_plots) {
       std::ostringstream subtitle;
       subtitle << lander.name << ", leg " << leg + 1 << " (" << lander.legs[static_cast<std::size_t>(leg)].name
-               << "), seed swing step, T = " << duration << " s";
+               << "), paper swing step, T = " << duration << " s";
       if (plot(dir, csv_name, c, dev, duration, subtitle.str())) {
         std::cout << "plots: " << (dir / "fig7_link1.png").string() << ", fig8_link3.png, fig9_link5.png\n";
       } else {
-        std::cerr << "seed_section4: gnuplot failed (is gnuplot installed?); the CSV and "
-                  << (dir / "seed_section4.gp").string() << " are written\n";
+        std::cerr << "paper_section4: gnuplot failed (is gnuplot installed?); the CSV and "
+                  << (dir / "paper_section4.gp").string() << " are written\n";
         return 2;
       }
     }
   } catch (const std::exception& e) {
-    std::cerr << "seed_section4: " << e.what() << "\n";
+    std::cerr << "paper_section4: " << e.what() << "\n";
     return 1;
   }
   return 0;
