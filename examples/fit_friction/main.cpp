@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     options.load_dependent = data.has_transverse_force;
     options.loss = fitting::RobustLoss::Huber;
     options.loss_scale = 20.0;  // N
-    options.holdout = {"seed", "fast-paper"};
+    options.holdout = {"paper", "fast-paper"};
     const fitting::FrictionFitSummary fit = fitting::fit_friction(data, options);
     for (const fitting::ActuatorFrictionFit& a : fit.actuators) {
       std::printf("actuator %d: %s, RMS %.3g N (fit), %.3g N (held out)\n", a.actuator, a.termination.c_str(), a.rms_fit, a.rms_holdout);

@@ -1,5 +1,5 @@
 // paper_section4: the paper's section-4 check (its Figs. 7-9). The swing
-// step of the seed (100 s, 100 mm forward, 50 mm high, 400 samples) is run
+// step of the paper (100 s, 100 mm forward, 50 mm high, 400 samples) is run
 // through the project's Newton-Euler model (Leg::evaluate) and through the
 // independent Simbody virtual prototype; the joint forces of links 1, 3 and 5
 // at their prismatic joints are written side by side as CSV, plotted with

@@ -49,13 +49,13 @@ records = lg.read_runs(results)
 best = lg.best_run(records)
 if best is None:
     sys.exit("no feasible run: nothing to plot")
-seed = records["reference_runs"][0]
+paper = records["reference_runs"][0]
 
 # %% Re-evaluate both steps with the time series, exactly as the study did.
 evaluator = lg.LegEnergyEvaluator(study.lander, study.leg, metric=study.metric, time_series=True)
-steps = {"seed": study.path(np.array(seed["x"])), "optimised": study.path(np.array(best["record"]["best_x"]))}
+steps = {"paper": study.path(np.array(paper["x"])), "optimised": study.path(np.array(best["record"]["best_x"]))}
 reports = {name: evaluator.evaluate(path, samples=study.samples) for name, path in steps.items()}
-print(f"paper step: {reports['seed'].total:.6f} J")
+print(f"paper step: {reports['paper'].total:.6f} J")
 print(f"optimised step: {reports['optimised'].total:.6f} J ({best['label']}, {study.metric}, leg {study.leg})")
 for name, path in steps.items():
     print(f"  {name} via points:", ", ".join(f"({v.time:.2f} s, {v.forward:.4f} m, {v.height:.4f} m)"
@@ -73,7 +73,7 @@ except ImportError:
     plt = None
 if plt is not None:
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 7))
-    for name, style in (("seed", "--"), ("optimised", "-")):
+    for name, style in (("paper", "--"), ("optimised", "-")):
         s = samples[name]
         ax1.plot(s["position"][:, 0], s["position"][:, 2], style, label=name)
         power = reports[name].series["power"]
@@ -89,7 +89,7 @@ if plt is not None:
 elif shutil.which("gnuplot"):
     data = os.path.join(args.output, "optimised_step.dat")
     with open(data, "w", encoding="utf-8") as f:
-        for name in ("seed", "optimised"):
+        for name in ("paper", "optimised"):
             s, series = samples[name], reports[name].series
             for i in range(len(s["t"])):
                 f.write(f"{s['position'][i, 0]} {s['position'][i, 2]} {series['time'][i]} "
@@ -99,9 +99,9 @@ elif shutil.which("gnuplot"):
 set output '{png}'
 set multiplot layout 2,1
 set title 'foot path (step frame)'; set xlabel 'forward x [m]'; set ylabel 'height z [m]'
-plot '{data}' index 0 using 1:2 with lines dt 2 title 'seed', '' index 1 using 1:2 with lines title 'optimised'
+plot '{data}' index 0 using 1:2 with lines dt 2 title 'paper', '' index 1 using 1:2 with lines title 'optimised'
 set title 'actuator power'; set xlabel 'time [s]'; set ylabel 'power [W]'
-plot for [j=4:6] '{data}' index 0 using 3:j with lines dt 2 title sprintf('seed b%d', j-3), \\
+plot for [j=4:6] '{data}' index 0 using 3:j with lines dt 2 title sprintf('paper b%d', j-3), \\
      for [j=4:6] '' index 1 using 3:j with lines title sprintf('optimised b%d', j-3)
 unset multiplot
 """

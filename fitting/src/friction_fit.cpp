@@ -559,13 +559,19 @@ double friction_of(const FrictionModel& m, const FrictionSample& s) {
   return friction_force(m, s.velocity, s.transverse_force, exact_terms());
 }
 
-FrictionFitSummary fit_friction(const FrictionData& data, const FrictionFitOptions& options) {
+void check_friction_fit(const FrictionData& data, const FrictionFitOptions& options) {
   if (!(options.loss_scale > 0.0) || !std::isfinite(options.loss_scale))
     throw InputError("friction fit: the loss scale must be a positive number of newtons, got " + format_number(options.loss_scale));
   const std::vector<std::string> motions = data.motions();
   for (const std::string& h : options.holdout)
     if (std::find(motions.begin(), motions.end(), h) == motions.end())
-      throw InputError(data.source + ": holdout motion '" + h + "' is not in the data");
+      throw InputError(data.source + ": holdout motion '" + h + "' is not in the data" +
+                       (h == "seed" || h == "fast-seed" ? std::string(  // old spelling
+                           " (the paper's steps are now called 'paper' and 'fast-paper')") : std::string()));
+}
+
+FrictionFitSummary fit_friction(const FrictionData& data, const FrictionFitOptions& options) {
+  check_friction_fit(data, options);
   FrictionFitSummary out;
   out.options = options;
   out.source = data.source;

@@ -52,7 +52,7 @@ struct BenchOptions {
   double max_wall_time = -1.0;
   int jobs = 1;
   std::string output;
-  bool resume = false, no_plots = false, list = false, quiet = false;
+  bool resume = false, no_plots = false, list = false, quiet = false, check = false;
 };
 
 /// The suite's solvers with their full options as the runs get them, and the suite's run settings.
@@ -123,6 +123,14 @@ void run_bench_on(const BenchOptions& o, const BenchRanks& ranks) {
   {
     lp::BenchmarkSuite check = suite;
     const std::vector<lp::PlannedRun> plan = lp::plan_campaign(check, co);  // every error before anything runs
+    if (o.check) {
+      if (lead && !o.quiet)
+        std::cout << "bench " << suite.name << " v" << suite.version << " (" << suite.source << ") is valid: " << check.problems.size()
+                  << " problems x " << check.solvers.size() << " solvers x " << check.budgets.size() << " budgets x " << check.runs
+                  << " runs = " << plan.size() << " runs" << (o.resume ? " (with --resume, the finished ones there would be kept)" : "")
+                  << "; results would go to " << co.output_dir << "/. No solver ran and nothing was written.\n";
+      return;
+    }
     if (lead && !o.quiet)
       std::cout << "bench " << suite.name << " v" << suite.version << ": " << check.problems.size() << " problems x "
                 << check.solvers.size() << " solvers x " << check.budgets.size() << " budgets x " << check.runs << " runs = "
@@ -164,10 +172,14 @@ void run_bench_on(const BenchOptions& o, const BenchRanks& ranks) {
   for (const std::string& w : result.warnings) std::cerr << "warning: " << w << "\n";
   if (lead) {
     std::vector<lp::InputToRecord> inputs{{"suite", suite.source, nullptr}};
+    const auto add = [&inputs](const std::string& role, const std::string& path) {
+      bool listed = path.empty();
+      for (const lp::InputToRecord& i : inputs) listed = listed || i.path == path;
+      if (!listed) inputs.push_back({role, path, nullptr});
+    };
     for (const lp::BenchmarkProblem& p : suite.problems) {
-      bool listed = p.source.empty();
-      for (const lp::InputToRecord& i : inputs) listed = listed || i.path == p.source;
-      if (!listed) inputs.push_back({"problem", p.source, nullptr});
+      add("problem", p.source);
+      for (const auto& [role, path] : p.input_files) add(role, path);  // its lander and gait files
     }
     lp::record_provenance(co.output_dir, command_line(), bench_options(suite, co), inputs, "summary.md");
   }
@@ -237,6 +249,7 @@ void add_bench_command(CLI::App& app) {
   c->add_flag("--resume", o->resume, "Continue the campaign in the folder: finished runs are kept, the rest run");
   c->add_flag("--no-plots", o->no_plots, "Do not run gnuplot (the scripts are still written)");
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
+  c->add_flag("--check", o->check, "Validate the suite, its problems and solvers' options (with --resume, the folder) and print the plan; run and write nothing");
   c->add_flag("--list", o->list, "List the suite's problems and solvers and the registered solvers, run nothing");
   c->callback([o, problems, solvers, budgets, c] {
     o->problems = split_list(*problems);

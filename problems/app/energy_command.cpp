@@ -29,6 +29,7 @@ struct EnergyCommandOptions {
   int samples = kPaperSampleCount;
   std::string metric = "electrical";
   std::string json;
+  bool quiet = false;
 };
 
 void run_energy(const EnergyCommandOptions& o, const CLI::App& c) {
@@ -72,10 +73,12 @@ void run_energy(const EnergyCommandOptions& o, const CLI::App& c) {
     }
     result = problems::evaluate_step_energy(lander, o.leg, trajectory, energy, source);
   }
-  problems::print_step_energy(std::cout, result);
+  std::ostream null_stream(nullptr);  // --quiet: nothing on stdout
+  std::ostream& out = o.quiet ? null_stream : std::cout;
+  problems::print_step_energy(out, result);
   if (!o.json.empty()) {
     write_file_atomically(o.json, problems::step_energy_json(result).dump(1) + "\n");
-    std::cout << "wrote " << o.json << "\n";
+    out << "wrote " << o.json << "\n";
   }
 }
 
@@ -89,7 +92,7 @@ void add_energy_command(CLI::App& app) {
   c->add_option("--via", o->via, "A via point t=S,forward=M,height=M[,lateral=M] (repeat, in time order)");
   c->add_option("--via-file", o->via_file, "YAML file: duration, step_length, via_points: [{time, forward, height[, lateral]}]");
   c->add_option("--study", o->study, "A study's results folder: evaluate its best run (or --run) at --point");
-  c->add_option("--run", o->run, "With --study: a solver label (its best run) or the reference name (e.g. seed)");
+  c->add_option("--run", o->run, "With --study: a solver label (its best run) or the reference name (e.g. paper)");
   c->add_option("--point", o->point, "With --study: the sweep point 1..N")->capture_default_str();
   c->add_option("--trajectory", o->trajectory, "A trajectory CSV in O0 (t,px..az, or a forces CSV, or a study's trajectories/*.csv)");
   c->add_option("--duration", o->duration, "With --via: the step's duration (s)")->capture_default_str();
@@ -97,6 +100,7 @@ void add_energy_command(CLI::App& app) {
   c->add_option("--samples", o->samples, "With --via or --via-file: uniform samples of the step")->capture_default_str();
   c->add_option("--metric", o->metric, "The headline metric: positive_work, absolute_work, net_work, electrical")->capture_default_str();
   c->add_option("--json", o->json, "Also write the figures as JSON to this file");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o, c] { run_energy(*o, *c); });
 }
 

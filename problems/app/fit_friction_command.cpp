@@ -20,7 +20,7 @@ namespace {
 struct FitFrictionOptions {
   std::string lander, data, output, model = "stribeck", loss = "squared", truth;
   std::vector<std::string> holdout;
-  bool load_dependent = false, asymmetric = false, quiet = false;
+  bool load_dependent = false, asymmetric = false, quiet = false, check = false;
   double exponent = 2.0;
 };
 
@@ -40,6 +40,17 @@ void run_fit_friction(const FitFrictionOptions& o) {
   const fitting::FrictionData data = fitting::read_friction_csv(o.data, lander);
   fitting::FrictionTruth truth;
   if (!o.truth.empty()) truth = fitting::read_friction_truth(o.truth);
+  if (o.check) {
+    fitting::check_friction_fit(data, options);
+    if (!o.quiet) {
+      std::cout << "fit-friction: " << data.samples.size() << " samples of " << data.motions().size() << " motions in " << data.source
+                << " are valid for the " << o.model << " model with the " << o.loss << " loss";
+      if (!o.holdout.empty()) std::cout << " (" << o.holdout.size() << " held out)";
+      std::cout << "; it would write friction_report.md, fitted_lander.yaml, plots, provenance.json and inputs/ to " << o.output
+                << "/. Nothing was fitted or written.\n";
+    }
+    return;
+  }
   fitting::FrictionFitSummary summary = fitting::fit_friction(data, options);
   summary.set_truth(truth);
 
@@ -94,6 +105,7 @@ void add_fit_friction_command(CLI::App& app) {
   c->add_option("--truth", o->truth, "True parameters (YAML, as the rig generator writes) for the report and plots");
   c->add_option("-o,--output", o->output, "Output folder")->required();
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
+  c->add_flag("--check", o->check, "Validate the lander, data, truth and options and say what would be written; fit and write nothing");
   c->callback([o] { run_fit_friction(*o); });
 }
 

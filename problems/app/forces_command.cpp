@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "commands.hpp"
 #include "landergait/common/file_output.hpp"
@@ -25,12 +26,13 @@ constexpr double kMinDuration = 0.1, kMaxDuration = 3600.0;  // s, a swing step
 struct ForcesOptions {
   std::string lander;
   int leg = 1;
-  std::string trajectory = "seed";
+  std::string trajectory = "paper";
   int samples = kPaperSampleCount;
   double duration = 2.0;
   std::string differentiation = "exact";
   std::string output = "forces.csv";
   bool strict = false;
+  bool quiet = false;
 };
 
 void run_forces(const ForcesOptions& o) {
@@ -41,13 +43,16 @@ void run_forces(const ForcesOptions& o) {
     throw InputError("--samples: must lie in 2.." + std::to_string(kMaxSamples) + ", got " + std::to_string(o.samples));
   FootTrajectory tr;
   std::string what;
-  if (o.trajectory == "seed" || o.trajectory == "fast-paper") {
+  // The names before the paper's step was called after the paper: an error naming the new one, not an alias.
+  for (const auto& [old_name, name] : {std::pair<const char*, const char*>{"seed", "paper"}, {"fast-seed", "fast-paper"}})  // old spelling
+    if (o.trajectory == old_name) throw InputError("--trajectory: '" + o.trajectory + "' is now called '" + name + "': use --trajectory " + name);
+  if (o.trajectory == "paper" || o.trajectory == "fast-paper") {
     if (o.trajectory == "fast-paper" && !(o.duration >= kMinDuration && o.duration <= kMaxDuration))
       throw InputError("--duration: must lie in [" + format_number(kMinDuration) + ", " + format_number(kMaxDuration) + "] s, got " +
                        format_number(o.duration));
-    const FootPath<double> path = o.trajectory == "seed" ? paper_swing_step() : fast_paper_swing_step(o.duration);
+    const FootPath<double> path = o.trajectory == "paper" ? paper_swing_step() : fast_paper_swing_step(o.duration);
     tr = sample_in_leg(path, step_frame(lander, li), o.samples);
-    what = o.trajectory == "seed" ? "paper swing step" : "fast paper swing step";
+    what = o.trajectory == "paper" ? "paper swing step" : "fast paper swing step";
   } else {
     tr = read_foot_trajectory_csv(o.trajectory);
     what = o.trajectory;
@@ -87,7 +92,9 @@ void run_forces(const ForcesOptions& o) {
       write_leg_csv_row(out, sample);
     }
   });
-  print_leg_summary(std::cout, lander.name + ", leg " + std::to_string(o.leg) + " (" + leg.model().name + "), " + what, peaks);
+  std::ostream null_stream(nullptr);  // --quiet: nothing on stdout
+  std::ostream& out = o.quiet ? null_stream : std::cout;
+  print_leg_summary(out, lander.name + ", leg " + std::to_string(o.leg) + " (" + leg.model().name + "), " + what, peaks);
   if (violation_count > 0) {
     std::cerr << "warning: " << violation_count << " limit violation(s); first ones:\n";
     for (const LimitViolation& v : first_violations) std::cerr << "  " << v.describe() << "\n";
@@ -101,15 +108,15 @@ void run_forces(const ForcesOptions& o) {
       positive += a.positive_work;
       electrical += a.electrical;
     }
-    std::cout << "  drive + friction (friction included: " << friction_label(leg.model()) << "):\n"
+    out << "  drive + friction (friction included: " << friction_label(leg.model()) << "):\n"
               << "    positive work [J]: b1 " << format_number(e.actuators[0].positive_work, 6) << ", b2 "
               << format_number(e.actuators[1].positive_work, 6) << ", b3 " << format_number(e.actuators[2].positive_work, 6)
               << ", total " << format_number(positive, 6) << "; electrical " << format_number(electrical, 6)
               << " J (`lander-gait energy` gives every metric and the split)\n";
   } catch (const InputError& e) {
-    std::cout << "  drive + friction: not evaluated: " << e.what() << "\n";
+    out << "  drive + friction: not evaluated: " << e.what() << "\n";
   }
-  std::cout << "wrote " << tr.size() << " samples x " << leg_csv_columns().size() << " columns to " << o.output << "\n";
+  out << "wrote " << tr.size() << " samples x " << leg_csv_columns().size() << " columns to " << o.output << "\n";
 }
 }  // namespace
 
@@ -119,7 +126,7 @@ void add_forces_command(CLI::App& app) {
   c->add_option("--lander", o->lander, "Lander file (YAML); default: the embedded reference lander");
   c->add_option("--leg", o->leg, "Leg number 1..4")->capture_default_str();
   c->add_option("--trajectory", o->trajectory,
-                "'seed' (the paper's 100 s step), 'fast-paper' (same path, --duration), or a CSV file "
+                "'paper' (the paper's 100 s step), 'fast-paper' (same path, --duration), or a CSV file "
                 "t,px,py,pz,vx,vy,vz,ax,ay,az in O0")->capture_default_str();
   c->add_option("--samples", o->samples, "Samples of a built-in trajectory")->capture_default_str();
   c->add_option("--duration", o->duration, "Duration of 'fast-paper' (s)")->capture_default_str();
@@ -127,6 +134,7 @@ void add_forces_command(CLI::App& app) {
                 "'exact' (default) or 'numerical' (finite differences of positions, as the paper)")->capture_default_str();
   c->add_option("-o,--output", o->output, "CSV output file")->capture_default_str();
   c->add_flag("--strict", o->strict, "Fail when a joint limit or singularity is hit");
+  c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
   c->callback([o] { run_forces(*o); });
 }
 

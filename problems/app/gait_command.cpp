@@ -20,12 +20,20 @@ struct GaitOptions {
   std::string lander;
   std::string output = "gait-results";
   bool quiet = false;
+  bool check = false;
 };
 
 void run_gait(const GaitOptions& o) {
   const LanderModel lander = o.lander.empty() ? default_lander() : load_lander(o.lander);
   const GaitSpec gait = load_gait(o.gait, lander);
   const GaitCycleEvaluator evaluator(lander, gait);
+  if (o.check) {
+    if (!o.quiet)
+      std::cout << "gait '" << gait.name << "' (" << o.gait << ") on " << lander.name << " is valid: 4 steps, " << gait.samples_per_phase
+                << " intervals per phase, step length " << format_number(gait.step_length) << " m; it would write the series, summary.md, plots, "
+                << "provenance.json and inputs/ to " << o.output << "/. Nothing was evaluated or written.\n";
+    return;
+  }
   const GaitCycleResult r = evaluator.evaluate();
   const problems::GaitReportFiles files = problems::write_gait_report(r, evaluator.lander(), o.output);
   std::vector<problems::InputToRecord> inputs{{"gait", o.gait, nullptr}};
@@ -55,6 +63,7 @@ void add_gait_command(CLI::App& app) {
   c->add_option("--lander", o->lander, "Lander file (YAML); default: the embedded reference lander");
   c->add_option("-o,--output", o->output, "Output folder")->capture_default_str();
   c->add_flag("-q,--quiet", o->quiet, "Print nothing on stdout (errors and warnings still go to stderr)");
+  c->add_flag("--check", o->check, "Validate the gait and lander files and say what would be written; evaluate and write nothing");
   c->callback([o] { run_gait(*o); });
 }
 

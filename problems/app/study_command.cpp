@@ -213,9 +213,9 @@ void run_study_command(const StudyOptions& o) {
   out << "\nfriction included: " << friction_label(study.lander) << "\n";
   const std::string unit = study.problem->objective_unit();
   for (const lp::StudyBatch& b : result.batches) {
-    const lp::ReferenceRun* seed = nullptr;
-    for (const auto& s : result.seeds)
-      if (s.point == b.point) seed = &s;
+    const lp::ReferenceRun* reference = nullptr;
+    for (const auto& s : result.references)
+      if (s.point == b.point) reference = &s;
     std::ostringstream line;
     if (points.size() > 1) line << "point " << b.point + 1 << " (" << points[static_cast<std::size_t>(b.point)].label << ") ";
     line << study.solvers[static_cast<std::size_t>(b.solver)].label << ": ";
@@ -223,9 +223,9 @@ void run_study_command(const StudyOptions& o) {
     if (r && r->feasible) {
       // Exact (unsmoothed) energies, after the smoothing continuation.
       line << std::setprecision(6) << b.best_exact << " " << unit << " exact (" << optim::to_string(r->status) << ", run " << r->run_index << ")";
-      if (seed && seed->exact_energy > 0.0)
-        line << ", " << study.problem->reference_name() << " " << seed->exact_energy << " " << unit << ", saving " << std::fixed << std::setprecision(2)
-             << 100.0 * (seed->exact_energy - b.best_exact) / seed->exact_energy << " %";
+      if (reference && reference->exact_energy > 0.0)
+        line << ", " << study.problem->reference_name() << " " << reference->exact_energy << " " << unit << ", saving " << std::fixed << std::setprecision(2)
+             << 100.0 * (reference->exact_energy - b.best_exact) / reference->exact_energy << " %";
     } else {
       line << "no feasible result";
     }

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "landergait/build_info.hpp"
 #include "landergait/common/file_output.hpp"
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
@@ -116,8 +117,12 @@ nlohmann::json to_json(const BenchmarkRecord& r) {
   return {{"id", r.id},
           {"suite", r.suite},
           {"suite_version", r.suite_version},
+          {"program_version", r.program_version},
+          {"commit", r.commit},
+          {"kernel", r.kernel},
           {"problem", r.problem},
           {"problem_version", r.problem_version},
+          {"problem_sha256", r.problem_sha256},
           {"dimension", r.dimension},
           {"constraints", r.constraints},
           {"solver", r.solver},
@@ -135,8 +140,12 @@ BenchmarkRecord benchmark_record_from_json(const nlohmann::json& j) {
   r.id = j.at("id").get<std::string>();
   r.suite = j.at("suite").get<std::string>();
   r.suite_version = j.at("suite_version").get<int>();
+  r.program_version = j.at("program_version").get<std::string>();
+  r.commit = j.at("commit").get<std::string>();
+  r.kernel = j.at("kernel").get<std::string>();
   r.problem = j.at("problem").get<std::string>();
   r.problem_version = j.at("problem_version").get<int>();
+  r.problem_sha256 = j.at("problem_sha256").get<std::string>();
   r.dimension = j.at("dimension").get<int>();
   r.constraints = j.at("constraints").get<int>();
   r.solver = j.at("solver").get<std::string>();
@@ -151,15 +160,16 @@ BenchmarkRecord benchmark_record_from_json(const nlohmann::json& j) {
 }
 
 std::string benchmark_csv_header() {
-  return "id,suite,suite_version,problem,problem_version,dimension,constraints,bench_solver,solver_options,seed_index,budget,"
+  return "id,suite,suite_version,program_version,commit,kernel,problem,problem_version,problem_sha256,dimension,constraints,bench_solver,solver_options,seed_index,budget,"
          "max_evaluations,max_wall_time,feasibility_tolerance," +
          optim::csv_header();
 }
 
 std::string benchmark_csv_row(const BenchmarkRecord& r) {
   std::ostringstream s;
-  s << csv_quote(r.id) << ',' << csv_quote(r.suite) << ',' << r.suite_version << ',' << csv_quote(r.problem) << ','
-    << r.problem_version << ',' << r.dimension << ',' << r.constraints << ',' << csv_quote(r.solver) << ','
+  s << csv_quote(r.id) << ',' << csv_quote(r.suite) << ',' << r.suite_version << ',' << csv_quote(r.program_version) << ','
+    << csv_quote(r.commit) << ',' << csv_quote(r.kernel) << ',' << csv_quote(r.problem) << ',' << r.problem_version << ','
+    << r.problem_sha256 << ',' << r.dimension << ',' << r.constraints << ',' << csv_quote(r.solver) << ','
     << csv_quote(r.solver_options.dump()) << ',' << r.seed_index << ',' << format_number(r.budget) << ','
     << r.max_evaluations << ',' << format_number(r.max_wall_time) << ',' << format_number(r.feasibility_tolerance) << ','
     << optim::csv_row(r.run);
@@ -251,14 +261,19 @@ CampaignResult run_campaign(BenchmarkSuite s, const CampaignOptions& o) {
   // a folder left by any subset of ranks can be resumed.
   write_file_atomically((dir / kManifest).string(), manifest_of(s).dump(2) + "\n");
 
+  const BuildInfo build = build_info();
   const auto record_of = [&](const PlannedRun& p, optim::RunRecord run) {
     const BenchmarkProblem& bp = s.problems[static_cast<std::size_t>(p.problem)];
     BenchmarkRecord r;
     r.id = p.id;
     r.suite = s.name;
     r.suite_version = s.version;
+    r.program_version = build.version;
+    r.commit = build.git_commit;
+    r.kernel = build.kernel;
     r.problem = bp.name;
     r.problem_version = bp.version;
+    r.problem_sha256 = bp.sha256;
     r.dimension = bp.dimension;
     r.constraints = bp.constraints;
     r.solver = s.solvers[static_cast<std::size_t>(p.solver)].name;
@@ -273,7 +288,7 @@ CampaignResult run_campaign(BenchmarkSuite s, const CampaignOptions& o) {
   };
   // An earlier record counts when it ran exactly what this plan runs.
   const auto same_run = [&](const BenchmarkRecord& a, const BenchmarkRecord& b) {
-    return a.problem == b.problem && a.problem_version == b.problem_version && a.solver == b.solver &&
+    return a.problem == b.problem && a.problem_version == b.problem_version && a.problem_sha256 == b.problem_sha256 && a.solver == b.solver &&
            a.solver_options == b.solver_options && a.seed_index == b.seed_index && a.max_evaluations == b.max_evaluations &&
            a.max_wall_time == b.max_wall_time && a.feasibility_tolerance == b.feasibility_tolerance && a.run.seed == b.run.seed;
   };

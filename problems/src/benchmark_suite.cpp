@@ -1,6 +1,7 @@
 // Reading benchmark suites and problem files (docs/benchmarks.md, "The
 // suite"). Every key goes through YamlReader; the problem section is read
 // by its study problem type, so benchmark problems are exactly what studies run.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -11,6 +12,7 @@
 #include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/benchmark.hpp"
+#include "landergait/problems/provenance.hpp"
 #include "landergait/common/yaml_reader.hpp"
 
 namespace landergait::problems {
@@ -35,7 +37,8 @@ int positive_integer(YamlReader& r, const std::string& key, int fallback, int mo
   return v;
 }
 
-LanderModel read_lander_entry(YamlReader& r, const std::string& base_dir) {
+/// The 'lander' key; a lander file's path (as read) goes to `file`.
+LanderModel read_lander_entry(YamlReader& r, const std::string& base_dir, std::string& file) {
   if (!r.has("lander")) return default_lander();
   YamlReader l = r.child("lander");
   if (l.is_map()) return read_lander(l);
@@ -45,7 +48,8 @@ LanderModel read_lander_entry(YamlReader& r, const std::string& base_dir) {
   if (p.is_relative()) p = fs::path(base_dir) / p;
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) l.fail("lander file '" + l.as_text() + "' not found (looked for " + p.lexically_normal().string() + ")");
-  return load_lander(p.lexically_normal().string());
+  file = p.lexically_normal().string();
+  return load_lander(file);
 }
 
 /// YAML scalars, lists and maps as JSON (numbers stay numbers, true/false booleans).
@@ -143,8 +147,11 @@ BenchmarkProblem load_benchmark_problem(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   const std::string base_dir = dir.empty() ? "." : dir.string();
 
+  p.sha256 = sha256_of_file(path);
   StudyProblemInputs inputs;
-  inputs.lander = read_lander_entry(r, base_dir);
+  std::string lander_file;
+  inputs.lander = read_lander_entry(r, base_dir, lander_file);
+  if (!lander_file.empty()) p.input_files.emplace_back("lander", lander_file);
   if (r.has("gravity")) {
     YamlReader g = r.child("gravity");
     Vec3 v;
@@ -170,11 +177,20 @@ BenchmarkProblem load_benchmark_problem(const std::string& path) {
   inputs.base_dir = base_dir;
   inputs.context = path;
   inputs.source = path;
+  // The files the problem section names (a gait file) are read through here, so they are known.
+  inputs.open_yaml = [&p, &base_dir](const std::string& file) {
+    const fs::path f = fs::path(file).is_relative() ? fs::path(base_dir) / file : fs::path(file);
+    const std::string read = f.lexically_normal().string();
+    if (std::find_if(p.input_files.begin(), p.input_files.end(), [&](const auto& i) { return i.second == read; }) == p.input_files.end())
+      p.input_files.emplace_back("problem file", read);
+    return YamlReader::from_file(read);
+  };
   YamlReader section = r.child("problem");
   if (!section.is_map()) section.fail("expected a map with 'type' and the problem type's own keys");
   p.type = section.text("type");
   p.study_problem = study_problem_type(p.type).build(section, inputs);
   p.study_problem->check(path);
+  inputs.open_yaml = nullptr;  // valid during build() only
 
   const std::unique_ptr<optim::Problem> built = p.study_problem->make_problem();
   p.dimension = r.integer("dimension");

@@ -231,6 +231,8 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
       }
     }
     if (!run.empty() && !label_seen) {
+      if (run == "seed" && reference == "paper")  // old spelling
+        throw InputError("--run: 'seed' is now called 'paper' (the paper's via points): use --run paper");
       std::string labels = reference;
       for (const nlohmann::json& v : j.at("solvers")) labels += ", " + v.at("label").get<std::string>();
       throw InputError("--run: '" + run + "' is not a solver label of the study in " + folder + " (labels: " + labels + ")");

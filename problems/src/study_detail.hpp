@@ -38,7 +38,7 @@ struct StudyState {
   std::vector<SweepPoint> points;
   std::vector<std::shared_ptr<const StudyProblem>> problems;  ///< one per sweep point
   std::vector<std::string> solver_files;   ///< file-safe, unique per solver
-  std::vector<ReferenceRun> seeds;        ///< the reference point's, in point order, as evaluated
+  std::vector<ReferenceRun> references;        ///< the reference point's, in point order, as evaluated
   std::vector<std::string> reference_files;     ///< the reference's solution file per point
   std::vector<StudyRun> runs;              ///< finished runs, completion order until sorted
   std::map<std::pair<int, int>, Batch> batches;

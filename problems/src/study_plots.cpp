@@ -78,19 +78,19 @@ struct SolverLine {
 struct PointPlot {
   StudyState& s;
   const std::string& terminal;
-  const ReferenceRun& seed;
+  const ReferenceRun& reference;
   std::string reference_file;       ///< the reference's trajectory CSV
   std::string tag;             ///< "p1"
   std::string title_suffix;    ///< " - point 2: gravity=mars", empty without sweeps
   std::vector<SolverLine> lines;
 
   const std::string& label(const SolverLine& l) const { return s.study->solvers[static_cast<std::size_t>(l.solver)].label; }
-  const StudyProblem& problem() const { return *s.problems[static_cast<std::size_t>(seed.point)]; }
+  const StudyProblem& problem() const { return *s.problems[static_cast<std::size_t>(reference.point)]; }
 };
 
-PointPlot point_plot(StudyState& s, const std::string& terminal, const ReferenceRun& seed) {
-  const int point = seed.point;
-  PointPlot p{s, terminal, seed, s.reference_files[static_cast<std::size_t>(&seed - s.seeds.data())], "p" + std::to_string(point + 1),
+PointPlot point_plot(StudyState& s, const std::string& terminal, const ReferenceRun& reference) {
+  const int point = reference.point;
+  PointPlot p{s, terminal, reference, s.reference_files[static_cast<std::size_t>(&reference - s.references.data())], "p" + std::to_string(point + 1),
               s.points.size() > 1 ? " - point " + std::to_string(point + 1) + ": " + s.points[static_cast<std::size_t>(point)].label : "",
               {}};
   for (std::size_t si = 0; si < s.study->solvers.size(); ++si) {
@@ -107,10 +107,10 @@ SwingCandidate decode(const SwingSetup& setup, const std::vector<double>& x) {
 /// The y range of the energy plot: from the lowest energy reached to the
 /// reference's level with headroom (kReferenceHeadroom .. kTopCap); empty
 /// when there is nothing finite to show.
-std::string energy_yrange(double lowest, double highest_final, const ReferenceRun& seed) {
-  double top = std::max(highest_final, seed.feasible ? kReferenceHeadroom * seed.objective : highest_final);
+std::string energy_yrange(double lowest, double highest_final, const ReferenceRun& reference) {
+  double top = std::max(highest_final, reference.feasible ? kReferenceHeadroom * reference.objective : highest_final);
   if (std::isfinite(lowest) && lowest > 0.0)
-    top = std::min(std::max(top, kLowestHeadroom * lowest), kTopCap * std::max(lowest, seed.feasible ? seed.objective : lowest));
+    top = std::min(std::max(top, kLowestHeadroom * lowest), kTopCap * std::max(lowest, reference.feasible ? reference.objective : lowest));
   if (!(std::isfinite(lowest) && std::isfinite(top) && top > lowest)) return "";
   const double pad = kRangePad * (top - lowest);
   return "set yrange [" + format_number(lowest - pad) + ":" + format_number(top + pad) + "]\n";
@@ -122,7 +122,7 @@ std::string energy_plot(const PointPlot& p) {
   const StudyState& s = p.s;
   const std::string unit = p.problem().objective_unit(), ref = p.problem().reference_name();
   std::ostringstream plot;
-  double lowest = p.seed.feasible ? p.seed.objective : INFINITY, highest_final = -INFINITY;
+  double lowest = p.reference.feasible ? p.reference.objective : INFINITY, highest_final = -INFINITY;
   long max_evaluations = 1;
   int plotted = 0;
   for (const SolverLine& l : p.lines) {
@@ -130,7 +130,7 @@ std::string energy_plot(const PointPlot& p) {
     std::ostringstream all, best;
     int blocks = 0;
     for (const StudyRun& r : s.runs) {
-      if (r.point != p.seed.point || r.solver != l.solver || r.record.history.empty()) continue;
+      if (r.point != p.reference.point || r.solver != l.solver || r.record.history.empty()) continue;
       std::ostringstream block;
       for (const optim::HistoryPoint& h : r.record.history) {
         block << h.evaluation << "," << format_number(h.best_feasible_objective) << "\n";
@@ -147,7 +147,7 @@ std::string energy_plot(const PointPlot& p) {
     }
     if (blocks == 0) continue;
     write_file(s.out / (base + "_history.csv"), all.str());
-    const long runs = std::count_if(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.point == p.seed.point && r.solver == l.solver; });
+    const long runs = std::count_if(s.runs.begin(), s.runs.end(), [&](const StudyRun& r) { return r.point == p.reference.point && r.solver == l.solver; });
     plot << (plotted ? ", \\\n     " : "") << "for [i=0:" << blocks - 1 << "] " << gp_quote(base + "_history.csv")
          << " index i using 1:2 with steps lw 1 dt 3 lc rgb '" << plot_colour(l.solver) << "' notitle";
     if (!best.str().empty()) {
@@ -166,11 +166,11 @@ std::string energy_plot(const PointPlot& p) {
     << gp_quote("thick: each solver's best run; dotted: its other starts") << "\n";
   g << "set xlabel 'objective evaluations [-]'\nset ylabel " << gp_quote("energy, " + metric_name(s.study->energy.metric) + " [" + unit + "]") << "\n";
   g << "set logscale x\nset xrange [1:" << std::max<long>(10, static_cast<long>(max_evaluations * kEvaluationHeadroom)) << "]\n";
-  g << energy_yrange(lowest, highest_final, p.seed);
+  g << energy_yrange(lowest, highest_final, p.reference);
   g << "plot " << plot.str();
-  if (p.seed.feasible)
-    g << ", \\\n     " << format_number(p.seed.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
-      << gp_quote(ref + " " + format_number(p.seed.objective, 5) + " " + unit);
+  if (p.reference.feasible)
+    g << ", \\\n     " << format_number(p.reference.objective) << " with lines dt 2 lw 1.5 lc rgb 'black' title "
+      << gp_quote(ref + " " + format_number(p.reference.objective, 5) + " " + unit);
   g << "\n";
   write_file(s.out / ("plots/" + p.tag + "_energy.gp"), g.str());
   return "plots/" + p.tag + "_energy.gp";
@@ -210,7 +210,7 @@ std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
     for (std::size_t k = 0; k < c.times.size(); ++k)
       vias << format_number(kMillimetres * c.forward[k]) << "," << format_number(kMillimetres * c.heights[k]) << "\n";
   };
-  add_via(p.seed.x, true);
+  add_via(p.reference.x, true);
   for (const SolverLine& l : p.lines) add_via(l.best->best_x, false);
   write_file(s.out / via, vias.str());
 
@@ -229,7 +229,7 @@ std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
     g << ", \\\n     '' using 1:3 with lines dt 3 lw 1.2 lc rgb '#707070' title "
       << gp_quote("obstacle + clearance " + format_number(kMillimetres * o.clearance, 3) + " mm");
   g << ", \\\n     " << gp_quote(p.reference_file) << " using " << x << ":" << z << " with lines dt 2 lw 2 lc rgb 'black' title "
-    << gp_quote(ref + " via points (" + format_number(p.seed.exact_energy, 5) + " J exact)");
+    << gp_quote(ref + " via points (" + format_number(p.reference.exact_energy, 5) + " J exact)");
   g << ", \\\n     " << gp_quote(via) << " index 0 using 1:2 with points pt 6 ps 1.6 lc rgb 'black' notitle";
   for (std::size_t i = 0; i < p.lines.size(); ++i) {
     const SolverLine& l = p.lines[i];
@@ -306,7 +306,7 @@ std::string forces_plot(const PointPlot& p, const SwingSetup& setup) {
 std::string sweep_plot(StudyState& s, const std::string& terminal) {
   const Study& study = *s.study;
   const std::vector<SweepAxis>& axes = study.sweeps.axes;
-  if (axes.empty() || s.points.size() < 2 || s.seeds.empty()) return "";
+  if (axes.empty() || s.points.size() < 2 || s.references.empty()) return "";
   const SweepAxis& first = axes.front();
   const std::size_t lines = s.points.size() / first.size();  // combinations of the other axes
   const std::string unit = study.problem->objective_unit(), ref = study.problem->reference_name();
@@ -323,9 +323,9 @@ std::string sweep_plot(StudyState& s, const std::string& terminal) {
       const int point = static_cast<int>(i * lines + c);
       const SweepPoint& p = s.points[static_cast<std::size_t>(point)];
       data << format_number(p.values.front().value, 10);
-      const ReferenceRun* seed = reference_of(s, point);
+      const ReferenceRun* reference = reference_of(s, point);
       // Exact (unsmoothed) energies, as in the summary's sweep table.
-      data << "," << (seed && seed->feasible ? format_number(seed->exact_energy, 10) : std::string("NaN"));
+      data << "," << (reference && reference->feasible ? format_number(reference->exact_energy, 10) : std::string("NaN"));
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, point, static_cast<int>(si));
         const Batch* b = s.find_batch(point, static_cast<int>(si));
@@ -396,8 +396,8 @@ void write_plots(StudyState& s, bool run_gnuplot) {
   const auto add = [&scripts](const std::string& script) {
     if (!script.empty()) scripts.push_back(script);
   };
-  for (const ReferenceRun& seed : s.seeds) {
-    const PointPlot p = point_plot(s, terminal, seed);
+  for (const ReferenceRun& reference : s.references) {
+    const PointPlot p = point_plot(s, terminal, reference);
     add(energy_plot(p));
     // The swing problem's own plots: its foot path and actuator forces.
     const auto* swing = dynamic_cast<const SwingStudyProblem*>(&p.problem());

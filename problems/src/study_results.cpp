@@ -202,7 +202,7 @@ const optim::RunRecord* best_record(const StudyState& s, int point, int solver) 
 }
 
 const ReferenceRun* reference_of(const StudyState& s, int point) {
-  for (const ReferenceRun& r : s.seeds)
+  for (const ReferenceRun& r : s.references)
     if (r.point == point) return &r;
   return nullptr;
 }
@@ -250,7 +250,7 @@ void write_runs(const StudyState& s) {
   for (const StudySolver& v : study.solvers)
     j["solvers"].push_back({{"label", v.label}, {"name", v.name}, {"starts", v.starts}, {"seed", v.seed}});
   j["reference_runs"] = nlohmann::json::array();
-  for (const ReferenceRun& r : s.seeds)
+  for (const ReferenceRun& r : s.references)
     j["reference_runs"].push_back({{"sweep_point", r.point + 1},
                                    {"objective", number_json(r.objective)},
                                    {"exact_energy", number_json(r.exact_energy)},
@@ -337,7 +337,7 @@ void write_summary(const StudyState& s) {
       << " metric, smoothed), at the best point after the smoothing continuation; *exact* is the same without smoothing, and "
          "every saving, table and comparison below uses the exact values. The "
       << ref << " is the problem's reference point"
-      << (ref == "seed" ? " (the paper's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
+      << (ref == "paper" ? " (the paper's own via points; run 0 of every solver starts there)" : "") << "; saving = (" << ref
       << " exact - best exact) / " << ref << " exact.\n\n";
 
   out << "## Results\n\n";
@@ -346,9 +346,9 @@ void write_summary(const StudyState& s) {
          "evaluations (best run / all) | wall time [s] (all) | best point |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SweepPoint& p : s.points) {
-    const ReferenceRun* seed = nullptr;
-    for (const ReferenceRun& r : s.seeds)
-      if (r.point == p.index) seed = &r;
+    const ReferenceRun* reference = nullptr;
+    for (const ReferenceRun& r : s.references)
+      if (r.point == p.index) reference = &r;
     for (std::size_t si = 0; si < study.solvers.size(); ++si) {
       const int solver = static_cast<int>(si);
       const detail::Batch* b = s.find_batch(p.index, solver);
@@ -367,9 +367,9 @@ void write_summary(const StudyState& s) {
       } else {
         out << "- | - | ";
       }
-      out << (seed ? format_number(seed->exact_energy) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " | ";
-      if (best && best->feasible && seed)
-        out << std::fixed << std::setprecision(2) << 100.0 * (seed->exact_energy - b->best_exact) / seed->exact_energy
+      out << (reference ? format_number(reference->exact_energy) + (reference->feasible ? "" : " (infeasible)") : std::string("-")) << " | ";
+      if (best && best->feasible && reference)
+        out << std::fixed << std::setprecision(2) << 100.0 * (reference->exact_energy - b->best_exact) / reference->exact_energy
             << std::defaultfloat << std::setprecision(6);
       else
         out << "-";
@@ -401,8 +401,8 @@ void write_summary(const StudyState& s) {
     for (const SweepPoint& p : s.points) {
       out << "| " << p.index + 1 << " |";
       for (const SweepValue& v : p.values) out << " " << md(v.kind == SweepAxis::Kind::Gravity ? v.text : format_number(v.value)) << " |";
-      const ReferenceRun* seed = reference_of(s, p.index);
-      out << " " << (seed ? format_number(seed->exact_energy) + (seed->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
+      const ReferenceRun* reference = reference_of(s, p.index);
+      out << " " << (reference ? format_number(reference->exact_energy) + (reference->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
         const optim::RunRecord* best = best_record(s, p.index, static_cast<int>(si));
         const Batch* b = s.find_batch(p.index, static_cast<int>(si));
@@ -452,9 +452,9 @@ void write_summary(const StudyState& s) {
 
   write_continuation_and_basins(s, out);
 
-  out << "\n## Reference: the " << ref << (ref == "seed" ? " (the paper's own via points)" : "") << "\n\n";
+  out << "\n## Reference: the " << ref << (ref == "paper" ? " (the paper's own via points)" : "") << "\n\n";
   out << "| point | energy [" << unit << "] | exact [" << unit << "] | feasible | max violation |\n|---|---|---|---|---|\n";
-  for (const ReferenceRun& r : s.seeds)
+  for (const ReferenceRun& r : s.references)
     out << "| " << r.point + 1 << " " << md(s.points[static_cast<std::size_t>(r.point)].label) << " | " << format_number(r.objective)
         << " | " << format_number(r.exact_energy) << " | " << (r.feasible ? "yes" : "no") << " | "
         << format_number(r.max_violation, 3) << " |\n";

@@ -303,11 +303,11 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
     progress.point_label = s.points[pi].label;
     progress.best_energy = std::numeric_limits<double>::quiet_NaN();
     const StudyProblem& problem = *s.problems[pi];
-    s.seeds.push_back(evaluate_reference(problem, point));
+    s.references.push_back(evaluate_reference(problem, point));
     {
       const std::string file = "trajectories/p" + std::to_string(point + 1) + "_" + file_safe(problem.reference_name()) + ".csv";
-      const ReferenceRun& seed = s.seeds.back();
-      problem.write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(seed.x.data(), static_cast<Eigen::Index>(seed.x.size())));
+      const ReferenceRun& reference = s.references.back();
+      problem.write_solution(s.out / file, Eigen::Map<const Eigen::VectorXd>(reference.x.data(), static_cast<Eigen::Index>(reference.x.size())));
       s.reference_files.push_back(file);
     }
     for (std::size_t si = 0; si < study.solvers.size() && !stopped(); ++si) {
@@ -409,7 +409,7 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
       }
       result.batches.push_back(std::move(out));
     }
-  result.seeds = s.seeds;
+  result.references = s.references;
   result.runs = s.runs;
   result.runs_total = s.runs_total;
   result.resumed = resumed;

@@ -19,13 +19,13 @@ double min_jerk_slope(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
 /// The paper's via points scaled to `duration`, or K points sampled from it.
 std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
   if (o.via_points == 3) return paper_swing_via_points<double>(o.duration);
-  const FootPath<double> seed(o.duration, Vec3(o.step_length, 0.0, 0.0), paper_swing_via_points<double>(o.duration));
+  const FootPath<double> paper(o.duration, Vec3(o.step_length, 0.0, 0.0), paper_swing_via_points<double>(o.duration));
   std::vector<FootViaPoint<double>> v;
   for (int k = 1; k <= o.via_points; ++k) {
     FootViaPoint<double> p;
     p.time = o.duration * k / (o.via_points + 1);
     p.forward = o.step_length * minimum_jerk_progress(p.time / o.duration);
-    p.height = seed.evaluate(p.time).position.z();
+    p.height = paper.evaluate(p.time).position.z();
     v.push_back(p);
   }
   return v;
@@ -425,12 +425,12 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
   const std::vector<int>& at = setup->limit_samples();
   // Nominal values in each margin's own units (m, N, W, rad): the largest
   // |margin| of that kind along the start path, so the scaled rows are O(1).
-  const EnergyReport& seed = cache->values(setup->start()).report;
-  problem->set_objective_scale(std::max(std::abs(seed.total), 1e-6));
+  const EnergyReport& at_start = cache->values(setup->start()).report;
+  problem->set_objective_scale(std::max(std::abs(at_start.total), 1e-6));
   std::vector<double> nominal(kMarginsPerSample, 0.0);
   for (int i = 0; i < o.samples; ++i)
     for (int m = 0; m < kMarginsPerSample; ++m)
-      nominal[static_cast<std::size_t>(m)] = std::max(nominal[static_cast<std::size_t>(m)], std::abs(seed.margins(kMarginsPerSample * i + m)));
+      nominal[static_cast<std::size_t>(m)] = std::max(nominal[static_cast<std::size_t>(m)], std::abs(at_start.margins(kMarginsPerSample * i + m)));
   std::vector<double> scales;
   for (std::size_t k = 0; k < at.size(); ++k) {
     const int i = at[k];

@@ -8,6 +8,7 @@
 # again (e.g. after merging a branch that added call sites) changes only what
 # is new. Run from anywhere inside the repository:
 #   scripts/dev/rename_seed_to_paper.sh
+# Lines marked "old spelling" (the errors that name the old values) are kept.
 # What it cannot decide (a bare "seed" that may be a random seed) is fixed by
 # hand; `git grep -niw seed` afterwards lists what is left to read.
 set -euo pipefail
@@ -24,6 +25,7 @@ mapfile -t files < <(git ls-files | grep -v -x "$self" | grep -v -e '^fuzz/' -e 
 
 # 1. Identifiers (C++, Python, CMake, test names) that mean the paper.
 perl -pi -e '
+  next if /old spelling/;  # the errors that name the old values keep them
   s/\bseed_section4/paper_section4/g;
   s/\bfast_seed_swing_step\b/fast_paper_swing_step/g;
   s/\bseed_swing_step\b/paper_swing_step/g;
@@ -53,6 +55,7 @@ perl -pi -e '
 
 # 2. User-facing values: the trajectory names, the study reference label.
 perl -pi -e '
+  next if /old spelling/;  # the errors that name the old values keep them
   s/\bfast-seed\b/fast-paper/g;
   s/--trajectory seed\b/--trajectory paper/g;
   s/--run seed\b/--run paper/g;
@@ -62,6 +65,7 @@ perl -pi -e '
 
 # 3. Prose: "the seed" as the source paper or its step.
 perl -pi -e '
+  next if /old spelling/;  # the errors that name the old values keep them
   s/\b[Ss]eed paper\x27s\b/paper\x27s/g;
   s/\bthe seed paper\b/the paper/g;
   s/\bThe seed paper\b/The paper/g;

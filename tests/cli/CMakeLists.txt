@@ -1,7 +1,7 @@
 # The lander-gait executable as a user runs it.
 set(LG $<TARGET_FILE:lander-gait>)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/../data)
-add_test(NAME cli_forces_paper_step COMMAND ${LG} forces --output ${CMAKE_CURRENT_BINARY_DIR}/seed.csv)
+add_test(NAME cli_forces_paper_step COMMAND ${LG} forces --output ${CMAKE_CURRENT_BINARY_DIR}/paper.csv)
 set_tests_properties(cli_forces_paper_step PROPERTIES PASS_REGULAR_EXPRESSION "wrote 400 samples x 100 columns")
 add_test(NAME cli_forces_csv_trajectory COMMAND ${LG} forces --trajectory ${DATA}/three_samples.csv --leg 2
          --output ${CMAKE_CURRENT_BINARY_DIR}/three.csv)
@@ -178,6 +178,7 @@ cli_run(cli_energy_json_prints_friction 0 "friction included: b1: Coulomb \\+ St
 cli_run(cli_forces_friction_labels 0 "drive force only, no friction.*drive \\+ friction \\(friction included: b1: Coulomb"
         ARGS forces -o ${OUT}/forces_labels.csv)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cmake)  # lander-gait bench
+include(${CMAKE_CURRENT_SOURCE_DIR}/paper_tests.cmake)  # issue 15: paper names, bench record provenance, --quiet, --check
 
 # Provenance, study --check, solvers, --quiet (issue 15: 1, 6; docs/studies.md).
 # The folder's provenance is checked by an independent script (hashlib re-hashes the copied inputs).

@@ -2,7 +2,10 @@
 """Checks a results folder's provenance independently of the program:
 every provenance.json field is present and non-empty, each input copied
 into inputs/ hashes (hashlib) to the recorded SHA-256 and equals its source,
-and, for a study, summary.json agrees with runs.json.
+for a study, summary.json agrees with runs.json, and for a benchmark
+campaign every run record (runs.json, runs.csv, runs/*.json) names the
+program version, commit and kernel of provenance.json and the SHA-256 of
+its problem's copied definition, with the solver's options.
     check_results_folder.py FOLDER ROLE...   (the input roles expected, in order)"""
 import hashlib
 import json
@@ -46,6 +49,31 @@ for i in p["inputs"]:
         fail("%s: differs from its copy %s" % (i["source"], copy))
     if os.path.getsize(copy) != i["bytes"]:
         fail("%s: size differs from the recorded %d bytes" % (copy, i["bytes"]))
+
+runs_file = os.path.join(folder, "runs.json")
+bench = os.path.exists(os.path.join(folder, "campaign.json")) or (
+    os.path.exists(runs_file) and isinstance(json.load(open(runs_file)), list))
+if bench:
+    import csv
+    problems = {i["sha256"] for i in p["inputs"] if i["role"] == "problem"}
+    records = json.load(open(runs_file))
+    single = [json.load(open(os.path.join(folder, "runs", f))) for f in sorted(os.listdir(os.path.join(folder, "runs")))]
+    rows = list(csv.DictReader(open(os.path.join(folder, "runs.csv"))))
+    if not records or len(rows) != len(records):
+        fail("runs.json has %d records, runs.csv %d rows" % (len(records), len(rows)))
+    for where, r in [("runs.json", r) for r in records] + [("runs/", r) for r in single] + [("runs.csv", r) for r in rows]:
+        want = {"program_version": p["version"], "commit": p["commit"], "kernel": p["sample_kernel"]}
+        for key, value in want.items():
+            if r.get(key) != value:
+                fail("%s %s: %s is %r, provenance.json says %r" % (where, r.get("id"), key, r.get(key), value))
+        if r.get("problem_sha256") not in problems:
+            fail("%s %s: problem_sha256 %r is no copied problem's (%s)" % (where, r.get("id"), r.get("problem_sha256"), sorted(problems)))
+        for key in ["problem", "problem_version", "solver_options"]:
+            if r.get(key) in (None, ""):
+                fail("%s %s: no %s" % (where, r.get("id"), key))
+        if where != "runs.csv" and not r["run"].get("options"):
+            fail("%s %s: no solver options in the run record" % (where, r.get("id")))
+    print("ok: %d bench records name the program, kernel and problem hash" % len(records))
 
 summary = os.path.join(folder, "summary.json")
 if os.path.exists(summary):

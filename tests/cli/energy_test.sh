@@ -25,6 +25,9 @@ via_points:
 YAML
 "$LG" study "$QUICK" -o study > study.log
 "$LG" energy --study study --run paper --json study_paper.json
+# The reference's old name is refused with the new one named (exit code 2), not taken as an alias.
+rc=0; "$LG" energy --study study --run seed > old_name.txt 2>&1 || rc=$?  # old spelling
+[ "$rc" -eq 2 ] && grep -q "'seed' is now called 'paper'.*use --run paper" old_name.txt || { echo "FAIL: --run paper gave $rc: $(cat old_name.txt)"; exit 1; }
 "$LG" energy --study study --json study_best.json > best.txt
 grep -q "friction included: b1: Coulomb" best.txt
 "$LG" energy --trajectory study/trajectories/p1_paper.csv --metric positive_work --json csv_paper.json
@@ -57,11 +60,11 @@ same("study_best.json", "csv_best.json", 1e-12, "study best run vs its trajector
 same("forces.json", "via_400.json", 1e-9, "forces CSV vs --via")
 same("via_400.json", "file_400.json", 1e-12, "--via vs --via-file")
 runs = load("study/runs.json")
-seed = runs["reference_runs"][0]["exact_energy"]
+paper = runs["reference_runs"][0]["exact_energy"]
 mine = load("study_paper.json")
-if mine["metric"] != "positive_work" or abs(mine["energy"] - seed) > 1e-12 * abs(seed):
-    bad.append(f"study's exact paper energy {seed!r} vs energy --study {mine['energy']!r} ({mine['metric']})")
-if abs(mine["metrics"]["positive_work"] - seed) > 1e-12 * abs(seed): bad.append("metrics.positive_work differs from the study's")
+if mine["metric"] != "positive_work" or abs(mine["energy"] - paper) > 1e-12 * abs(paper):
+    bad.append(f"study's exact paper energy {paper!r} vs energy --study {mine['energy']!r} ({mine['metric']})")
+if abs(mine["metrics"]["positive_work"] - paper) > 1e-12 * abs(paper): bad.append("metrics.positive_work differs from the study's")
 print("\n".join(bad) if bad else "energy: every input form and round trip agrees")
 sys.exit(1 if bad else 0)
 PY

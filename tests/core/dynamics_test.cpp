@@ -221,7 +221,7 @@ TEST(ForceOffset, MovesTheReportedHookeMomentNotTheActuatorForces) {
   b.evaluate(step.at(0.3), sb);
   for (std::size_t j = 0; j < 3; ++j) {
     EXPECT_NEAR(sa.dynamics.drive_force[j], sb.dynamics.drive_force[j], 1e-12);
-    // Seed: M_J = [-c F_y, c F_x, 0] in the link frame for an offset c along the link's z axis.
+    // The paper: M_J = [-c F_y, c F_x, 0] in the link frame for an offset c along the link's z axis.
     const Mat3& R = sa.kinematics.struts[j].rotation;
     const Vec3 F = R.transpose() * sa.dynamics.hooke_force[j];
     const Vec3 dM = R.transpose() * (sa.dynamics.hooke_moment[j] - sb.dynamics.hooke_moment[j]);

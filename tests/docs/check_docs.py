@@ -53,6 +53,7 @@ class Checker:
         self.help_cache = {}
         self.commands = 0
         self.paths = 0
+        self.written = set()  # output folders of the file's earlier commands
 
     def fail(self, where, what):
         self.problems.append(f"{where}: {what}")
@@ -217,8 +218,13 @@ class Checker:
                 return
             args = args[1:]
         known = self.options_in(help_text)
-        if not synopsis and "--check" in known and os.path.basename(path) == "lander-gait":
+        # Inputs an earlier command of the same file writes (friction_rig -o rig, then --data rig/...)
+        # do not exist here: such a command is parsed only.
+        made_earlier = any(a.rstrip("/") in self.written or a.split("/", 1)[0] in self.written for a in args)
+        outputs = [args[i + 1].rstrip("/") for i, a in enumerate(args[:-1]) if a in OUTPUT_OPTIONS]
+        if not synopsis and "--check" in known and os.path.basename(path) == "lander-gait" and not made_earlier:
             self.check_runs(command_argv + args + ["--check"], where)
+        self.written.update(outputs)
         previous = ""
         for a in args:
             for alternative in re.split(r"[|\[\]]", a) if synopsis else [a]:
@@ -251,6 +257,7 @@ class Checker:
     # ---- Markdown -------------------------------------------------------------------
     def check_file(self, md):
         rel = os.path.relpath(md, self.root)
+        self.written = set()
         lines = open(md, encoding="utf-8").read().split("\n")
         in_fence = False
         pending = ""

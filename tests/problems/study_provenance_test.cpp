@@ -168,7 +168,7 @@ TEST(Provenance, SummaryJsonAgreesWithRunsJson) {
   const double gap = std::abs(bests[0] - bests[1]) / std::max(std::abs(bests[0]), std::abs(bests[1]));
   EXPECT_DOUBLE_EQ(a["relative_gap"].get<double>(), gap);
   EXPECT_EQ(a["verdict"], gap <= study.agreement_tolerance ? "yes" : "no");
-  EXPECT_EQ(point["reference"]["name"], "seed");
+  EXPECT_EQ(point["reference"]["name"], "paper");
   EXPECT_EQ(point["reference"]["objective"]["value"].get<double>(), runs["reference_runs"][0]["objective"].get<double>());
 }
 

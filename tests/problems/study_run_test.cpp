@@ -89,9 +89,9 @@ TEST(StudyRun, ResultsFolder) {
   EXPECT_FALSE(r.interrupted);
   EXPECT_EQ(r.runs_total, 4);
   ASSERT_EQ(r.runs.size(), 4u);
-  ASSERT_EQ(r.seeds.size(), 1u);
-  EXPECT_TRUE(r.seeds[0].feasible);
-  EXPECT_NEAR(r.seeds[0].objective, 2.73, 0.05);  // the paper's via points
+  ASSERT_EQ(r.references.size(), 1u);
+  EXPECT_TRUE(r.references[0].feasible);
+  EXPECT_NEAR(r.references[0].objective, 2.73, 0.05);  // the paper's via points
   for (const char* f : {"runs.csv", "runs.json", "summary.md", "trajectories/p1_paper.csv", "trajectories/p1_ipopt.csv",
                         "trajectories/p1_nlopt-slsqp.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;

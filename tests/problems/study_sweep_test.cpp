@@ -314,7 +314,7 @@ TEST(StudyProblemTypes, TheRunnerUsesTheTypesReferenceAndUnitAndWritesTheSweepPl
       ASSERT_EQ(cells.size(), 3u);
       EXPECT_NEAR(cells[0], r.points[static_cast<std::size_t>(point)].gravity.vector.norm(), 1e-12);
       // Exact (unsmoothed) energies, as the summary's sweep table.
-      EXPECT_NEAR(cells[1], r.seeds[static_cast<std::size_t>(point)].exact_energy, 1e-9 * std::abs(cells[1]));
+      EXPECT_NEAR(cells[1], r.references[static_cast<std::size_t>(point)].exact_energy, 1e-9 * std::abs(cells[1]));
       const landergait::optim::RunRecord& rec = r.runs[static_cast<std::size_t>(point)].record;
       if (rec.feasible) {
         const landergait::problems::StudyBatch* batch = nullptr;

@@ -100,7 +100,7 @@ TEST(SwingStudyProblemType, BuildsTheProblemItsSectionDescribes) {
   const StudyProblemInputs in = inputs();
   const std::shared_ptr<const StudyProblem> p = build(kSection, in);
   EXPECT_EQ(p->type(), "swing_via_points");
-  EXPECT_EQ(p->reference_name(), "seed");
+  EXPECT_EQ(p->reference_name(), "paper");
   EXPECT_EQ(p->objective_unit(), "J");
 
   // Without an 'energy.smoothing' section the widths are scaled to the start path's own peaks.

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     int leg, samples;  // leg 1..4
     FootPath<double> step;
   };
-  const Case cases[] = {{"seed", 1, kPaperSampleCount, paper_swing_step()},
+  const Case cases[] = {{"paper", 1, kPaperSampleCount, paper_swing_step()},
                         {"fast_paper", 3, 101, fast_paper_swing_step(2.0)}};
   for (const Case& c : cases) {
     for (const char* metric : {"positive_work", "absolute_work", "net_work", "electrical"}) {

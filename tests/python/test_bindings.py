@@ -20,7 +20,7 @@ def reference_values():
 
 
 def path_of(name):
-    return lg.paper_swing_step() if name == "seed" else lg.fast_paper_swing_step(2.0)
+    return lg.paper_swing_step() if name == "paper" else lg.fast_paper_swing_step(2.0)
 
 
 class MatchesCpp(unittest.TestCase):
@@ -47,7 +47,7 @@ class MatchesCpp(unittest.TestCase):
 
     def test_paper_step_energy_as_the_outside_program(self):
         # The outside C++ program's figure (examples/outside_project): electrical, leg 1, 400 samples.
-        c = next(c for c in reference_values() if c["path"] == "seed" and c["metric"] == "electrical")
+        c = next(c for c in reference_values() if c["path"] == "paper" and c["metric"] == "electrical")
         r = lg.LegEnergyEvaluator(lg.default_lander(), 1).evaluate(lg.paper_swing_step())
         self.assertAlmostEqual(r.total, c["total"], delta=1e-12 * c["total"])
         self.assertGreater(r.total, 0.0)

@@ -59,13 +59,13 @@ class StudyTest(unittest.TestCase):
         self.assertTrue(self.records["complete"])
 
     def test_paper_reference_equals_the_evaluator(self):
-        seed = self.records["reference_runs"][0]
+        paper = self.records["reference_runs"][0]
         ev = lg.LegEnergyEvaluator(self.study.lander, self.study.leg, metric="positive_work", smoothing_scales=self.study.smoothing)
-        r = ev.evaluate(self.study.path(np.array(seed["x"])), samples=60)
-        self.assertAlmostEqual(r.total, seed["objective"], delta=1e-12 * seed["objective"])
-        self.assertAlmostEqual(r.total_exact, seed["exact_energy"], delta=1e-12 * seed["exact_energy"])
+        r = ev.evaluate(self.study.path(np.array(paper["x"])), samples=60)
+        self.assertAlmostEqual(r.total, paper["objective"], delta=1e-12 * paper["objective"])
+        self.assertAlmostEqual(r.total_exact, paper["exact_energy"], delta=1e-12 * paper["exact_energy"])
         # The paper's via points are the paper's: 20, 40, 80 s; 20, 50, 20 mm.
-        path = self.study.path(np.array(seed["x"]))
+        path = self.study.path(np.array(paper["x"]))
         np.testing.assert_allclose([v.time for v in path.via_points], [20, 40, 80], rtol=1e-12)
         np.testing.assert_allclose([v.height for v in path.via_points], [0.02, 0.05, 0.02], rtol=1e-12)
 

@@ -218,7 +218,7 @@ TEST(FrictionFit, RobustLossShrugsOffFivePercentOutliers) {
 
 /// The held-out paper steps' energy: the evaluator's absolute work with the
 /// fitted friction (on `lander`) against the trapezoid of the data's own
-/// sum |F v|. Returns the relative error per motion (seed, fast-paper).
+/// sum |F v|. Returns the relative error per motion (paper, fast-paper).
 std::vector<double> held_out_energy_errors(const LanderModel& lander, const FrictionData& d, const FrictionFitSummary& s) {
   LanderModel fitted = lander;
   for (LegModel& leg : fitted.legs)
@@ -227,7 +227,7 @@ std::vector<double> held_out_energy_errors(const LanderModel& lander, const Fric
   eo.metric = EnergyMetric::AbsoluteWork;
   const LegEnergyEvaluator evaluator(fitted, LegNumber(1), eo);
   std::vector<double> errors;
-  for (const auto& [name, path] : {std::make_pair(std::string("seed"), paper_swing_step()), std::make_pair(std::string("fast-paper"), fast_paper_swing_step(2.0))}) {
+  for (const auto& [name, path] : {std::make_pair(std::string("paper"), paper_swing_step()), std::make_pair(std::string("fast-paper"), fast_paper_swing_step(2.0))}) {
     const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kPaperSampleCount));
     double reference = 0.0;
     for (int j = 1; j <= 3; ++j) {
@@ -248,7 +248,7 @@ TEST(FrictionFit, EnergyWithFittedParametersMatchesTheHeldOutData) {
   FrictionData d = rig_data();
   add_rig_noise(d, {2.0, 0.0, 0.0, 11});
   FrictionFitOptions o = stribeck_with_load();
-  o.holdout = {"seed", "fast-paper"};
+  o.holdout = {"paper", "fast-paper"};
   for (double e : held_out_energy_errors(lander(), d, fitting::fit_friction(d, o))) EXPECT_LT(std::abs(e), 0.01);
 }
 
@@ -360,7 +360,7 @@ TEST(FrictionFit, SymmetricFitOfAsymmetricDataShowsTheMisfit) {
   // the held-out data's own noisy |F v| moves their energy by up to about 1 %
   // between noise seeds, so the 1 % bound is for one realisation).
   FrictionFitOptions asym = asymmetric_fit(), sym = stribeck_with_load();
-  asym.holdout = sym.holdout = {"seed", "fast-paper"};
+  asym.holdout = sym.holdout = {"paper", "fast-paper"};
   for (const double sigma : {0.0, 2.0}) {
     FrictionData d = asymmetric_rig_data();
     add_rig_noise(d, {sigma, 0.0, 0.0, 11});

@@ -153,7 +153,7 @@ TEST_P(PrototypeVsModel, ActuatorAndHookeForcesAgreeAtEverySample) {
   const LanderModel& lander = reference_lander();
   const FootMotion motion = step_foot_motion(lander, c.leg, path_for(c.duration));
   const Leg leg(lander, c.leg);
-  // Seed the Assembler 0.02 rad away from our kinematics' Hooke angles, so
+  // Start the Assembler 0.02 rad away from our kinematics' Hooke angles, so
   // the configuration is Simbody's own; the rates it solves from zero.
   PrototypeOptions options;
   options.seed_perturbation = 0.02;
@@ -189,7 +189,7 @@ TEST_P(PrototypeVsModel, ActuatorAndHookeForcesAgreeAtEverySample) {
     ASSERT_LT(p.constraint_error, 1e-10) << "t = " << p.time;
     ASSERT_LT(p.motion_error, 1e-12) << "t = " << p.time;
     for (std::size_t j = 0; j < 3; ++j) {
-      // Simbody assembled from a perturbed seed lands on our kinematics' angles.
+      // Simbody assembled from a perturbed guess lands on our kinematics' angles.
       ASSERT_NEAR(p.angle_a[j], model[i].kinematics.struts[j].angle_a, 1e-9) << "t = " << p.time;
       ASSERT_NEAR(p.angle_b[j], model[i].kinematics.struts[j].angle_b, 1e-9) << "t = " << p.time;
     }
@@ -424,8 +424,8 @@ TEST(VirtualPrototype, EnergyIntegralMatchesSimbodyEnergies) {
   std::printf("actuator work %.9f J, change of mechanical energy %.9f J\n", work, dE);
 }
 
-TEST(VirtualPrototype, AssemblyDoesNotDependOnTheSeed) {
-  // The Assembler finds the same configuration from a seed 0.05 rad off.
+TEST(VirtualPrototype, AssemblyDoesNotDependOnTheInitialGuess) {
+  // The Assembler finds the same configuration from a guess 0.05 rad off.
   const LanderModel& lander = reference_lander();
   const FootMotion motion = step_foot_motion(lander, 0, paper_swing_step());
   VirtualPrototype exact(lander, 0);

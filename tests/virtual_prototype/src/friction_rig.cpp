@@ -61,7 +61,7 @@ std::vector<RigMotion> standard_rig_motions(const LanderModel& lander, int leg) 
   // Two reversals a period; half-step offsets keep samples off the exact zeros.
   for (int a = 0; a < 3; ++a)
     out.push_back({std::string("reversal-") + kAxis[a], oscillation(home, 0.02 * Vec3::Unit(a), 4.0), 4.0, 800, 0.5});
-  out.push_back({"seed", step_foot_motion(lander, leg, paper_swing_step()), 100.0, kPaperSampleCount, 0.0});
+  out.push_back({"paper", step_foot_motion(lander, leg, paper_swing_step()), 100.0, kPaperSampleCount, 0.0});
   out.push_back({"fast-paper", step_foot_motion(lander, leg, fast_paper_swing_step(2.0)), 2.0, kPaperSampleCount, 0.0});
   return out;
 }

@@ -229,7 +229,7 @@ PrototypeSample VirtualPrototype::evaluate(double t) {
   State& s = m.state;
   s.setTime(t);
 
-  // Seed the Hooke angles from our kinematics (optionally perturbed); the
+  // Start the Hooke angles from our kinematics (optionally perturbed); the
   // slider q's are prescribed and set by the Assembler itself.
   const LegKinematics<double>& k = m.driver->kinematics(t);
   for (std::size_t j = 0; j < 3; ++j) {

@@ -1,5 +1,5 @@
 #pragma once
-// Newton-Euler dynamics of one hybrid leg (seed section 3, derived in full
+// Newton-Euler dynamics of one hybrid leg (paper section 3, derived in full
 // in docs/dynamics.md). Every rigid body (three Hooke crosses, six links)
 // gets its inertial-minus-gravity wrench; the two ball-joint forces follow
 // from the four Hooke revolute conditions (no moment about a frictionless

@@ -1,6 +1,6 @@
 #pragma once
 // Exact kinematics of the series-parallel hybrid leg from the foot's
-// position, velocity and acceleration in O0 (seed section 2, with exact
+// position, velocity and acceleration in O0 (paper section 2, with exact
 // derivatives instead of the paper's numerical differentiation).
 #include <array>
 

@@ -19,7 +19,7 @@ template <class S> struct LegSample {
 class Leg {
  public:
   /// Leg `index` (0..3) of a lander, with gravity in its base frame O0
-  /// for the body at rest and level (the swing phase of the seed, eq. 14).
+  /// for the body at rest and level (the swing phase of the paper, eq. 14).
   Leg(const LanderModel& lander, int index)
       : model_(lander.legs.at(static_cast<std::size_t>(index))),
         index_(index),

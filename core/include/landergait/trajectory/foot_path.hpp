@@ -328,7 +328,7 @@ extern template class FootPath<double>;
 
 /// The paper's interior via points for a step of the given duration: the
 /// paper's times scaled by duration / 100 s, heights 20, 50, 20 mm, forward
-/// positions x_k = L s(t_k / T) with the minimum-jerk progress s (the seed does
+/// positions x_k = L s(t_k / T) with the minimum-jerk progress s (the paper does
 /// not state them; see docs/trajectories.md).
 template <class Scalar>
 std::vector<FootViaPoint<Scalar>> paper_swing_via_points(const Scalar& duration) {

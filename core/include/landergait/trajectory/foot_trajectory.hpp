@@ -49,7 +49,7 @@ void write_foot_trajectory_csv(const std::string& path, const FootTrajectory& tr
 
 /// Replace velocities and accelerations by second-order finite differences
 /// of the sampled positions (one-sided at the ends), as the paper did. For
-/// reproducing the seed only: the exact derivatives are the default.
+/// reproducing the paper only: the exact derivatives are the default.
 void differentiate_numerically(FootTrajectory& trajectory);
 
 /// Checks: at least 2 samples, strictly increasing finite times, finite values.

@@ -149,6 +149,9 @@ struct FrictionFitSummary {
 /// cannot be fitted (too few samples, a velocity that never changes sign,
 /// load_dependent without transverse force, an unknown holdout motion).
 FrictionFitSummary fit_friction(const FrictionData& data, const FrictionFitOptions& options = {});
+/// The checks fit_friction makes before it fits (the loss scale, the holdout
+/// motions): InputError for the first that fails. For `fit-friction --check`.
+void check_friction_fit(const FrictionData& data, const FrictionFitOptions& options);
 
 /// The friction force of `m` on one sample (exact sign), as the fit sees it.
 double friction_of(const FrictionModel& m, const FrictionSample& s);

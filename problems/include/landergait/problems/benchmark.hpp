@@ -37,11 +37,15 @@ struct BenchmarkProblem {
   std::string description;
   std::string type;                  ///< 'problem.type' (study problem type), or "c++"
   std::string source;                ///< file it was read from
+  std::string sha256;                ///< of the definition file's bytes (every record names it)
+  /// The files the definition refers to (role "lander" or "problem file", path
+  /// as read): copied with their SHA-256 into a campaign's inputs/.
+  std::vector<std::pair<std::string, std::string>> input_files;
   int dimension = 0;                 ///< variables, checked against the built problem
   int constraints = 0;               ///< constraint rows, checked likewise
   BestKnown best;                    ///< f_best
   double reference_objective = 0.0;  ///< f_0: the objective at the reference point
-  std::string reference_name;        ///< "seed", "baseline", "start"
+  std::string reference_name;        ///< "paper", "baseline", "start"
   optim::ProblemFactory factory;     ///< a fresh problem per run
   std::shared_ptr<const StudyProblem> study_problem;  ///< null for problems built in C++
 };
@@ -83,12 +87,16 @@ struct PlannedRun {
   std::uint64_t seed = 0;       ///< optim::derive_run_seed(suite.seed, seed_index)
 };
 
-/// A finished run with what it ran on.
+/// A finished run with what it ran on: the program (version, commit, sample
+/// kernel), the problem (name, version, hash of its definition file) and
+/// the solver's options as given (`run.options` holds them in full).
 struct BenchmarkRecord {
   std::string id, suite;
   int suite_version = 0;
+  std::string program_version, commit, kernel;
   std::string problem;
   int problem_version = 0, dimension = 0, constraints = 0;
+  std::string problem_sha256;
   std::string solver;
   nlohmann::json solver_options = nlohmann::json::object();
   int seed_index = 0;

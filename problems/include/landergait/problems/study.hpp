@@ -188,7 +188,7 @@ struct StudyBatch {
 struct StudyResult {
   std::vector<SweepPoint> points;
   std::vector<StudyBatch> batches;
-  std::vector<ReferenceRun> seeds;  ///< one per evaluated sweep point
+  std::vector<ReferenceRun> references;  ///< one per evaluated sweep point
   std::vector<StudyRun> runs;        ///< finished runs, ordered by (point, solver, run index)
   int runs_total = 0;
   int resumed = 0;                   ///< finished runs kept from the folder (resume)

@@ -44,7 +44,7 @@ class StudyProblem {
   /// The point solutions are compared with, in make_problem()'s layout:
   /// the paper's via points (swing), the hand-written baseline gait (gait timing).
   virtual Eigen::VectorXd reference_point() const = 0;
-  virtual std::string reference_name() const = 0;  ///< "seed", "baseline"
+  virtual std::string reference_name() const = 0;  ///< "paper", "baseline"
   /// Unit of the objective as reported ("J", "J/m").
   virtual std::string objective_unit() const = 0;
   /// The objective at x without smoothing: what summaries and tables report.

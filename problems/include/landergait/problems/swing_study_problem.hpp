@@ -27,7 +27,7 @@ class SwingStudyProblem final : public StudyProblem {
   /// half the start path's own peak actuator speed (velocity) or power.
   void check(const std::string& context) const override;
   Eigen::VectorXd reference_point() const override;
-  std::string reference_name() const override { return "seed"; }
+  std::string reference_name() const override { return "paper"; }
   std::string objective_unit() const override { return "J"; }
   double exact_objective(const Eigen::VectorXd& x) const override;
   PointReport describe(const Eigen::VectorXd& x) const override;

@@ -27,7 +27,7 @@ struct RigMotion {
 /// the foot through its home position along each O0 axis, both directions, at
 /// 0.02, 0.05, 0.1 and 0.2 m/s ("sweep-x+0.05"); slow sinusoidal reversals
 /// through zero velocity along each axis ("reversal-x"); the paper step
-/// ("seed", 100 s) and the fast step ("fast-paper", 2 s).
+/// ("paper", 100 s) and the fast step ("fast-paper", 2 s).
 std::vector<RigMotion> standard_rig_motions(const LanderModel& lander, int leg);
 /// Only the constant-velocity sweeps (data that cannot identify Stribeck terms).
 std::vector<RigMotion> sweep_rig_motions(const LanderModel& lander, int leg);

@@ -33,7 +33,7 @@ struct PrototypeOptions {
   /// Accuracy of System::projectU for the free Hooke rates.
   double velocity_accuracy = 1e-13;
   /// Added to every seeded Hooke angle (rad) before assembly, to show that
-  /// the Assembler -- not the seed -- finds the configuration.
+  /// the Assembler -- not the initial guess -- finds the configuration.
   double seed_perturbation = 0.0;
   /// Friction in the three prismatic joints (the test rig, friction_rig.hpp):
   /// a Simbody force element with the leg's own friction parameters
