@@ -122,7 +122,10 @@ void run_bench_on(const BenchOptions& o, const BenchRanks& ranks) {
   co.barrier = [&ranks] { ranks.barrier(); };
   {
     lp::BenchmarkSuite check = suite;
-    const std::vector<lp::PlannedRun> plan = lp::plan_campaign(check, co);  // every error before anything runs
+    // --check, as study --check: the folder only with --resume (whether the campaign there continues).
+    lp::CampaignOptions planned = co;
+    if (o.check && !o.resume) planned.output_dir.clear();
+    const std::vector<lp::PlannedRun> plan = lp::plan_campaign(check, planned);  // every error before anything runs
     if (o.check) {
       if (lead && !o.quiet)
         std::cout << "bench " << suite.name << " v" << suite.version << " (" << suite.source << ") is valid: " << check.problems.size()

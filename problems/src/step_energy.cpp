@@ -204,6 +204,9 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
   std::vector<double> x;
   const std::string where = folder + ", sweep point " + std::to_string(point);
   if (run == reference) {
+    if (!j.contains("reference_runs") || !j["reference_runs"].is_array())
+      throw InputError(runs_file + ": no 'reference_runs' (a folder written before the paper's step was called 'paper' has "
+                       "'seed_reference'): rerun the study");  // old spelling
     for (const nlohmann::json& r : j.at("reference_runs"))
       if (r.at("sweep_point").get<int>() == point) {
         x = r.at("x").get<std::vector<double>>();

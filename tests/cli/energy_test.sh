@@ -27,7 +27,7 @@ YAML
 "$LG" energy --study study --run paper --json study_paper.json
 # The reference's old name is refused with the new one named (exit code 2), not taken as an alias.
 rc=0; "$LG" energy --study study --run seed > old_name.txt 2>&1 || rc=$?  # old spelling
-[ "$rc" -eq 2 ] && grep -q "'seed' is now called 'paper'.*use --run paper" old_name.txt || { echo "FAIL: --run paper gave $rc: $(cat old_name.txt)"; exit 1; }
+[ "$rc" -eq 2 ] && grep -q "'seed' is now called 'paper'.*use --run paper" old_name.txt || { echo "FAIL: --run seed gave $rc: $(cat old_name.txt)"; exit 1; }  # old spelling
 "$LG" energy --study study --json study_best.json > best.txt
 grep -q "friction included: b1: Coulomb" best.txt
 "$LG" energy --trajectory study/trajectories/p1_paper.csv --metric positive_work --json csv_paper.json

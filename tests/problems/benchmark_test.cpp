@@ -8,7 +8,9 @@
 
 #include "../optim/test_problems.hpp"
 #include "landergait/common/input_error.hpp"
+#include "landergait/build_info.hpp"
 #include "landergait/problems/benchmark.hpp"
+#include "landergait/problems/provenance.hpp"
 #include "landergait/problems/benchmark_profiles.hpp"
 #include "landergait/common/yaml_reader.hpp"
 
@@ -137,6 +139,11 @@ TEST(BenchmarkCampaign, RecordsReportsAndDeterminismAcrossJobs) {
     EXPECT_TRUE(fs::exists(one / "runs" / (r.id + ".json"))) << r.id;
     EXPECT_EQ(r.max_evaluations, std::lround(50.0 * (r.dimension + 1)));
     EXPECT_LE(r.run.objective_evaluations, r.max_evaluations);
+    // What produced it: this build, on the kernel that runs here.
+    EXPECT_EQ(r.program_version, landergait::build_info().version);
+    EXPECT_EQ(r.commit, landergait::build_info().git_commit);
+    EXPECT_EQ(r.kernel, landergait::build_info().kernel);
+    EXPECT_EQ(lp::benchmark_record_from_json(lp::to_json(r)).kernel, r.kernel);
   }
   std::ifstream csv(one / "runs.csv");
   int lines = 0;
@@ -304,6 +311,8 @@ TEST(BenchmarkSuite, ReadsFilesThroughTheProblemTypeRegistry) {
   EXPECT_EQ(s.problems[0].name, "rosen4");
   EXPECT_EQ(s.problems[0].version, 2);
   EXPECT_EQ(s.problems[0].dimension, 4);
+  EXPECT_EQ(s.problems[0].sha256, lp::sha256_hex(kProblem));  // of the definition's bytes
+  EXPECT_TRUE(s.problems[0].input_files.empty());             // names no lander or problem file
   EXPECT_DOUBLE_EQ(s.problems[0].reference_objective, lo::testing::make_rosenbrock({-2.0, 2.0}, 4)->objective(s.problems[0].factory()->start()));
   EXPECT_EQ(s.solvers[1].options.at("initial_step").get<double>(), 0.1);
   EXPECT_EQ(s.budgets, (std::vector<double>{20, 200}));
