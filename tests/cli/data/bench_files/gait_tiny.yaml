@@ -11,5 +11,5 @@ problem:
   samples_per_phase: 2
   max_cycle_time: 60     # s
 dimension: 16
-constraints: 1
+constraints: 2657
 best_known: {objective: 1, solver: none, seed: 0, budget: none, date: 2026-12-16, how: a bound below f_0 for the tests (not optimised)}
