@@ -204,7 +204,10 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
   std::vector<double> x;
   const std::string where = folder + ", sweep point " + std::to_string(point);
   if (run == reference) {
-    for (const nlohmann::json& r : j.at("seed_reference"))
+    if (!j.contains("reference_runs") || !j["reference_runs"].is_array())
+      throw InputError(runs_file + ": no 'reference_runs' (a folder written before the paper's step was called 'paper' has "
+                       "'seed_reference'): rerun the study");  // old spelling
+    for (const nlohmann::json& r : j.at("reference_runs"))
       if (r.at("sweep_point").get<int>() == point) {
         x = r.at("x").get<std::vector<double>>();
         s.study_exact_energy = r.at("exact_energy").is_number() ? r.at("exact_energy").get<double>() : NAN;
@@ -231,6 +234,8 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
       }
     }
     if (!run.empty() && !label_seen) {
+      if (run == "seed" && reference == "paper")  // old spelling
+        throw InputError("--run: 'seed' is now called 'paper' (the paper's via points): use --run paper");
       std::string labels = reference;
       for (const nlohmann::json& v : j.at("solvers")) labels += ", " + v.at("label").get<std::string>();
       throw InputError("--run: '" + run + "' is not a solver label of the study in " + folder + " (labels: " + labels + ")");

@@ -67,7 +67,7 @@ class Driver {
 };
 
 /// Prescribed position-level motion of slider j: q = b_j(t), q' = b_j'(t),
-/// q'' = b_j''(t) (the seed's ADAMS motion driver on the prismatic joint).
+/// q'' = b_j''(t) (the paper's ADAMS motion driver on the prismatic joint).
 class StrutDriverMotion : public SimTK::Motion::Custom::Implementation {
  public:
   StrutDriverMotion(std::shared_ptr<const Driver> driver, int strut)
@@ -229,7 +229,7 @@ PrototypeSample VirtualPrototype::evaluate(double t) {
   State& s = m.state;
   s.setTime(t);
 
-  // Seed the Hooke angles from our kinematics (optionally perturbed); the
+  // Start the Hooke angles from our kinematics (optionally perturbed); the
   // slider q's are prescribed and set by the Assembler itself.
   const LegKinematics<double>& k = m.driver->kinematics(t);
   for (std::size_t j = 0; j < 3; ++j) {

@@ -19,7 +19,7 @@ template <class S> struct LegSample {
 class Leg {
  public:
   /// Leg `index` (0..3) of a lander, with gravity in its base frame O0
-  /// for the body at rest and level (the swing phase of the seed, eq. 14).
+  /// for the body at rest and level (the swing phase of the paper, eq. 14).
   Leg(const LanderModel& lander, int index)
       : model_(lander.legs.at(static_cast<std::size_t>(index))),
         index_(index),
@@ -32,7 +32,7 @@ class Leg {
   int index() const { return index_; }
   const Vec3& gravity() const { return gravity_; }
 
-  /// Swing phase: base at rest, no foot force (seed eq. 30).
+  /// Swing phase: base at rest, no foot force (paper eq. 30).
   template <class S> void evaluate(const FootSample<S>& foot, LegSample<S>& out) const {
     BaseMotion<S> base;
     base.gravity = gravity_.template cast<S>();

@@ -1,7 +1,7 @@
 #pragma once
 // The swing via-point problem (swing_problem.hpp) as the study problem type
 // "swing_via_points": it reads its 'problem' section (docs/studies.md) and
-// adapts a SwingSetup to StudyProblem, with the seed's own via points as the
+// adapts a SwingSetup to StudyProblem, with the paper's own via points as the
 // reference.
 #include <filesystem>
 #include <memory>
@@ -27,7 +27,7 @@ class SwingStudyProblem final : public StudyProblem {
   /// half the start path's own peak actuator speed (velocity) or power.
   void check(const std::string& context) const override;
   Eigen::VectorXd reference_point() const override;
-  std::string reference_name() const override { return "seed"; }
+  std::string reference_name() const override { return "paper"; }
   std::string objective_unit() const override { return "J"; }
   double exact_objective(const Eigen::VectorXd& x) const override;
   PointReport describe(const Eigen::VectorXd& x) const override;

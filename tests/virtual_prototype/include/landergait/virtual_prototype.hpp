@@ -1,9 +1,9 @@
 #pragma once
 // The virtual prototype: an independent Simbody multibody model of one swing
-// leg (the seed's ADAMS check, section 4), built from the lander description
+// leg (the paper's ADAMS check, section 4), built from the lander description
 // alone. It never calls the project's Newton-Euler code; the only thing it
 // takes from the project's kinematics is the motion-driver input b_j(t),
-// b_j'(t), b_j''(t) of the three prismatic joints (the seed's ADAMS motion
+// b_j'(t), b_j''(t) of the three prismatic joints (the paper's ADAMS motion
 // drivers). Everything else -- the Hooke angles, the body motions and every
 // joint force -- comes from Simbody. See docs/virtual-prototype.md.
 //
@@ -33,7 +33,7 @@ struct PrototypeOptions {
   /// Accuracy of System::projectU for the free Hooke rates.
   double velocity_accuracy = 1e-13;
   /// Added to every seeded Hooke angle (rad) before assembly, to show that
-  /// the Assembler -- not the seed -- finds the configuration.
+  /// the Assembler -- not the initial guess -- finds the configuration.
   double seed_perturbation = 0.0;
   /// Friction in the three prismatic joints (the test rig, friction_rig.hpp):
   /// a Simbody force element with the leg's own friction parameters
