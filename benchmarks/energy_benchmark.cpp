@@ -21,8 +21,8 @@ const LanderModel& lander() {
 
 // One leg-sample: kinematics + Newton-Euler + energy of the three actuators.
 static void BM_LegSample(benchmark::State& state) {
-  const Leg leg(lander(), 0);
-  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const Leg leg(lander(), LegNumber(1));
+  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   LegSample<double> s;
   std::size_t i = 0;
   const ActuatorModel& a = leg.model().struts[0].actuator;
@@ -47,8 +47,8 @@ BENCHMARK(BM_LegSample);
 // the condition number; time per sample.
 static void BM_SampleKernel(benchmark::State& state, const std::string& isa) {
   const detail::SampleKernelInfo& k = detail::sample_kernel(isa);
-  const Leg leg(lander(), 0);
-  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const Leg leg(lander(), LegNumber(1));
+  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   std::vector<detail::SampleBlockInput> blocks;
   for (std::size_t i = 0; i + detail::kSampleBlock <= tr.size(); i += detail::kSampleBlock) {
     detail::SampleBlockInput in;
@@ -72,8 +72,8 @@ static void BM_SampleKernel(benchmark::State& state, const std::string& isa) {
 
 // Kinematics and Newton-Euler only.
 static void BM_LegDynamicsOnly(benchmark::State& state) {
-  const Leg leg(lander(), 0);
-  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const Leg leg(lander(), LegNumber(1));
+  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   LegSample<double> s;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -90,7 +90,7 @@ static void BM_SwingStepEnergy(benchmark::State& state, const std::string& isa) 
   EnergyOptions o;
   o.instruction_set = isa;
   const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
-  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const FootTrajectory tr = sample_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).total);
 }
 
@@ -101,7 +101,7 @@ static void BM_SwingStepGradient(benchmark::State& state, const std::string& isa
   o.instruction_set = isa;
   o.gradient = true;
   const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
-  const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).gradient(0));
 }
 
@@ -113,7 +113,7 @@ static void BM_SwingStepGradientAndLimitJacobian(benchmark::State& state) {
   o.margin_jacobian = true;
   for (int k = 0; k < 50; ++k) o.jacobian_samples.push_back(static_cast<int>(std::lround(k * 399.0 / 49.0)));
   const LegEnergyEvaluator ev(lander(), LegNumber(1), o);
-  const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), 0), 400);
+  const ParametrizedTrajectory tr = parametrize_in_leg(seed_swing_step(), step_frame(lander(), LegNumber(1)), 400);
   for (auto _ : state) benchmark::DoNotOptimize(ev.evaluate(tr).margin_jacobian(0, 0));
 }
 BENCHMARK(BM_SwingStepGradientAndLimitJacobian)->Unit(benchmark::kMicrosecond);

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       std::printf("%-24s %14s %14s %-14s\n", "order", "baseline J/m", "optimum J/m", "status");
       for (const auto& order : problems::distinct_crawl_orders(gait.steps[0].leg)) {
         std::string name;
-        for (int l : order) name += (name.empty() ? "" : ",") + lander.legs[static_cast<std::size_t>(l)].name;
+        for (const LegNumber l : order) name += (name.empty() ? "" : ",") + lander.legs[static_cast<std::size_t>(l.index())].name;
         try {
           const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, problems::with_leg_order(gait, lander, order), o);
           const auto problem = problems::make_gait_timing_problem(setup);

@@ -16,7 +16,7 @@ int main() {
   options.gradient = true;
   const LegEnergyEvaluator energy(lander, LegNumber(1), options);
   const FootPath<double> step = seed_swing_step();          // 100 s, 0.1 m forward, 0.05 m up
-  const EnergyReport r = energy.evaluate(parametrize_in_leg(step, step_frame(lander, 0), 400));
+  const EnergyReport r = energy.evaluate(parametrize_in_leg(step, step_frame(lander, LegNumber(1)), 400));
   std::printf("energy %.6f J (exact %.6f J), feasible %s\n", r.total, r.total_exact, r.feasible() ? "yes" : "no");
   for (std::size_t j = 0; j < 3; ++j)
     std::printf("  actuator b%zu: %.4f J, peak force %.3f N, rms current %.4f A\n", j + 1, r.actuators[j].energy,
@@ -29,8 +29,8 @@ int main() {
   gait.name = "outside crawl";
   gait.step_length = 0.1;
   gait.start_sideways = -0.15;
-  gait.swing_via_points = {{0.5, 0.5, 0.05}};  // mid-swing: half way, 5 cm up
-  const int order[4] = {2, 3, 1, 0};          // rear_right, front_right, rear_left, front_left
+  gait.swing_via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};  // mid-swing: half way, 5 cm up
+  const LegNumber order[4] = {LegNumber(3), LegNumber(4), LegNumber(2), LegNumber(1)};  // rear_right, front_right, rear_left, front_left
   const double sideways[4] = {0.3, 0.0, -0.3, 0.0};
   for (int k = 0; k < 4; ++k) gait.steps[static_cast<std::size_t>(k)] = {order[k], 0.025, sideways[k], 3.0, 8.0};
   const GaitCycleResult cycle = GaitCycleEvaluator(lander, gait).evaluate();

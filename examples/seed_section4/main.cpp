@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     const LanderModel lander = lander_file.empty() ? default_lander() : load_lander(lander_file);
     const FootPath<double> path = fast_seed_swing_step(duration);
     const FootMotion motion = step_foot_motion(lander, leg, path);
-    const Leg model(lander, leg);
+    const Leg model(lander, LegNumber(leg_number));
     VirtualPrototype vp(lander, leg);
     vp.set_foot_motion(motion);
 

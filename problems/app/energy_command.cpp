@@ -68,9 +68,9 @@ void run_energy(const EnergyCommandOptions& o, const CLI::App& c) {
         for (const std::string& v : o.via) step.via_points.push_back(problems::parse_via_point(v));
         source = "via points (command line)";
       }
-      trajectory = problems::via_point_trajectory(lander, o.leg, step, o.samples);
+      trajectory = problems::via_point_trajectory(lander, leg_option(o.leg), step, o.samples);
     }
-    result = problems::evaluate_step_energy(lander, o.leg, trajectory, energy, source);
+    result = problems::evaluate_step_energy(lander, leg_option(o.leg), trajectory, energy, source);
   }
   problems::print_step_energy(std::cout, result);
   if (!o.json.empty()) {

@@ -35,8 +35,7 @@ struct ForcesOptions {
 
 void run_forces(const ForcesOptions& o) {
   const LanderModel lander = o.lander.empty() ? default_lander() : load_lander(o.lander);
-  if (o.leg < 1 || o.leg > 4) throw InputError("--leg: must be 1..4, got " + std::to_string(o.leg));
-  const int li = o.leg - 1;
+  const LegNumber li = leg_option(o.leg);
   if (o.samples < 2 || o.samples > kMaxSamples)
     throw InputError("--samples: must lie in 2.." + std::to_string(kMaxSamples) + ", got " + std::to_string(o.samples));
   FootTrajectory tr;
@@ -95,7 +94,7 @@ void run_forces(const ForcesOptions& o) {
   // The same step with friction, as `energy` and the studies count it (no
   // time series: memory stays that of the trajectory).
   try {
-    const EnergyReport e = LegEnergyEvaluator(lander, LegNumber(o.leg)).evaluate(tr);
+    const EnergyReport e = LegEnergyEvaluator(lander, li).evaluate(tr);
     double positive = 0.0, electrical = 0.0;
     for (const ActuatorEnergyReport& a : e.actuators) {
       positive += a.positive_work;

@@ -107,7 +107,7 @@ std::string shading(const GaitCycleResult& r) {
   std::ostringstream g;
   int n = 1;
   for (const CyclePhase& p : r.phases)
-    if (p.swing_leg >= 0)
+    if (p.swing_leg)
       g << "set object " << n++ << " rect from " << format_number(p.start) << ", graph 0 to " << format_number(p.end)
         << ", graph 1 fc rgb '#eeeeee' fs solid noborder behind\n";
   return g.str();
@@ -196,7 +196,7 @@ std::string gait_summary_markdown(const GaitCycleResult& r, const LanderModel& l
   md << "- pulling or slipping stance feet: " << r.contact_flags.size() << " (leg, sample)\n";
   for (std::size_t k = 0; k < std::min<std::size_t>(r.contact_flags.size(), 20); ++k) {
     const ContactFlag& f = r.contact_flags[k];
-    md << "  - " << lander.legs[static_cast<std::size_t>(f.leg)].name << " at t = " << format_number(f.time) << " s: "
+    md << "  - " << lander.legs[static_cast<std::size_t>(f.leg.index())].name << " at t = " << format_number(f.time) << " s: "
        << (f.pulling ? "pulls" : "slips") << ", normal force " << format_number(f.margins.normal_force)
        << " N, friction margin " << format_number(f.margins.friction_margin) << " N\n";
   }
@@ -262,7 +262,7 @@ GaitReportFiles write_gait_report(const GaitCycleResult& r, const LanderModel& l
     // Top view: the support triangle at the middle of each swing, the feet, the CoM path.
     std::ostringstream data;
     for (const CyclePhase& p : r.phases) {
-      if (p.swing_leg < 0) continue;
+      if (!p.swing_leg) continue;
       const CycleSample& s = r.samples[static_cast<std::size_t>((p.first_sample + p.last_sample) / 2)];
       std::vector<Vec3> pts;
       for (const auto& f : s.lander.feet)
@@ -278,7 +278,7 @@ GaitReportFiles write_gait_report(const GaitCycleResult& r, const LanderModel& l
       << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nplot ";
     int n = 0;
     for (const CyclePhase& p : r.phases)
-      if (p.swing_leg >= 0) {
+      if (p.swing_leg) {
         g << (n ? ", " : "") << "'plots/support_polygons.csv' index " << n << " using 1:2 with lines title " << gp_quote(p.name);
         ++n;
       }

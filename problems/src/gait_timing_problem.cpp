@@ -15,15 +15,16 @@ namespace landergait::problems {
 namespace {
 
 /// Sideways side of a leg's home foot: +1 left (W +y), -1 right.
-double leg_side(const LanderModel& lander, int leg) {
-  const LegBase<double> b = leg_base(lander.legs[static_cast<std::size_t>(leg)], BodyPose<double>(), lander.gravity_world);
-  return (b.origin + b.rotation * lander.legs[static_cast<std::size_t>(leg)].home_foot).y() >= 0.0 ? 1.0 : -1.0;
+double leg_side(const LanderModel& lander, LegNumber leg) {
+  const LegModel& model = lander.legs[static_cast<std::size_t>(leg.index())];
+  const LegBase<double> b = leg_base(model, BodyPose<double>(), lander.gravity_world);
+  return (b.origin + b.rotation * model.home_foot).y() >= 0.0 ? 1.0 : -1.0;
 }
 
 std::string phase_label(const GaitSpec& g, const std::vector<std::string>& legs, int phase) {
   const int step = phase / 2;
   if (phase % 2 == 0) return "shift " + std::to_string(step + 1);
-  return "swing " + std::to_string(step + 1) + " (" + legs[static_cast<std::size_t>(g.steps[static_cast<std::size_t>(step)].leg)] + ")";
+  return "swing " + std::to_string(step + 1) + " (" + legs[static_cast<std::size_t>(g.steps[static_cast<std::size_t>(step)].leg.index())] + ")";
 }
 
 std::string phase_key(int phase) { return std::string(phase % 2 ? "swing_" : "shift_") + std::to_string(phase / 2 + 1); }
@@ -114,7 +115,7 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
   if (o.optimise_via_points)
     for (int k = 0; k < 4; ++k) {
       const GaitStep& s = baseline_.steps[static_cast<std::size_t>(k)];
-      GaitVariableSet v{"via_points.leg_" + std::to_string(s.leg + 1), {}, {}, {}, {}};
+      GaitVariableSet v{"via_points.leg_" + to_string(s.leg), {}, {}, {}, {}};
       const std::string step = "step" + std::to_string(k + 1) + "_";
       const std::size_t K = s.via_points.size();
       for (std::size_t i = 0; i < K; ++i) {
@@ -468,18 +469,18 @@ GaitViolation most_violated(const GaitTimingSetup& setup, const Eigen::VectorXd&
   return v;
 }
 
-std::vector<std::array<int, 4>> distinct_crawl_orders(int first_leg) {
-  std::array<int, 3> rest{};
+std::vector<std::array<LegNumber, 4>> distinct_crawl_orders(LegNumber first_leg) {
+  std::array<int, 3> rest{};  // leg numbers, in increasing order for next_permutation
   int n = 0;
-  for (int l = 0; l < 4; ++l)
-    if (l != first_leg) rest[static_cast<std::size_t>(n++)] = l;
-  std::vector<std::array<int, 4>> out;
-  do out.push_back({first_leg, rest[0], rest[1], rest[2]});
+  for (const LegNumber l : all_legs())
+    if (l != first_leg) rest[static_cast<std::size_t>(n++)] = l.number();
+  std::vector<std::array<LegNumber, 4>> out;
+  do out.push_back({{first_leg, LegNumber(rest[0]), LegNumber(rest[1]), LegNumber(rest[2])}});
   while (std::next_permutation(rest.begin(), rest.end()));
   return out;
 }
 
-GaitSpec with_leg_order(const GaitSpec& gait, const LanderModel& lander, const std::array<int, 4>& order) {
+GaitSpec with_leg_order(const GaitSpec& gait, const LanderModel& lander, const std::array<LegNumber, 4>& order) {
   GaitSpec g = gait;
   double a = std::abs(gait.start_sideways), y = gait.start_sideways;
   for (const GaitStep& s : gait.steps) a = std::max(a, std::abs(y += s.shift_sideways));
@@ -496,8 +497,7 @@ GaitSpec with_leg_order(const GaitSpec& gait, const LanderModel& lander, const s
     s.shift_sideways = place[k] - previous;
     previous = place[k];
   }
-  g.name = gait.name + " (order " + std::to_string(order[0] + 1) + std::to_string(order[1] + 1) + std::to_string(order[2] + 1) +
-           std::to_string(order[3] + 1) + ")";
+  g.name = gait.name + " (order " + to_string(order[0]) + to_string(order[1]) + to_string(order[2]) + to_string(order[3]) + ")";
   validate_gait(g, lander);
   return g;
 }

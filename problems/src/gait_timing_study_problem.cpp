@@ -103,11 +103,11 @@ class GaitTimingType final : public StudyProblemType {
       GaitSpec gait = read_gait(file_reader, inputs.lander);
       gait.has_gravity = false;  // the study's lander (and its sweeps) sets gravity
       if (!order.empty()) {
-        std::array<int, 4> legs{};
+        std::array<LegNumber, 4> legs = all_legs();
         for (std::size_t i = 0; i < 4; ++i) {
           const auto at = std::find_if(inputs.lander.legs.begin(), inputs.lander.legs.end(), [&](const LegModel& l) { return l.name == order[i]; });
           if (at == inputs.lander.legs.end()) p.fail_at("leg_order", "unknown leg '" + order[i] + "'");
-          legs[i] = static_cast<int>(at - inputs.lander.legs.begin());
+          legs[i] = LegNumber::from_index(static_cast<int>(at - inputs.lander.legs.begin()));
         }
         gait = with_leg_order(gait, inputs.lander, legs);
       }

@@ -30,18 +30,13 @@ namespace {
 constexpr double kMaxDistance = 100.0;   // m, a via coordinate
 constexpr double kMaxDuration = 1e5;     // s, a step
 
-void check_leg(int leg) {
-  if (leg < 1 || leg > 4) throw InputError("leg: must be 1..4, got " + std::to_string(leg));
-}
-
 }  // namespace
 
-StepEnergy evaluate_step_energy(const LanderModel& lander, int leg, const FootTrajectory& trajectory, EnergyOptions options,
+StepEnergy evaluate_step_energy(const LanderModel& lander, LegNumber leg, const FootTrajectory& trajectory, EnergyOptions options,
                                 const std::string& source) {
-  check_leg(leg);
   options.time_series = true;
   options.gradient = options.margins = options.margin_jacobian = false;
-  const LegEnergyEvaluator evaluator(lander, LegNumber(leg), options);
+  const LegEnergyEvaluator evaluator(lander, leg, options);
   const EnergyReport r = evaluator.evaluate(trajectory);
   const LegModel& model = evaluator.leg().model();
 
@@ -162,11 +157,10 @@ ViaPointStep read_via_point_step(const std::string& file) {
   return step;
 }
 
-FootTrajectory via_point_trajectory(const LanderModel& lander, int leg, const ViaPointStep& step, int samples) {
-  check_leg(leg);
+FootTrajectory via_point_trajectory(const LanderModel& lander, LegNumber leg, const ViaPointStep& step, int samples) {
   if (samples < 2) throw InputError("samples: must be at least 2, got " + std::to_string(samples));
   const FootPath<double> path(step.duration, Vec3(step.step_length, 0.0, 0.0), step.via_points);
-  return sample_in_leg(path, step_frame(lander, leg - 1), samples);
+  return sample_in_leg(path, step_frame(lander, leg), samples);
 }
 
 StudyStep read_study_step(const std::string& folder, const std::string& run, int point) {
@@ -255,7 +249,7 @@ StudyStep read_study_step(const std::string& folder, const std::string& run, int
     throw InputError(runs_file + ": the point has " + std::to_string(xv.size()) + " values, the study's problem " +
                      std::to_string(setup.variable_count()) + " (was the study file changed since?)");
   s.lander = setup.lander();
-  s.leg = setup.options().leg + 1;
+  s.leg = setup.options().leg;
   s.energy = setup.evaluator().options();
   s.trajectory = setup.trajectory(xv).samples;
   return s;
@@ -309,7 +303,7 @@ nlohmann::json step_energy_json(const StepEnergy& e) {
   nlohmann::json violations = nlohmann::json::array();
   for (const LimitViolation& v : e.violations) violations.push_back(v.describe());
   return {{"source", e.source},
-          {"leg", e.leg},
+          {"leg", e.leg.number()},
           {"leg_name", e.leg_name},
           {"friction_included", e.friction},
           {"kernel", e.kernel},

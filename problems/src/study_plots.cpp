@@ -220,7 +220,7 @@ std::string path_plot(const PointPlot& p, const SwingSetup& setup) {
   const std::string png = "plots/" + p.tag + "_path.png";
   g << gnuplot_preamble(p.terminal, 1200, 600, png);
   g << "set key outside right top vertical box opaque\n";
-  g << "set title " << gp_quote("Swing foot path in the step frame, leg " + std::to_string(o.leg + 1) + p.title_suffix) << "\n";
+  g << "set title " << gp_quote("Swing foot path in the step frame, leg " + to_string(o.leg) + p.title_suffix) << "\n";
   g << "set xlabel 'forward x [mm]'\nset ylabel 'height z [mm]'\n";
   g << "set xrange [" << format_number(-kGroundMargin * kMillimetres * o.step_length) << ":"
     << format_number((1.0 + kGroundMargin) * kMillimetres * o.step_length) << "]\nset yrange [0:*]\n";
@@ -270,7 +270,7 @@ std::string forces_plot(const PointPlot& p, const SwingSetup& setup) {
   std::ostringstream g;
   const std::string png = "plots/" + p.tag + "_forces.png";
   g << gnuplot_preamble(p.terminal, 1000, 1050, png);
-  g << "set multiplot layout 3,1 title " << gp_quote("Actuator forces along the foot path, leg " + std::to_string(o.leg + 1) + p.title_suffix)
+  g << "set multiplot layout 3,1 title " << gp_quote("Actuator forces along the foot path, leg " + to_string(o.leg) + p.title_suffix)
     << ".\"\\n\"." << gp_quote(force_model(setup)) << " font ',13' margins 0.09,0.97,0.06," << format_number(panels_top, 3)
     << " spacing 0,0.07\n";
   g << "set xrange [0:" << format_number(longest_duration(p, setup)) << "]\n";

@@ -25,13 +25,13 @@ std::string user_name(const std::string& set, int k, int K) {
 }
 
 /// "power limit of actuator f2, leg 1" from "power_f2" (margin_names()).
-std::string limit_name(const std::string& margin, int leg) {
+std::string limit_name(const std::string& margin, LegNumber leg) {
   const std::size_t cut = margin.rfind('_');
   const std::string kind = margin.substr(0, cut), what = margin.substr(cut + 1);
   std::string text = kind;
   std::replace(text.begin(), text.end(), '_', ' ');
   const bool angle = what.rfind("theta", 0) == 0;
-  return text + " limit of " + (angle ? "Hooke angle " : "actuator ") + what + ", leg " + std::to_string(leg + 1);
+  return text + " limit of " + (angle ? "Hooke angle " : "actuator ") + what + ", leg " + to_string(leg);
 }
 
 /// The unit of a margin_names() entry (m, N, W, rad).

@@ -31,12 +31,6 @@ std::vector<FootViaPoint<double>> default_start(const SwingProblemOptions& o) {
   return v;
 }
 
-/// The leg index, checked before the evaluator and the frame are built from it.
-int checked_leg(const SwingProblemOptions& o) {
-  if (o.leg < 0 || o.leg > 3) throw InputError("swing problem: 'leg': must be 0..3 (legs 1..4), got " + std::to_string(o.leg));
-  return o.leg;
-}
-
 /// Evenly spaced sample indices, or all of them.
 std::vector<int> spread_samples(int samples, int wanted) {
   std::vector<int> v;
@@ -51,7 +45,7 @@ std::vector<int> spread_samples(int samples, int wanted) {
 SwingSetup::SwingSetup(const LanderModel& lander, SwingProblemOptions options)
     : lander_(lander), options_(std::move(options)),
       limit_samples_(spread_samples(options_.samples, options_.limit_samples)),
-      evaluator_(lander_, LegNumber::from_index(checked_leg(options_)),
+      evaluator_(lander_, options_.leg,
                  [&] {
                    EnergyOptions e = options_.energy;
                    e.gradient = true;
@@ -255,7 +249,7 @@ class SwingPointCache {
 
   explicit SwingPointCache(std::shared_ptr<const SwingSetup> s)
       : setup_(std::move(s)),
-        values_only_(setup_->lander(), LegNumber::from_index(setup_->options().leg), [&] {
+        values_only_(setup_->lander(), setup_->options().leg, [&] {
           EnergyOptions o = setup_->evaluator().options();
           o.gradient = false;
           o.margin_jacobian = false;
@@ -455,7 +449,7 @@ EnergyReport evaluate_swing(const SwingSetup& setup, const Eigen::VectorXd& x, b
   o.gradient = false;
   o.margin_jacobian = false;
   o.time_series = time_series;
-  const LegEnergyEvaluator ev(setup.lander(), LegNumber::from_index(setup.options().leg), o);
+  const LegEnergyEvaluator ev(setup.lander(), setup.options().leg, o);
   return ev.evaluate(sample_in_leg(setup.decode(x).path, step_frame(setup.lander(), setup.options().leg), setup.options().samples));
 }
 

@@ -87,9 +87,9 @@ std::vector<FootViaPoint<double>> read_start(YamlReader& p) {
 
 /// The map form of the section onto the defaults in `o`.
 void read_options(YamlReader& p, SwingProblemOptions& o) {
-  const int leg = p.integer_or("leg", o.leg + 1);
+  const int leg = p.integer_or("leg", o.leg.number());
   if (leg < 1 || leg > 4) p.fail_at("leg", "must be 1..4, got " + std::to_string(leg));
-  o.leg = leg - 1;
+  o.leg = LegNumber(leg);
   o.via_points = p.integer_or("via_points", o.via_points);
   if (o.via_points < 1 || o.via_points > 20) p.fail_at("via_points", "must be 1..20, got " + std::to_string(o.via_points));
   o.duration = positive(p, "duration", o.duration, "s", kMaxDuration);
@@ -304,7 +304,7 @@ double SwingStudyProblem::write_solution(const std::filesystem::path& file, cons
 
 std::string SwingStudyProblem::summary() const {
   const SwingProblemOptions& o = setup_->options();
-  return std::string(kName) + ", leg " + std::to_string(o.leg + 1) + ", K = " + std::to_string(o.via_points) + " via points, duration " +
+  return std::string(kName) + ", leg " + to_string(o.leg) + ", K = " + std::to_string(o.via_points) + " via points, duration " +
          format_number(o.duration) + " s" + (o.optimise_duration ? " (optimised)" : "") + ", step " + format_number(o.step_length) +
          " m, " + std::to_string(o.samples) + " samples, " + std::to_string(o.ground.obstacles().size()) + " obstacle(s), clearance " +
          format_number(o.clearance) + " m";

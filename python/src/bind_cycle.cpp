@@ -105,7 +105,7 @@ void bind_cycle(py::module_& m) {
       .def_readonly("samples_per_phase", &GaitSpec::samples_per_phase)
       .def_property_readonly("swing_order", [](const GaitSpec& g) {
         std::vector<int> legs;
-        for (const GaitStep& s : g.steps) legs.push_back(s.leg + 1);
+        for (const GaitStep& s : g.steps) legs.push_back(s.leg.number());
         return legs;
       }, "leg numbers 1..4 in swing order (docs/conventions.md)")
       .def_property_readonly("parameter_names", &gait_parameter_names, "the free parameters, in parameters() order")
@@ -124,7 +124,7 @@ void bind_cycle(py::module_& m) {
   py::class_<CyclePhase>(m, "CyclePhase")
       .def_readonly("name", &CyclePhase::name)
       .def_property_readonly("swing_leg", [](const CyclePhase& p) -> py::object {
-        return p.swing_leg < 0 ? py::object(py::none()) : py::object(py::int_(p.swing_leg + 1));
+        return p.swing_leg ? py::object(py::int_(p.swing_leg->number())) : py::object(py::none());
       }, "the swinging leg's number 1..4; None: four feet down")
       .def_readonly("start", &CyclePhase::start)
       .def_readonly("end", &CyclePhase::end)
@@ -142,7 +142,7 @@ void bind_cycle(py::module_& m) {
       .def_readonly("dimensionless", &CycleEnergy::dimensionless, "E / (m g d)");
 
   py::class_<ContactFlag>(m, "ContactFlag", "A stance foot that pulls on the ground or slips.")
-      .def_property_readonly("leg", [](const ContactFlag& f) { return f.leg + 1; }, "1..4")
+      .def_property_readonly("leg", [](const ContactFlag& f) { return f.leg.number(); }, "1..4")
       .def_readonly("time", &ContactFlag::time)
       .def_property_readonly("normal_force", [](const ContactFlag& f) { return f.margins.normal_force; })
       .def_property_readonly("tangential_force", [](const ContactFlag& f) { return f.margins.tangential_force; })

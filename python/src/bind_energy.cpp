@@ -98,7 +98,7 @@ void bind_energy(py::module_& m) {
       .def_readonly("energy", &PhaseEnergy::energy);
 
   py::class_<LimitViolation>(m, "LimitViolation")
-      .def_property_readonly("leg", [](const LimitViolation& v) { return v.leg + 1; }, "1..4")
+      .def_property_readonly("leg", [](const LimitViolation& v) { return v.leg.number(); }, "1..4")
       .def_readonly("time", &LimitViolation::time)
       .def_readonly("limit", &LimitViolation::limit)
       .def_readonly("value", &LimitViolation::value)
@@ -106,7 +106,7 @@ void bind_energy(py::module_& m) {
       .def("__str__", &LimitViolation::describe);
 
   py::class_<EnergyReport>(m, "EnergyReport", "The result of one evaluation (docs/energy.md).")
-      .def_property_readonly("leg", [](const EnergyReport& r) { return r.leg + 1; }, "1..4")
+      .def_property_readonly("leg", [](const EnergyReport& r) { return r.leg.number(); }, "1..4")
       .def_property_readonly("metric", [](const EnergyReport& r) { return metric_name(r.metric); })
       .def_readonly("total", &EnergyReport::total, "J, the cost (smoothed when smoothing is on)")
       .def_readonly("total_exact", &EnergyReport::total_exact, "J, the same with exact terms")
@@ -149,12 +149,12 @@ void bind_energy(py::module_& m) {
                                                     make_options(metric, smoothing, smoothing_scales, gradient,
                                                                  margins, margin_jacobian, time_series,
                                                                  instruction_set)),
-                                 step_frame(lander, number.index())};
+                                 step_frame(lander, number)};
            }),
            py::arg("lander"), py::arg("leg") = 1, py::kw_only(), py::arg("metric") = "electrical",
            py::arg("smoothing") = true, py::arg("smoothing_scales") = py::dict(), py::arg("gradient") = false, py::arg("margins") = false,
            py::arg("margin_jacobian") = false, py::arg("time_series") = false, py::arg("instruction_set") = "auto")
-      .def_property_readonly("leg", [](const LegEvaluator& e) { return e.evaluator.leg().index() + 1; }, "1..4")
+      .def_property_readonly("leg", [](const LegEvaluator& e) { return e.evaluator.leg().number().number(); }, "1..4")
       .def_property_readonly("instruction_set", [](const LegEvaluator& e) { return e.evaluator.instruction_set(); })
       .def_property_readonly("metric", [](const LegEvaluator& e) { return metric_name(e.evaluator.options().metric); })
       .def(

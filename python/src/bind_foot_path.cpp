@@ -76,7 +76,7 @@ void bind_foot_path(py::module_& m) {
   m.def(
       "step_frame",
       [](const LanderModel& lander, int leg) {
-        const StepFrame f = step_frame(lander, LegNumber(leg).index());  // legs 1..4
+        const StepFrame f = step_frame(lander, LegNumber(leg));  // legs 1..4
         return py::make_tuple(Vec3(f.origin), Mat3(f.rotation));
       },
       py::arg("lander"), py::arg("leg"),

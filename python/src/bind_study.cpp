@@ -27,7 +27,7 @@ void bind_study(py::module_& m) {
                                return labels;
                              })
       .def_readonly("problem_type", &Study::problem_type)
-      .def_property_readonly("leg", [](const Study& s) { return problems::swing_options(*s.problem).leg + 1; },
+      .def_property_readonly("leg", [](const Study& s) { return problems::swing_options(*s.problem).leg.number(); },
                              "1..4, as the file says; swing_via_points only")
       .def_property_readonly("samples", [](const Study& s) { return problems::swing_options(*s.problem).samples; },
                              "swing_via_points only")

@@ -64,8 +64,8 @@ TEST(Allocations, EigenGuardSeesEigenHeapAllocations) {
 
 TEST(Allocations, LegEvaluationAllocatesNothing) {
   const LanderModel m = default_lander();
-  const Leg leg(m, 0);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), 200);
+  const Leg leg(m, LegNumber(1));
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(1)), 200);
   LegSample<double> s;
   const long before = g_allocations.load();
   const long eigen = eigen_refusals_during([&] {
@@ -79,8 +79,8 @@ TEST(Allocations, LegEvaluationOnAMovingBaseWithFootForceAllocatesNothing) {
   // The stance legs' path: a moving base and a foot force (the gait cycle's
   // per-sample call), under both counters.
   const LanderModel m = default_lander();
-  const Leg leg(m, 1);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), 50);
+  const Leg leg(m, LegNumber(2));
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(2)), 50);
   BaseMotion<double> base;
   base.gravity = Vec3(0.0, 0.0, -1.62);
   base.angular_velocity = Vec3(0.01, -0.02, 0.03);
@@ -108,7 +108,7 @@ TEST(Allocations, EvaluatorAllocationsDoNotGrowWithSamples) {
     long count[2];
     int k = 0;
     for (int n : {100, 400}) {
-      const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), n);
+      const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(1)), n);
       const long before = g_allocations.load();
       const EnergyReport r = gradient ? ev.evaluate(tr) : ev.evaluate(tr.samples);
       count[k++] = g_allocations.load() - before;

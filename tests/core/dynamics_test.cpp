@@ -61,7 +61,7 @@ TEST(Statics, ActuatorForcesEqualVirtualWork) {
   const LanderModel& m = reference_lander();
   for (int variant = 0; variant < 2; ++variant) {
     const LegModel model = variant == 0 ? m.legs[0] : asymmetric_leg(m.legs[0]);
-    const Leg leg(model, m.gravity_in_leg(0));
+    const Leg leg(model, m.gravity_in_leg(LegNumber(1)));
     for (const Vec3& dp : {Vec3(0, 0, 0), Vec3(0.05, 0.03, -0.04), Vec3(-0.06, 0.05, 0.08)}) {
       const Vec3 p = model.home_foot + dp;
       LegSample<double> s;
@@ -87,7 +87,7 @@ TEST(EnergyBalance, ActuatorWorkEqualsChangeOfMechanicalEnergyOnAFastStep) {
   const LanderModel& m = reference_lander();
   for (int variant = 0; variant < 2; ++variant) {
     const LegModel model = variant == 0 ? m.legs[0] : asymmetric_leg(m.legs[0]);
-    const Leg leg(model, m.gravity_in_leg(0));
+    const Leg leg(model, m.gravity_in_leg(LegNumber(1)));
     const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
     const int n = 4000;  // intervals (even, for Simpson's rule)
     const double h = step.duration / n;
@@ -116,7 +116,7 @@ TEST(EnergyBalance, ActuatorWorkEqualsChangeOfMechanicalEnergyOnAFastStep) {
 TEST(Balance, EveryBodyBalancesToRoundOff) {
   const LanderModel& m = reference_lander();
   const LegModel model = asymmetric_leg(m.legs[0]);
-  const Leg leg(model, m.gravity_in_leg(0));
+  const Leg leg(model, m.gravity_in_leg(LegNumber(1)));
   const AnalyticStep step(m, 0, 0.1, 0.05, 0.5);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-200.0, 200.0);
@@ -141,7 +141,7 @@ TEST(Symmetry, MirroredLegsGiveMirroredForces) {
     const LegModel model = variant == 0 ? m.legs[0] : asymmetric_leg(m.legs[0]);
     const LegModel mirror = mirror_leg(model);
     const Mat3 M = Vec3(1, 1, -1).asDiagonal();
-    const Leg a(model, m.gravity_in_leg(0)), b(mirror, M * m.gravity_in_leg(0));
+    const Leg a(model, m.gravity_in_leg(LegNumber(1))), b(mirror, M * m.gravity_in_leg(LegNumber(1)));
     const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
     for (double t : {0.0, 0.2, 0.45, 0.8}) {
       FootSample<double> f = step.at(t), g = f;
@@ -170,7 +170,7 @@ TEST(Symmetry, ReferenceLegIsLeftRightSymmetric) {
   // The reference leg's two auxiliary struts mirror each other: a mirrored
   // foot path swaps their forces.
   const LanderModel& m = reference_lander();
-  const Leg leg(m, 0);
+  const Leg leg(m, LegNumber(1));
   const Mat3 M = Vec3(1, 1, -1).asDiagonal();
   const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
   // Gravity has no Z0 component, so it is mirror-invariant.
@@ -192,7 +192,7 @@ TEST(Symmetry, ReferenceLegIsLeftRightSymmetric) {
 TEST(BaseMotion, UniformBaseAccelerationIsEquivalentToGravity) {
   const LanderModel& m = reference_lander();
   const LegModel model = asymmetric_leg(m.legs[0]);
-  const Leg leg(model, m.gravity_in_leg(0));
+  const Leg leg(model, m.gravity_in_leg(LegNumber(1)));
   const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
   BaseMotion<double> moving, still;
   moving.gravity = leg.gravity();
@@ -214,7 +214,7 @@ TEST(ForceOffset, MovesTheReportedHookeMomentNotTheActuatorForces) {
   const LanderModel& m = reference_lander();
   LegModel shifted = m.legs[0];
   for (auto& h : shifted.hooke) h.force_offset += 0.05;
-  const Leg a(m, 0), b(shifted, m.gravity_in_leg(0));
+  const Leg a(m, LegNumber(1)), b(shifted, m.gravity_in_leg(LegNumber(1)));
   const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
   LegSample<double> sa, sb;
   a.evaluate(step.at(0.3), sa);

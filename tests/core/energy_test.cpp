@@ -21,7 +21,7 @@ LanderModel frictionless(LanderModel m) {
   return m;
 }
 
-FootTrajectory fast_step(const LanderModel& m, int n) { return sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), n); }
+FootTrajectory fast_step(const LanderModel& m, int n) { return sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(1)), n); }
 
 }  // namespace
 
@@ -79,7 +79,7 @@ TEST(Energy, HoldingAtRestCostsCopperLossesUnlessBraked) {
   o.smoothing.enabled = false;
   const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(still);
   LegSample<double> s;
-  Leg(m, 0).evaluate(still[0], s);
+  Leg(m, LegNumber(1)).evaluate(still[0], s);
   double expected = 0;
   for (std::size_t j = 0; j < 3; ++j) {
     const DriveModel& d = m.legs[0].struts[j].actuator.drive;
@@ -109,7 +109,7 @@ TEST(Energy, TrapezoidalRuleConvergesAtSecondOrder) {
   // integrand's end slopes do not vanish and the h^2 term shows.
   auto energy = [&](int intervals) {
     const FootPath<double> path = fast_seed_swing_step(2.0);
-    const StepFrame frame = step_frame(m, 0);
+    const StepFrame frame = step_frame(m, LegNumber(1));
     FootTrajectory tr;
     for (int i = 0; i <= intervals; ++i) {
       const double t = 0.3 + 1.2 * i / intervals;
@@ -155,7 +155,7 @@ TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {
   o.smoothing.power = 1e-2;
   o.smoothing.velocity = 1e-3;
   const LegEnergyEvaluator ev(m, LegNumber(1), o);
-  const StepFrame frame = step_frame(m, 0);
+  const StepFrame frame = step_frame(m, LegNumber(1));
   const std::vector<FootViaPoint<double>> base = seed_swing_via_points<double>(2.0);
   auto at = [&](const Eigen::VectorXd& theta) {
     FootPath<double> path = fast_seed_swing_step(2.0);
@@ -205,7 +205,7 @@ TEST(Energy, BatchedEvaluationMatchesTheOneSampleModel) {
     Smoothing exact = o.smoothing;
     exact.enabled = false;
     for (int n : {2, 3, 5, 8, 9, 31}) {
-      const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 1), n);
+      const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(2)), n);
       const EnergyReport r = ev.evaluate(tr);
       double total = 0.0, total_exact = 0.0, peak0 = 0.0, cond = 0.0;
       LegSample<double> s;
@@ -238,7 +238,7 @@ TEST(Energy, MarginJacobianForChosenSamples) {
   const LanderModel m = reference_lander();
   EnergyOptions o;
   o.margin_jacobian = true;
-  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 0), 41);
+  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(1)), 41);
   const EnergyReport all = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
   ASSERT_EQ(all.margin_jacobian.rows(), kMarginsPerSample * 41);
   EXPECT_EQ(all.gradient.size(), 0) << "the cost gradient was not asked for";

@@ -207,9 +207,9 @@ TEST(GroundContact, MarginsAndFlags) {
   std::vector<ContactFlag> flags;
   flag_contacts(s, ground, flags);
   ASSERT_EQ(flags.size(), 2u);
-  EXPECT_EQ(flags[0].leg, 0);
+  EXPECT_EQ(flags[0].leg, LegNumber(1));
   EXPECT_TRUE(flags[0].pulling);
-  EXPECT_EQ(flags[1].leg, 1);
+  EXPECT_EQ(flags[1].leg, LegNumber(2));
   EXPECT_TRUE(flags[1].slipping);
   EXPECT_FALSE(flags[1].pulling);
   EXPECT_DOUBLE_EQ(flags[1].time, 0.5);

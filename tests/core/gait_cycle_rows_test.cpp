@@ -81,9 +81,11 @@ TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
   g.steps[1].own_via_points = true;
-  g.steps[1].via_points = {{0.15, 0.03, 0.015}, {0.3, 0.2, 0.04}, {0.5, 0.5, 0.06}, {0.7, 0.8, 0.04}, {0.85, 0.97, 0.015}};
+  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
+                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
+                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
   g.steps[3].own_via_points = true;
-  g.steps[3].via_points = {{0.5, 0.5, 0.05}};
+  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
   const std::vector<std::string> names = gait_parameter_names(g);
   ASSERT_EQ(names.size(), 25u + 15u + 3u);
   EXPECT_EQ(names[25], "step2_via_time1");

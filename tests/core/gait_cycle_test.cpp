@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <type_traits>
 
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
@@ -64,6 +65,21 @@ double actuator_work(const GaitCycleResult& r) {
 }
 
 }  // namespace
+
+// Issue 15: a gait via point is built by name; positional {t, x, z} does not compile.
+static_assert(!std::is_aggregate<GaitViaPoint>::value, "GaitViaPoint must not be an aggregate");
+static_assert(!std::is_constructible<GaitViaPoint, double, double, double>::value,
+              "GaitViaPoint must not take positional fractions");
+
+TEST(GaitViaPoint, IsBuiltByName) {
+  const GaitViaPoint p = GaitViaPoint::at(0.3).with_height(0.04).with_forward(0.2);
+  EXPECT_EQ(p.time_fraction, 0.3);
+  EXPECT_EQ(p.forward_fraction, 0.2);
+  EXPECT_EQ(p.height, 0.04);
+  const GaitViaPoint defaults;
+  EXPECT_EQ(GaitViaPoint::at(0.3).forward_fraction, defaults.forward_fraction);  // unset fields keep their defaults
+  EXPECT_EQ(GaitViaPoint::at(0.3).height, defaults.height);
+}
 
 TEST(GaitCycle, DefaultGaitBalancesAndStaysStable) {
   const GaitSpec g = default_gait();
@@ -162,7 +178,7 @@ TEST(GaitCycle, FrictionlessActuatorWorkIsTheChangeOfPotentialEnergy) {
 TEST(GaitCycle, GivenFootForcesAreUsed) {
   // The seed's way (a): the feet get given forces; the body then needs an external wrench.
   CycleOptions options;
-  options.foot_forces = [](int leg, double) { return Vec3(0, 0, 200.0 + 10.0 * leg); };
+  options.foot_forces = [](LegNumber leg, double) { return Vec3(0, 0, 200.0 + 10.0 * leg.index()); };
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
   const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), g, options).evaluate();

@@ -139,7 +139,7 @@ template <class F> double fd8(F f, double t, double h) {
 
 TEST(ExactRates, MatchHighOrderFiniteDifferencesAlongASmoothStep) {
   const LanderModel& m = reference_lander();
-  const Leg leg(m, 0);
+  const Leg leg(m, LegNumber(1));
   const AnalyticStep step(m, 0, 0.1, 0.05, 1.0);
   auto coord = [&](int j, int which, int order) {
     return [&, j, which, order](double t) {
@@ -174,13 +174,13 @@ TEST(Limits, StrokeAndHookeAndSingularityAreReportedWithLegTimeAndLimit) {
   // Far beyond the main stroke: pull the foot straight out.
   const Vec3 p = leg.home_foot.normalized() * (leg.struts[0].fixed_length + 1.0);
   std::vector<LimitViolation> v;
-  check_leg_limits(leg, m.limits, solve_at(leg, p), 2, 1.25, v);
+  check_leg_limits(leg, m.limits, solve_at(leg, p), LegNumber(3), 1.25, v);
   ASSERT_FALSE(v.empty());
   bool stroke = false;
   for (const auto& x : v) {
     if (x.limit == "stroke b1 (max)") {
       stroke = true;
-      EXPECT_EQ(x.leg, 2);
+      EXPECT_EQ(x.leg, LegNumber(3));
       EXPECT_DOUBLE_EQ(x.time, 1.25);
       EXPECT_NEAR(x.value, 1.0, 1e-12);
       EXPECT_DOUBLE_EQ(x.bound, leg.struts[0].stroke_limits[1]);
@@ -190,11 +190,11 @@ TEST(Limits, StrokeAndHookeAndSingularityAreReportedWithLegTimeAndLimit) {
   EXPECT_TRUE(stroke);
   // The home pose is clean.
   v.clear();
-  check_leg_limits(leg, m.limits, solve_at(leg, leg.home_foot), 2, 0.0, v);
+  check_leg_limits(leg, m.limits, solve_at(leg, leg.home_foot), LegNumber(3), 0.0, v);
   EXPECT_TRUE(v.empty());
   // Near the Hooke gimbal lock of U1 (strut along Z0).
   v.clear();
-  check_leg_limits(leg, m.limits, solve_at(leg, Vec3(0.01, 0.0, -1.5)), 2, 0.0, v);
+  check_leg_limits(leg, m.limits, solve_at(leg, Vec3(0.01, 0.0, -1.5)), LegNumber(3), 0.0, v);
   bool lock = false;
   for (const auto& x : v) lock |= x.limit.find("gimbal lock") != std::string::npos;
   EXPECT_TRUE(lock);

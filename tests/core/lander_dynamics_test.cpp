@@ -95,7 +95,7 @@ TEST(LanderDynamics, BodyAtRestReproducesTheSwingLeg) {
   }
   // Leg 1 (rear left) swings: a foot path in its O0 mapped to W.
   const test::AnalyticStep step(m, 1, 0.1, 0.05, 1.0);
-  const Leg leg(m, 1);
+  const Leg leg(m, LegNumber(2));
   for (double t : {0.2, 0.5, 0.8}) {
     const FootSample<double> f = step.at(t);
     const LegBase<double> base = leg_base(m.legs[1], s.pose, m.gravity_world);
@@ -166,7 +166,7 @@ TEST(LanderDynamics, SwingReverseSweepRefusesAMovingBaseOrAFootForce) {
   const LanderModel m = test_lander();
   LanderSample<double> s;
   moving_sample(m, 0.4, s);
-  const Leg leg(m, 1);
+  const Leg leg(m, LegNumber(2));
   Eigen::Matrix<double, 9, 1> gradient;
   CostAdjointWorkspace<double> ws;
   EXPECT_THROW(sample_cost_gradient(leg, EnergyMetric::Electrical, Smoothing(), s.legs[1], gradient, ws), std::logic_error);

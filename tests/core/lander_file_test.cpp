@@ -64,7 +64,7 @@ TEST(LanderFile, GravityInLegFrameIsSeedEquation14) {
   const LanderModel m = default_lander();
   const double g = 1.62, t0 = 21.0 * M_PI / 180.0;
   for (int i = 0; i < 4; ++i) {
-    EXPECT_LT((m.gravity_in_leg(i) - Vec3(g * std::sin(t0), -g * std::cos(t0), 0.0)).norm(), 1e-14) << i;
+    EXPECT_LT((m.gravity_in_leg(LegNumber::from_index(i)) - Vec3(g * std::sin(t0), -g * std::cos(t0), 0.0)).norm(), 1e-14) << i;
   }
 }
 
@@ -188,7 +188,7 @@ TEST(ReferenceLander, SeedSwingStepIsReachableWithStrokeMargin) {
         LegKinematics<double> k;
         solve_leg_kinematics(leg, f, k);
         std::vector<LimitViolation> v;
-        check_leg_limits(leg, m.limits, k, static_cast<int>(i), 0.0, v);
+        check_leg_limits(leg, m.limits, k, LegNumber::from_index(static_cast<int>(i)), 0.0, v);
         EXPECT_TRUE(v.empty()) << v.front().describe();
         const LegMargins mg = leg_margins(leg, k);
         for (std::size_t j = 0; j < 3; ++j) worst = std::min({worst, mg.stroke_lower[j], mg.stroke_upper[j]});

@@ -30,8 +30,8 @@ double worst_relative(double a, double b) { return std::abs(a - b) / std::max(1.
 
 TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
   const LanderModel& m = reference_lander();
-  const Leg leg(m, 2);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 37);
+  const Leg leg(m, LegNumber(3));
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(3)), 37);
   ASSERT_FALSE(sample_kernels().empty());
   EXPECT_EQ(sample_kernels().front().name, "baseline");
   std::string tested, skipped;

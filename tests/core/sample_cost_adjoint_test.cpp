@@ -328,8 +328,8 @@ template <class Check> void for_every_model_leg_and_step(const Check& check) {
     const bool full = variant >= 2, brake = variant % 2 == 1;
     const LanderModel m = full ? full_friction(base, brake) : with_brake(base, brake);
     for (int leg_index = 0; leg_index < 4; ++leg_index) {
-      const Leg leg(m, leg_index);
-      const StepFrame frame = step_frame(m, leg_index);
+      const Leg leg(m, LegNumber::from_index(leg_index));
+      const StepFrame frame = step_frame(m, LegNumber::from_index(leg_index));
       std::ostringstream what;
       what << (full ? "full friction" : "reference friction") << (brake ? ", brake" : "") << ", leg " << leg_index;
       check(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what.str() + ", seed step");
@@ -346,8 +346,8 @@ template <class Check> void for_the_asymmetric_leg(const Check& check) {
   for (bool full : {false, true}) {
     for (bool brake : {false, true}) {
       const LanderModel m = full ? full_friction(base, brake) : with_brake(base, brake);
-      const Leg leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
-      const StepFrame frame = step_frame(m, 0);
+      const Leg leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(LegNumber(1)), LegNumber(1));
+      const StepFrame frame = step_frame(m, LegNumber(1));
       check(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 101), "asymmetric leg, fast step");
       check(leg, sample_in_leg(fast_seed_swing_step(0.7), frame, 41), "asymmetric leg, 0.7 s step");
     }
@@ -379,8 +379,8 @@ TEST(SampleCostAdjoint, MatchesForwardModeWithAsymmetricFriction) {
   for (bool brake : {false, true}) {
     const LanderModel m = asymmetric_friction(reference_lander(), brake);
     for (int leg_index = 0; leg_index < 4; ++leg_index) {
-      const Leg leg(m, leg_index);
-      const StepFrame frame = step_frame(m, leg_index);
+      const Leg leg(m, LegNumber::from_index(leg_index));
+      const StepFrame frame = step_frame(m, LegNumber::from_index(leg_index));
       const std::string what = std::string("asymmetric friction") + (brake ? ", brake" : "") + ", leg " + std::to_string(leg_index);
       compare_along(leg, every_kth(sample_in_leg(seed_swing_step(), frame, 400), 7), what + ", seed step", stats);
       compare_along(leg, sample_in_leg(fast_seed_swing_step(2.0), frame, 81), what + ", fast step", stats);
@@ -401,8 +401,8 @@ TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
   double worst = 0.0;
   for (int variant = 0; variant < 3; ++variant) {
     // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
-    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 13);
+    const Leg leg = variant == 0 ? Leg(m, LegNumber(2)) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(LegNumber(1)), LegNumber(1)) : Leg(asym, LegNumber(2));
+    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.number()), 13);
     for (EnergyMetric metric : kMetrics) {
       for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
         Vec9 g;
@@ -439,8 +439,8 @@ TEST(SampleCostAdjoint, RunsOnAJetScalarGivingHessianVectorProducts) {
   Smoothing sm;
   sm.velocity = 1e-3;
   sm.power = 1e-2;
-  const Leg leg(m, 2);
-  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 9);
+  const Leg leg(m, LegNumber(3));
+  const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(3)), 9);
   Vec9 dir;
   dir << 0.3, -0.2, 0.5, 0.1, 0.4, -0.3, 2.0, -1.0, 1.5;
   for (EnergyMetric metric : kMetrics) {
@@ -563,8 +563,8 @@ TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
   double worst = 0.0;
   for (int variant = 0; variant < 3; ++variant) {
     // 0: leg 1, 1: the asymmetric leg, 2: leg 1 with asymmetric friction
-    const Leg leg = variant == 0 ? Leg(m, 1) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0) : Leg(asym, 1);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
+    const Leg leg = variant == 0 ? Leg(m, LegNumber(2)) : variant == 1 ? Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(LegNumber(1)), LegNumber(1)) : Leg(asym, LegNumber(2));
+    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.number()), 41);
     for (bool smooth : {true, false}) {
       Smoothing sm;
       sm.enabled = smooth;
@@ -581,7 +581,7 @@ TEST(SampleMarginJacobian, RunsOnSimdBatchesLaneByLane) {
 // from the evaluator's own primal, so to the bound of compare_margins_along.
 TEST(SampleMarginJacobian, EvaluatorRowsAreForwardModeThroughTheTrajectoryJacobian) {
   const LanderModel m = full_friction(reference_lander(), true);
-  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, 2), 41);
+  const ParametrizedTrajectory tr = parametrize_in_leg(fast_seed_swing_step(2.0), step_frame(m, LegNumber(3)), 41);
   double worst = 0.0;
   for (bool smooth : {true, false}) {
     EnergyOptions o;
@@ -619,8 +619,8 @@ TEST(LegReverseSweep, MatchesForwardModeForEveryStrutOutput) {
   const LanderModel& m = reference_lander();
   double worst = 0.0;
   for (int variant = 0; variant < 5; ++variant) {
-    const Leg leg = variant < 4 ? Leg(m, variant) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(0), 0);
-    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.index()), 41);
+    const Leg leg = variant < 4 ? Leg(m, LegNumber::from_index(variant)) : Leg(asymmetric_leg(m.legs[0]), m.gravity_in_leg(LegNumber(1)), LegNumber(1));
+    const FootTrajectory tr = sample_in_leg(fast_seed_swing_step(2.0), step_frame(m, leg.number()), 41);
     for (std::size_t i = 0; i < tr.size(); ++i) {
       LegSample<Jet9> wj;
       jet_sample(leg, tr[i], wj);

@@ -133,7 +133,7 @@ TEST(GaitTimingProblem, BadOptionsNameTheKey) {
 }
 
 TEST(GaitTimingProblem, CrawlOrdersAreDistinctUpToRotation) {
-  const auto orders = distinct_crawl_orders(0);
+  const auto orders = distinct_crawl_orders(LegNumber(1));
   ASSERT_EQ(orders.size(), 6u);
   for (const auto& order : orders) {
     const GaitSpec g = with_leg_order(crawl(), lander(), order);

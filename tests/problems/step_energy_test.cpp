@@ -26,10 +26,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kLeg = 2;  // 1..4
+const LegNumber kLeg(2);
 
 FootTrajectory paper_step(const LanderModel& lander, int samples = kSeedSampleCount) {
-  return sample_in_leg(fast_seed_swing_step(2.0), step_frame(lander, kLeg - 1), samples);
+  return sample_in_leg(fast_seed_swing_step(2.0), step_frame(lander, kLeg), samples);
 }
 
 double exact_energy(const LanderModel& lander, const FootTrajectory& tr, EnergyMetric metric) {
@@ -104,7 +104,7 @@ TEST(StepEnergy, FrictionIsNamed) {
   const std::string leg = friction_label(lander.legs[0]);
   EXPECT_NE(leg.find("b1: Coulomb + Stribeck + viscous + load-dependent (Fc = 15 N, Fs = 22 N, vs = 0.002 m/s, delta = 2, c = 150 N s/m, mu = 0.05)"),
             std::string::npos) << leg;
-  const StepEnergy e = evaluate_step_energy(lander, 1, paper_step(lander), EnergyOptions{}, "paper step");
+  const StepEnergy e = evaluate_step_energy(lander, LegNumber(1), paper_step(lander), EnergyOptions{}, "paper step");
   EXPECT_EQ(e.friction, leg);
 }
 
@@ -151,7 +151,7 @@ TEST(StepEnergy, ViaPointFileGivesThePathsEnergy) {
 TEST(TrajectoryRoundTrip, ForcesCsvReadsBackToTheSameEnergy) {
   const LanderModel lander = default_lander();
   const FootTrajectory tr = paper_step(lander);
-  const Leg leg(lander, kLeg - 1);
+  const Leg leg(lander, kLeg);
   std::vector<LegSample<double>> samples(tr.size());
   for (std::size_t i = 0; i < tr.size(); ++i) leg.evaluate(tr[i], samples[i]);
   std::stringstream csv;

@@ -68,7 +68,7 @@ TEST(SwingPointReport, ActiveLimitNamedByActuatorAndTimeAtAnySample) {
   EnergyOptions eo = probe.evaluator().options();
   eo.gradient = eo.margin_jacobian = false;
   eo.margins = true;  // at every sample
-  const LegEnergyEvaluator ev(lander(), LegNumber::from_index(o.leg), eo);
+  const LegEnergyEvaluator ev(lander(), o.leg, eo);
   const EnergyReport e = ev.evaluate(sample_in_leg(probe.decode(probe.start()).path, step_frame(lander(), o.leg), o.samples));
   ASSERT_EQ(e.margins.size(), kMarginsPerSample * o.samples);
   // Put the stroke margin (one value for every stroke limit) exactly at the

@@ -71,6 +71,16 @@ void check_derivatives(const optim::Problem& p, const Eigen::VectorXd& x) {
 
 }  // namespace
 
+TEST(SwingProblem, SwingsTheLegNumberedInItsOptions) {
+  SwingProblemOptions o;
+  o.leg = LegNumber(3);
+  o.samples = 41;
+  const SwingSetup setup(lander(), o);
+  EXPECT_EQ(setup.evaluator().leg().number(), LegNumber(3));
+  EXPECT_EQ(setup.evaluator().leg().model().name, lander().legs[2].name);
+  EXPECT_EQ(evaluate_swing(setup, setup.start(), false).leg, LegNumber(3));
+}
+
 TEST(SwingProblem, StartIsTheSeedsOwnViaPoints) {
   const SwingSetup setup(lander(), seed_step_over_obstacle(400));
   const SwingCandidate c = setup.decode(setup.start());
@@ -174,9 +184,7 @@ TEST(SwingProblemErrors, BadOptionsNameTheKey) {
     }
   };
   SwingProblemOptions o;
-  o.leg = 5;
-  expect(o, "'leg'");
-  o = {};
+  EXPECT_THROW(o.leg = LegNumber(5), InputError);  // a leg outside 1..4 cannot be named
   o.via_points = 0;
   expect(o, "'via_points'");
   o = {};

@@ -66,7 +66,7 @@ std::string error_of(const std::string& text) {
 /// The same options as kSection, set directly.
 SwingProblemOptions section_options(const StudyProblemInputs& in) {
   SwingProblemOptions o;
-  o.leg = 1;
+  o.leg = LegNumber(2);
   o.via_points = 2;
   o.duration = 80;
   o.step_length = 0.12;
@@ -180,7 +180,7 @@ TEST(SwingStudyProblemType, SolutionFileIntegratesToTheExactEnergy) {
   const SwingSetup& setup = *swing->setup();
   EnergyOptions options = setup.evaluator().options();
   options.gradient = options.margin_jacobian = false;  // values only, as `energy --trajectory`
-  const double reread = LegEnergyEvaluator(setup.lander(), LegNumber::from_index(setup.options().leg), options).evaluate(back).total_exact;
+  const double reread = LegEnergyEvaluator(setup.lander(), setup.options().leg, options).evaluate(back).total_exact;
   EXPECT_NEAR(reread, written, 1e-9 * std::abs(written));
   fs::remove(file);
   ASSERT_EQ(rows.size(), 120u);

@@ -52,7 +52,7 @@ nlohmann::json cycle_values(const std::string& gait_file) {
   }
   nlohmann::json flags = nlohmann::json::array();
   for (const ContactFlag& f : r.contact_flags)
-    flags.push_back({{"leg", f.leg + 1}, {"time", f.time}, {"friction_margin", f.margins.friction_margin}, {"pulling", f.pulling}, {"slipping", f.slipping}});
+    flags.push_back({{"leg", f.leg.number()}, {"time", f.time}, {"friction_margin", f.margins.friction_margin}, {"pulling", f.pulling}, {"slipping", f.slipping}});
   const CycleEnergyGradient g = cycle.energy_gradient(EnergyMetric::Electrical, Smoothing{});
   return {{"duration", r.duration}, {"distance", r.distance}, {"mass", r.mass}, {"min_stability_margin", r.min_stability_margin},
           {"phases", r.phases.size()}, {"energy", energy}, {"samples", samples}, {"contact_flags", flags},
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
       options.metric = metric_from_name(metric);
       options.gradient = true;
       const LegEnergyEvaluator evaluator(lander, LegNumber(c.leg), options);
-      const EnergyReport r = evaluator.evaluate(parametrize_in_leg(c.step, step_frame(lander, c.leg - 1), c.samples));
+      const EnergyReport r = evaluator.evaluate(parametrize_in_leg(c.step, step_frame(lander, LegNumber(c.leg)), c.samples));
       nlohmann::json actuators = nlohmann::json::array();
       for (const ActuatorEnergyReport& a : r.actuators)
         actuators.push_back({{"energy", a.energy}, {"positive_work", a.positive_work}, {"negative_work", a.negative_work},

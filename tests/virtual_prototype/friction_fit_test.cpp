@@ -228,7 +228,7 @@ std::vector<double> held_out_energy_errors(const LanderModel& lander, const Fric
   const LegEnergyEvaluator evaluator(fitted, LegNumber(1), eo);
   std::vector<double> errors;
   for (const auto& [name, path] : {std::make_pair(std::string("seed"), seed_swing_step()), std::make_pair(std::string("fast-seed"), fast_seed_swing_step(2.0))}) {
-    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, 0), kSeedSampleCount));
+    const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, LegNumber(1)), kSeedSampleCount));
     double reference = 0.0;
     for (int j = 1; j <= 3; ++j) {
       std::vector<const fitting::FrictionSample*> x;

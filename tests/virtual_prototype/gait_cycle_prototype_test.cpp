@@ -60,7 +60,8 @@ GaitSpec asymmetric_gait(const LanderModel& lander) {
     g.steps[k].shift_duration = shift_durations[k];
     g.steps[k].swing_duration = swing_durations[k];
   }
-  g.swing_via_points = {{0.25, 0.1, 0.03}, {0.5, 0.45, 0.06}, {0.75, 0.9, 0.025}};
+  g.swing_via_points = {GaitViaPoint::at(0.25).with_forward(0.1).with_height(0.03), GaitViaPoint::at(0.5).with_forward(0.45).with_height(0.06),
+                        GaitViaPoint::at(0.75).with_forward(0.9).with_height(0.025)};
   g.ground.slope = 0.06;
   g.ground.slope_direction = 1.2;
   g.has_gravity = true;
@@ -90,8 +91,8 @@ std::string case_name(const testing::TestParamInfo<CycleCase>& info) { return in
 /// with tangential parts that differ per leg.
 CycleOptions given_foot_forces(double weight) {
   CycleOptions o;
-  o.foot_forces = [weight](int leg, double t) -> Vec3 {  // a Vec3, not an expression on a temporary
-    const double k = static_cast<double>(leg);
+  o.foot_forces = [weight](LegNumber leg, double t) -> Vec3 {  // a Vec3, not an expression on a temporary
+    const double k = static_cast<double>(leg.index());
     return Vec3(0.1 * std::sin(0.3 * t + k), 0.08 * std::cos(0.5 * t + 2 * k), 1.0 + 0.2 * std::sin(0.4 * t + k)) *
            (weight / 3.0);
   };

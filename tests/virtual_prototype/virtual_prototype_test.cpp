@@ -152,7 +152,7 @@ TEST_P(PrototypeVsModel, ActuatorAndHookeForcesAgreeAtEverySample) {
   const Case c = GetParam();
   const LanderModel& lander = reference_lander();
   const FootMotion motion = step_foot_motion(lander, c.leg, path_for(c.duration));
-  const Leg leg(lander, c.leg);
+  const Leg leg(lander, LegNumber::from_index(c.leg));
   // Seed the Assembler 0.02 rad away from our kinematics' Hooke angles, so
   // the configuration is Simbody's own; the rates it solves from zero.
   PrototypeOptions options;
@@ -322,7 +322,7 @@ void expect_all_joint_forces_agree(const BothRuns& r, double tol, const char* la
 TEST(PrototypeVsModelAllForces, FastSeedStepLeg0) {
   const LanderModel& lander = reference_lander();
   VirtualPrototype vp(lander, 0);
-  const BothRuns r = run_both(Leg(lander, 0), vp, step_foot_motion(lander, 0, fast_seed_swing_step(2.0)), 2.0, 101);
+  const BothRuns r = run_both(Leg(lander, LegNumber(1)), vp, step_foot_motion(lander, 0, fast_seed_swing_step(2.0)), 2.0, 101);
   expect_all_joint_forces_agree(r, 1e-6, "reference leg 0, T = 2 s");
 }
 
@@ -331,9 +331,9 @@ using landergait::test::asymmetric_leg;
 TEST(PrototypeVsModelAllForces, AsymmetricLegFastStep) {
   const LanderModel& lander = reference_lander();
   const LegModel leg = asymmetric_leg(lander.legs[1]);
-  const Vec3 g = lander.gravity_in_leg(1);
+  const Vec3 g = lander.gravity_in_leg(LegNumber(2));
   VirtualPrototype vp(leg, g);
-  const BothRuns r = run_both(Leg(leg, g, 1), vp, step_foot_motion(lander, 1, fast_seed_swing_step(1.0)), 1.0, 101);
+  const BothRuns r = run_both(Leg(leg, g, LegNumber(2)), vp, step_foot_motion(lander, 1, fast_seed_swing_step(1.0)), 1.0, 101);
   double worst = 0.0;
   for (std::size_t j = 0; j < 3; ++j) {
     double pk = 0.0, dev = 0.0;
@@ -352,7 +352,7 @@ TEST(PrototypeVsModelAllForces, AsymmetricLegFastStep) {
 double worst_deviation(const LegModel& vp_leg, const LegModel& model_leg, const Vec3& g, const FootMotion& motion,
                        double duration) {
   VirtualPrototype vp(vp_leg, g);
-  const BothRuns r = run_both(Leg(model_leg, g, 0), vp, motion, duration, 101);
+  const BothRuns r = run_both(Leg(model_leg, g, LegNumber(1)), vp, motion, duration, 101);
   std::array<double, 4> dev{}, pk{};
   for (std::size_t i = 0; i < r.model.size(); ++i) {
     for (std::size_t j = 0; j < 3; ++j) {
@@ -372,7 +372,7 @@ TEST(PrototypeVsModel, ComparisonDetectsSmallMassPropertyErrors) {
   // differ slightly from the prototype's fails it.
   const LanderModel& lander = reference_lander();
   const LegModel& leg = lander.legs[0];
-  const Vec3 g = lander.gravity_in_leg(0);
+  const Vec3 g = lander.gravity_in_leg(LegNumber(1));
   const FootMotion motion = step_foot_motion(lander, 0, fast_seed_swing_step(2.0));
   EXPECT_LT(worst_deviation(leg, leg, g, motion, 2.0), 1e-12);
   LegModel wrong = leg;

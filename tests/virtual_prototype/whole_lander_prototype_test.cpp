@@ -172,7 +172,7 @@ LegSample<double> model_leg(const LanderModel& lander, int i, const Gait& g, dou
     base.acceleration = Rt * f.acceleration;
   }
   LegSample<double> out;
-  Leg(leg, base.gravity, i).evaluate(g.feet[static_cast<std::size_t>(i)](t), base, Vec3(Rt * foot_force_world), out);
+  Leg(leg, base.gravity, LegNumber::from_index(i)).evaluate(g.feet[static_cast<std::size_t>(i)](t), base, Vec3(Rt * foot_force_world), out);
   return out;
 }
 

@@ -14,9 +14,9 @@ namespace landergait {
 
 namespace {
 
-std::string at_time(int leg, double t) {
+std::string at_time(LegNumber leg, double t) {
   std::ostringstream s;
-  s << "leg " << leg + 1 << " at t = " << t << " s";
+  s << "leg " << leg << " at t = " << t << " s";
   return s.str();
 }
 
@@ -52,7 +52,7 @@ EnergyMetric metric_from_name(const std::string& name) {
 }
 
 LegEnergyEvaluator::LegEnergyEvaluator(const LanderModel& lander, LegNumber leg, EnergyOptions options)
-    : leg_(lander, leg.index()), limits_(lander.limits), options_(options),
+    : leg_(lander, leg), limits_(lander.limits), options_(options),
       kernel_(&detail::sample_kernel(options_.instruction_set)) {
   const Smoothing& s = options_.smoothing;
   if (!(s.velocity > 0.0) || !(s.power > 0.0) || !(s.force > 0.0) || !std::isfinite(s.velocity + s.power + s.force))
@@ -98,7 +98,7 @@ double trapezoid_weight(const FootTrajectory& samples, std::size_t i) {
 
 /// The report with its minima at +inf and its per-sample outputs sized.
 /// Returns, per sample, its row block in the margin Jacobian (-1: none).
-std::vector<int> start_report(const EnergyOptions& options, const RunRequest& want, int leg, std::size_t n,
+std::vector<int> start_report(const EnergyOptions& options, const RunRequest& want, LegNumber leg, std::size_t n,
                               EnergyReport& r) {
   r.leg = leg;
   r.metric = options.metric;
@@ -130,7 +130,7 @@ std::vector<int> start_report(const EnergyOptions& options, const RunRequest& wa
 
 /// Integration: adds the sample's cost and exact integrands (weight w) to the
 /// totals and returns the cost integrand; a non-finite one is an InputError.
-double integrate_sample(const SampleTerms<double>& cost, const SampleTerms<double>& exact, double w, int leg, double t,
+double integrate_sample(const SampleTerms<double>& cost, const SampleTerms<double>& exact, double w, LegNumber leg, double t,
                         EnergyReport& r) {
   double e_cost = 0.0, e_exact = 0.0;
   for (std::size_t j = 0; j < 3; ++j) {
@@ -166,7 +166,7 @@ void report_sample(const LegModel& model, const SampleTerms<double>& exact, doub
 /// Limit checks: the smallest margins so far, and a violation for each force
 /// and power limit, stroke, Hooke angle or singularity the sample breaks.
 void check_sample_limits(const LegModel& model, const KinematicLimits& limits, const SampleTerms<double>& exact,
-                         const JointLimitState& joints, int leg, double t, EnergyReport& r) {
+                         const JointLimitState& joints, LegNumber leg, double t, EnergyReport& r) {
   const auto& m = exact.margins;
   for (std::size_t j = 0; j < 3; ++j) {
     r.min_stroke_margin = std::min({r.min_stroke_margin, m[j], m[3 + j]});
@@ -237,7 +237,7 @@ void chain_margin_jacobian(const ParametrizedTrajectory& param, std::size_t i,
 }  // namespace
 
 EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const ParametrizedTrajectory* param) const {
-  validate_trajectory(samples, "energy evaluator, " + at_time(leg_.index(), samples.empty() ? 0.0 : samples[0].time));
+  validate_trajectory(samples, "energy evaluator, " + at_time(leg_.number(), samples.empty() ? 0.0 : samples[0].time));
   const std::size_t n = samples.size();
   RunRequest want;
   want.gradient = options_.gradient && param != nullptr;
@@ -246,7 +246,7 @@ EnergyReport LegEnergyEvaluator::run(const FootTrajectory& samples, const Parame
   want.time_series = options_.time_series;
   want.parameters = param != nullptr ? param->parameter_count() : 0;
   const LegModel& model = leg_.model();
-  const int leg = leg_.index();
+  const LegNumber leg = leg_.number();
 
   EnergyReport r;
   const std::vector<int> jac_row = start_report(options_, want, leg, n, r);

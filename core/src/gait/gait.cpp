@@ -109,9 +109,9 @@ GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
       YamlReader s = seq.at(k);
       GaitStep& st = g.steps[k];
       YamlReader leg = s.child("leg");
-      st.leg = leg_by_name(leg, leg.as_text(), lander);
-      if (seen[static_cast<std::size_t>(st.leg)]) leg.fail("leg '" + leg.as_text() + "' swings twice in one cycle");
-      seen[static_cast<std::size_t>(st.leg)] = true;
+      st.leg = LegNumber::from_index(leg_by_name(leg, leg.as_text(), lander));
+      if (seen[static_cast<std::size_t>(st.leg.index())]) leg.fail("leg '" + leg.as_text() + "' swings twice in one cycle");
+      seen[static_cast<std::size_t>(st.leg.index())] = true;
       YamlReader shift = s.child("shift");
       if (!shift.is_sequence() || shift.size() != 2) shift.fail("expected [forward, sideways] in m");
       st.shift_forward = shift.at(0).as_number();
@@ -149,9 +149,8 @@ void validate_gait(const GaitSpec& g, const LanderModel& lander) {
   double forward = 0.0, sideways = 0.0;
   for (std::size_t k = 0; k < g.steps.size(); ++k) {
     const GaitStep& s = g.steps[k];
-    if (s.leg < 0 || s.leg >= kLegCount) throw InputError(where + ": step " + std::to_string(k + 1) + ": leg index out of range");
-    ++count[static_cast<std::size_t>(s.leg)];
-    const std::string phase = where + ": step " + std::to_string(k + 1) + " (leg '" + lander.legs[static_cast<std::size_t>(s.leg)].name + "')";
+    ++count[static_cast<std::size_t>(s.leg.index())];
+    const std::string phase = where + ": step " + std::to_string(k + 1) + " (leg '" + lander.legs[static_cast<std::size_t>(s.leg.index())].name + "')";
     if (!(s.shift_duration > 0.0) || !std::isfinite(s.shift_duration))
       throw InputError(phase + ": shift_duration must be positive, got " + format_number(s.shift_duration));
     if (!(s.swing_duration > 0.0) || !std::isfinite(s.swing_duration))

@@ -50,16 +50,16 @@ GaitCycleEvaluator::GaitCycleEvaluator(const LanderModel& lander, GaitSpec gait,
     plan_.push_back(shift);
     t += s.shift_duration;
     PhasePlan swing;
-    swing.name = "swing " + std::to_string(k + 1) + " (" + lander_.legs[static_cast<std::size_t>(s.leg)].name + ")";
+    swing.name = "swing " + std::to_string(k + 1) + " (" + lander_.legs[static_cast<std::size_t>(s.leg.index())].name + ")";
     swing.start = t;
-    swing.motion.swing_leg = s.leg;
+    swing.motion.swing_leg = s.leg.index();
     swing.motion.duration = s.swing_duration;
     swing.motion.body_from = swing.motion.body_to = body_on_ground(ground, x, y);
     swing.motion.feet = feet;
     swing.motion.swing_step = Vec3(gait_.step_length, 0.0, ground.rise(gait_.step_length, 0.0));
     for (const GaitViaPoint& v : step_via_points(gait_, static_cast<int>(k)))
       swing.motion.via.push_back({v.time_fraction, v.forward_fraction, v.height});
-    feet[static_cast<std::size_t>(s.leg)] += swing.motion.swing_step;
+    feet[static_cast<std::size_t>(s.leg.index())] += swing.motion.swing_step;
     plan_.push_back(swing);
     t += s.swing_duration;
   }
@@ -87,7 +87,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
   r.mass = lander_mass(lander_);
   r.gravity = lander_.gravity_world.norm();
   r.distance = (plan_.back().motion.body_to - plan_.front().motion.body_from).norm();  // one step along the ground
-  const std::array<Leg, kLegCount> legs{{Leg(lander_, 0), Leg(lander_, 1), Leg(lander_, 2), Leg(lander_, 3)}};
+  const std::array<Leg, kLegCount> legs{{Leg(lander_, LegNumber(1)), Leg(lander_, LegNumber(2)), Leg(lander_, LegNumber(3)), Leg(lander_, LegNumber(4))}};
   Smoothing exact;
   exact.enabled = false;
   const GaitGround& ground = gait_.ground;
@@ -107,7 +107,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
     const PhaseMotion<double>& p = plan.motion;
     CyclePhase phase;
     phase.name = plan.name;
-    phase.swing_leg = p.swing_leg;
+    if (p.swing_leg >= 0) phase.swing_leg = LegNumber::from_index(p.swing_leg);
     phase.start = plan.start;
     phase.end = plan.start + p.duration;
     phase.first_sample = static_cast<int>(r.samples.size());
@@ -124,7 +124,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
       for (int i = 0; i < kLegCount; ++i) {
         violations.clear();
         check_leg_limits(lander_.legs[static_cast<std::size_t>(i)], lander_.limits, s.legs[static_cast<std::size_t>(i)].kinematics,
-                         i, s.time, violations);
+                         LegNumber::from_index(i), s.time, violations);
         if (!violations.empty())
           throw InputError(at + ": leg '" + lander_.legs[static_cast<std::size_t>(i)].name +
                            "': foot outside the leg's workspace: " + violations.front().describe());
@@ -148,7 +148,7 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
       // Foot forces: given, or the distribution.
       if (options_.foot_forces) {
         for (int i = 0; i < kLegCount; ++i)
-          if (s.feet[static_cast<std::size_t>(i)].stance) s.feet[static_cast<std::size_t>(i)].force = options_.foot_forces(i, s.time);
+          if (s.feet[static_cast<std::size_t>(i)].stance) s.feet[static_cast<std::size_t>(i)].force = options_.foot_forces(LegNumber::from_index(i), s.time);
         solve_lander_dynamics(lander_, s);
       } else {
         try {

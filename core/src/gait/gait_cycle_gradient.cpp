@@ -363,7 +363,7 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
   if (layout.parameter_count != ix.count() || layout.phases.size() != plan_.size() ||
       (wanted && static_cast<int>(wanted->size()) != ix.count()))
     throw InputError("gait '" + gait_.name + "': the row layout was made for a gait of another structure");
-  const std::array<Leg, kLegCount> legs{{Leg(lander_, 0), Leg(lander_, 1), Leg(lander_, 2), Leg(lander_, 3)}};
+  const std::array<Leg, kLegCount> legs{{Leg(lander_, LegNumber(1)), Leg(lander_, LegNumber(2)), Leg(lander_, LegNumber(3)), Leg(lander_, LegNumber(4))}};
   GroundContact contact;
   contact.normal = gait_.ground.normal();
   contact.friction_coefficient = gait_.ground.friction_coefficient;

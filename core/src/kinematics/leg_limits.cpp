@@ -9,7 +9,7 @@ namespace landergait {
 
 std::string LimitViolation::describe() const {
   std::ostringstream s;
-  s << "leg " << leg + 1 << " at t = " << time << " s: " << limit << " = " << value << " beyond limit " << bound;
+  s << "leg " << leg << " at t = " << time << " s: " << limit << " = " << value << " beyond limit " << bound;
   return s.str();
 }
 
@@ -54,39 +54,39 @@ JointLimitState joint_limit_state(const LegKinematics<double>& k, double conditi
 }  // namespace
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
-                      int leg_index, double time, std::vector<LimitViolation>& out) {
-  check_leg_limits(leg, limits, joint_limit_state(k, actuator_condition_number(leg, k)), leg_index, time, out);
+                      LegNumber leg_number, double time, std::vector<LimitViolation>& out) {
+  check_leg_limits(leg, limits, joint_limit_state(k, actuator_condition_number(leg, k)), leg_number, time, out);
 }
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
-                      double condition_number, int leg_index, double time, std::vector<LimitViolation>& out) {
-  check_leg_limits(leg, limits, joint_limit_state(k, condition_number), leg_index, time, out);
+                      double condition_number, LegNumber leg_number, double time, std::vector<LimitViolation>& out) {
+  check_leg_limits(leg, limits, joint_limit_state(k, condition_number), leg_number, time, out);
 }
 
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const JointLimitState& st,
-                      int leg_index, double time, std::vector<LimitViolation>& out) {
+                      LegNumber leg_number, double time, std::vector<LimitViolation>& out) {
   static const char* const kStrut[3] = {"b1", "b2", "b3"};
   static const char* const kAngle[6] = {"theta1", "theta2", "theta3", "theta4", "theta5", "theta6"};
   for (std::size_t j = 0; j < 3; ++j) {
     const auto& lim = leg.struts[j].stroke_limits;
     const double b = st.extension[j];
-    if (b < lim[0]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (min)", b, lim[0]});
-    if (b > lim[1]) out.push_back({leg_index, time, std::string("stroke ") + kStrut[j] + " (max)", b, lim[1]});
+    if (b < lim[0]) out.push_back({leg_number, time, std::string("stroke ") + kStrut[j] + " (min)", b, lim[0]});
+    if (b > lim[1]) out.push_back({leg_number, time, std::string("stroke ") + kStrut[j] + " (max)", b, lim[1]});
     const std::array<double, 2>* ang[2] = {&leg.hooke[j].first_angle_limits, &leg.hooke[j].second_angle_limits};
     const double val[2] = {st.angle_a[j], st.angle_b[j]};
     for (int q = 0; q < 2; ++q) {
       // Names are built only for a violation: the common path allocates nothing.
       auto name = [&] { return std::string("Hooke U") + std::to_string(j + 1) + " " + kAngle[2 * j + static_cast<std::size_t>(q)]; };
-      if (val[q] < (*ang[q])[0]) out.push_back({leg_index, time, name() + " (min)", val[q], (*ang[q])[0]});
-      if (val[q] > (*ang[q])[1]) out.push_back({leg_index, time, name() + " (max)", val[q], (*ang[q])[1]});
+      if (val[q] < (*ang[q])[0]) out.push_back({leg_number, time, name() + " (min)", val[q], (*ang[q])[0]});
+      if (val[q] > (*ang[q])[1]) out.push_back({leg_number, time, name() + " (max)", val[q], (*ang[q])[1]});
     }
     if (st.cos_b[j] < limits.min_hooke_cos) {
-      out.push_back({leg_index, time, std::string("Hooke U") + std::to_string(j + 1) + " gimbal lock cos(theta_b)",
+      out.push_back({leg_number, time, std::string("Hooke U") + std::to_string(j + 1) + " gimbal lock cos(theta_b)",
                      st.cos_b[j], limits.min_hooke_cos});
     }
   }
   if (!(st.condition_number <= limits.max_condition_number)) {
-    out.push_back({leg_index, time, "actuator Jacobian condition number", st.condition_number, limits.max_condition_number});
+    out.push_back({leg_number, time, "actuator Jacobian condition number", st.condition_number, limits.max_condition_number});
   }
 }
 

@@ -192,7 +192,7 @@ std::string home_pose_problem(const LanderModel& m, std::size_t i) {
   LegKinematics<double> k;
   solve_leg_kinematics(leg, f, k);
   std::vector<LimitViolation> v;
-  check_leg_limits(leg, m.limits, k, static_cast<int>(i), 0.0, v);
+  check_leg_limits(leg, m.limits, k, LegNumber::from_index(static_cast<int>(i)), 0.0, v);
   for (const StrutState<double>& st : k.struts)
     if (v.empty() && !(std::isfinite(st.extension) && std::isfinite(st.angle_a) && std::isfinite(st.angle_b)))
       return "the joint coordinates are not finite there";

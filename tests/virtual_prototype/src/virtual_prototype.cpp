@@ -148,7 +148,7 @@ class PrismaticFriction : public SimTK::Force::Custom::Implementation {
 }  // namespace
 
 FootMotion step_foot_motion(const LanderModel& lander, int leg, const FootPath<double>& path) {
-  const StepFrame frame = step_frame(lander, leg);
+  const StepFrame frame = step_frame(lander, LegNumber::from_index(leg));
   return [frame, path](double t) {
     const FootState<double> s = path.evaluate(t);
     return frame.to_leg(t, s.position, s.velocity, s.acceleration);
@@ -210,7 +210,7 @@ struct VirtualPrototype::Impl {
 };
 
 VirtualPrototype::VirtualPrototype(const LanderModel& lander, int index, PrototypeOptions options)
-    : VirtualPrototype(lander.legs.at(static_cast<std::size_t>(index)), lander.gravity_in_leg(index), options) {}
+    : VirtualPrototype(lander.legs.at(static_cast<std::size_t>(index)), lander.gravity_in_leg(LegNumber::from_index(index)), options) {}
 
 VirtualPrototype::VirtualPrototype(const LegModel& leg, const Vec3& gravity, PrototypeOptions options)
     : impl_(std::make_unique<Impl>(leg, gravity, options)) {}

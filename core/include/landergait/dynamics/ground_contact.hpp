@@ -33,7 +33,7 @@ inline ContactMargins contact_margins(const Vec3& force, const GroundContact& gr
 
 /// A stance foot that pulls or slips.
 struct ContactFlag {
-  int leg = 0;
+  LegNumber leg{1};             ///< 1..4
   double time = 0.0;            ///< s
   ContactMargins margins;
   bool pulling = false;         ///< F_n < 0
@@ -47,7 +47,7 @@ inline void flag_contacts(const LanderSample<double>& s, const GroundContact& gr
     if (!f.stance) continue;
     const ContactMargins m = contact_margins(f.force, ground);
     const bool pulling = m.normal_force < 0.0, slipping = m.friction_margin < 0.0;
-    if (pulling || slipping) flags.push_back({i, s.time, m, pulling, slipping});
+    if (pulling || slipping) flags.push_back({LegNumber::from_index(i), s.time, m, pulling, slipping});
   }
 }
 

@@ -68,7 +68,7 @@ struct EnergySeries {
 std::vector<std::string> margin_names();
 
 struct EnergyReport {
-  int leg = 0;
+  LegNumber leg{1};              ///< 1..4
   EnergyMetric metric = EnergyMetric::Electrical;
   double total = 0.0;            ///< J, the cost (smoothed if smoothing is on)
   double total_exact = 0.0;      ///< J, the same with exact terms

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "landergait/common/with_field.hpp"
 #include "landergait/dynamics/foot_force_distribution.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
 #include "landergait/model/lander_model.hpp"
@@ -15,8 +16,17 @@ namespace landergait {
 
 class YamlReader;
 
-/// One interior via point of every swing, as fractions of the swing.
+/// One interior via point of every swing, as fractions of the swing. Not an
+/// aggregate: `{time, forward, height}` does not compile. Build one by name,
+/// `GaitViaPoint::at(time).with_forward(fraction).with_height(z)`, or set the
+/// fields by name (unset ones keep the defaults below).
 struct GaitViaPoint {
+  GaitViaPoint() {}  // user-provided: keeps the type from being an aggregate
+
+  static GaitViaPoint at(double time_fraction) { return detail::with_field(GaitViaPoint(), &GaitViaPoint::time_fraction, time_fraction); }
+  GaitViaPoint with_forward(double fraction) const { return detail::with_field(*this, &GaitViaPoint::forward_fraction, fraction); }
+  GaitViaPoint with_height(double z) const { return detail::with_field(*this, &GaitViaPoint::height, z); }
+
   double time_fraction = 0.5;     ///< of the swing duration, in (0, 1)
   double forward_fraction = 0.5;  ///< of the step length
   double height = 0.05;           ///< m, above the straight line from lift-off to touch-down
@@ -24,7 +34,7 @@ struct GaitViaPoint {
 
 /// A body shift with four feet down, then one leg's swing with three.
 struct GaitStep {
-  int leg = 0;                    ///< lander leg index
+  LegNumber leg{1};               ///< the swing leg, 1..4
   double shift_forward = 0.0;     ///< m, body +x, during the shift phase
   double shift_sideways = 0.0;    ///< m, body +y
   double shift_duration = 1.0;    ///< s

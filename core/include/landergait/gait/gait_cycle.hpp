@@ -7,6 +7,7 @@
 // LegEnergyEvaluator; docs/gait.md.
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,13 +27,13 @@ inline constexpr std::array<EnergyMetric, 4> kEnergyMetrics{
 struct CycleOptions {
   /// Foot forces given per leg and time (W, ground on foot), the seed's way;
   /// empty: the distribution of GaitSpec::distribution.
-  std::function<Vec3(int leg, double time)> foot_forces;
+  std::function<Vec3(LegNumber leg, double time)> foot_forces;
 };
 
 /// One phase of the cycle.
 struct CyclePhase {
   std::string name;                 ///< "shift 1", "swing 1 (rear_right)", ...
-  int swing_leg = -1;               ///< -1: four feet down
+  std::optional<LegNumber> swing_leg;  ///< empty: four feet down
   double start = 0.0, end = 0.0;    ///< s
   int first_sample = 0, last_sample = 0;  ///< indices into GaitCycleResult::samples (inclusive)
   double min_stability_margin = 0.0;      ///< m

@@ -13,7 +13,7 @@ namespace landergait {
 
 /// One limit that a sample violates.
 struct LimitViolation {
-  int leg = 0;                 ///< leg index 0..3
+  LegNumber leg{1};            ///< 1..4
   double time = 0.0;           ///< s
   std::string limit;           ///< e.g. "stroke b2", "hooke U1 theta_b", "condition number"
   double value = 0.0;          ///< the offending value (SI)
@@ -110,17 +110,17 @@ struct JointLimitState {
 };
 /// Violations from the joint values (appends to `out`).
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const JointLimitState& state,
-                      int leg_index, double time, std::vector<LimitViolation>& out);
+                      LegNumber leg_number, double time, std::vector<LimitViolation>& out);
 
 /// Margins at a pose.
 LegMargins leg_margins(const LegModel& leg, const LegKinematics<double>& k);
 
 /// Violations at a pose (appends to `out`).
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
-                      int leg_index, double time, std::vector<LimitViolation>& out);
+                      LegNumber leg_number, double time, std::vector<LimitViolation>& out);
 /// The same with the condition number already computed.
 void check_leg_limits(const LegModel& leg, const KinematicLimits& limits, const LegKinematics<double>& k,
-                      double condition_number, int leg_index, double time, std::vector<LimitViolation>& out);
+                      double condition_number, LegNumber leg_number, double time, std::vector<LimitViolation>& out);
 
 /// Forward kinematics in actuator space: the foot position for extensions
 /// (b1, b2, b3), by Newton's method from `guess`. Throws InputError if it

@@ -25,9 +25,9 @@ struct StepFrame {
   }
 };
 
-/// The step frame of leg i of a lander standing level at its home pose.
-inline StepFrame step_frame(const LanderModel& lander, int leg) {
-  const LegModel& l = lander.legs.at(static_cast<std::size_t>(leg));
+/// The step frame of a leg (1..4) of a lander standing level at its home pose.
+inline StepFrame step_frame(const LanderModel& lander, LegNumber leg) {
+  const LegModel& l = lander.legs.at(static_cast<std::size_t>(leg.index()));
   StepFrame f;
   f.origin = l.home_foot;
   const Mat3 Rt = l.mount_rotation.transpose();  // body -> O0

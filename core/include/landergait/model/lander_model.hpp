@@ -6,6 +6,7 @@
 
 #include "landergait/model/actuator_model.hpp"
 #include "landergait/common/math_types.hpp"
+#include "landergait/model/leg_number.hpp"
 
 namespace landergait {
 
@@ -78,8 +79,10 @@ struct LanderModel {
   double frame_tilt = 0.0;                ///< rad, seed's theta0 (informational once legs are placed)
   KinematicLimits limits;
 
-  /// Gravity in the base frame O0 of leg i, with the body level (swing phase).
-  Vec3 gravity_in_leg(int i) const { return legs[static_cast<std::size_t>(i)].mount_rotation.transpose() * gravity_world; }
+  /// Gravity in the base frame O0 of a leg, with the body level (swing phase).
+  Vec3 gravity_in_leg(LegNumber leg) const {
+    return legs[static_cast<std::size_t>(leg.index())].mount_rotation.transpose() * gravity_world;
+  }
 };
 
 }  // namespace landergait

@@ -18,18 +18,18 @@ template <class S> struct LegSample {
 
 class Leg {
  public:
-  /// Leg `index` (0..3) of a lander, with gravity in its base frame O0
+  /// Leg `number` (1..4) of a lander, with gravity in its base frame O0
   /// for the body at rest and level (the swing phase of the seed, eq. 14).
-  Leg(const LanderModel& lander, int index)
-      : model_(lander.legs.at(static_cast<std::size_t>(index))),
-        index_(index),
-        gravity_(lander.gravity_in_leg(index)) {}
+  Leg(const LanderModel& lander, LegNumber number)
+      : model_(lander.legs.at(static_cast<std::size_t>(number.index()))),
+        number_(number),
+        gravity_(lander.gravity_in_leg(number)) {}
   /// A leg with an explicit gravity vector in O0.
-  Leg(LegModel model, const Vec3& gravity_in_o0, int index = 0)
-      : model_(std::move(model)), index_(index), gravity_(gravity_in_o0) {}
+  Leg(LegModel model, const Vec3& gravity_in_o0, LegNumber number = LegNumber(1))
+      : model_(std::move(model)), number_(number), gravity_(gravity_in_o0) {}
 
   const LegModel& model() const { return model_; }
-  int index() const { return index_; }
+  LegNumber number() const { return number_; }
   const Vec3& gravity() const { return gravity_; }
 
   /// Swing phase: base at rest, no foot force (seed eq. 30).
@@ -51,7 +51,7 @@ class Leg {
 
  private:
   LegModel model_;
-  int index_;
+  LegNumber number_;
   Vec3 gravity_;
 };
 

@@ -3,6 +3,8 @@
 // files, reports, CSV, Python (docs/conventions.md, "Leg numbers"). Inside,
 // arrays use the index 0..3. A constructor that takes a leg takes a
 // LegNumber, explicit and checked, so an index cannot pass for a number.
+#include <array>
+#include <ostream>
 #include <string>
 
 #include "landergait/common/input_error.hpp"
@@ -28,5 +30,12 @@ class LegNumber {
  private:
   int number_;
 };
+
+/// Legs 1..4 in order, for loops over the lander's legs.
+inline std::array<LegNumber, 4> all_legs() { return {{LegNumber(1), LegNumber(2), LegNumber(3), LegNumber(4)}}; }
+
+/// "1".."4": a leg prints as its number, never as its index.
+inline std::string to_string(LegNumber leg) { return std::to_string(leg.number()); }
+inline std::ostream& operator<<(std::ostream& out, LegNumber leg) { return out << leg.number(); }
 
 }  // namespace landergait

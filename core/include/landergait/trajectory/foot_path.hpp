@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "landergait/common/math_types.hpp"
+#include "landergait/common/with_field.hpp"
 #include "landergait/trajectory/quintic_spline.hpp"
 
 namespace landergait {
@@ -23,26 +24,10 @@ template <class Scalar>
 struct FootViaPoint {
   FootViaPoint() {}  // user-provided: keeps the type from being an aggregate
 
-  static FootViaPoint at(const Scalar& t) {
-    FootViaPoint p;
-    p.time = t;
-    return p;
-  }
-  FootViaPoint with_forward(const Scalar& x) const {
-    FootViaPoint p = *this;
-    p.forward = x;
-    return p;
-  }
-  FootViaPoint with_height(const Scalar& z) const {
-    FootViaPoint p = *this;
-    p.height = z;
-    return p;
-  }
-  FootViaPoint with_lateral(const Scalar& y) const {
-    FootViaPoint p = *this;
-    p.lateral = y;
-    return p;
-  }
+  static FootViaPoint at(const Scalar& t) { return detail::with_field(FootViaPoint(), &FootViaPoint::time, t); }
+  FootViaPoint with_forward(const Scalar& x) const { return detail::with_field(*this, &FootViaPoint::forward, x); }
+  FootViaPoint with_height(const Scalar& z) const { return detail::with_field(*this, &FootViaPoint::height, z); }
+  FootViaPoint with_lateral(const Scalar& y) const { return detail::with_field(*this, &FootViaPoint::lateral, y); }
 
   Scalar time{0.0};     ///< s, strictly inside (0, duration)
   Scalar forward{0.0};  ///< m, x

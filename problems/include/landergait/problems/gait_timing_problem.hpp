@@ -130,11 +130,11 @@ struct GaitViolation {
 GaitViolation most_violated(const GaitTimingSetup& setup, const Eigen::VectorXd& x);
 
 /// Every distinct crawl order of the four legs, up to the cycle's rotation
-/// (the first step's leg fixed): 3! = 6 orders, lander leg indices.
-std::vector<std::array<int, 4>> distinct_crawl_orders(int first_leg);
+/// (the first step's leg fixed): 3! = 6 orders of leg numbers.
+std::vector<std::array<LegNumber, 4>> distinct_crawl_orders(LegNumber first_leg);
 /// The gait with the legs swinging in `order`: each step's sideways place is
 /// on the side opposite its swing leg (as far as the gait's widest sideways
 /// place), the forward shifts equal, the via points as the gait's.
-GaitSpec with_leg_order(const GaitSpec& gait, const LanderModel& lander, const std::array<int, 4>& order);
+GaitSpec with_leg_order(const GaitSpec& gait, const LanderModel& lander, const std::array<LegNumber, 4>& order);
 
 }  // namespace landergait::problems

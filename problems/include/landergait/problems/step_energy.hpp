@@ -40,7 +40,7 @@ struct ActuatorStepEnergy {
 };
 
 struct StepEnergy {
-  int leg = 1;                 ///< 1..4
+  LegNumber leg{1};            ///< 1..4
   std::string leg_name;        ///< the lander file's name of the leg
   std::string source;          ///< what was evaluated, e.g. "via points (command line)"
   std::string friction;        ///< friction_label(): the model the figures include
@@ -57,8 +57,8 @@ struct StepEnergy {
 };
 
 /// Evaluate with LegEnergyEvaluator (options.time_series is set here) and
-/// split per actuator. `leg` is 1..4. Throws InputError.
-StepEnergy evaluate_step_energy(const LanderModel& lander, int leg, const FootTrajectory& trajectory, EnergyOptions options,
+/// split per actuator. Throws InputError.
+StepEnergy evaluate_step_energy(const LanderModel& lander, LegNumber leg, const FootTrajectory& trajectory, EnergyOptions options,
                                 const std::string& source);
 
 /// A via point from "t=40,forward=0.1,height=0.02[,lateral=0]" (s, m; the
@@ -76,13 +76,13 @@ ViaPointStep read_via_point_step(const std::string& file);
 
 /// The step's samples in the leg's base frame O0 (FootPath through the via
 /// points, `samples` uniform times), as the swing problem samples it.
-FootTrajectory via_point_trajectory(const LanderModel& lander, int leg, const ViaPointStep& step, int samples);
+FootTrajectory via_point_trajectory(const LanderModel& lander, LegNumber leg, const ViaPointStep& step, int samples);
 
 /// One step of a study's results folder: the study file named in runs.json
 /// re-read, the run's point decoded by the study's own problem.
 struct StudyStep {
   LanderModel lander;
-  int leg = 1;                   ///< 1..4
+  LegNumber leg{1};              ///< 1..4
   EnergyOptions energy;          ///< the study's
   FootTrajectory trajectory;
   std::string source;            ///< e.g. "results/x, sweep point 1, ipopt run 3 (best)"

@@ -18,7 +18,7 @@
 namespace landergait::problems {
 
 struct SwingProblemOptions {
-  int leg = 0;                           ///< 0..3
+  LegNumber leg{1};                      ///< 1..4
   int via_points = 3;                    ///< K, interior via points
   double duration = kSeedStepDuration;   ///< s (the start value when optimised)
   bool optimise_duration = false;
