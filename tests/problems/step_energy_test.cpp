@@ -35,7 +35,7 @@ FootTrajectory paper_step(const LanderModel& lander, int samples = kSeedSampleCo
 double exact_energy(const LanderModel& lander, const FootTrajectory& tr, EnergyMetric metric) {
   EnergyOptions o;
   o.metric = metric;
-  return LegEnergyEvaluator(lander, LegNumber(kLeg), o).evaluate(tr).total_exact;
+  return LegEnergyEvaluator(lander, kLeg, o).evaluate(tr).total_exact;
 }
 
 fs::path temp_file(const std::string& name) {
@@ -70,7 +70,7 @@ TEST(StepEnergy, EveryMetricEqualsTheEvaluators) {
 
 TEST(StepEnergy, ActuatorSplitBalances) {
   LanderModel lander = default_lander();
-  for (StrutModel& s : lander.legs[kLeg - 1].struts) s.actuator.drive.regeneration_efficiency = 0.6;  // some generation returned
+  for (StrutModel& s : lander.legs[static_cast<std::size_t>(kLeg.index())].struts) s.actuator.drive.regeneration_efficiency = 0.6;  // some generation returned
   const FootTrajectory tr = paper_step(lander);
   const StepEnergy e = evaluate_step_energy(lander, kLeg, tr, EnergyOptions{}, "paper step");
   double electrical = 0.0;
