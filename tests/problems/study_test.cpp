@@ -127,7 +127,7 @@ TEST(StudyFile, FullExample) {
   EXPECT_EQ(s.lander_source, "embedded");
   EXPECT_EQ(s.problem_type, "swing_via_points");
   const lp::SwingProblemOptions& o = lp::swing_options(*s.problem);
-  EXPECT_EQ(o.leg, LegNumber(2));
+  EXPECT_EQ(o.leg, landergait::LegNumber(2));
   EXPECT_EQ(o.via_points, 3);
   EXPECT_EQ(o.duration, 80.0);
   EXPECT_TRUE(o.optimise_duration);
