@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   app.add_option("lander", lander_file, "lander file (YAML); default: the reference lander");
   app.add_option("-o,--out", out_dir, "output folder")->capture_default_str();
   app.add_option("-l,--leg", leg_number, "swing leg 1..4")->check(CLI::Range(1, 4))->capture_default_str();
-  app.add_option("-T,--duration", duration, "step duration in s (seed: 100; the paper's times are scaled)")
+  app.add_option("-T,--duration", duration, "step duration in s (the paper's: 100; its times are scaled)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("-n,--samples", samples, "samples along the step")->check(CLI::Range(2, 1000000))->capture_default_str();
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
     const LanderModel lander = lander_file.empty() ? default_lander() : load_lander(lander_file);
     const FootPath<double> path = fast_paper_swing_step(duration);
     const FootMotion motion = step_foot_motion(lander, leg, path);
-    const Leg model(lander, leg);
+    const Leg model(lander, LegNumber(leg_number));
     VirtualPrototype vp(lander, leg);
     vp.set_foot_motion(motion);
 
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
 
     const std::filesystem::path dir(out_dir);
     std::filesystem::create_directories(dir);
-    const std::string csv_name = "paper_section4_leg" + std::to_string(leg) + ".csv";
+    const std::string csv_name = "paper_section4_leg" + std::to_string(leg_number) + ".csv";
     write_csv(dir / csv_name, c, lander, leg, duration);
 
     std::cout << "paper section 4: " << lander.name << ", leg " << leg + 1 << ", T = " << duration << " s, " << samples

@@ -69,9 +69,9 @@ void run_energy(const EnergyCommandOptions& o, const CLI::App& c) {
         for (const std::string& v : o.via) step.via_points.push_back(problems::parse_via_point(v));
         source = "via points (command line)";
       }
-      trajectory = problems::via_point_trajectory(lander, o.leg, step, o.samples);
+      trajectory = problems::via_point_trajectory(lander, leg_option(o.leg), step, o.samples);
     }
-    result = problems::evaluate_step_energy(lander, o.leg, trajectory, energy, source);
+    result = problems::evaluate_step_energy(lander, leg_option(o.leg), trajectory, energy, source);
   }
   std::ostream null_stream(nullptr);  // --quiet: nothing on stdout
   std::ostream& out = o.quiet ? null_stream : std::cout;
