@@ -403,6 +403,26 @@ std::unique_ptr<optim::Problem> make_gait_timing_problem(std::shared_ptr<const G
   return problem;
 }
 
+GaitPeaks baseline_peaks(const GaitTimingSetup& setup) {
+  GaitPeaks peaks;
+  const GaitCycleResult r = GaitCycleEvaluator(setup.lander(), setup.decode(setup.baseline())).evaluate();
+  for (const CycleSample& s : r.samples)
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        peaks.speed = std::max(peaks.speed, std::abs(s.lander.legs[i].kinematics.struts[j].extension_rate));
+        peaks.power = std::max(peaks.power, std::abs(s.terms[i].actuators[j].power));
+      }
+  return peaks;
+}
+
+GaitTimingOptions with_scaled_smoothing(const GaitTimingSetup& setup) {
+  GaitTimingOptions o = setup.options();
+  const GaitPeaks peaks = baseline_peaks(setup);
+  if (peaks.speed > 0.0) o.energy.smoothing.velocity = kDefaultGaitVelocitySmoothing * peaks.speed;
+  if (peaks.power > 0.0) o.energy.smoothing.power = kDefaultGaitPowerSmoothing * peaks.power;
+  return o;
+}
+
 GaitEnergySplit gait_energy_split(const GaitCycleResult& r, const LanderModel& lander, EnergyMetric metric) {
   GaitEnergySplit s;
   s.total = r.energy_of(metric).total;

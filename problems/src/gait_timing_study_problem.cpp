@@ -112,6 +112,9 @@ class GaitTimingType final : public StudyProblemType {
         gait = with_leg_order(gait, inputs.lander, legs);
       }
       setup = std::make_shared<const GaitTimingSetup>(inputs.lander, gait, o);
+      // No 'energy.smoothing' in the study: widths scaled to the baseline's own speeds and powers.
+      if (inputs.smoothing_location.empty() && o.energy.smoothing.enabled)
+        setup = std::make_shared<const GaitTimingSetup>(inputs.lander, gait, with_scaled_smoothing(*setup));
     } catch (const InputError& e) {
       const std::string what = e.what();
       if (what.rfind(p.file(), 0) == 0) throw;  // already located
@@ -163,13 +166,8 @@ void GaitTimingStudyProblem::check(const std::string& context) const {
   if (!std::isfinite(f)) throw InputError(context + ": the baseline gait gives a non-finite energy");
   const Smoothing& sm = setup_->options().energy.smoothing;
   if (!sm.enabled) return;
-  double peak_speed = 0.0, peak_power = 0.0;
-  for (const CycleSample& s : r.samples)
-    for (std::size_t i = 0; i < kLegCount; ++i)
-      for (std::size_t j = 0; j < 3; ++j) {
-        peak_speed = std::max(peak_speed, std::abs(s.lander.legs[i].kinematics.struts[j].extension_rate));
-        peak_power = std::max(peak_power, std::abs(s.terms[i].actuators[j].power));
-      }
+  const GaitPeaks peaks = baseline_peaks(*setup_);
+  const double peak_speed = peaks.speed, peak_power = peaks.power;
   const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
     if (width > 0.5 * peak)
       throw InputError(context + ": 'energy.smoothing." + key + "': " + format_number(width) + " " + unit +

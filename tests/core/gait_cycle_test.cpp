@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
@@ -240,4 +242,49 @@ TEST(GaitCycleGradient, SmoothedEnergyWithExactTermsIsTheEvaluatedEnergy) {
   exact.enabled = false;
   for (EnergyMetric m : kEnergyMetrics)
     EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total));
+}
+
+TEST(GaitCycleGradient, SmoothedEnergyTendsToTheExactOneAsEveryWidthShrinks) {
+  // The baseline crawl (every phase 5 s): while one leg swings, the other
+  // three hold the lander at rest (v = 0 exactly on 492 of 1056 strut samples).
+  // Every smoothed term must tend to its exact one there too: a motoring step
+  // that is 1/2 at P = 0 left the electrical energy 1.85 % above the exact one
+  // at every width (issue 9). Each width divided by 100 divides the gap by
+  // about 100 or more (first order in the widths), until round-off (1e-11) is reached.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 10;
+  for (GaitStep& s : g.steps) s.shift_duration = s.swing_duration = 5.0;
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const GaitCycleResult r = cycle.evaluate();
+  for (EnergyMetric m : kEnergyMetrics) {
+    const double exact = r.energy_of(m).total;
+    double previous = std::numeric_limits<double>::infinity();
+    for (double w : {1e-4, 1e-6, 1e-8, 1e-10}) {
+      Smoothing sm;
+      sm.velocity = w;      // m/s
+      sm.power = 10.0 * w;  // W
+      sm.force = w;         // N
+      const double gap = std::abs(cycle.smoothed_energy(m, sm) - exact) / exact;
+      EXPECT_LE(gap, 20.0 * w) << metric_name(m) << " at velocity width " << w;
+      if (previous > 1e-9) {
+        EXPECT_LT(gap, 0.05 * previous) << metric_name(m) << " at velocity width " << w;
+      }
+      previous = gap;
+    }
+    EXPECT_LT(previous, 1e-9) << metric_name(m);
+  }
+}
+
+TEST(GaitCycleGradient, MotoringStepCountsAHeldLoadAsBackDrivenInBothVersions) {
+  // smooth::motoring: 0 at P = 0 for every width (the plain tanh step is 1/2), 1 well above, 0 well below;
+  // the exact one counts a rate inside the sign's dead band (1e-8 of the velocity width) as rest.
+  for (double eps : {1e-3, 1e-6, 1e-9}) {
+    EXPECT_EQ(smooth::motoring(0.0, 0.0, eps, 1e-4, true), 0.0);
+    EXPECT_NEAR(smooth::motoring(10 * eps, 1e-3, eps, 1e-4, true), 1.0, 1e-8);
+    EXPECT_NEAR(smooth::motoring(-10 * eps, -1e-3, eps, 1e-4, true), 0.0, 1e-8);
+    EXPECT_LT(smooth::motoring(1e-2 * eps, 1e-9, eps, 1e-4, true), 1e-4);
+  }
+  EXPECT_EQ(smooth::motoring(3e-11, 1e-13, 1e-3, 1e-4, false), 0.0);  // round-off rate: rest
+  EXPECT_EQ(smooth::motoring(3e-6, 1e-8, 1e-3, 1e-4, false), 1.0);    // moving, motoring
+  EXPECT_EQ(smooth::motoring(-3e-6, 1e-8, 1e-3, 1e-4, false), 0.0);   // moving, back-driven
 }

@@ -157,3 +157,43 @@ TEST(GaitTimingStudyProblem, InfeasibleRequirementsNameTheMostViolatedRow) {
   for (const std::string& a : d.active_constraints) named = named || a.find("violates its") != std::string::npos;
   EXPECT_TRUE(named) << "describe() lists the violated rows";
 }
+
+TEST(GaitTimingStudyProblem, DefaultSmoothingScalesWithTheBaselinesPeaks) {
+  // Without 'energy.smoothing' the widths are 1 % of the baseline cycle's own
+  // peak strut speed and peak actuator power, recomputed here from the cycle.
+  const auto p = build(section(""));
+  GaitTimingOptions o;
+  o.samples_per_phase = 4;
+  const LanderModel lander = default_lander();
+  YamlReader file = YamlReader::from_file(std::string(LANDERGAIT_DATA_DIR) + "/gaits/crawl.yaml");
+  GaitSpec crawl = read_gait(file, lander);
+  crawl.has_gravity = false;  // as the study reads it
+  const GaitTimingSetup setup(lander, crawl, o);
+  const GaitCycleResult r = GaitCycleEvaluator(setup.lander(), setup.baseline_gait()).evaluate();
+  double speed = 0.0, power = 0.0;
+  for (const CycleSample& s : r.samples)
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        speed = std::max(speed, std::abs(s.lander.legs[i].kinematics.struts[j].extension_rate));
+        power = std::max(power, std::abs(s.terms[i].actuators[j].power));
+      }
+  ASSERT_GT(speed, 0.0);
+  ASSERT_GT(power, 0.0);
+  EXPECT_NEAR(p->smoothing().velocity, 0.01 * speed, 1e-15);
+  EXPECT_NEAR(p->smoothing().power, 0.01 * power, 1e-12 * power);
+  EXPECT_TRUE(p->smoothing().enabled);
+  EXPECT_NO_THROW(p->check("study.yaml: sweep point 1"));
+  // Longer phases, slower struts, smaller widths.
+  const auto slow = build(section("  baseline_phase_duration: 10\n"));
+  EXPECT_LT(slow->smoothing().velocity, 0.6 * p->smoothing().velocity);
+  // Widths the study gives are kept as given.
+  StudyProblemInputs in = inputs();
+  in.smoothing_location = "study.yaml:12";
+  in.energy.smoothing.velocity = 2e-5;
+  in.energy.smoothing.power = 3e-4;
+  YamlReader y = YamlReader::from_string(section(""), "study.yaml");
+  YamlReader section_reader = y.child("problem");
+  const auto given = study_problem_type("gait_timing").build(section_reader, in);
+  EXPECT_EQ(given->smoothing().velocity, 2e-5);
+  EXPECT_EQ(given->smoothing().power, 3e-4);
+}

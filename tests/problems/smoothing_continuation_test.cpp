@@ -11,7 +11,9 @@
 #include "landergait/model/lander_io.hpp"
 #include "landergait/optim/solver.hpp"
 #include "landergait/problems/smoothing_continuation.hpp"
+#include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
+#include "landergait/common/yaml_reader.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;
@@ -92,4 +94,48 @@ TEST(SmoothingContinuation, WarnsWithBothNumbersWhenRoundsRunOut) {
   EXPECT_NE(c.warning.find(format_number(c.exact, 6)), std::string::npos) << c.warning;
 }
 
+/// A short crawl (4 samples per phase) of the gait_timing type on the
+/// electrical metric; widths <= 0: the type's scaled defaults.
+std::shared_ptr<const StudyProblem> gait_problem(double velocity, double power) {
+  StudyProblemInputs in;
+  in.lander = default_lander();
+  in.energy.metric = EnergyMetric::Electrical;
+  if (velocity > 0.0 && power > 0.0) {
+    in.smoothing_location = "study.yaml:9";
+    in.energy.smoothing.velocity = velocity;
+    in.energy.smoothing.power = power;
+  }
+  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
+  in.source = "study.yaml";
+  in.context = "study.yaml: sweep point 1 (base)";
+  YamlReader r = YamlReader::from_string(
+      "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n  max_cycle_time: 60\n", "study.yaml");
+  YamlReader p = r.child("problem");
+  return study_problem_type("gait_timing").build(p, in);
+}
+
 }  // namespace
+
+TEST(SmoothingContinuation, ClosesOnTheGaitTimingProblem) {
+  // Issue 9: on the crawl the gap stayed at 0.89 % after 6 rounds, down to
+  // 1e-10 m/s and 1e-9 W: the stance legs hold the lander at rest (P = 0),
+  // where the smoothed motoring step was 1/2 for every width
+  // (smooth::motoring). Now every round tightens the gap.
+  const auto problem = gait_problem(0.0, 0.0);
+  optim::SolverOptions options;
+  options.run.max_evaluations = 40;  // each solve on a budget: the gap at the point is what is measured
+  const optim::RunRecord first = optim::solve("nlopt:slsqp", *problem->make_problem(), options);
+  ASSERT_TRUE(first.feasible) << first.message;
+  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(first.best_x.data(), static_cast<Eigen::Index>(first.best_x.size()));
+  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x0, first.best_objective);
+  ASSERT_GE(c.rounds.size(), 2u);
+  EXPECT_GT(c.rounds.front().gap, 1e-3) << "the wide smoothing must mislead here, else the test proves nothing";
+  EXPECT_TRUE(c.converged) << c.warning;
+  EXPECT_LE(c.gap, 1e-3);
+  for (std::size_t k = 1; k < c.rounds.size(); ++k) {
+    EXPECT_TRUE(c.rounds[k].feasible) << "round " << k;
+    EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.velocity, 0.1 * c.rounds[k - 1].smoothing.velocity);
+  }
+  EXPECT_NEAR(c.exact, problem->exact_objective(c.x), 1e-12 * std::abs(c.exact));
+  EXPECT_NEAR(c.smoothed, problem->with_smoothing(c.smoothing)->make_problem()->objective(c.x), 1e-12 * std::abs(c.smoothed));
+}

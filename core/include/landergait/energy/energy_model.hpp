@@ -56,6 +56,25 @@ template <class S> S step(const S& x, double eps, bool on) {
   if (on) return S(0.5) * (S(1) + tanh(x / eps));
   return select(x > S(0), S(1), S(0));
 }
+/// The drive's motoring indicator s = [P > 0] (forward efficiency while the
+/// motor drives the load, back-driven efficiency otherwise), from the
+/// mechanical power P = F v and the rate v. A load held at rest is
+/// back-driven (s = 0) in both versions: the exact one counts a rate inside
+/// the sign's dead band (zero up to round-off) as rest; the smooth one,
+/// (1 + tanh(x))/2 (1 - exp(-x^2)) with x = P / eps, is 0 at P = 0 for every
+/// width. The plain smoothed step (1 + tanh(x))/2 is 1/2 at P = 0 for every
+/// width: the mean of the two efficiencies for every stance leg that holds
+/// the lander, a gap in the holding losses that no tightening closes.
+template <class S> S motoring(const S& power, const S& v, double eps, double eps_v, bool on) {
+  using std::exp;
+  using std::tanh;
+  if (on) {
+    const S x = power / S(eps);
+    return S(0.5) * (S(1) + tanh(x)) * (S(1) - exp(-(x * x)));
+  }
+  const S moving = sign(v, eps_v, false);
+  return select(moving * moving * power > S(0), S(1), S(0));
+}
 }  // namespace smooth
 
 /// Everything about one actuator at one sample.
@@ -181,7 +200,7 @@ ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, c
   const double k = d.lead / (2.0 * M_PI * d.gear_ratio);  // m per motor radian
   const S omega = v / S(k);                                // motor speed, rad/s
   // Motor torque: 1/eta_f when the motor drives the load, eta_b when the load back-drives it.
-  const S motoring = smooth::step(out.power, sm.power, sm.enabled);
+  const S motoring = smooth::motoring(out.power, v, sm.power, sm.velocity, sm.enabled);
   S torque = out.force * S(k) * (motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward));
   if (d.holding_brake) {
     // The brake (or a self-locking screw) carries the load at rest, at zero current.

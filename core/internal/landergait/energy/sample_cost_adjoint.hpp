@@ -190,9 +190,11 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
   } else {
     const double k = d.lead / (2.0 * M_PI * d.gear_ratio);
     const S omega = v / S(k);
-    // motoring = step(P); its tanh kept for the derivative.
-    const S tp = on ? tanh(power / S(sm.power)) : S(0);
-    const S motoring = on ? S(0.5) * (S(1) + tp) : smooth::step(power, sm.power, false);
+    // motoring = (1 + tanh x)/2 (1 - exp(-x^2)), x = P / eps (smooth::motoring); tanh and exp kept for the derivative.
+    const S xp = power / S(sm.power);
+    const S tp = on ? tanh(xp) : S(0);
+    const S gp = on ? exp(-(xp * xp)) : S(0);
+    const S motoring = on ? S(0.5) * (S(1) + tp) * (S(1) - gp) : smooth::motoring(power, v, sm.power, sm.velocity, false);
     const S eff = motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward);
     const S torque0 = force * S(k) * eff;
     S engaged{0}, torque = torque0;
@@ -227,7 +229,8 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
     force_bar = torque0_bar * S(k) * eff;
     if (on) {
       const S motoring_bar = torque0_bar * force * S(k * (1.0 / d.efficiency_forward - d.efficiency_backward));
-      power_bar = motoring_bar * S(0.5 / sm.power) * (S(1) - tp * tp);
+      // d motoring / dP = ((1 - tanh^2 x)(1 - exp(-x^2))/2 + (1 + tanh x) x exp(-x^2)) / eps
+      power_bar = motoring_bar * (S(0.5) * (S(1) - tp * tp) * (S(1) - gp) + (S(1) + tp) * xp * gp) / S(sm.power);
     }
     // omega = v / k
     v_bar += omega_bar / S(k);

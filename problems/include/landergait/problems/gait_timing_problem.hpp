@@ -119,6 +119,22 @@ struct GaitEnergySplit {
 };
 GaitEnergySplit gait_energy_split(const GaitCycleResult& result, const LanderModel& lander, EnergyMetric metric);
 
+/// The baseline cycle's peak strut speed |v| (m/s) and peak actuator
+/// mechanical power |F v| (W), over every sample, leg and strut: what the
+/// smoothing widths are measured against (as the swing problem's start path
+/// peaks). Throws InputError when the baseline cannot be evaluated.
+struct GaitPeaks {
+  double speed = 0.0, power = 0.0;
+};
+GaitPeaks baseline_peaks(const GaitTimingSetup& setup);
+/// The setup's options with default smoothing widths scaled to the
+/// baseline's own peaks (kDefaultGaitVelocitySmoothing and
+/// kDefaultGaitPowerSmoothing of them; a width stays as it is when its peak
+/// is zero): a crawl of 5 s phases moves its struts at mm/s, so the energy
+/// model's fixed 0.1 mm/s and 1 mW defaults are no fit for every gait.
+constexpr double kDefaultGaitVelocitySmoothing = 1e-2, kDefaultGaitPowerSmoothing = 1e-2;
+GaitTimingOptions with_scaled_smoothing(const GaitTimingSetup& setup);
+
 /// The most violated requirement at x (after a solve that failed or was
 /// infeasible): which row or bound, its phase, leg and time, by how much.
 struct GaitViolation {
