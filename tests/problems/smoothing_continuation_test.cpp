@@ -2,10 +2,12 @@
 // metric, whose default-width optimum the issue found inflated: starting
 // from an SLSQP optimum of the wide smoothing, tightening and re-solving
 // drives |smoothed - exact| / exact under 0.1 %, and every number it reports
-// is recomputed independently at its point.
+// is recomputed independently at its point. The same on a short crawl of
+// the gait_timing type, whose stance legs hold the lander at rest.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "landergait/common/format.hpp"
 #include "landergait/model/lander_io.hpp"
@@ -40,30 +42,57 @@ std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, dou
   return std::make_shared<const SwingStudyProblem>(std::make_shared<const SwingSetup>(default_lander(), o), "test", "test:1");
 }
 
-TEST(SmoothingContinuation, DrivesTheGapUnderTenthOfAPercentOnTheElectricalMetric) {
-  const auto problem = electrical_problem(0.0, 0.0);
-  const optim::SolverOptions options;
-  const optim::RunRecord first = optim::solve("nlopt:slsqp", *problem->make_problem(), options);
-  ASSERT_TRUE(first.feasible) << first.message;
-  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(first.best_x.data(), static_cast<Eigen::Index>(first.best_x.size()));
-  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x0, first.best_objective);
+/// A short crawl (4 samples per phase) of the gait_timing type on the
+/// electrical metric, with the type's scaled default widths.
+std::shared_ptr<const StudyProblem> gait_problem() {
+  StudyProblemInputs in;
+  in.lander = default_lander();
+  in.energy.metric = EnergyMetric::Electrical;
+  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
+  in.source = "study.yaml";
+  in.context = "study.yaml: sweep point 1 (base)";
+  YamlReader r = YamlReader::from_string(
+      "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n  max_cycle_time: 60\n", "study.yaml");
+  YamlReader p = r.child("problem");
+  return study_problem_type("gait_timing").build(p, in);
+}
 
+/// SLSQP from the problem's own start, then the continuation from its point.
+ContinuationSummary solve_then_continue(const StudyProblem& problem, const optim::SolverOptions& options) {
+  const optim::RunRecord first = optim::solve("nlopt:slsqp", *problem.make_problem(), options);
+  EXPECT_TRUE(first.feasible) << first.message;
+  if (!first.feasible) return {};
+  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(first.best_x.data(), static_cast<Eigen::Index>(first.best_x.size()));
+  return continue_smoothing(problem, "nlopt:slsqp", options, x0, first.best_objective);
+}
+
+/// The continuation started misleading and closed, each round feasible and
+/// tightening every width by the factor; its numbers recomputed at its point.
+void expect_closed(const StudyProblem& problem, const ContinuationSummary& c) {
+  for (const ContinuationRound& r : c.rounds)
+    std::printf("velocity %.3g m/s, power %.3g W: smoothed %.9g, exact %.9g, gap %.3g %%\n", r.smoothing.velocity, r.smoothing.power,
+                r.smoothed, r.exact, 100.0 * r.gap);
   ASSERT_GE(c.rounds.size(), 2u);
   EXPECT_GT(c.rounds.front().gap, 1e-3) << "the wide smoothing must mislead here, else the test proves nothing";
   EXPECT_TRUE(c.converged) << c.warning;
   EXPECT_LE(c.gap, 1e-3);
   EXPECT_TRUE(c.warning.empty());
   EXPECT_GT(c.evaluations, 0);
-  // Each round tightens every width by the factor.
   for (std::size_t k = 1; k < c.rounds.size(); ++k) {
+    EXPECT_TRUE(c.rounds[k].feasible) << "round " << k;
     EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.velocity, 0.1 * c.rounds[k - 1].smoothing.velocity);
     EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.power, 0.1 * c.rounds[k - 1].smoothing.power);
   }
   // Independent recomputation at the final point: the exact energy and the smoothed objective at the final widths.
-  EXPECT_NEAR(c.exact, problem->exact_objective(c.x), 1e-12 * std::abs(c.exact));
-  const auto last = problem->with_smoothing(c.smoothing);
-  EXPECT_NEAR(c.smoothed, last->make_problem()->objective(c.x), 1e-12 * std::abs(c.smoothed));
+  EXPECT_NEAR(c.exact, problem.exact_objective(c.x), 1e-12 * std::abs(c.exact));
+  EXPECT_NEAR(c.smoothed, problem.with_smoothing(c.smoothing)->make_problem()->objective(c.x), 1e-12 * std::abs(c.smoothed));
   EXPECT_NEAR(c.gap, std::abs(c.smoothed - c.exact) / c.exact, 1e-15);
+}
+
+TEST(SmoothingContinuation, DrivesTheGapUnderTenthOfAPercentOnTheElectricalMetric) {
+  const auto problem = electrical_problem(0.0, 0.0);
+  const ContinuationSummary c = solve_then_continue(*problem, optim::SolverOptions());
+  expect_closed(*problem, c);
   // The final point is feasible for the exact problem's constraints too.
   const auto exact_problem = problem->with_smoothing(Smoothing{false, 1.0, 1.0, 1.0});
   const auto p = exact_problem->make_problem();
@@ -94,48 +123,15 @@ TEST(SmoothingContinuation, WarnsWithBothNumbersWhenRoundsRunOut) {
   EXPECT_NE(c.warning.find(format_number(c.exact, 6)), std::string::npos) << c.warning;
 }
 
-/// A short crawl (4 samples per phase) of the gait_timing type on the
-/// electrical metric; widths <= 0: the type's scaled defaults.
-std::shared_ptr<const StudyProblem> gait_problem(double velocity, double power) {
-  StudyProblemInputs in;
-  in.lander = default_lander();
-  in.energy.metric = EnergyMetric::Electrical;
-  if (velocity > 0.0 && power > 0.0) {
-    in.smoothing_location = "study.yaml:9";
-    in.energy.smoothing.velocity = velocity;
-    in.energy.smoothing.power = power;
-  }
-  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
-  in.source = "study.yaml";
-  in.context = "study.yaml: sweep point 1 (base)";
-  YamlReader r = YamlReader::from_string(
-      "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n  max_cycle_time: 60\n", "study.yaml");
-  YamlReader p = r.child("problem");
-  return study_problem_type("gait_timing").build(p, in);
-}
-
-}  // namespace
-
 TEST(SmoothingContinuation, ClosesOnTheGaitTimingProblem) {
   // Issue 9: on the crawl the gap stayed at 0.89 % after 6 rounds, down to
   // 1e-10 m/s and 1e-9 W: the stance legs hold the lander at rest (P = 0),
   // where the smoothed motoring step was 1/2 for every width
   // (smooth::motoring). Now every round tightens the gap.
-  const auto problem = gait_problem(0.0, 0.0);
+  const auto problem = gait_problem();
   optim::SolverOptions options;
   options.run.max_evaluations = 40;  // each solve on a budget: the gap at the point is what is measured
-  const optim::RunRecord first = optim::solve("nlopt:slsqp", *problem->make_problem(), options);
-  ASSERT_TRUE(first.feasible) << first.message;
-  const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(first.best_x.data(), static_cast<Eigen::Index>(first.best_x.size()));
-  const ContinuationSummary c = continue_smoothing(*problem, "nlopt:slsqp", options, x0, first.best_objective);
-  ASSERT_GE(c.rounds.size(), 2u);
-  EXPECT_GT(c.rounds.front().gap, 1e-3) << "the wide smoothing must mislead here, else the test proves nothing";
-  EXPECT_TRUE(c.converged) << c.warning;
-  EXPECT_LE(c.gap, 1e-3);
-  for (std::size_t k = 1; k < c.rounds.size(); ++k) {
-    EXPECT_TRUE(c.rounds[k].feasible) << "round " << k;
-    EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.velocity, 0.1 * c.rounds[k - 1].smoothing.velocity);
-  }
-  EXPECT_NEAR(c.exact, problem->exact_objective(c.x), 1e-12 * std::abs(c.exact));
-  EXPECT_NEAR(c.smoothed, problem->with_smoothing(c.smoothing)->make_problem()->objective(c.x), 1e-12 * std::abs(c.smoothed));
+  expect_closed(*problem, solve_then_continue(*problem, options));
 }
+
+}  // namespace
