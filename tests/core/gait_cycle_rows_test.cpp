@@ -29,7 +29,8 @@ GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", r
 /// largest derivative) + 64 eps (1 + |value|) / h, the last the differences'
 /// own round-off (for rows that barely depend on a parameter, e.g. a swing
 /// leg's force at lift-off on a via time).
-void expect_rows_match_differences(const GaitSpec& g, const CycleRowOptions& options, const Smoothing& sm) {
+void expect_rows_match_differences(const GaitSpec& g, const CycleRowOptions& options, const Smoothing& sm,
+                                   numdiff::Stencil stencil = numdiff::Stencil::ThreePoint) {
   const GaitCycleEvaluator cycle(reference_lander(), g);
   const CycleRowLayout layout = cycle.row_layout(options);
   const CycleRowsResult exact = cycle.evaluate_rows(EnergyMetric::Electrical, sm, layout, true);
@@ -52,7 +53,7 @@ void expect_rows_match_differences(const GaitSpec& g, const CycleRowOptions& opt
         out << c.energy, c.values;
         return out;
       },
-      theta, step);
+      theta, step, stencil);
   const double gscale = exact.energy_gradient.cwiseAbs().maxCoeff();
   const numdiff::Mismatch energy = numdiff::worst_mismatch(
       exact.energy_gradient.transpose(), fd.topRows(1), [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * (gscale + std::abs(d)); });
@@ -79,12 +80,14 @@ TEST(GaitCycleRows, MatchCentralDifferencesOnEveryRowAndParameter) {
 TEST(GaitCycleRows, FrictionAwareOnASlopeMatchCentralDifferences) {
   // Cones bind at several samples; at this gait no active set changes within
   // the differences' steps, so the fixed-active-set derivative is exact.
-  // (0.1 rad: at 10 degrees the force_f3 rows of front_right in shift 4 miss
-  // their differences by 6e-6 relative on shift_sideways1 with least squares
-  // too, a mismatch that is not the distribution's.)
+  // Five-point differences: at 10 degrees front_right's strut 3 in shift 4
+  // moves at 2-4 times the friction's smoothing speed (tanh(v / 1e-4 m/s)),
+  // where its force has a third derivative of ~2e9 per unit shift_sideways1,
+  // so three-point differences at 1e-6 miss by their h^2 truncation (7e-6
+  // relative; the error falls as h^2 with the step, and five-point's as h^4).
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
-  g.ground.slope = 0.1;
+  g.ground.slope = 10.0 * M_PI / 180.0;
   g.distribution.method = DistributionMethod::FrictionAware;
   g.distribution.min_normal_force = 10.0;
   int active = 0;
@@ -93,7 +96,7 @@ TEST(GaitCycleRows, FrictionAwareOnASlopeMatchCentralDifferences) {
   EXPECT_GT(active, 0);
   CycleRowOptions o;
   o.clearance_height = 0.02;
-  expect_rows_match_differences(g, o, Smoothing());
+  expect_rows_match_differences(g, o, Smoothing(), numdiff::Stencil::FivePoint);
 }
 
 TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {

@@ -227,7 +227,7 @@ std::vector<double> held_out_energy_errors(const LanderModel& lander, const Fric
   eo.metric = EnergyMetric::AbsoluteWork;
   const LegEnergyEvaluator evaluator(fitted, LegNumber(1), eo);
   std::vector<double> errors;
-  for (const auto& [name, path] : {std::make_pair(std::string("seed"), paper_swing_step()), std::make_pair(std::string("fast-paper"), fast_paper_swing_step(2.0))}) {
+  for (const auto& [name, path] : {std::make_pair(std::string("paper"), paper_swing_step()), std::make_pair(std::string("fast-paper"), fast_paper_swing_step(2.0))}) {
     const EnergyReport r = evaluator.evaluate(sample_in_leg(path, step_frame(lander, LegNumber(1)), kPaperSampleCount));
     double reference = 0.0;
     for (int j = 1; j <= 3; ++j) {
