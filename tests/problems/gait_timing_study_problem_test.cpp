@@ -18,6 +18,7 @@
 #include "landergait/problems/gait_timing_problem.hpp"
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/common/yaml_reader.hpp"
+#include "study_inputs.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;
@@ -25,15 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-StudyProblemInputs inputs() {
-  StudyProblemInputs in;
-  in.lander = default_lander();
-  in.energy.metric = EnergyMetric::Electrical;
-  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
-  in.source = "study.yaml";
-  in.context = "study.yaml: sweep point 1 (base)";
-  return in;
-}
+StudyProblemInputs inputs() { return landergait::test::electrical_study_inputs(); }
 
 std::string section(const std::string& extra) {
   return "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n" + extra;

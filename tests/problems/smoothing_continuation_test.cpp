@@ -16,6 +16,7 @@
 #include "landergait/problems/study_problem.hpp"
 #include "landergait/problems/swing_study_problem.hpp"
 #include "landergait/common/yaml_reader.hpp"
+#include "study_inputs.hpp"
 
 using namespace landergait;
 using namespace landergait::problems;
@@ -45,12 +46,7 @@ std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, dou
 /// A short crawl (4 samples per phase) of the gait_timing type on the
 /// electrical metric, with the type's scaled default widths.
 std::shared_ptr<const StudyProblem> gait_problem() {
-  StudyProblemInputs in;
-  in.lander = default_lander();
-  in.energy.metric = EnergyMetric::Electrical;
-  in.base_dir = std::string(LANDERGAIT_DATA_DIR) + "/studies";
-  in.source = "study.yaml";
-  in.context = "study.yaml: sweep point 1 (base)";
+  const StudyProblemInputs in = landergait::test::electrical_study_inputs();
   YamlReader r = YamlReader::from_string(
       "problem:\n  type: gait_timing\n  gait: ../gaits/crawl.yaml\n  samples_per_phase: 4\n  max_cycle_time: 60\n", "study.yaml");
   YamlReader p = r.child("problem");
