@@ -69,6 +69,31 @@ template <class S> struct DistributionProblemT {
 };
 using DistributionProblem = DistributionProblemT<double>;
 
+namespace detail {
+/// d(drive forces)/d(foot force, W) of one leg, J_i: the leg is affine in its
+/// foot force for a given motion, so J_i is solve_leg_dynamics' foot-force
+/// part alone, the same three ball solves with no inertial wrench (a
+/// massless leg at rest), each strut's drive the axial part of minus its tip
+/// load. A fraction of the cost of three unit-force solves of the whole leg.
+/// `rotation` takes O0 to W (the foot force in O0 is rotation^T F).
+template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<S>& k, const Mat3T<S>& rotation) {
+  const std::array<Wrench<S>, kBodyCount> none{};  // zero wrenches
+  std::array<Vec3T<S>, 2> across, along;
+  for (std::size_t a = 0; a < 2; ++a) {
+    across[a] = auxiliary_ball_solve(leg, k.struts[a + 1], none, a + 1).across();
+    along[a] = k.struts[a + 1].rotation.col(0);
+  }
+  Mat3T<S> J;
+  for (int c = 0; c < 3; ++c) {
+    const Vec3T<S> foot(rotation.row(c).transpose());
+    const MainBallSolve<S> main = main_ball_solve(k, none, foot, across, along);
+    J(0, c) = -k.struts[0].rotation.col(0).dot(foot);
+    for (std::size_t a = 0; a < 2; ++a) J(static_cast<Eigen::Index>(a) + 1, c) = -along[a].dot(Vec3T<S>(across[a] + main.l[a] * along[a]));
+  }
+  return J;
+}
+}  // namespace detail
+
 /// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
 template <class S>
 DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
@@ -87,15 +112,7 @@ DistributionProblemT<S> distribution_problem(const LanderModel& lander, const Di
     const int k = p.stance_count++;
     p.stance_legs[static_cast<std::size_t>(k)] = i;
     const LegSample<S>& ls = s.legs[iu];
-    // The leg is linear in its foot force for a given motion: unit forces give J_i exactly.
-    LegDynamics<S> d;
-    for (int c = 0; c < 3; ++c) {
-      solve_leg_dynamics(lander.legs[iu], ls.kinematics, s.bases[iu].motion,
-                         Vec3T<S>(s.bases[iu].rotation.row(c).transpose()), d);
-      for (int j = 0; j < 3; ++j)
-        p.drive_jacobian(3 * k + j, 3 * k + c) =
-            d.drive_force[static_cast<std::size_t>(j)] - ls.dynamics.drive_force[static_cast<std::size_t>(j)];
-    }
+    p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) = detail::foot_force_drive_jacobian(lander.legs[iu], ls.kinematics, s.bases[iu].rotation);
     for (int j = 0; j < 3; ++j) {
       p.drive_at_zero(3 * k + j) = ls.dynamics.drive_force[static_cast<std::size_t>(j)];
       p.weights(3 * k + j) = options.weights[iu][static_cast<std::size_t>(j)];

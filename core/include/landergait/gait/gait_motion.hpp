@@ -29,9 +29,25 @@ template <class S> Vec3T<S> body_on_ground(const GaitGround& g, const S& x, cons
   return Vec3T<S>(x, y, S(tan(g.slope)) * (x * S(g.uphill().x()) + y * S(g.uphill().y())));
 }
 
+/// The swing foot's path relative to its lift-off point (a swing phase):
+/// the via points' fractions and heights mapped onto the step.
+template <class S> FootPath<S> swing_foot_path(const PhaseMotion<S>& p) {
+  std::vector<FootViaPoint<S>> via;
+  for (const auto& v : p.via) {
+    FootViaPoint<S> q;
+    q.time = v[0] * p.duration;
+    q.forward = v[1] * S(p.swing_step.x());
+    q.height = v[2] + v[1] * S(p.swing_step.z());
+    via.push_back(q);
+  }
+  return FootPath<S>(p.duration, Vec3T<S>(p.swing_step.template cast<S>()), via);
+}
+
 /// Pose and feet (forces zero) at time tau into the phase; s.time = start + tau.
+/// `swing_path` is swing_foot_path(p), made once for all of a phase's samples
+/// (its spline factorisation costs more than a sample); nullptr in a shift.
 template <class S>
-void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, LanderSample<S>& s) {
+void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, const FootPath<S>* swing_path, LanderSample<S>& s) {
   s = LanderSample<S>();
   s.time = start + tau;
   // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form:
@@ -49,20 +65,20 @@ void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, LanderS
     s.feet[i].stance = static_cast<int>(i) != p.swing_leg;
   }
   if (p.swing_leg < 0) return;
-  std::vector<FootViaPoint<S>> via;
-  for (const auto& v : p.via) {
-    FootViaPoint<S> q;
-    q.time = v[0] * p.duration;
-    q.forward = v[1] * S(p.swing_step.x());
-    q.height = v[2] + v[1] * S(p.swing_step.z());
-    via.push_back(q);
-  }
-  const FootPath<S> path(p.duration, Vec3T<S>(p.swing_step.template cast<S>()), via);
-  const auto q = path.evaluate(tau);
+  if (!swing_path) throw InputError("phase_motion: a swing phase without its foot path");
+  const auto q = swing_path->evaluate(tau);
   LanderFoot<S>& f = s.feet[static_cast<std::size_t>(p.swing_leg)];
   f.position += q.position;
   f.velocity = q.velocity;
   f.acceleration = q.acceleration;
+}
+
+/// The same, making the swing's path for this one sample.
+template <class S>
+void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, LanderSample<S>& s) {
+  if (p.swing_leg < 0) return phase_motion(p, start, tau, static_cast<const FootPath<S>*>(nullptr), s);
+  const FootPath<S> path = swing_foot_path(p);
+  phase_motion(p, start, tau, &path, s);
 }
 
 }  // namespace landergait
