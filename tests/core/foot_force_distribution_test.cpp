@@ -2,13 +2,17 @@
 // KKT conditions hold, no feasible distribution is cheaper, the result is
 // symmetric for a symmetric pose, and with it the lander's momentum and
 // energy balances close without any external wrench on the body. Plus the
-// contact margins and the static stability margin.
+// contact margins and the static stability margin, and the derivative of the
+// forces by the implicit-function theorem against elimination in Jets.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 #include <random>
 #include <vector>
 
+#include <ceres/jet.h>
+
+#include "landergait/dynamics/foot_force_derivative.hpp"
 #include "landergait/dynamics/foot_force_distribution.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
 #include "landergait/common/input_error.hpp"
@@ -313,4 +317,79 @@ TEST(SupportPolygon, SignedDistanceToTheNearestEdge) {
   EXPECT_GT(static_stability_margin(square, Vec3(1.0, 0, 1.0), tilted), 0.0);
   // Two feet span no area: never positive.
   EXPECT_LT(static_stability_margin({{1, 0, 0}, {-1, 0, 0}}, Vec3(0, 0.2, 1), g), 0.0);
+}
+
+namespace {
+
+/// A problem in Jets whose data (f0, J, A, b) move along four arbitrary
+/// directions: the foot forces' derivative is that of the KKT solution.
+using Jet4 = ceres::Jet<double, 4>;
+DistributionProblemT<Jet4> moving_problem(const DistributionProblem& p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  const auto jet = [&](double v) {
+    Jet4 j(v);
+    for (int l = 0; l < 4; ++l) j.v(l) = z(rng) * (0.1 + std::abs(v));
+    return j;
+  };
+  const int n = 3 * p.stance_count;
+  DistributionProblemT<Jet4> q;
+  q.stance_count = p.stance_count;
+  q.stance_legs = p.stance_legs;
+  q.weights = p.weights;
+  q.moment_point = p.moment_point.cast<Jet4>();
+  q.drive_at_zero.head(n) = p.drive_at_zero.head(n).unaryExpr(jet);
+  q.drive_jacobian.topLeftCorner(n, n) = p.drive_jacobian.topLeftCorner(n, n).unaryExpr(jet);
+  q.balance.leftCols(n) = p.balance.leftCols(n).unaryExpr(jet);
+  q.required = p.required.unaryExpr(jet);
+  return q;
+}
+
+/// The implicit-function lanes (foot_force_derivative.hpp) against Gaussian
+/// elimination in Jets with the same active set: equal to round-off.
+void expect_derivatives_agree(const DistributionProblem& p, const DistributionOptions& o, unsigned seed) {
+  const DistributionProblemT<Jet4> q = moving_problem(p, seed);
+  ConeRows cones;
+  ActiveSet active;
+  distributed_forces(p, o, cones, active);
+  const auto ift = distributed_forces(q, o);
+  const auto eliminated = solve_distribution(q, cones, active).forces;
+  ASSERT_EQ(ift.size(), eliminated.size());
+  double value_scale = 0.0;
+  Eigen::Vector4d lane_scale = Eigen::Vector4d::Zero();
+  for (Eigen::Index i = 0; i < ift.size(); ++i) {
+    value_scale = std::max(value_scale, std::abs(eliminated(i).a));
+    lane_scale = lane_scale.cwiseMax(eliminated(i).v.cwiseAbs());
+  }
+  for (Eigen::Index i = 0; i < ift.size(); ++i) {
+    EXPECT_NEAR(ift(i).a, eliminated(i).a, 1e-12 * value_scale) << "force " << i;
+    for (int l = 0; l < 4; ++l) EXPECT_NEAR(ift(i).v(l), eliminated(i).v(l), 1e-12 * lane_scale(l)) << "force " << i << " lane " << l;
+  }
+}
+
+}  // namespace
+
+TEST(FootForceDistribution, ImplicitFunctionDerivativeIsTheJetElimination) {
+  const LanderModel m = test_lander();
+  DistributionOptions options;
+  options.weights[1] = {{2.0, 0.5, 1.0}};
+  for (double t : {0.1, 0.6}) {
+    LanderSample<double> s;
+    moving_sample(m, t, s);
+    expect_derivatives_agree(distribution_problem(m, options, s), options, 11);
+  }
+  // Four feet down, and the friction-aware method with facets held.
+  expect_derivatives_agree(distribution_problem(m, options, at_rest(m)), options, 12);
+  const LanderModel& r = reference_lander();
+  DistributionOptions o;
+  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
+  o.ground.friction_coefficient = 0.45;
+  o.min_normal_force = 20.0;
+  o.method = DistributionMethod::FrictionAware;
+  const DistributionProblem p = distribution_problem(r, o, at_rest(r));
+  ConeRows cones;
+  ActiveSet active;
+  distributed_forces(p, o, cones, active);
+  EXPECT_GT(active.count, 0);
+  expect_derivatives_agree(p, o, 13);
 }

@@ -1,0 +1,100 @@
+#pragma once
+// The foot-force distribution's solution with its derivatives in ceres::Jet
+// lanes by the implicit-function theorem: the values from the double solve,
+// the lanes by back-substitution with the KKT matrix factorised once in
+// double, instead of Gaussian elimination on a Jet matrix (several times the
+// cost per lane). The cycle gradient (gait_cycle_gradient.cpp) runs it; a test
+// holds it to the Jet elimination (solve_distribution<Jet>) at round-off.
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "landergait/common/input_error.hpp"
+#include "landergait/dynamics/foot_force_distribution.hpp"
+
+namespace landergait {
+
+/// The distribution's foot forces (double): least squares, or the
+/// friction-aware QP's active set found and the KKT system solved with it.
+inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblem& problem, const DistributionOptions& options,
+                                                                      ConeRows& cones, ActiveSet& active) {
+  active = ActiveSet();
+  if (options.method != DistributionMethod::FrictionAware) {
+    cones = ConeRows();
+    return solve_distribution(problem);
+  }
+  cones = cone_rows(problem.stance_count, options);
+  const ActiveSetSearch search = find_active_set(problem, cones, options);
+  if (!search.feasible)
+    throw InputError("friction-aware foot-force distribution: no foot forces hold the lander inside the friction cones");
+  active = search.active;
+  return solve_distribution(problem, cones, active).forces;
+}
+
+inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblem& problem, const DistributionOptions& options) {
+  ConeRows cones;
+  ActiveSet active;
+  return distributed_forces(problem, options, cones, active);
+}
+
+/// The same foot forces with their derivatives, by the implicit-function
+/// theorem instead of elimination in Jets: the values are the double solve's
+/// (the same functions on the Jets' values), and with the active set held
+/// fixed the KKT system K x = rhs gives K dx = drhs - dK x, one
+/// back-substitution per lane with K factorised once in double. The scale of
+/// H and g (their largest diagonal) is held constant: F does not depend on it.
+/// With f = J F + f0 (drive forces) and y the scaled balance multipliers:
+///   K dx = [-(2 dJ^T W f + 2 J^T W (dJ F + df0)) / scale - dA^T y;  db - dA F;  0].
+/// Exact wherever the active set does not change (as the Jet solve was).
+template <int L>
+Eigen::Matrix<ceres::Jet<double, L>, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<ceres::Jet<double, L>>& problem,
+                                                                                     const DistributionOptions& options) {
+  using Jet = ceres::Jet<double, L>;
+  const auto value = [](const Jet& x) { return x.a; };
+  DistributionProblem values;
+  values.stance_count = problem.stance_count;
+  values.stance_legs = problem.stance_legs;
+  values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
+  values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
+  values.weights = problem.weights;
+  values.moment_point = problem.moment_point.unaryExpr(value);
+  values.balance = problem.balance.unaryExpr(value);
+  values.required = problem.required.unaryExpr(value);
+  ConeRows cones;
+  ActiveSet active;
+  distributed_forces(values, options, cones, active);
+  detail::KktMatrix<double> K;
+  detail::KktVector<double> rhs;
+  const double scale = detail::distribution_kkt(values, cones, active, K, rhs);
+  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);  // solve_distribution's own solve
+  const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
+  const auto J = values.drive_jacobian.topLeftCorner(n, n);
+  const Vector w = values.weights.head(n);
+  const Vector F = x.head(n);
+  const Vector f = J * F + values.drive_at_zero.head(n);
+  const Eigen::Matrix<double, 6, 1> y = x.segment(n, 6);
+  Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L> R = Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L>::Zero(m, L);
+  Eigen::Matrix<double, 12, 12> dJ;
+  Eigen::Matrix<double, 6, 12> dA;
+  for (int l = 0; l < L; ++l) {
+    const auto lane = [l](const Jet& v) { return v.v(l); };
+    dJ.topLeftCorner(n, n) = problem.drive_jacobian.topLeftCorner(n, n).unaryExpr(lane);
+    dA.leftCols(n) = problem.balance.leftCols(n).unaryExpr(lane);
+    const Vector df = dJ.topLeftCorner(n, n) * F + problem.drive_at_zero.head(n).unaryExpr(lane);
+    R.col(l).head(n) = -(2.0 * (dJ.topLeftCorner(n, n).transpose() * w.cwiseProduct(f) + J.transpose() * w.cwiseProduct(df))) / scale -
+                       dA.leftCols(n).transpose() * y;
+    R.col(l).segment(n, 6) = problem.required.unaryExpr(lane) - dA.leftCols(n) * F;
+  }
+  const Eigen::PartialPivLU<detail::KktMatrix<double>> lu(K);
+  const Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L> dx = lu.solve(R);
+  Eigen::Matrix<Jet, Eigen::Dynamic, 1, 0, 12, 1> out(n);
+  for (int i = 0; i < n; ++i) {
+    out(i).a = F(i);
+    out(i).v = dx.row(i).transpose();
+  }
+  return out;
+}
+
+}  // namespace landergait
