@@ -13,7 +13,12 @@ problem:
   gait: ../gaits/crawl.yaml        # relative to this file; its gravity gives way to the study's lander
   objective: per_metre             # or per_cycle
   samples_per_phase: 10            # per phase; the gait file's 40 for the final figures
-  shift_duration_bounds: [0.5, 12] # s
+  # Every shift phase moves the body: the forward shifts stay within 25 +- 5 mm
+  # (the closing fourth 25 +- 15 mm), so no shift phase is empty and its best
+  # duration is a trade-off, not the shortest allowed. The feet's friction cone,
+  # not the 0.1 s bound, stops a fast shift (docs/gait-timing.md, "Results").
+  shift_forward_range: 0.005       # m
+  shift_duration_bounds: [0.1, 12] # s
   swing_duration_bounds: [1, 24]   # s
   baseline_phase_duration: 5       # s, every phase of the baseline
   max_cycle_time: 60               # s
@@ -26,14 +31,15 @@ energy:
   metric: electrical
 
 solvers:
-  - name: nlopt:slsqp
-    starts: 1
-  # Ipopt does not converge on this problem in minutes yet (docs/gait-timing.md,
-  # "Not reached"): the budget keeps the main job short, and the summary says
-  # where it stopped.
+  # Dense damped BFGS without bound relaxation (as data/studies/default.yaml):
+  # Ipopt converges and agrees with SLSQP (docs/gait-timing.md, "Results"). The
+  # budget only guards the main job's time.
   - name: ipopt
     starts: 1
-    max_evaluations: 1000
+    max_evaluations: 2000
+    ipopt: {hessian_approximation: dense-bfgs, numeric_options: {bound_relax_factor: 0.0}}
+  - name: nlopt:slsqp
+    starts: 1
 
 seed: 1
 jobs: 2

@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
   bool all_orders = false;
   app.add_flag("--all-orders", all_orders, "solve every distinct crawl order (first solver) and print the table");
   app.add_flag("--via", o.optimise_via_points, "optimise every leg's via points too");
+  bool bound_scan = false;
+  app.add_flag("--bound-scan", bound_scan, "after each solve, the energy split with each duration moved to its bounds (the others at the optimum)");
+  app.add_option("--shift-duration-min", o.shift_duration_min, "s, lower bound of every shift duration");
+  app.add_option("--shift-forward-range", o.shift_forward_range, "m, half-width of the forward shift bounds");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
   try {
@@ -63,13 +67,15 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, load_gait(gait_file, lander), o);
+    const GaitSpec gait = load_gait(gait_file, lander);
+    o = problems::with_scaled_smoothing(problems::GaitTimingSetup(lander, gait, o));  // the study's default widths
+    const auto setup = std::make_shared<const problems::GaitTimingSetup>(lander, gait, o);
     const auto problem = problems::make_gait_timing_problem(setup);
     const Eigen::VectorXd x0 = setup->baseline();
     const auto report = [&](const char* name, const Eigen::VectorXd& x) {
       const GaitCycleResult r = GaitCycleEvaluator(setup->lander(), setup->decode(x)).evaluate();
       const problems::GaitEnergySplit s = problems::gait_energy_split(r, setup->lander(), o.energy.metric);
-      std::printf("%-12s %9.2f J/m  cycle %7.2f s  %8.2f J = holding %8.2f + friction %7.2f + motion %7.2f; min stability %.4f m\n", name,
+      std::printf("%-22s %9.2f J/m  cycle %7.2f s  %8.2f J = holding %8.2f + friction %7.2f + motion %7.2f; min stability %.4f m\n", name,
                   s.total / r.distance, r.duration, s.total, s.holding, s.friction, s.motion, r.min_stability_margin);
     };
     std::printf("%d variables, %d rows (%s)\n", problem->num_variables(), problem->num_constraints(), problem->summary().c_str());
@@ -94,6 +100,18 @@ int main(int argc, char** argv) {
       }
       const problems::GaitViolation v = problems::most_violated(*setup, x);
       if (v.any) std::printf("  most violated: %s\n", v.what.c_str());
+      // Why the optimum is interior: what each duration's bounds cost, split by term.
+      if (bound_scan)
+        for (Eigen::Index i = 0; i < 8; ++i)  // the shift and swing durations come first
+          for (const double at : {lo(i), hi(i)}) {
+            Eigen::VectorXd moved = x;
+            moved(i) = at;
+            char name[64];
+            std::snprintf(name, sizeof name, "%s=%g", setup->variable_name(static_cast<int>(i)).c_str(), at);
+            report(name, moved);
+            const problems::GaitViolation mv = problems::most_violated(*setup, moved);
+            if (mv.any && mv.scaled > 1e-6) std::printf("    violates: %s\n", mv.what.c_str());  // not the solver's round-off
+          }
     }
   } catch (const std::exception& e) {  // bad input, an unknown solver name
     std::fprintf(stderr, "error: %s\n", e.what());
