@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
   bool bound_scan = false;
   app.add_flag("--bound-scan", bound_scan, "after each solve, the energy split with each duration moved to its bounds (the others at the optimum)");
   app.add_option("--shift-duration-min", o.shift_duration_min, "s, lower bound of every shift duration");
+  std::vector<double> point;
+  app.add_option("--point", point, "evaluate this point (the variables in order, e.g. a study's best_x) instead of solving")->delimiter(',');
   app.add_option("--shift-forward-range", o.shift_forward_range, "m, half-width of the forward shift bounds");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
@@ -82,17 +84,9 @@ int main(int argc, char** argv) {
     report("baseline", x0);
     const problems::GaitViolation v0 = problems::most_violated(*setup, x0);
     if (v0.any) std::printf("  the baseline violates: %s\n", v0.what.c_str());
-    for (const std::string& solver : solvers) {
-      optim::SolverOptions so;
-      so.ipopt.print_level = print_level;
-      so.ipopt.max_iter = max_iter;
-      const optim::RunRecord r = optim::solve(solver, *problem, so);
-      const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
-      std::printf("%s: %s (%s), %.6g %s, feasible %d, %ld f / %ld grad evaluations, %.1f s\n", solver.c_str(), std::string(to_string(r.status)).c_str(),
-                  r.solver_status.c_str(), r.best_objective, setup->objective_unit().c_str(), r.feasible, r.objective_evaluations, r.gradient_evaluations,
-                  r.wall_time_s);
-      report(solver.c_str(), x);
-      const auto lo = problem->lower_bounds(), hi = problem->upper_bounds();
+    const auto lo = problem->lower_bounds(), hi = problem->upper_bounds();
+    const auto show = [&](const std::string& name, const Eigen::VectorXd& x) {
+      report(name.c_str(), x);
       for (Eigen::Index i = 0; i < x.size(); ++i) {
         const double span = hi(i) - lo(i);
         const char* at = x(i) - lo(i) < 1e-4 * span ? "  (at lower bound)" : hi(i) - x(i) < 1e-4 * span ? "  (at upper bound)" : "";
@@ -106,12 +100,29 @@ int main(int argc, char** argv) {
           for (const double at : {lo(i), hi(i)}) {
             Eigen::VectorXd moved = x;
             moved(i) = at;
-            char name[64];
-            std::snprintf(name, sizeof name, "%s=%g", setup->variable_name(static_cast<int>(i)).c_str(), at);
-            report(name, moved);
+            char moved_name[64];
+            std::snprintf(moved_name, sizeof moved_name, "%s=%g", setup->variable_name(static_cast<int>(i)).c_str(), at);
+            report(moved_name, moved);
             const problems::GaitViolation mv = problems::most_violated(*setup, moved);
             if (mv.any && mv.scaled > 1e-6) std::printf("    violates: %s\n", mv.what.c_str());  // not the solver's round-off
           }
+    };
+    if (!point.empty()) {  // a point from elsewhere (a study's best point), no solve
+      if (static_cast<int>(point.size()) != problem->num_variables())
+        throw InputError("--point: " + std::to_string(point.size()) + " values for " + std::to_string(problem->num_variables()) + " variables");
+      show("point", Eigen::Map<const Eigen::VectorXd>(point.data(), static_cast<Eigen::Index>(point.size())));
+      return 0;
+    }
+    for (const std::string& solver : solvers) {
+      optim::SolverOptions so;
+      so.ipopt.print_level = print_level;
+      so.ipopt.max_iter = max_iter;
+      const optim::RunRecord r = optim::solve(solver, *problem, so);
+      const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+      std::printf("%s: %s (%s), %.6g %s, feasible %d, %ld f / %ld grad evaluations, %.1f s\n", solver.c_str(), std::string(to_string(r.status)).c_str(),
+                  r.solver_status.c_str(), r.best_objective, setup->objective_unit().c_str(), r.feasible, r.objective_evaluations, r.gradient_evaluations,
+                  r.wall_time_s);
+      show(solver, x);
     }
   } catch (const std::exception& e) {  // bad input, an unknown solver name
     std::fprintf(stderr, "error: %s\n", e.what());
