@@ -38,8 +38,12 @@ solvers:
     starts: 1
     max_evaluations: 2000
     ipopt: {hessian_approximation: dense-bfgs, numeric_options: {bound_relax_factor: 0.0}}
+  # SLSQP with the default screening (rows within 0.1 of their scale) ends
+  # RoundoffLimited and infeasible here (a friction row of shift 4 joins late);
+  # with the rows within 0.3 in from the start it ends feasible.
   - name: nlopt:slsqp
     starts: 1
+    screening: {near: 0.3}
 
 seed: 1
 jobs: 2
