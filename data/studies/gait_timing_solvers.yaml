@@ -2,7 +2,7 @@
 # samples per phase, solved by Ipopt and two constrained NLopt algorithms
 # from three starts each (run 0 from the baseline, runs 1-2 seeded random
 # points in the bounds): do they reach the same optimum to 1e-4?
-# docs/gait-timing.md, "Results". About 5 minutes on two shared cores.
+# docs/gait-timing.md, "Results". 90 s CPU (7 min wall on two busy shared cores).
 name: gait_timing_solvers
 description: >-
   Crawl-gait timing of the reference lander on the Moon (4 samples per phase):

@@ -132,6 +132,46 @@ TEST(GaitTimingProblem, BadOptionsNameTheKey) {
   has(error_of(o), "'min_stability_margin'");
 }
 
+// The study's formulation (data/studies/gait_timing.yaml): with every forward
+// shift within 25 +- 5 mm no shift phase is empty, and the optimum has no
+// duration on a bound. Why: moving any duration to either bound, the others
+// kept, costs exact energy; a swing at its upper bound pays more holding (the
+// copper losses of the legs that hold the lander), one at its lower bound more
+// friction (viscous, with the strut speeds). docs/gait-timing.md, "Results".
+TEST(GaitTimingProblem, EveryShiftMovesTheBodyAndTheOptimumIsInterior) {
+  GaitTimingOptions o = small_options();
+  o.shift_forward_range = 0.005;
+  o.shift_duration_min = 0.1;
+  o.max_cycle_time = 60.0;
+  o = with_scaled_smoothing(GaitTimingSetup(lander(), crawl(), o));
+  const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
+  const auto problem = make_gait_timing_problem(setup);
+  const optim::RunRecord r = optim::solve("nlopt:slsqp", *problem, optim::SolverOptions{});
+  ASSERT_TRUE(r.feasible) << r.message;
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+  for (const GaitStep& s : setup->decode(x).steps) EXPECT_GE(s.shift_forward, 0.01 - 1e-9);  // the closing fourth too
+  const auto split_at = [&](const Eigen::VectorXd& at) {
+    return gait_energy_split(GaitCycleEvaluator(setup->lander(), setup->decode(at)).evaluate(), setup->lander(), o.energy.metric);
+  };
+  const GaitEnergySplit best = split_at(x);
+  const Eigen::VectorXd lo = problem->lower_bounds(), hi = problem->upper_bounds();
+  for (Eigen::Index i = 0; i < 8; ++i) {  // shift_duration1..4, swing_duration1..4
+    const std::string name = setup->variable_name(static_cast<int>(i));
+    EXPECT_GT(x(i) - lo(i), 1e-2 * (hi(i) - lo(i))) << name << " on its lower bound";
+    EXPECT_GT(hi(i) - x(i), 1e-2 * (hi(i) - lo(i))) << name << " on its upper bound";
+    for (const double bound : {lo(i), hi(i)}) {
+      Eigen::VectorXd moved = x;
+      moved(i) = bound;
+      const GaitEnergySplit at = split_at(moved);
+      EXPECT_GT(at.total, best.total) << name << " = " << bound;
+      if (i >= 4) {  // a swing: holding against friction
+        if (bound == hi(i)) EXPECT_GT(at.holding, best.holding) << name << " = " << bound;
+        if (bound == lo(i)) EXPECT_GT(at.friction, best.friction) << name << " = " << bound;
+      }
+    }
+  }
+}
+
 TEST(GaitTimingProblem, CrawlOrdersAreDistinctUpToRotation) {
   const auto orders = distinct_crawl_orders(LegNumber(1));
   ASSERT_EQ(orders.size(), 6u);
