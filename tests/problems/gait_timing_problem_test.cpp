@@ -165,8 +165,11 @@ TEST(GaitTimingProblem, EveryShiftMovesTheBodyAndTheOptimumIsInterior) {
       const GaitEnergySplit at = split_at(moved);
       EXPECT_GT(at.total, best.total) << name << " = " << bound;
       if (i >= 4) {  // a swing: holding against friction
-        if (bound == hi(i)) EXPECT_GT(at.holding, best.holding) << name << " = " << bound;
-        if (bound == lo(i)) EXPECT_GT(at.friction, best.friction) << name << " = " << bound;
+        if (bound == hi(i)) {
+          EXPECT_GT(at.holding, best.holding) << name << " = " << bound;
+        } else {
+          EXPECT_GT(at.friction, best.friction) << name << " = " << bound;
+        }
       }
     }
   }
