@@ -3,8 +3,9 @@
 // points) optimised for the least electrical energy per metre with Ipopt
 // and NLopt's SLSQP, against the baseline gait (equal phases, the gait
 // file's shifts). Prints the variables, which of them lie on a bound, the
-// energy split, and for a failed solve the most violated requirement
-// (docs/gait-timing.md).
+// energy split, and for a failed solve the most violated requirement; with
+// --bound-scan also the split with each duration at its bounds, and with
+// --point all of it at a given point instead of a solve (docs/gait-timing.md).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
