@@ -50,6 +50,10 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
   if (!(o.max_cycle_time >= 0.0)) bad("max_cycle_time", "must not be negative (0: no limit), got " + format_number(o.max_cycle_time) + " s");
   if (!(o.min_speed >= 0.0)) bad("min_speed", "must not be negative (0: no limit), got " + format_number(o.min_speed) + " m/s");
   if (o.max_cycle_time > 0.0 && o.min_speed > 0.0) bad("max_cycle_time", "give max_cycle_time or min_speed, not both");
+  if (!(o.cycle_time >= 0.0) || !std::isfinite(o.cycle_time))
+    bad("cycle_time", "must be a positive time (0: free), got " + format_number(o.cycle_time) + " s");
+  if (o.cycle_time > 0.0 && (o.max_cycle_time > 0.0 || o.min_speed > 0.0))
+    bad("cycle_time", "a fixed cycle time excludes max_cycle_time and min_speed: give one of the three");
   if (!(o.min_stability_margin >= 0.0)) bad("min_stability_margin", "must not be negative, got " + format_number(o.min_stability_margin) + " m");
   if (!(o.min_normal_force >= 0.0)) bad("min_normal_force", "must not be negative, got " + format_number(o.min_normal_force) + " N");
   if (!std::isfinite(o.min_friction_margin)) bad("min_friction_margin", "must be finite");
@@ -143,11 +147,18 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
   // Distance per cycle and the cycle-time limit.
   const GaitCycleResult base = evaluator_->evaluate();  // checks the baseline (workspace, ground, stability)
   distance_ = base.distance;
-  max_cycle_time_ = o.max_cycle_time > 0.0 ? o.max_cycle_time : o.min_speed > 0.0 ? distance_ / o.min_speed : optim::kInfinity;
+  max_cycle_time_ = o.cycle_time > 0.0     ? o.cycle_time
+                    : o.max_cycle_time > 0.0 ? o.max_cycle_time
+                    : o.min_speed > 0.0      ? distance_ / o.min_speed
+                                             : optim::kInfinity;
+  const std::string limit_key = o.cycle_time > 0.0 ? "cycle_time" : o.min_speed > 0.0 ? "min_speed" : "max_cycle_time";
   if (max_cycle_time_ < 4 * (o.shift_duration_min + o.swing_duration_min))
-    bad(o.min_speed > 0.0 ? "min_speed" : "max_cycle_time",
-        "the cycle time limit " + format_number(max_cycle_time_) + " s is below the shortest cycle the duration bounds allow (" +
-            format_number(4 * (o.shift_duration_min + o.swing_duration_min)) + " s)");
+    bad(limit_key, "the cycle time " + std::string(o.cycle_time > 0.0 ? "" : "limit ") + format_number(max_cycle_time_) +
+                       " s is below the shortest cycle the duration bounds allow (" +
+                       format_number(4 * (o.shift_duration_min + o.swing_duration_min)) + " s)");
+  if (o.cycle_time > 4 * (o.shift_duration_max + o.swing_duration_max))
+    bad(limit_key, "the cycle time " + format_number(o.cycle_time) + " s is above the longest cycle the duration bounds allow (" +
+                       format_number(4 * (o.shift_duration_max + o.swing_duration_max)) + " s)");
 
   // Row scales: the largest |value| of each kind (and margin) on the baseline, with a floor.
   const CycleRowsResult rows = evaluator_->evaluate_rows(o.energy.metric, o.energy.smoothing, layout_, false);
@@ -290,10 +301,10 @@ class EnergyCost : public optim::CostTerm {
   std::shared_ptr<GaitCache> cache_;
 };
 
-/// The cycle time: the sum of all eight durations, at most T.
+/// The cycle time: the sum of all eight durations, at most T (or exactly T).
 class CycleTime : public optim::ConstraintSet {
  public:
-  CycleTime(double max, double nominal) : ConstraintSet("cycle_time", {optim::Bounds::at_most(max)}, {"T"}) { set_row_scales({nominal}); }
+  CycleTime(optim::Bounds bounds, double nominal) : ConstraintSet("cycle_time", {bounds}, {"T"}) { set_row_scales({nominal}); }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     g(0) = x.at("shift_durations").sum() + x.at("swing_durations").sum();
   }
@@ -366,7 +377,9 @@ std::unique_ptr<optim::Problem> make_gait_timing_problem(std::shared_ptr<const G
   const GaitSpec& g = setup->baseline_gait();
   double base_cycle = 0.0;
   for (const GaitStep& s : g.steps) base_cycle += s.shift_duration + s.swing_duration;
-  if (std::isfinite(setup->max_cycle_time())) problem->add_constraint_set(std::make_unique<CycleTime>(setup->max_cycle_time(), base_cycle));
+  if (std::isfinite(setup->max_cycle_time()))
+    problem->add_constraint_set(std::make_unique<CycleTime>(
+        setup->cycle_time_fixed() ? optim::Bounds::equal_to(setup->max_cycle_time()) : optim::Bounds::at_most(setup->max_cycle_time()), base_cycle));
   const CycleRowLayout& layout = setup->layout();
   const std::vector<std::string> legs = setup->leg_names();
   // Rows grouped into the named sets.
@@ -469,7 +482,11 @@ GaitViolation most_violated(const GaitTimingSetup& setup, const Eigen::VectorXd&
   double T = 0.0;
   for (const GaitStep& s : g.steps) T += s.shift_duration + s.swing_duration;
   consider(T - setup.max_cycle_time(), setup.max_cycle_time(),
-           "cycle time " + format_number(T) + " s above its limit " + format_number(setup.max_cycle_time()) + " s");
+           "cycle time " + format_number(T) + " s above its " + (setup.cycle_time_fixed() ? "fixed value " : "limit ") +
+               format_number(setup.max_cycle_time()) + " s");
+  if (setup.cycle_time_fixed())
+    consider(setup.max_cycle_time() - T, setup.max_cycle_time(),
+             "cycle time " + format_number(T) + " s below its fixed value " + format_number(setup.max_cycle_time()) + " s");
   const GaitCycleEvaluator cycle(setup.lander(), g);
   const EnergyOptions& e = setup.options().energy;
   const CycleRowsResult rows = cycle.evaluate_rows(e.metric, e.smoothing, setup.layout(), false);

@@ -4,6 +4,7 @@
 #include "gait_timing_study_problem.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -32,8 +33,25 @@ void read_bounds(YamlReader& p, const std::string& key, double& lo, double& hi) 
   hi = b[1];
 }
 
-/// The section onto the defaults in `o`; returns the gait file (as written) and the leg order (names, or empty).
-std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::string>& order) {
+/// Every distinct crawl order (distinct_crawl_orders of leg 1), the
+/// choices of the 'leg_order' sweep axis, as "1-3-2-4" (leg numbers).
+std::vector<std::array<LegNumber, 4>> crawl_orders() { return distinct_crawl_orders(LegNumber(1)); }
+
+std::vector<std::string> crawl_order_labels() {
+  std::vector<std::string> labels;
+  for (const auto& order : crawl_orders())
+    labels.push_back(to_string(order[0]) + "-" + to_string(order[1]) + "-" + to_string(order[2]) + "-" + to_string(order[3]));
+  return labels;
+}
+
+/// What 'leg_order' says: the gait file's order, one order by leg names, or every distinct order.
+struct LegOrderOption {
+  std::vector<std::string> names;  ///< one order; empty: fixed or all
+  bool all = false;
+};
+
+/// The section onto the defaults in `o`; returns the gait file (as written).
+std::string read_options(YamlReader& p, GaitTimingOptions& o, LegOrderOption& order) {
   const std::string gait = p.text("gait");
   const std::string objective = p.text_or("objective", "per_metre");
   if (objective == "per_metre") o.objective = GaitObjective::PerMetre;
@@ -50,6 +68,12 @@ std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::s
   o.max_cycle_time = non_negative(p, "max_cycle_time", o.max_cycle_time, "s", 8 * kMaxDuration);
   o.min_speed = non_negative(p, "min_speed", o.min_speed, "m/s", kMaxDistance);
   if (p.has("max_cycle_time") && p.has("min_speed")) p.fail_at("min_speed", "give max_cycle_time or min_speed, not both");
+  if (p.has("cycle_time")) {
+    o.cycle_time = positive(p, "cycle_time", o.cycle_time, "s", 8 * kMaxDuration);
+    for (const char* other : {"max_cycle_time", "min_speed"})
+      if (p.has(other))
+        p.fail_at("cycle_time", std::string("a fixed cycle time excludes '") + other + "': give cycle_time, max_cycle_time or min_speed");
+  }
   o.min_stability_margin = non_negative(p, "min_stability_margin", o.min_stability_margin, "m", kMaxDistance);
   o.min_normal_force = non_negative(p, "min_normal_force", o.min_normal_force, "N", 1e7);
   if (p.has("min_friction_margin")) o.min_friction_margin = p.number_in("min_friction_margin", -1e7, 1e7, "N");
@@ -66,13 +90,12 @@ std::string read_options(YamlReader& p, GaitTimingOptions& o, std::vector<std::s
   if (p.has("leg_order")) {
     YamlReader l = p.child("leg_order");
     if (l.is_scalar()) {
-      if (l.as_text() == "all")
-        l.fail("'all' (every distinct crawl order) runs from C++ (distinct_crawl_orders, with_leg_order), as "
-               "`optimise_gait --all-orders` does; a study takes 'fixed' or one order as a list of four leg names");
-      if (l.as_text() != "fixed") l.fail("expected 'fixed' or a list of four leg names, got '" + l.as_text() + "'");
+      order.all = l.as_text() == "all";
+      if (!order.all && l.as_text() != "fixed")
+        l.fail("expected 'fixed', 'all' or a list of four leg names, got '" + l.as_text() + "'");
     } else {
-      if (!l.is_sequence() || l.size() != 4) l.fail("expected 'fixed' or a list of four leg names");
-      for (std::size_t i = 0; i < 4; ++i) order.push_back(l.at(i).as_text());
+      if (!l.is_sequence() || l.size() != 4) l.fail("expected 'fixed', 'all' or a list of four leg names");
+      for (std::size_t i = 0; i < 4; ++i) order.names.push_back(l.at(i).as_text());
     }
   }
   return gait;
@@ -91,9 +114,15 @@ class GaitTimingType final : public StudyProblemType {
     if (!p.is_map()) p.fail("expected a map with 'type: gait_timing', 'gait: FILE' and the problem's options");
     const std::string type = p.text("type");
     if (type != kName) p.fail_at("type", "expected the problem type '" + std::string(kName) + "', got '" + type + "'");
-    std::vector<std::string> order;
+    LegOrderOption order;
     const std::string file = read_options(p, o, order);
     p.reject_unknown_keys();
+    // The 'leg_order' sweep axis (or 'leg_order: all', which sweeps it): one of crawl_orders() here.
+    int swept_order = 0;
+    for (const auto& [axis, value] : inputs.axis_values)
+      if (axis == "leg_order") swept_order = static_cast<int>(value);
+    if (swept_order && !order.names.empty())
+      p.fail_at("leg_order", "gives one order, and 'sweeps.leg_order' sweeps it: drop one (or write 'leg_order: all')");
     const std::filesystem::path path = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
                                                                                   : std::filesystem::path(inputs.base_dir) / file;
     std::shared_ptr<const GaitTimingSetup> setup;
@@ -102,14 +131,16 @@ class GaitTimingType final : public StudyProblemType {
       YamlReader file_reader = inputs.open_yaml ? inputs.open_yaml(file) : YamlReader::from_file(path.string());
       GaitSpec gait = read_gait(file_reader, inputs.lander);
       gait.has_gravity = false;  // the study's lander (and its sweeps) sets gravity
-      if (!order.empty()) {
+      if (!order.names.empty()) {
         std::array<LegNumber, 4> legs = all_legs();
         for (std::size_t i = 0; i < 4; ++i) {
-          const auto at = std::find_if(inputs.lander.legs.begin(), inputs.lander.legs.end(), [&](const LegModel& l) { return l.name == order[i]; });
-          if (at == inputs.lander.legs.end()) p.fail_at("leg_order", "unknown leg '" + order[i] + "'");
+          const auto at = std::find_if(inputs.lander.legs.begin(), inputs.lander.legs.end(), [&](const LegModel& l) { return l.name == order.names[i]; });
+          if (at == inputs.lander.legs.end()) p.fail_at("leg_order", "unknown leg '" + order.names[i] + "'");
           legs[i] = LegNumber::from_index(static_cast<int>(at - inputs.lander.legs.begin()));
         }
         gait = with_leg_order(gait, inputs.lander, legs);
+      } else if (swept_order) {
+        gait = with_leg_order(gait, inputs.lander, crawl_orders()[static_cast<std::size_t>(swept_order - 1)]);
       }
       setup = std::make_shared<const GaitTimingSetup>(inputs.lander, gait, o);
       // No 'energy.smoothing' in the study: widths scaled to the baseline's own speeds and powers.
@@ -120,7 +151,11 @@ class GaitTimingType final : public StudyProblemType {
       if (what.rfind(p.file(), 0) == 0) throw;  // already located
       p.fail(what);
     }
-    return std::make_shared<const GaitTimingStudyProblem>(std::move(setup));
+    return std::make_shared<const GaitTimingStudyProblem>(std::move(setup), order.all);
+  }
+  std::vector<StudySweepAxis> sweep_axes() const override {
+    StudySweepAxis orders{"leg_order", "", 0.0, static_cast<double>(crawl_orders().size()), crawl_order_labels()};
+    return {orders};
   }
 };
 
@@ -130,7 +165,13 @@ GaitCycleResult cycle_at(const GaitTimingSetup& setup, const Eigen::VectorXd& x)
 
 }  // namespace
 
-GaitTimingStudyProblem::GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup) : setup_(std::move(setup)) {}
+GaitTimingStudyProblem::GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup, bool every_leg_order)
+    : setup_(std::move(setup)), every_leg_order_(every_leg_order) {}
+
+std::vector<std::string> GaitTimingStudyProblem::implied_sweeps() const {
+  if (every_leg_order_) return {"leg_order"};
+  return {};
+}
 
 std::string GaitTimingStudyProblem::type() const { return kName; }
 
@@ -138,7 +179,10 @@ std::string GaitTimingStudyProblem::summary() const {
   const GaitTimingSetup& s = *setup_;
   return std::string(kName) + ", gait '" + s.baseline_gait().name + "', energy " + s.objective_unit() + ", " +
          std::to_string(s.variable_count()) + " variables" + (s.options().optimise_via_points ? " (with every leg's via points)" : "") +
-         (std::isfinite(s.max_cycle_time()) ? ", cycle at most " + format_number(s.max_cycle_time()) + " s" : "") + ", " +
+         (std::isfinite(s.max_cycle_time()) ? std::string(s.cycle_time_fixed() ? ", cycle of " : ", cycle at most ") +
+                                                   format_number(s.max_cycle_time()) + " s"
+                                             : "") +
+         (every_leg_order_ ? ", every distinct leg order (swept)" : "") + ", " +
          std::to_string(s.baseline_gait().samples_per_phase) + " samples per phase";
 }
 
@@ -148,7 +192,8 @@ std::shared_ptr<const StudyProblem> GaitTimingStudyProblem::with_smoothing(const
   GaitTimingOptions o = setup_->options();
   o.energy.smoothing = smoothing;
   // The baseline gait keeps the leg order and shifts the setup was built from.
-  return std::make_shared<const GaitTimingStudyProblem>(std::make_shared<const GaitTimingSetup>(setup_->lander(), setup_->baseline_gait(), o));
+  return std::make_shared<const GaitTimingStudyProblem>(std::make_shared<const GaitTimingSetup>(setup_->lander(), setup_->baseline_gait(), o),
+                                                        every_leg_order_);
 }
 
 double GaitTimingStudyProblem::exact_objective(const Eigen::VectorXd& x) const {
@@ -204,10 +249,14 @@ PointReport GaitTimingStudyProblem::describe(const Eigen::VectorXd& x) const {
     if (hi(i) - x(i) <= tol) rep.active_bounds.push_back(v + ": at its upper bound " + format_number(hi(i)));
   }
   // Active rows, named by phase, leg and time.
-  if (std::isfinite(setup.max_cycle_time()) && setup.max_cycle_time() - r.duration <= kActiveTolerance * setup.max_cycle_time())
+  const double off = r.duration - setup.max_cycle_time(), tolerance = kActiveTolerance * setup.max_cycle_time();
+  if (setup.cycle_time_fixed())
     rep.active_constraints.push_back("cycle time " + format_number(r.duration) + " s: " +
-                                     (r.duration > setup.max_cycle_time() ? "violates its limit " : "at its limit ") +
+                                     (std::abs(off) > tolerance ? "violates its fixed value " : "at its fixed value ") +
                                      format_number(setup.max_cycle_time()) + " s");
+  else if (std::isfinite(setup.max_cycle_time()) && -off <= tolerance)
+    rep.active_constraints.push_back("cycle time " + format_number(r.duration) + " s: " +
+                                     (off > 0.0 ? "violates its limit " : "at its limit ") + format_number(setup.max_cycle_time()) + " s");
   const GaitCycleEvaluator cycle(setup.lander(), setup.decode(x));
   const EnergyOptions& e = setup.options().energy;
   const CycleRowsResult rows = cycle.evaluate_rows(e.metric, e.smoothing, setup.layout(), false);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "landergait/problems/gait_timing_problem.hpp"
 #include "landergait/problems/study_problem.hpp"
@@ -14,7 +15,8 @@ namespace landergait::problems {
 
 class GaitTimingStudyProblem final : public StudyProblem {
  public:
-  explicit GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup);
+  /// `every_leg_order`: 'leg_order: all', the study sweeps the type's 'leg_order' axis.
+  explicit GaitTimingStudyProblem(std::shared_ptr<const GaitTimingSetup> setup, bool every_leg_order = false);
 
   const std::shared_ptr<const GaitTimingSetup>& setup() const { return setup_; }
 
@@ -36,9 +38,12 @@ class GaitTimingStudyProblem final : public StudyProblem {
   double write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const override;
   Smoothing smoothing() const override { return setup_->options().energy.smoothing; }
   std::shared_ptr<const StudyProblem> with_smoothing(const Smoothing& smoothing) const override;
+  std::vector<std::string> implied_sweeps() const override;
+  std::vector<std::string> headline_quantities() const override { return {"cycle_time", "energy_holding", "energy_friction", "energy_motion"}; }
 
  private:
   std::shared_ptr<const GaitTimingSetup> setup_;
+  bool every_leg_order_ = false;
 };
 
 /// The "gait_timing" type (registered built in).

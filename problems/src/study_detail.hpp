@@ -104,6 +104,20 @@ struct Agreement {
 };
 Agreement agreement_at(const StudyState& s, int point);
 
+/// A sweep point's best over its solvers (summary "Best over the sweep"):
+/// the solver whose best run is feasible with the lowest exact objective,
+/// else the best infeasible one; solver -1 when none ran.
+struct PointBest {
+  int solver = -1;
+  bool feasible = false;
+  double exact = 0.0;
+  const optim::RunRecord* record = nullptr;
+  std::vector<NamedQuantity> headline;  ///< the problem's headline_quantities() at the reported point
+};
+PointBest point_best(const StudyState& s, int point);
+/// The point with the lowest feasible best (-1: none).
+int best_point(const StudyState& s);
+
 /// The gnuplot scripts with their data and, when `run_gnuplot`, the PNGs;
 /// adds written files and warnings to s.
 void write_plots(StudyState& s, bool run_gnuplot);

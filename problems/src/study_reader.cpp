@@ -1,6 +1,7 @@
 // Reading study files: every key through YamlReader, so errors look like
 // lander-file errors ("file:line: 'key.path': what") and unknown keys are
 // rejected. The format: docs/studies.md.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/common/input_error.hpp"
@@ -301,6 +303,8 @@ std::vector<GravityValue> gravity_list(YamlReader& w) {
 
 bool is_key_path(const std::string& key) { return key.find_first_of(".[") != std::string::npos; }
 
+void check_sweep_count(YamlReader& w, const Study& s);
+
 /// Axes in nesting order: gravity, the problem type's own axes in its order,
 /// then key paths in file order.
 void read_sweeps(YamlReader& r, Study& s) {
@@ -331,7 +335,14 @@ void read_sweeps(YamlReader& r, Study& s) {
     a.name = t.name;
     a.unit = t.unit;
     a.values = axis_list(w, t.name, t.unit, t.lowest, t.highest);
+    a.labels = t.labels;
     a.location = location(t.name);
+    if (!t.labels.empty()) {
+      YamlReader l = w.child(t.name);
+      for (std::size_t i = 0; i < a.values.size(); ++i)
+        if (a.values[i] != std::floor(a.values[i]) || a.values[i] > static_cast<double>(t.labels.size()))
+          l.at(i).fail("expected a choice number 1.." + std::to_string(t.labels.size()) + ", got " + format_number(a.values[i]));
+    }
     s.sweeps.axes.push_back(std::move(a));
   }
   for (const auto& kv : w.node()) {
@@ -354,6 +365,36 @@ void read_sweeps(YamlReader& r, Study& s) {
       w.fail_at(key, "unknown key: not a sweep axis of " + s.problem_type + " (" + names +
                          ") nor a key path such as lander.body.mass_properties.mass or problem.duration (under " + kKeyPathRoots + ")");
   }
+  check_sweep_count(w, s);
+}
+
+/// A problem's options that ask for every value of one of its type's
+/// labelled axes ('leg_order: all'): that axis swept over all of them,
+/// after gravity and before the type's other axes and key paths.
+void add_implied_sweeps(YamlReader& r, Study& s) {
+  const std::vector<std::string> implied = s.problem->implied_sweeps();
+  if (implied.empty()) return;
+  const std::vector<StudySweepAxis> own = study_problem_type(s.problem_type).sweep_axes();
+  for (const std::string& name : implied) {
+    const auto t = std::find_if(own.begin(), own.end(), [&](const StudySweepAxis& a) { return a.name == name && !a.labels.empty(); });
+    if (t == own.end()) throw std::logic_error("problem type " + s.problem_type + " implies an unknown sweep axis " + name);
+    if (s.sweeps.find(name))
+      r.child("sweeps").fail_at(name, "the problem's options already sweep '" + name + "' over every value (e.g. 'leg_order: all'); drop one");
+    SweepAxis a;
+    a.kind = SweepAxis::Kind::ProblemAxis;
+    a.name = t->name;
+    a.unit = t->unit;
+    a.labels = t->labels;
+    for (std::size_t k = 1; k <= t->labels.size(); ++k) a.values.push_back(static_cast<double>(k));
+    a.location = r.file() + ": 'problem." + name + "'";
+    auto at = s.sweeps.axes.begin();
+    while (at != s.sweeps.axes.end() && at->kind == SweepAxis::Kind::Gravity) ++at;
+    s.sweeps.axes.insert(at, std::move(a));
+  }
+  check_sweep_count(r, s);
+}
+
+void check_sweep_count(YamlReader& w, const Study& s) {
   double count = 1.0;
   for (const SweepAxis& a : s.sweeps.axes) count *= static_cast<double>(a.size());
   if (count > static_cast<double>(kMaxSweepPoints))
@@ -417,6 +458,7 @@ Study parse_study(const std::string& text, const std::string& source, const std:
   s.agreement_tolerance = positive(r, "agreement_tolerance", s.agreement_tolerance, "");
   s.plots = r.flag_or("plots", true);
   read_sweeps(r, s);
+  add_implied_sweeps(r, s);
   r.reject_unknown_keys();
   // Each key path once on the file as it is: one that leaves the study's
   // sections, meets a value that is not a map or list, or ends at a value

@@ -400,7 +400,10 @@ void write_summary(const StudyState& s) {
     out << "\n";
     for (const SweepPoint& p : s.points) {
       out << "| " << p.index + 1 << " |";
-      for (const SweepValue& v : p.values) out << " " << md(v.kind == SweepAxis::Kind::Gravity ? v.text : format_number(v.value)) << " |";
+      for (const SweepValue& v : p.values) {
+        const bool as_text = v.kind == SweepAxis::Kind::Gravity || !study.sweeps.find(v.axis)->labels.empty();  // a choice's label
+        out << " " << md(as_text ? v.text : format_number(v.value)) << " |";
+      }
       const ReferenceRun* reference = reference_of(s, p.index);
       out << " " << (reference ? format_number(reference->exact_energy) + (reference->feasible ? "" : " (infeasible)") : std::string("-")) << " |";
       for (std::size_t si = 0; si < study.solvers.size(); ++si) {
@@ -410,6 +413,43 @@ void write_summary(const StudyState& s) {
       }
       out << "\n";
     }
+  }
+
+  if (s.points.size() > 1) {
+    // Every point's best over its solvers, and the best point: e.g. the best leg order ('leg_order: all').
+    const std::vector<std::string> headline = study.problem->headline_quantities();
+    const int best = best_point(s);
+    out << "\n## Best over the sweep\n\n";
+    out << "Each sweep point's best exact objective over all solvers, its status";
+    for (const std::string& h : headline) out << ", " << h;
+    out << "; the lowest feasible is marked.\n\n| point | label | best solver | exact [" << unit << "] | status |";
+    for (const std::string& h : headline) out << " " << md(h) << " |";
+    out << " best |\n|---|---|---|---|---|";
+    for (std::size_t k = 0; k < headline.size(); ++k) out << "---|";
+    out << "---|\n";
+    for (const SweepPoint& p : s.points) {
+      const PointBest b = point_best(s, p.index);
+      out << "| " << p.index + 1 << " | " << md(p.label) << " | ";
+      if (b.solver < 0) {
+        out << "- | - | no run |";
+        for (std::size_t k = 0; k < headline.size(); ++k) out << " - |";
+        out << " |\n";
+        continue;
+      }
+      out << md(study.solvers[static_cast<std::size_t>(b.solver)].label) << " | "
+          << (b.feasible ? format_number(b.exact) : "infeasible (violation " + format_number(b.record->max_violation, 3) + ")") << " | "
+          << status_text(b.record->status) << " |";
+      for (const std::string& h : headline) {
+        const auto q = std::find_if(b.headline.begin(), b.headline.end(), [&](const NamedQuantity& n) { return n.name == h; });
+        out << " " << (q == b.headline.end() ? std::string("-") : format_number(q->value, 5) + " " + q->unit) << " |";
+      }
+      out << (p.index == best ? " **best** |" : " |") << "\n";
+    }
+    if (best >= 0)
+      out << "\nBest: point " << best + 1 << " (" << s.points[static_cast<std::size_t>(best)].label << "), "
+          << format_number(point_best(s, best).exact) << " " << unit << ".\n";
+    else
+      out << "\nBest: none (no point has a feasible result).\n";
   }
 
   out << "\n## Solver agreement\n\n";

@@ -62,6 +62,43 @@ Agreement agreement_at(const StudyState& s, int point) {
   return a;
 }
 
+PointBest point_best(const StudyState& s, int point) {
+  PointBest out;
+  for (std::size_t si = 0; si < s.study->solvers.size(); ++si) {
+    const Batch* b = s.find_batch(point, static_cast<int>(si));
+    const optim::RunRecord* r = b && b->started ? best_record(s, point, static_cast<int>(si)) : nullptr;
+    if (!r) continue;
+    const bool better = out.solver < 0 || (r->feasible && !out.feasible) ||
+                        (r->feasible == out.feasible && (r->feasible ? b->best_exact < out.exact : r->max_violation < out.record->max_violation));
+    if (!better) continue;
+    out.solver = static_cast<int>(si);
+    out.feasible = r->feasible;
+    out.exact = b->best_exact;
+    out.record = r;
+  }
+  if (out.solver < 0) return out;
+  const auto at = static_cast<std::size_t>(point);
+  const std::vector<std::string> wanted = (at < s.problems.size() && s.problems[at] ? s.problems[at] : s.study->problem)->headline_quantities();
+  const PointReport& d = s.batch_report(*s.find_batch(point, out.solver));
+  for (const std::string& name : wanted)
+    for (const NamedQuantity& q : d.via)
+      if (q.name == name) out.headline.push_back(q);
+  return out;
+}
+
+int best_point(const StudyState& s) {
+  int best = -1;
+  double lowest = 0.0;
+  for (const SweepPoint& p : s.points) {
+    const PointBest b = point_best(s, p.index);
+    if (b.solver >= 0 && b.feasible && (best < 0 || b.exact < lowest)) {
+      best = p.index;
+      lowest = b.exact;
+    }
+  }
+  return best;
+}
+
 void write_summary_json(const StudyState& s) {
   const Study& study = *s.study;
   const std::string unit = study.problem->objective_unit();
@@ -117,11 +154,31 @@ void write_summary_json(const StudyState& s) {
                                 {"relative_gap", a.bests.size() >= 2 ? number(a.relative_gap) : nlohmann::json(nullptr)},
                                 {"tolerance", study.agreement_tolerance},
                                 {"without_feasible_result", a.missing}};
+    const PointBest pb = point_best(s, p.index);
+    nlohmann::json best_over_solvers = nullptr;
+    if (pb.solver >= 0) {
+      nlohmann::json headline = nlohmann::json::object();
+      for (const NamedQuantity& q : pb.headline) headline[q.name] = quantity(q.value, q.unit);
+      best_over_solvers = {{"solver", study.solvers[static_cast<std::size_t>(pb.solver)].label},
+                           {"feasible", pb.feasible},
+                           {"status", std::string(optim::to_string(pb.record->status))},
+                           {"objective_exact", pb.feasible ? quantity(pb.exact, unit) : nlohmann::json(nullptr)},
+                           {"headline", headline}};
+    }
     points.push_back({{"sweep_point", p.index + 1},
                       {"label", p.label},
                       {"reference", reference},
                       {"solvers", solvers},
-                      {"agreement", agreement}});
+                      {"agreement", agreement},
+                      {"best_over_solvers", best_over_solvers}});
+  }
+  nlohmann::json best_over_sweep = nullptr;
+  if (const int bp = best_point(s); bp >= 0) {
+    const PointBest pb = point_best(s, bp);
+    best_over_sweep = {{"sweep_point", bp + 1},
+                       {"label", s.points[static_cast<std::size_t>(bp)].label},
+                       {"solver", study.solvers[static_cast<std::size_t>(pb.solver)].label},
+                       {"objective_exact", quantity(pb.exact, unit)}};
   }
   nlohmann::json j = {{"study", study.name},
                       {"problem_type", study.problem_type},
@@ -130,7 +187,8 @@ void write_summary_json(const StudyState& s) {
                       {"complete", s.complete},
                       {"runs_total", s.runs_total},
                       {"runs_finished", s.runs.size()},
-                      {"sweep_points", points}};
+                      {"sweep_points", points},
+                      {"best_over_sweep", best_over_sweep}};
   write_file_atomically((s.out / "summary.json").string(), j.dump(1) + "\n");
 }
 

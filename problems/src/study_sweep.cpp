@@ -35,7 +35,10 @@ std::vector<SweepPoint> expand_sweeps(const Study& study) {
           v.text = g.label + (g.label == format_number(g.vector.norm()) ? " m/s^2" : "");
         } else {
           v.value = a.values[i];
-          v.text = format_number(v.value) + (a.unit.empty() ? "" : " " + a.unit);
+          const std::size_t choice = static_cast<std::size_t>(v.value);  // a labelled axis holds 1..labels.size()
+          v.text = !a.labels.empty() && choice >= 1 && choice <= a.labels.size()
+                       ? a.labels[choice - 1]
+                       : format_number(v.value) + (a.unit.empty() ? "" : " " + a.unit);
         }
         q.values.push_back(v);
         next.push_back(q);

@@ -206,7 +206,7 @@ class SwingType final : public StudyProblemType {
     return std::make_shared<const SwingStudyProblem>(std::move(setup), inputs.source, inputs.smoothing_location);
   }
   std::vector<StudySweepAxis> sweep_axes() const override {
-    return {{"step_length", "m", 0.0, kMaxDistance}, {"obstacle_height", "m", 0.0, kMaxDistance}, {"duration", "s", 0.0, kMaxDuration}};
+    return {{"step_length", "m", 0.0, kMaxDistance, {}}, {"obstacle_height", "m", 0.0, kMaxDistance, {}}, {"duration", "s", 0.0, kMaxDuration, {}}};
   }
 };
 

@@ -65,7 +65,7 @@ TEST(GaitTimingStudyProblem, BadSectionsNameFileLineAndKey) {
   has(error_of(section("  min_stability_margin: -0.1\n")), {"'problem.min_stability_margin'"});
   has(error_of(section("  samples_per_phase: 1\n").replace(section("").find("  samples_per_phase: 4\n"), 23, "")), {"'problem.samples_per_phase'"});
   has(error_of(section("  max_cycle_time: 40\n  min_speed: 0.01\n")), {"not both"});
-  has(error_of(section("  leg_order: all\n")), {"'problem.leg_order'", "distinct_crawl_orders"});
+  has(error_of(section("  leg_order: sometimes\n")), {"'problem.leg_order'", "'fixed', 'all' or a list of four leg names"});
   has(error_of(section("  leg_order: [rear_right, front_right, rear_left, front_leg]\n")), {"unknown leg 'front_leg'"});
   has(error_of("problem:\n  type: gait_timing\n  gait: missing.yaml\n"), {"missing.yaml"});
   has(error_of(section("  max_cycle_time: 3\n")), {"study.yaml:", "below the shortest cycle"});

@@ -34,6 +34,9 @@ struct GaitTimingOptions {
   double via_height_max = 0.15;                  ///< m
   double max_cycle_time = 0.0;                   ///< s, 0: no limit
   double min_speed = 0.0;                        ///< m/s, 0: no limit (the cycle time at most distance / min_speed)
+  /// s, 0: free; else the cycle lasts exactly this (an equality: one point of
+  /// the energy against cycle time curve). Exclusive with max_cycle_time and min_speed.
+  double cycle_time = 0.0;
   double min_stability_margin = 0.05;            ///< m, s_min, every sample of every phase
   double min_normal_force = 5.0;                 ///< N, every stance foot
   double min_friction_margin = 0.0;              ///< N, mu F_n - |F_t| of every stance foot
@@ -69,7 +72,8 @@ class GaitTimingSetup {
   const std::vector<GaitVariableSet>& sets() const { return sets_; }
   int variable_count() const { return variable_count_; }
   double distance() const { return distance_; }                 ///< m travelled per cycle
-  double max_cycle_time() const { return max_cycle_time_; }     ///< s, infinite when unlimited
+  double max_cycle_time() const { return max_cycle_time_; }     ///< s, infinite when unlimited (the fixed time when fixed)
+  bool cycle_time_fixed() const { return options_.cycle_time > 0.0; }  ///< the cycle time is an equality
   std::string objective_unit() const { return options_.objective == GaitObjective::PerMetre ? "J/m" : "J"; }
   std::vector<std::string> leg_names() const;
 

@@ -44,6 +44,7 @@ struct SweepAxis {
   std::string unit;                   ///< "m/s^2", "s", "m"; empty for key paths
   std::vector<GravityValue> gravity;  ///< Kind::Gravity
   std::vector<double> values;         ///< the other kinds, in file order
+  std::vector<std::string> labels;    ///< a problem axis of choices: the text of value k is labels[k - 1]
   std::string location;               ///< "file:line: 'sweeps.<name>'"
   std::size_t size() const { return kind == Kind::Gravity ? gravity.size() : values.size(); }
 };

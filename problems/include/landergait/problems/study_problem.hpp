@@ -76,6 +76,14 @@ class StudyProblem {
   /// point until the smoothed objective matches the exact one. nullptr
   /// (the default): the type has no continuation.
   virtual std::shared_ptr<const StudyProblem> with_smoothing(const Smoothing& /*smoothing*/) const { return nullptr; }
+
+  /// The type's labelled sweep axes (StudySweepAxis::labels) that this
+  /// problem's own options ask to run over every value, e.g. gait_timing's
+  /// 'leg_order: all': the study sweeps them as if 'sweeps' named them.
+  virtual std::vector<std::string> implied_sweeps() const { return {}; }
+  /// Names of describe() quantities the summary's "Best over the sweep"
+  /// table shows beside the objective (e.g. "cycle_time").
+  virtual std::vector<std::string> headline_quantities() const { return {}; }
 };
 
 /// A sweep axis a type offers by name besides key paths (docs/studies.md,
@@ -85,6 +93,8 @@ struct StudySweepAxis {
   std::string name;   ///< the key under 'sweeps'
   std::string unit;   ///< "s", "m"
   double lowest = 0.0, highest = 0.0;
+  /// An axis of choices: values are 1..labels.size(), value k labelled labels[k - 1] (e.g. "1-3-2-4").
+  std::vector<std::string> labels;
 };
 
 /// What every problem type builds from, besides its own section.
