@@ -1,16 +1,18 @@
 # The crawl-gait benchmark suite (docs/benchmarks.md): the timing problem of
-# issue 12 on level ground, on a 2 degree slope, and with the swing via
-# points of all four legs. One evaluation of a gait problem costs about 80 ms
+# issue 12 on level ground, on a 2 degree slope (least-squares foot forces),
+# on a 10 degree slope (friction-aware foot forces; version 2 added it), and
+# with the swing via points of all four legs. One evaluation of a gait problem costs about 80 ms
 # (against 8 ms for a swing problem), so it is a suite of its own:
 #   lander-gait bench data/benchmarks/gait --jobs 2
 name: gait
-version: 1
+version: 2
 description: >-
-  Crawl-gait timing of the reference lander (level, 2 degree slope, with
-  every leg's swing via points): Ipopt against NLopt's SLSQP.
+  Crawl-gait timing of the reference lander (level, 2 and 10 degree slopes,
+  with every leg's swing via points): Ipopt against NLopt's SLSQP.
 problems:
   - gait_crawl_level.yaml
   - gait_crawl_slope2.yaml
+  - gait_crawl_slope10.yaml
   - gait_crawl_vias.yaml
 solvers:
   - ipopt
