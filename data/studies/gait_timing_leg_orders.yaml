@@ -29,7 +29,7 @@ energy:
 
 solvers:
   - name: nlopt:slsqp
-    starts: 1
+    starts: 3                      # run 0 from each order's baseline, two seeded random starts
     max_evaluations: 300
 
 seed: 1
