@@ -1,6 +1,7 @@
 #include "landergait/optim/damped_bfgs.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace landergait::optim {
 
@@ -50,6 +51,31 @@ bool DampedBfgs::update(const Eigen::VectorXd& s_raw, const Eigen::VectorXd& y_r
 Eigen::MatrixXd DampedBfgs::hessian() const {
   const Eigen::VectorXd inv = scales_.cwiseInverse();
   return inv.asDiagonal() * b_ * inv.asDiagonal();
+}
+
+LagrangianBfgs::LagrangianBfgs(const Eigen::VectorXd& scales, JacobianStructure structure)
+    : structure_(std::move(structure)), lagrangian_{DampedBfgs(scales), {}, {}, {}},
+      restoration_{DampedBfgs(scales), {}, {}, {}} {}
+
+const Eigen::MatrixXd& LagrangianBfgs::hessian_at(const Eigen::VectorXd& x, const Eigen::VectorXd& grad,
+                                                  const Eigen::VectorXd& jacobian_values, double obj_factor,
+                                                  const double* lambda) {
+  if (grad.size() != x.size() || jacobian_values.size() != structure_.nonzeros())
+    throw std::invalid_argument("LagrangianBfgs::hessian_at: gradient or Jacobian values of the wrong size");
+  Phase& phase = obj_factor == 0.0 ? restoration_ : lagrangian_;
+  if (phase.x.size() == x.size() && phase.x != x) {
+    y_ = obj_factor * (grad - phase.grad);
+    for (int k = 0; k < structure_.nonzeros(); ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      y_[structure_.cols[kk]] += (jacobian_values[k] - phase.jacobian_values[k]) * lambda[structure_.rows[kk]];
+    }
+    phase.bfgs.update(x - phase.x, y_);
+  }
+  phase.x = x;
+  phase.grad = grad;
+  phase.jacobian_values = jacobian_values;
+  h_ = phase.bfgs.hessian();
+  return h_;
 }
 
 }  // namespace landergait::optim

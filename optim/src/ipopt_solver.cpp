@@ -195,9 +195,13 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
     if (r.message.empty())
       r.message = std::string("Ipopt: ") + status_name(status) + " after " + std::to_string(tnlp->iterations()) +
                   " iterations";
-    if (o.hessian_approximation == "dense-bfgs")
-      r.message += " (dense BFGS: " + std::to_string(tnlp->bfgs_updates()) + " updates, " +
-                   std::to_string(tnlp->bfgs_damped_updates()) + " damped)";
+    if (const LagrangianBfgs* bfgs = tnlp->bfgs()) {
+      r.message += " (dense BFGS: " + std::to_string(bfgs->lagrangian().updates()) + " updates, " +
+                   std::to_string(bfgs->lagrangian().damped_updates()) + " damped";
+      if (bfgs->restoration().updates() > 0)
+        r.message += "; restoration phase: " + std::to_string(bfgs->restoration().updates()) + " updates";
+      r.message += ")";
+    }
   } catch (const Ipopt::IpoptException& e) {  // not a std::exception
     tracker.fail("Ipopt threw: " + e.Message());
     detail::finish_record(tracker, Status::Failed, r);

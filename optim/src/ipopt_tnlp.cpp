@@ -35,7 +35,7 @@ TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs)
       m_(tracker.problem().num_constraints()),
       x_(n_),
       structure_(tracker.problem().jacobian_structure()) {
-  if (dense_bfgs) bfgs_.emplace(tracker.problem().variable_scales());
+  if (dense_bfgs) bfgs_.emplace(tracker.problem().variable_scales(), structure_);
 }
 
 void TrackedTnlp::load(const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n_); }
@@ -160,24 +160,9 @@ bool TrackedTnlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index,
     }
     load(x);
     if (!derivatives_at_x()) return false;
-    // y = change of the Lagrangian's gradient, obj_factor * grad f + J' lambda,
-    // between the last pair's point and x, both with this call's multipliers.
-    const bool have_pair = pair_x_.size() == n_;
-    const bool moved = !have_pair || pair_x_ != x_;
-    if (have_pair && moved) {
-      lagrangian_change_ = obj_factor * (grad_ - pair_grad_);
-      for (int k = 0; k < structure_.nonzeros(); ++k) {
-        const auto kk = static_cast<std::size_t>(k);
-        lagrangian_change_[structure_.cols[kk]] += (jac_values_[k] - pair_jac_[k]) * lambda[structure_.rows[kk]];
-      }
-      bfgs_->update(x_ - pair_x_, lagrangian_change_);
-    }
-    if (moved) {
-      pair_x_ = x_;
-      pair_grad_ = grad_;
-      pair_jac_ = m_ > 0 ? jac_values_ : Eigen::VectorXd();
-    }
-    const Eigen::MatrixXd h = bfgs_->hessian();
+    // obj_factor = 0 is Ipopt's restoration phase: LagrangianBfgs keeps its
+    // pairs apart from the Lagrangian's (damped_bfgs.hpp).
+    const Eigen::MatrixXd& h = bfgs_->hessian_at(x_, grad_, jac_values_, obj_factor, lambda);
     Index k = 0;
     for (Index i = 0; i < n_; ++i)
       for (Index j = 0; j <= i; ++j, ++k) values[k] = h(i, j);

@@ -45,9 +45,8 @@ class TrackedTnlp : public Ipopt::TNLP {
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   int iterations() const { return iterations_; }
-  // Secant pairs taken and how many of them were damped (dense BFGS only).
-  int bfgs_updates() const { return bfgs_ ? bfgs_->updates() : 0; }
-  int bfgs_damped_updates() const { return bfgs_ ? bfgs_->damped_updates() : 0; }
+  // Dense BFGS only: its matrices (the Lagrangian's, the restoration phase's), else null.
+  const LagrangianBfgs* bfgs() const { return bfgs_ ? &*bfgs_ : nullptr; }
 
  private:
   void load(const Number* x);
@@ -60,12 +59,9 @@ class TrackedTnlp : public Ipopt::TNLP {
   JacobianStructure structure_;
   Eigen::VectorXd jac_values_;
   int iterations_ = 0;
-  // Dense BFGS: the matrix, the point of the last pair with its gradient and
-  // Jacobian values, and the point the cached derivatives belong to.
-  std::optional<DampedBfgs> bfgs_;
+  // Dense BFGS: the matrices, and the points the cached derivatives belong to.
+  std::optional<LagrangianBfgs> bfgs_;
   Eigen::VectorXd grad_at_, jac_at_;
-  Eigen::VectorXd pair_x_, pair_grad_, pair_jac_;
-  Eigen::VectorXd lagrangian_change_;
 };
 
 }  // namespace landergait::optim::detail

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -127,4 +128,45 @@ TEST(DampedBfgs, IpoptConvergesWithIt) {
       EXPECT_NEAR(r.best_x[1], 1.0, 1e-5);
     }
   }
+}
+
+// Ipopt's restoration phase calls eval_h with obj_factor = 0 and its own
+// multipliers. f = x'Ax/2, one row g = x'Cx/2, Jacobian x'C. Restoration calls
+// between the Lagrangian's leave its matrix exactly as if they had not
+// happened (they would fold a pair without the objective term into it), and
+// get a matrix of their own that satisfies their secant condition.
+TEST(LagrangianBfgs, RestorationCallsWithObjFactorZeroLeaveTheLagrangiansMatrixAlone) {
+  const Eigen::Matrix3d a = (Eigen::Matrix3d() << 4.0, 1.0, 0.0, 1.0, 3.0, 0.5, 0.0, 0.5, 2.0).finished();
+  const Eigen::Matrix3d c = (Eigen::Matrix3d() << 1.5, 0.2, 0.0, 0.2, 1.2, 0.1, 0.0, 0.1, 1.0).finished();
+  const Eigen::VectorXd scales = (Eigen::VectorXd(3) << 1.2, 0.9, 1.0).finished();
+  const lo::JacobianStructure structure{{0, 0, 0}, {0, 1, 2}};
+  lo::LagrangianBfgs with_restoration(scales, structure), without(scales, structure);
+  const auto call = [&](lo::LagrangianBfgs& b, const Eigen::Vector3d& x, double obj_factor, double lambda) {
+    const Eigen::VectorXd grad = a * x, jac = c * x;  // the one row's Jacobian, as values in `structure` order
+    return b.hessian_at(x, grad, jac, obj_factor, &lambda);
+  };
+  const double lambda = 0.7, lambda_restoration = 5.0;
+  const std::vector<Eigen::Vector3d> main_points = {
+      {0.1, 0.2, 0.3}, {0.4, -0.1, 0.2}, {0.3, 0.5, -0.2}, {-0.2, 0.1, 0.6}};
+  const std::vector<Eigen::Vector3d> restoration_points = {{1.0, 1.0, 1.0}, {0.2, 0.9, -0.4}, {1.1, -0.3, 0.5}};
+  for (std::size_t k = 0; k < main_points.size(); ++k) {
+    call(with_restoration, main_points[k], 1.0, lambda);
+    call(without, main_points[k], 1.0, lambda);
+    if (k == 1)  // a restoration phase in the middle of the solve
+      for (const Eigen::Vector3d& r : restoration_points) call(with_restoration, r, 0.0, lambda_restoration);
+  }
+  ASSERT_EQ(with_restoration.lagrangian().updates(), 3);
+  EXPECT_EQ(with_restoration.lagrangian().hessian(), without.lagrangian().hessian());  // bit for bit
+  // The Lagrangian's matrix satisfies its last secant pair, y = (A + lambda C) s.
+  const Eigen::Vector3d s = main_points[3] - main_points[2];
+  EXPECT_LE((with_restoration.lagrangian().hessian() * s - (a + lambda * c) * s).norm(), 1e-12 * s.norm());
+  // The restoration's matrix: two pairs without the objective term, y = lambda_r C s.
+  ASSERT_EQ(with_restoration.restoration().updates(), 2);
+  ASSERT_EQ(with_restoration.restoration().damped_updates(), 0);
+  const Eigen::Vector3d sr = restoration_points[2] - restoration_points[1];
+  EXPECT_LE((with_restoration.restoration().hessian() * sr - lambda_restoration * c * sr).norm(), 1e-12 * sr.norm());
+  // What the restoration calls return is the restoration's matrix, not the Lagrangian's.
+  const double lr = lambda_restoration;
+  const Eigen::VectorXd g0 = a * restoration_points[2], j0 = c * restoration_points[2];
+  EXPECT_EQ(with_restoration.hessian_at(restoration_points[2], g0, j0, 0.0, &lr), with_restoration.restoration().hessian());
 }

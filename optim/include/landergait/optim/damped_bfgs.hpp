@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "landergait/optim/sparsity.hpp"
+
 namespace landergait::optim {
 
 class DampedBfgs {
@@ -38,6 +40,38 @@ class DampedBfgs {
   Eigen::MatrixXd b_;  // in scaled variables
   int updates_ = 0;
   int damped_ = 0;
+};
+
+// The pairs Ipopt's TNLP::eval_h offers, sorted by phase. Ipopt asks for the
+// Hessian of obj_factor * f + lambda' g; in its restoration phase obj_factor
+// is 0, the objective term is absent, and lambda are the restoration
+// problem's multipliers. A pair from such a call is not a secant of the
+// Lagrangian the main matrix approximates, so it must not enter it: each
+// phase keeps its own matrix and its own last point (a pair spans two calls
+// of the same phase), and the restoration phase gets its own approximation
+// of lambda' g''.
+class LagrangianBfgs {
+ public:
+  LagrangianBfgs(const Eigen::VectorXd& scales, JacobianStructure structure);
+  // At x, with the objective's gradient and the Jacobian's values (in
+  // `structure` order) there: takes the secant pair from this phase's last
+  // point, y = obj_factor (grad - grad_last) + (J - J_last)' lambda (this
+  // call's multipliers, one per row), and returns this phase's matrix.
+  const Eigen::MatrixXd& hessian_at(const Eigen::VectorXd& x, const Eigen::VectorXd& grad,
+                                    const Eigen::VectorXd& jacobian_values, double obj_factor, const double* lambda);
+  // obj_factor > 0 (the Lagrangian) and obj_factor = 0 (restoration: lambda' g'').
+  const DampedBfgs& lagrangian() const { return lagrangian_.bfgs; }
+  const DampedBfgs& restoration() const { return restoration_.bfgs; }
+
+ private:
+  struct Phase {
+    DampedBfgs bfgs;
+    Eigen::VectorXd x, grad, jacobian_values;  // the last point of this phase
+  };
+  JacobianStructure structure_;
+  Phase lagrangian_, restoration_;
+  Eigen::VectorXd y_;
+  Eigen::MatrixXd h_;
 };
 
 }  // namespace landergait::optim
