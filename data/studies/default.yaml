@@ -26,12 +26,10 @@ energy:
 solvers:
   - name: ipopt
     starts: 3
-    # Dense damped BFGS through eval_h (adaptive mu): 691 objective
-    # evaluations over the 3 starts against 1176 with L-BFGS (docs/optimisation.md
-    # section 9). No bound relaxation: Ipopt's default 1e-8 lets the touch-down
-    # ground rows sit 1e-8 m below their bound, worth 4.9e-4 J, and the solvers
-    # then disagree at 1e-4 (same section).
-    ipopt: {hessian_approximation: dense-bfgs, numeric_options: {bound_relax_factor: 0.0}}
+    # The library's Ipopt defaults: dense damped BFGS through eval_h for these
+    # 7 variables (677 objective evaluations over the 3 starts against 1352
+    # with L-BFGS) and no bound relaxation (with Ipopt's own 1e-8 the solvers
+    # disagree at 1e-4): docs/optimisation.md section 9.
   - name: nlopt:slsqp
     starts: 3
 

@@ -28,9 +28,9 @@ energy:
 solvers:
   - name: ipopt
     starts: 2
-    # Dense damped BFGS (adaptive mu): 1928 objective evaluations over the 6
-    # runs against 11200 with L-BFGS (docs/optimisation.md section 9).
-    ipopt: {hessian_approximation: dense-bfgs}
+    # The library's Ipopt defaults (dense damped BFGS, no bound relaxation):
+    # 2764 objective evaluations over the 6 runs against 32130 with L-BFGS
+    # (docs/optimisation.md section 9).
   - name: nlopt:slsqp
     starts: 2
 

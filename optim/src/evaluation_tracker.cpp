@@ -3,10 +3,12 @@
 #include <cmath>
 #include <exception>
 
+#include "landergait/optim/cpu_time.hpp"
+
 namespace landergait::optim {
 
 EvaluationTracker::EvaluationTracker(const Problem& problem, const RunOptions& options)
-    : problem_(problem), options_(options), t0_(std::chrono::steady_clock::now()) {
+    : problem_(problem), options_(options), t0_(std::chrono::steady_clock::now()), cpu0_(thread_cpu_seconds()) {
   start_ = options.start ? *options.start : problem.start();
   if (start_.size() == problem.num_variables())
     start_ = start_.cwiseMax(problem.lower_bounds()).cwiseMin(problem.upper_bounds());
@@ -169,6 +171,7 @@ void EvaluationTracker::fill(RunRecord& r) const {
   r.history = history_;
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0_;
   r.wall_time_s = elapsed.count();
+  r.cpu_time_s = thread_cpu_seconds() - cpu0_;
 }
 
 }  // namespace landergait::optim

@@ -25,16 +25,19 @@ const std::vector<IpoptOptionField>& ipopt_option_fields() {
       {"linear_solver", nullptr, nullptr, &O::linear_solver},
       // Problem provides no Hessian: Ipopt's own limited-memory approximation,
       // or a dense damped BFGS matrix of ours through eval_h (docs/optimisation.md §9).
-      {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"limited-memory", "dense-bfgs"}},
+      {"hessian_approximation", nullptr, nullptr, &O::hessian_approximation, 0, {"auto", "limited-memory", "dense-bfgs"}},
       {"limited_memory_max_history", nullptr, &O::limited_memory_max_history, nullptr, 1},
       {"mu_strategy", nullptr, nullptr, &O::mu_strategy, 0, {"adaptive", "monotone"}},
       {"nlp_scaling_method", nullptr, nullptr, &O::nlp_scaling_method, 0, {"user-scaling", "gradient-based", "none"}},
+      {"bound_relax_factor", &O::bound_relax_factor, nullptr, nullptr, 0, {}, true},
   };
   return fields;
 }
 
 std::string validate_ipopt_option(const IpoptOptions& o, const IpoptOptionField& f) {
-  if (f.number && !(o.*f.number > 0.0)) return "must be positive, got " + std::to_string(o.*f.number);
+  if (f.number && f.zero_allowed && !(o.*f.number >= 0.0))
+    return "must be zero or positive, got " + std::to_string(o.*f.number);
+  if (f.number && !f.zero_allowed && !(o.*f.number > 0.0)) return "must be positive, got " + std::to_string(o.*f.number);
   if (f.integer && o.*f.integer < f.lowest)
     return "must be at least " + std::to_string(f.lowest) + ", got " + std::to_string(o.*f.integer);
   if (f.text && !f.choices.empty() &&
@@ -131,9 +134,10 @@ Status map_status(Ipopt::ApplicationReturnStatus s) {
   return Status::Failed;
 }
 
-// What Ipopt is told for a named text option: our dense BFGS is, to Ipopt, an exact Hessian.
+// What Ipopt is told for a named text option: our dense BFGS is, to Ipopt, an
+// exact Hessian ("auto" is resolved before a solve; an options check sees "exact").
 std::string ipopt_value(const IpoptOptionField& f, const std::string& value) {
-  if (f.text == &IpoptOptions::hessian_approximation && value == "dense-bfgs") return "exact";
+  if (f.text == &IpoptOptions::hessian_approximation && (value == "dense-bfgs" || value == "auto")) return "exact";
   return value;
 }
 
@@ -161,13 +165,15 @@ std::string set_options(Ipopt::OptionsList& opts, const IpoptOptions& o) {
   return rejected;
 }
 
-RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const RunOptions& run) {
+RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& asked, const RunOptions& run) {
   EvaluationTracker tracker(problem, run);
+  IpoptOptions o = asked;
+  o.hessian_approximation = resolved_hessian_approximation(asked, problem.num_variables());
   RunRecord r;
   r.solver = "ipopt";
   r.algorithm = std::string("Ipopt ") + IPOPT_VERSION + " (" + o.linear_solver + ", " + o.hessian_approximation + ")";
   r.constraint_handling = problem.num_constraints() > 0 ? "ipopt" : "none";
-  r.options = {{"run", to_json(run)}, {"ipopt", to_json(o)}};
+  r.options = {{"run", to_json(run)}, {"ipopt", to_json(asked)}};
 
   if (run.start && run.start->size() != problem.num_variables())
     return detail::invalid_input_record(tracker, r, "start point has the wrong size");
@@ -220,6 +226,11 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& o, const Ru
 namespace detail {
 void mark_single_threaded_worker() { g_single_threaded_worker = true; }
 }  // namespace detail
+
+std::string resolved_hessian_approximation(const IpoptOptions& o, int n) {
+  if (o.hessian_approximation != "auto") return o.hessian_approximation;
+  return n <= kDenseBfgsMaxVariables ? "dense-bfgs" : "limited-memory";
+}
 
 std::string check_ipopt_options(const IpoptOptions& o) {
   for (const IpoptOptionField& f : ipopt_option_fields()) {

@@ -48,6 +48,7 @@ void to_json(nlohmann::json& j, const RunRecord& r) {
       {"constraint_evaluations", r.constraint_evaluations},
       {"jacobian_evaluations", r.jacobian_evaluations},
       {"wall_time_s", number_to_json(r.wall_time_s)},
+      {"cpu_time_s", number_to_json(r.cpu_time_s)},
       {"history", history},
   };
 }
@@ -72,6 +73,7 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r.constraint_evaluations = j.at("constraint_evaluations").get<long>();
   r.jacobian_evaluations = j.at("jacobian_evaluations").get<long>();
   r.wall_time_s = number_from_json(j.at("wall_time_s"));
+  r.cpu_time_s = number_from_json(j.at("cpu_time_s"));
   r.history.clear();
   for (const auto& h : j.at("history"))
     r.history.push_back({h.at(0).get<long>(), number_from_json(h.at(1)), h.size() > 2 ? number_from_json(h.at(2)) : 0.0});
@@ -109,7 +111,7 @@ std::string number(double v) {
 std::string csv_header() {
   return "solver,algorithm,constraint_handling,run_index,seed,status,solver_status,feasible,"
          "best_objective,max_violation,objective_evaluations,gradient_evaluations,"
-         "constraint_evaluations,jacobian_evaluations,wall_time_s,message,best_x";
+         "constraint_evaluations,jacobian_evaluations,wall_time_s,cpu_time_s,message,best_x";
 }
 
 std::string csv_row(const RunRecord& r) {
@@ -121,6 +123,7 @@ std::string csv_row(const RunRecord& r) {
       << (r.feasible ? "true" : "false") << ',' << number(r.best_objective) << ','
       << number(r.max_violation) << ',' << r.objective_evaluations << ',' << r.gradient_evaluations << ','
       << r.constraint_evaluations << ',' << r.jacobian_evaluations << ',' << number(r.wall_time_s) << ','
+      << number(r.cpu_time_s) << ','
       << quote(r.message) << ',' << quote(x);
   return out.str();
 }

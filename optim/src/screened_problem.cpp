@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "landergait/optim/cpu_time.hpp"
+
 namespace landergait::optim::detail {
 
 namespace {
@@ -120,6 +122,7 @@ bool has_screenable_rows(const Problem& problem) {
 
 RunRecord solve_screened(const Problem& full, const SolverOptions& options, const DirectSolve& solve) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
   const RunOptions& run = options.run;
   std::vector<std::vector<int>> rows(static_cast<std::size_t>(full.num_constraint_sets()));
   for (int k = 0; k < full.num_constraint_sets(); ++k)
@@ -184,6 +187,7 @@ RunRecord solve_screened(const Problem& full, const SolverOptions& options, cons
   }
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - t0;
   total.wall_time_s = elapsed.count();
+  total.cpu_time_s = thread_cpu_seconds() - cpu0;
   // The budgets as asked, not the last round's remainder (which depends on timing).
   if (total.options.contains("run")) {
     total.options["run"]["max_evaluations"] = run.max_evaluations;

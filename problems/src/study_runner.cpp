@@ -334,7 +334,8 @@ StudyResult run_study(const Study& study, const StudyRunOptions& options) {
         detail::write_runs(s);  // a run that finished is on disk, whatever happens next
         progress.last_run = v.label + " run " + std::to_string(r.run_index) + ": " + std::string(optim::to_string(r.status)) + ", " +
                             (r.feasible ? detail::format_number(r.best_objective) + " " + progress.unit : std::string("infeasible")) + ", " +
-                            std::to_string(r.objective_evaluations) + " evaluations, " + detail::format_number(r.wall_time_s, 3) + " s";
+                            std::to_string(r.objective_evaluations) + " evaluations, " + detail::format_number(r.wall_time_s, 3) + " s (CPU " +
+                            detail::format_number(r.cpu_time_s, 3) + " s)";
         report(StudyProgress::Event::RunFinished);
       };
       optim::SolverOptions so = v.options;

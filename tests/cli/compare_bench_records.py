@@ -11,6 +11,7 @@ def timeless(path):
         records = json.load(f)
     for r in records:
         r["run"].pop("wall_time_s")
+        r["run"].pop("cpu_time_s")
         for h in r["run"]["history"]:
             del h[2:]
     return records

@@ -1,5 +1,8 @@
 // Ipopt backend: HS071, status mapping, options, derivative paths.
 
+#include <algorithm>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "test_problems.hpp"
@@ -9,6 +12,12 @@ namespace lo = landergait::optim;
 TEST(Ipopt, Hs071ReachesKnownOptimum) {
   auto p = lo::testing::make_hs071();
   lo::SolverOptions o;
+  // Ipopt's own L-BFGS: it ends within 1e-7 of the optimal point. The dense
+  // BFGS default stops 1.3e-4 from it along the flat direction of the active
+  // constraints (objective within 2e-7, KKT within tol): checked in
+  // DampedBfgs.IpoptConvergesWithIt and
+  // Ipopt.AutoHessianIsDenseBfgsForFewVariablesAndLimitedMemoryForMany.
+  o.ipopt.hessian_approximation = "limited-memory";
   const lo::RunRecord r = lo::solve("ipopt", *p, o);
   ASSERT_EQ(r.status, lo::Status::Converged) << r.message;
   EXPECT_EQ(r.solver, "ipopt");
@@ -31,6 +40,7 @@ TEST(Ipopt, Hs071ReachesKnownOptimum) {
   ASSERT_FALSE(r.history.empty());
   EXPECT_DOUBLE_EQ(r.history.back().best_feasible_objective, r.best_objective);
   EXPECT_EQ(r.options.at("ipopt").at("hessian_approximation"), "limited-memory");
+  EXPECT_EQ(r.options.at("ipopt").at("bound_relax_factor"), 0.0);  // the default: bounds as stated
   EXPECT_EQ(r.options.at("ipopt").at("mu_strategy"), "adaptive");
   // The reported objective is the objective at the reported point.
   EXPECT_DOUBLE_EQ(p->objective(Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), 4)), r.best_objective);
@@ -85,4 +95,36 @@ TEST(Ipopt, UnconstrainedRosenbrock) {
   EXPECT_EQ(r.constraint_handling, "none");
   EXPECT_NEAR(r.best_x[0], 1.0, 1e-5);
   EXPECT_NEAR(r.best_x[1], 1.0, 1e-5);
+}
+
+TEST(Ipopt, AutoHessianIsDenseBfgsForFewVariablesAndLimitedMemoryForMany) {
+  lo::IpoptOptions o;
+  EXPECT_EQ(o.hessian_approximation, "auto");
+  EXPECT_EQ(lo::resolved_hessian_approximation(o, lo::kDenseBfgsMaxVariables), "dense-bfgs");
+  EXPECT_EQ(lo::resolved_hessian_approximation(o, lo::kDenseBfgsMaxVariables + 1), "limited-memory");
+  o.hessian_approximation = "limited-memory";
+  EXPECT_EQ(lo::resolved_hessian_approximation(o, 3), "limited-memory");
+  EXPECT_EQ(lo::check_ipopt_options(lo::IpoptOptions{}), "");  // "auto" passes Ipopt's own check
+  // With the defaults, HS071 (4 variables) runs the dense BFGS matrix.
+  auto p = lo::testing::make_hs071();
+  const lo::RunRecord r = lo::solve("ipopt", *p, lo::SolverOptions{});
+  ASSERT_EQ(r.status, lo::Status::Converged) << r.message;
+  EXPECT_NEAR(r.best_objective, lo::testing::kHs071Optimum, 1e-5);
+  EXPECT_EQ(r.options.at("ipopt").at("hessian_approximation"), "auto");
+  EXPECT_NE(r.algorithm.find("dense-bfgs"), std::string::npos) << r.algorithm;
+  EXPECT_NE(r.message.find("dense BFGS"), std::string::npos) << r.message;
+}
+
+TEST(Ipopt, BoundRelaxFactorMayBeZeroButNotNegative) {
+  const auto& fields = lo::ipopt_option_fields();
+  const auto f = std::find_if(fields.begin(), fields.end(), [](const lo::IpoptOptionField& x) {
+    return std::string(x.name) == "bound_relax_factor";
+  });
+  ASSERT_NE(f, fields.end());
+  lo::IpoptOptions o;
+  EXPECT_EQ(lo::validate_ipopt_option(o, *f), "");  // the default, 0
+  o.bound_relax_factor = 1e-8;
+  EXPECT_EQ(lo::validate_ipopt_option(o, *f), "");
+  o.bound_relax_factor = -1e-8;
+  EXPECT_NE(lo::validate_ipopt_option(o, *f).find("zero or positive"), std::string::npos);
 }

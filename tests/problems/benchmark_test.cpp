@@ -72,6 +72,7 @@ lp::BenchmarkSuite tiny_suite() {
 nlohmann::json timeless(const lp::BenchmarkRecord& r) {
   nlohmann::json j = lp::to_json(r);
   j["run"].erase("wall_time_s");
+  j["run"].erase("cpu_time_s");
   for (auto& h : j["run"]["history"]) h.erase(2);
   return j;
 }

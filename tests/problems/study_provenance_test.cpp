@@ -65,6 +65,7 @@ nlohmann::json runs_without_wall_time(const fs::path& dir) {
   nlohmann::json j = json_of(dir / "runs.json")["runs"];
   for (auto& r : j) {
     r["record"].erase("wall_time_s");
+    r["record"].erase("cpu_time_s");
     for (auto& h : r["record"]["history"])
       if (h.is_array() && h.size() == 3) h.erase(2);
       else if (h.is_object()) h.erase("wall_time_s");

@@ -65,6 +65,7 @@ nlohmann::json runs_without_wall_time(const fs::path& dir) {
   nlohmann::json j = nlohmann::json::parse(read(dir / "runs.json"))["runs"];
   for (auto& r : j) {
     r["record"].erase("wall_time_s");
+    r["record"].erase("cpu_time_s");
     // history entries are [evaluation, best feasible objective, wall time]
     for (auto& h : r["record"]["history"])
       if (h.is_array() && h.size() == 3) h.erase(2);

@@ -44,7 +44,7 @@ class EvaluationTracker {
   const RunOptions& options() const { return options_; }
 
   bool has_feasible() const { return have_feasible_; }
-  // Fills best point, counts, history and wall time.
+  // Fills best point, counts, history, wall and CPU time.
   void fill(RunRecord& record) const;
 
  private:
@@ -55,6 +55,7 @@ class EvaluationTracker {
   RunOptions options_;
   Eigen::VectorXd start_;
   std::chrono::steady_clock::time_point t0_;
+  double cpu0_;
   StopReason reason_ = StopReason::None;
   std::string failure_;
 

@@ -23,10 +23,12 @@ struct IpoptOptions {
   int max_iter = 3000;
   int print_level = 0;  // 0: silent; >0 also creates the console journal
   std::string linear_solver = "mumps";
-  // "limited-memory" (Ipopt's L-BFGS) or "dense-bfgs": a dense damped BFGS
-  // matrix of the Lagrangian (DampedBfgs) supplied through eval_h, which
-  // Ipopt sees as hessian_approximation=exact (docs/optimisation.md §9).
-  std::string hessian_approximation = "limited-memory";
+  // "limited-memory" (Ipopt's L-BFGS), "dense-bfgs": a dense damped BFGS
+  // matrix of the Lagrangian (LagrangianBfgs) supplied through eval_h, which
+  // Ipopt sees as hessian_approximation=exact, or "auto": dense-bfgs up to
+  // kDenseBfgsMaxVariables variables, else limited-memory. Dense BFGS took
+  // 1.7 to 5.8 times fewer evaluations on the swing studies (docs/optimisation.md §9).
+  std::string hessian_approximation = "auto";
   int limited_memory_max_history = 6;
   // Set explicitly: Ipopt 3.11 picks "adaptive" by itself only with its
   // limited-memory Hessian and "monotone" with any other, which with the
@@ -37,6 +39,11 @@ struct IpoptOptions {
   // docs/optimisation.md), "user-scaling": the problem's own variable, row
   // and objective scales (Problem::variable_scales etc.), or "none".
   std::string nlp_scaling_method = "gradient-based";
+  // Ipopt relaxes every inequality bound by this (relative, Ipopt's default
+  // 1e-8). 0: the bounds as stated. With 1e-8 the swing problem's pinned
+  // ground rows sit 1e-8 m inside the obstacle, worth 4.9e-4 J, and Ipopt and
+  // SLSQP disagree at 1e-4 (docs/optimisation.md §9).
+  double bound_relax_factor = 0.0;
   // Passed verbatim after the options above, for anything not listed.
   std::map<std::string, std::string> string_options;
   std::map<std::string, double> numeric_options;
@@ -49,7 +56,7 @@ struct IpoptOptions {
 
 // The one table of named Ipopt options: to_json, the solver and the study
 // reader all walk it, so an option is declared once. Numbers must be
-// positive, integers at least `lowest`; `choices` (if any) lists the accepted texts.
+// positive (or >= 0 with `zero_allowed`), integers at least `lowest`; `choices` (if any) lists the accepted texts.
 struct IpoptOptionField {
   const char* name;
   double IpoptOptions::*number = nullptr;
@@ -57,7 +64,14 @@ struct IpoptOptionField {
   std::string IpoptOptions::*text = nullptr;
   int lowest = 0;
   std::vector<std::string> choices = {};
+  bool zero_allowed = false;  // numbers: >= 0 instead of > 0
 };
+
+// "auto" chooses the dense BFGS matrix up to this many variables: its
+// n(n+1)/2 Hessian entries stay negligible next to the Jacobian's in MUMPS.
+constexpr int kDenseBfgsMaxVariables = 50;
+// What `hessian_approximation` means for a problem of n variables: "limited-memory" or "dense-bfgs".
+std::string resolved_hessian_approximation(const IpoptOptions& options, int n);
 const std::vector<IpoptOptionField>& ipopt_option_fields();
 
 // Empty when valid, else why `field` is not (checked once, by the solver and the study reader).

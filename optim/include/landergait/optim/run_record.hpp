@@ -41,6 +41,9 @@ struct RunRecord {
   long constraint_evaluations = 0;
   long jacobian_evaluations = 0;
   double wall_time_s = 0.0;
+  // CPU seconds of the thread that ran the solve (solver, evaluations,
+  // screening rounds): with parallel jobs, the run's own share.
+  double cpu_time_s = 0.0;
 
   // One point per improvement of the best feasible objective.
   std::vector<HistoryPoint> history;
