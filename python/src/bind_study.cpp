@@ -97,7 +97,6 @@ void bind_study(py::module_& m) {
         d["runs_total"] = r.runs_total;
         d["interrupted"] = r.interrupted;
         d["wall_time_s"] = r.wall_time_s;
-        d["cpu_time_s"] = r.cpu_time_s;
         d["files"] = r.files;
         d["warnings"] = r.warnings;
         return d;
