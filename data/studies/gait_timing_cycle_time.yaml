@@ -16,7 +16,10 @@ problem:
   gait: ../gaits/crawl.yaml
   objective: per_metre
   samples_per_phase: 4             # cheap; the free optimum moves by 0.2 s from 4 to 10 samples
-  shift_duration_bounds: [0.5, 12] # s
+  # The main job's formulation: every shift phase moves the body (forward
+  # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
+  shift_forward_range: 0.005       # m
+  shift_duration_bounds: [0.1, 12] # s
   swing_duration_bounds: [1, 24]   # s
   baseline_phase_duration: 5       # s: one baseline (40 s cycle) for every point
   cycle_time: 12                   # s, swept below
@@ -31,6 +34,7 @@ solvers:
   - name: nlopt:slsqp
     starts: 1
     max_evaluations: 300
+    screening: {near: 0.3}         # as the main job (with the default 0.1 SLSQP may end infeasible)
 
 sweeps:
   problem.cycle_time: [7, 8, 10, 12, 14, 18, 24, 32]

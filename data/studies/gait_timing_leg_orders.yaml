@@ -15,7 +15,10 @@ problem:
   gait: ../gaits/crawl.yaml
   objective: per_metre
   samples_per_phase: 4             # cheap; 10 for the main job's figures
-  shift_duration_bounds: [0.5, 12] # s
+  # The main job's formulation: every shift phase moves the body (forward
+  # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
+  shift_forward_range: 0.005       # m
+  shift_duration_bounds: [0.1, 12] # s
   swing_duration_bounds: [1, 24]   # s
   baseline_phase_duration: 5       # s
   max_cycle_time: 60               # s
@@ -31,6 +34,7 @@ solvers:
   - name: nlopt:slsqp
     starts: 3                      # run 0 from each order's baseline, two seeded random starts
     max_evaluations: 300
+    screening: {near: 0.3}         # as the main job (with the default 0.1 SLSQP may end infeasible)
 
 seed: 1
 jobs: 1

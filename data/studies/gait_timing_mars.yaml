@@ -14,7 +14,10 @@ problem:
   gait: ../gaits/crawl.yaml        # its gravity gives way to the study's (swept) gravity
   objective: per_metre
   samples_per_phase: 4             # cheap; 10 for the main job's figures
-  shift_duration_bounds: [0.5, 12] # s
+  # The main job's formulation: every shift phase moves the body (forward
+  # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
+  shift_forward_range: 0.005       # m
+  shift_duration_bounds: [0.1, 12] # s
   swing_duration_bounds: [1, 24]   # s
   baseline_phase_duration: 5       # s
   max_cycle_time: 60               # s
@@ -29,6 +32,7 @@ solvers:
   - name: nlopt:slsqp
     starts: 1
     max_evaluations: 300
+    screening: {near: 0.3}         # as the main job (with the default 0.1 SLSQP may end infeasible)
 
 sweeps:
   gravity: [moon, mars]

@@ -15,6 +15,7 @@ problem:
   gait: ../gaits/slope10.yaml
   objective: per_metre
   samples_per_phase: 4             # cheap; 10 for the main job's figures
+  shift_forward_range: 0.005       # m, as the main job (every shift phase moves the body)
   # Longer shortest phases than on level ground: with [0.5, 12] and [1, 24] s
   # SLSQP's first step reaches phases so fast that no foot forces inside the
   # friction cones exist, and the evaluation fails (docs/gait-timing.md).
@@ -33,6 +34,7 @@ solvers:
   - name: nlopt:slsqp
     starts: 1
     max_evaluations: 300
+    screening: {near: 0.3}         # as the main job (with the default 0.1 SLSQP may end infeasible)
 
 seed: 1
 jobs: 1
