@@ -34,7 +34,6 @@ solvers:
   - name: nlopt:slsqp
     starts: 1
     max_evaluations: 300
-    screening: {near: 0.3}         # as the main job (with the default 0.1 SLSQP may end infeasible)
 
 seed: 1
 jobs: 1
