@@ -16,7 +16,7 @@ problem:
   type: gait_timing
   gait: ../gaits/crawl.yaml        # relative to this file; its gravity gives way to the study's lander
   objective: per_metre
-  samples_per_phase: 4             # finishes in minutes; the main job has 10
+  samples_per_phase: 10            # as the main job; 4 lets the via points exploit the coarse grid (docs)
   # The main job's formulation: every shift phase moves the body (forward
   # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
   shift_forward_range: 0.005       # m
