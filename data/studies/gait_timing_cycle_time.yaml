@@ -15,7 +15,7 @@ problem:
   type: gait_timing
   gait: ../gaits/crawl.yaml
   objective: per_metre
-  samples_per_phase: 4             # cheap; the free optimum moves by 0.2 s from 4 to 10 samples
+  samples_per_phase: 4             # cheap; the free optimum moves by 0.5 s from 4 to 10 samples
   # The main job's formulation: every shift phase moves the body (forward
   # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
   shift_forward_range: 0.005       # m
