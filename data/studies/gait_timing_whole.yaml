@@ -16,7 +16,7 @@ problem:
   type: gait_timing
   gait: ../gaits/crawl.yaml        # relative to this file; its gravity gives way to the study's lander
   objective: per_metre
-  samples_per_phase: 10            # as the main job; 4 lets the via points exploit the coarse grid (docs)
+  samples_per_phase: 10            # 1.5 min; 40 (8 min) for the figure to quote: coarse grids flatter free via points (docs)
   # The main job's formulation: every shift phase moves the body (forward
   # shifts 25 +- 5 mm), shifts from 0.1 s (docs/gait-timing.md, "Results").
   shift_forward_range: 0.005       # m
