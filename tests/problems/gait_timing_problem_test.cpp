@@ -146,7 +146,11 @@ TEST(GaitTimingProblem, EveryShiftMovesTheBodyAndTheOptimumIsInterior) {
   o = with_scaled_smoothing(GaitTimingSetup(lander(), crawl(), o));
   const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
   const auto problem = make_gait_timing_problem(setup);
-  const optim::RunRecord r = optim::solve("nlopt:slsqp", *problem, optim::SolverOptions{});
+  // SLSQP reads its rows within 0.3 of their scale, as the study does
+  // (docs/gait-timing.md, "The main job": with 0.1 it can end infeasible).
+  optim::SolverOptions solver;
+  solver.screening.near = 0.3;
+  const optim::RunRecord r = optim::solve("nlopt:slsqp", *problem, solver);
   ASSERT_TRUE(r.feasible) << r.message;
   const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
   for (const GaitStep& s : setup->decode(x).steps) EXPECT_GE(s.shift_forward, 0.01 - 1e-9);  // the closing fourth too
