@@ -351,7 +351,7 @@ void expect_derivatives_agree(const DistributionProblem& p, const DistributionOp
   const DistributionProblemT<Jet4> q = moving_problem(p, seed);
   ConeRows cones;
   ActiveSet active;
-  distributed_forces(p, o, cones, active);
+  distribution_active_set(p, o, cones, active);
   const auto ift = distributed_forces(q, o);
   const auto eliminated = solve_distribution(q, cones, active).forces;
   ASSERT_EQ(ift.size(), eliminated.size());
@@ -389,7 +389,7 @@ TEST(FootForceDistribution, ImplicitFunctionDerivativeIsTheJetElimination) {
   const DistributionProblem p = distribution_problem(r, o, at_rest(r));
   ConeRows cones;
   ActiveSet active;
-  distributed_forces(p, o, cones, active);
+  distribution_active_set(p, o, cones, active);
   EXPECT_GT(active.count, 0);
   expect_derivatives_agree(p, o, 13);
 }

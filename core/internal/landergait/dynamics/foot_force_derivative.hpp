@@ -15,27 +15,28 @@
 
 namespace landergait {
 
-/// The distribution's foot forces (double): least squares, or the
-/// friction-aware QP's active set found and the KKT system solved with it.
-inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblem& problem, const DistributionOptions& options,
-                                                                      ConeRows& cones, ActiveSet& active) {
+/// The distribution's constraint rows and active set (double): none for
+/// least squares; for the friction-aware QP, the active set its search finds.
+inline void distribution_active_set(const DistributionProblem& problem, const DistributionOptions& options, ConeRows& cones,
+                                    ActiveSet& active) {
   active = ActiveSet();
-  if (options.method != DistributionMethod::FrictionAware) {
-    cones = ConeRows();
-    return solve_distribution(problem);
-  }
+  cones = ConeRows();
+  if (options.method != DistributionMethod::FrictionAware) return;
   cones = cone_rows(problem.stance_count, options);
   const ActiveSetSearch search = find_active_set(problem, cones, options);
   if (!search.feasible)
     throw InputError("friction-aware foot-force distribution: no foot forces hold the lander inside the friction cones");
   active = search.active;
-  return solve_distribution(problem, cones, active).forces;
 }
 
+/// The distribution's foot forces (double): least squares, or the
+/// friction-aware QP's KKT system solved with its active set.
 inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblem& problem, const DistributionOptions& options) {
   ConeRows cones;
   ActiveSet active;
-  return distributed_forces(problem, options, cones, active);
+  distribution_active_set(problem, options, cones, active);
+  if (options.method != DistributionMethod::FrictionAware) return solve_distribution(problem);
+  return solve_distribution(problem, cones, active).forces;
 }
 
 /// The same foot forces with their derivatives, by the implicit-function
@@ -63,7 +64,7 @@ Eigen::Matrix<ceres::Jet<double, L>, Eigen::Dynamic, 1, 0, 12, 1> distributed_fo
   values.required = problem.required.unaryExpr(value);
   ConeRows cones;
   ActiveSet active;
-  distributed_forces(values, options, cones, active);
+  distribution_active_set(values, options, cones, active);
   detail::KktMatrix<double> K;
   detail::KktVector<double> rhs;
   const double scale = detail::distribution_kkt(values, cones, active, K, rhs);
