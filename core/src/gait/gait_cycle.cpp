@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
@@ -114,12 +115,14 @@ GaitCycleResult GaitCycleEvaluator::evaluate() const {
     phase.end = plan.start + p.duration;
     phase.first_sample = static_cast<int>(r.samples.size());
     phase.min_stability_margin = std::numeric_limits<double>::infinity();
+    std::optional<FootPath<double>> path;  // the swing's spline, factorised once for the phase's samples
+    if (p.swing_leg >= 0) path.emplace(swing_foot_path(p));
     for (int k = 0; k <= N; ++k) {
       const double tau = k == N ? p.duration : p.duration * k / N;
       CycleSample cs;
       cs.phase = static_cast<int>(ph);
       LanderSample<double>& s = cs.lander;
-      phase_motion(p, plan.start, tau, s);
+      phase_motion(p, plan.start, tau, path ? &*path : nullptr, s);
       const std::string at = "gait '" + gait_.name + "', phase '" + plan.name + "', t = " + format_number(s.time) + " s";
       // Geometry first: the workspace, the ground, the support.
       solve_lander_dynamics(lander_, s);
