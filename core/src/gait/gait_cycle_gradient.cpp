@@ -16,6 +16,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/dynamics/foot_force_distribution.hpp"
 #include "landergait/dynamics/foot_force_derivative.hpp"
+#include "landergait/dynamics/taped_distribution.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
 #include "landergait/common/input_error.hpp"
@@ -100,6 +101,17 @@ LocalMap local_map(const ParameterIndex& ix, int ph) {
   return m;
 }
 
+std::array<Leg, kLegCount> lander_legs(const LanderModel& lander) {
+  return {{Leg(lander, LegNumber(1)), Leg(lander, LegNumber(2)), Leg(lander, LegNumber(3)), Leg(lander, LegNumber(4))}};
+}
+
+GroundContact gait_contact(const GaitSpec& gait) {
+  GroundContact contact;
+  contact.normal = gait.ground.normal();
+  contact.friction_coefficient = gait.ground.friction_coefficient;
+  return contact;
+}
+
 /// What every sample's rows read besides the motion.
 struct RowContext {
   const LanderModel& lander;
@@ -112,6 +124,30 @@ struct RowContext {
   SupportPlane plane;
   double clearance_height;
 };
+
+double trapezoid_weight(int k, int N) { return k == 0 || k == N ? 0.5 : 1.0; }
+
+/// Sample k of N + 1 in a phase: the motion, the distribution's foot forces,
+/// the lander's dynamics into `s`, and the sum of the twelve actuators'
+/// energy integrands (their terms into `terms`).
+template <class S>
+S sample_integrand(const RowContext& c, const PhaseMotion<S>& p, const FootPath<S>* path, int k, LanderSample<S>& s,
+                   std::array<SampleTerms<S>, kLegCount>& terms) {
+  const int N = c.gait.samples_per_phase;
+  const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
+  phase_motion(p, S(0), tau, path, s);
+  const DistributionProblemT<S> problem = distribution_problem<S>(c.lander, c.gait.distribution, s);
+  const auto F = distributed_forces(problem, c.gait.distribution);
+  for (int j = 0; j < problem.stance_count; ++j)
+    s.feet[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].force = F.template segment<3>(3 * j);
+  solve_lander_dynamics(c.lander, s);
+  S integrand(0);
+  for (std::size_t i = 0; i < c.legs.size(); ++i) {
+    sample_terms(c.legs[i], c.metric, c.smoothing, s.legs[i], terms[i]);
+    for (const auto& a : terms[i].actuators) integrand += a.integrand;
+  }
+  return integrand;
+}
 
 /// One phase: the trapezoidal energy of all twelve actuators' integrands
 /// with the distribution's foot forces, and the phase's rows (sample-major,
@@ -127,19 +163,7 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
   if (p.swing_leg >= 0) path.emplace(swing_foot_path(p));
   int r = 0;
   for (int k = 0; k <= N; ++k) {
-    const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
-    phase_motion(p, S(0), tau, path ? &*path : nullptr, s);
-    const DistributionProblemT<S> problem = distribution_problem<S>(c.lander, c.gait.distribution, s);
-    const auto F = distributed_forces(problem, c.gait.distribution);
-    for (int j = 0; j < problem.stance_count; ++j)
-      s.feet[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].force = F.template segment<3>(3 * j);
-    solve_lander_dynamics(c.lander, s);
-    S integrand(0);
-    for (std::size_t i = 0; i < c.legs.size(); ++i) {
-      sample_terms(c.legs[i], c.metric, c.smoothing, s.legs[i], terms[i]);
-      for (const auto& a : terms[i].actuators) integrand += a.integrand;
-    }
-    energy += (k == 0 || k == N ? S(0.5) : S(1)) * integrand;
+    energy += S(trapezoid_weight(k, N)) * sample_integrand(c, p, path ? &*path : nullptr, k, s, terms);
     if (r >= row_count || rows[r].sample != k) continue;
     const Vec3T<S> com = lander_mass_centre(c.lander, s);
     const Vec3T<S> n = c.contact.normal.template cast<S>();
@@ -172,6 +196,66 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
   return energy * p.duration / S(N);
 }
 
+/// The phase's motion in scalar S, local l's value v made S by local(v, l)
+/// (locals: body_from x, y; body_to x, y; duration; 3 per via point).
+template <class S, class Local>
+PhaseMotion<S> phase_motion_in(const PhaseMotion<double>& m, const GaitGround& ground, const Local& local) {
+  PhaseMotion<S> j;
+  j.swing_leg = m.swing_leg;
+  j.feet = m.feet;
+  j.swing_step = m.swing_step;
+  j.duration = local(m.duration, 4);
+  j.body_from = body_on_ground(ground, local(m.body_from.x(), 0), local(m.body_from.y(), 1));
+  j.body_to = body_on_ground(ground, local(m.body_to.x(), 2), local(m.body_to.y(), 3));
+  for (std::size_t i = 0; i < m.via.size(); ++i) {
+    const int l = 5 + 3 * static_cast<int>(i);
+    j.via.push_back({local(m.via[i][0], l), local(m.via[i][1], l + 1), local(m.via[i][2], l + 2)});
+  }
+  return j;
+}
+
+/// The phase's energy and its gradient w.r.t. all its locals (de) by one
+/// reverse sweep of a recorded pass: the same sample_integrand as the values,
+/// run with autodiff::Taped. The phase's shared part (the locals, the swing
+/// spline's factorisation) is recorded once; each sample is recorded after
+/// it, swept back to it with its trapezoid weight as seed, and dropped, so
+/// the tape holds one sample at a time.
+double phase_energy_reverse(const RowContext& c, const PhaseMotion<double>& m, const GaitGround& ground, Eigen::VectorXd& de) {
+  using T = autodiff::Taped;
+  thread_local autodiff::Tape tape;
+  const autodiff::ActiveTape on(tape);
+  tape.clear();
+  const int locals = 5 + 3 * static_cast<int>(m.via.size());
+  std::vector<int> input(static_cast<std::size_t>(locals));
+  const PhaseMotion<T> p = phase_motion_in<T>(m, ground, [&](double v, int l) {
+    const T x = T::variable(v);
+    input[static_cast<std::size_t>(l)] = x.index;
+    return x;
+  });
+  std::optional<FootPath<T>> path;
+  if (p.swing_leg >= 0) path.emplace(swing_foot_path(p));
+  const int shared = tape.size();
+  tape.reset_adjoints();
+  const int N = c.gait.samples_per_phase;
+  double sum = 0.0;  // sum_k w_k integrand_k
+  for (int k = 0; k <= N; ++k) {
+    LanderSample<T> s;
+    std::array<SampleTerms<T>, kLegCount> terms;
+    const T integrand = sample_integrand(c, p, path ? &*path : nullptr, k, s, terms);
+    sum += trapezoid_weight(k, N) * integrand.a;
+    tape.extend_adjoints();
+    if (!integrand.constant()) tape.adjoint[static_cast<std::size_t>(integrand.index)] = trapezoid_weight(k, N) * m.duration / N;
+    tape.sweep(shared);
+    tape.rewind(shared);
+  }
+  // energy = duration / N * sum: the duration's explicit part, then the shared part's sweep.
+  tape.adjoint[static_cast<std::size_t>(input[4])] += sum / N;
+  tape.sweep(0);
+  de.resize(locals);
+  for (int l = 0; l < locals; ++l) de(l) = tape.adjoint[static_cast<std::size_t>(input[static_cast<std::size_t>(l)])];
+  return sum * m.duration / N;
+}
+
 /// The phase's values and the derivatives w.r.t. the `seeded` locals (in
 /// passes of Lanes), into de (locals) and drows (rows x locals).
 template <int Lanes>
@@ -188,17 +272,7 @@ void phase_derivatives(const RowContext& c, const PhaseMotion<double>& m, const 
       const int l = lane[static_cast<std::size_t>(local)];
       return l >= 0 ? J(v, l) : J(v);
     };
-    PhaseMotion<J> j;
-    j.swing_leg = m.swing_leg;
-    j.feet = m.feet;
-    j.swing_step = m.swing_step;
-    j.duration = jet(m.duration, 4);
-    j.body_from = body_on_ground(ground, jet(m.body_from.x(), 0), jet(m.body_from.y(), 1));
-    j.body_to = body_on_ground(ground, jet(m.body_to.x(), 2), jet(m.body_to.y(), 3));
-    for (std::size_t i = 0; i < m.via.size(); ++i) {
-      const int l = 5 + 3 * static_cast<int>(i);
-      j.via.push_back({jet(m.via[i][0], l), jet(m.via[i][1], l + 1), jet(m.via[i][2], l + 2)});
-    }
+    const PhaseMotion<J> j = phase_motion_in<J>(m, ground, jet);
     const J e = phase_pass(c, j, rows, row_count, out.data());
     if (first == 0) {
       energy = e.a;
@@ -369,11 +443,8 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
   if (layout.parameter_count != ix.count() || layout.phases.size() != plan_.size() ||
       (wanted && static_cast<int>(wanted->size()) != ix.count()))
     throw InputError("gait '" + gait_.name + "': the row layout was made for a gait of another structure");
-  const std::array<Leg, kLegCount> legs{{Leg(lander_, LegNumber(1)), Leg(lander_, LegNumber(2)), Leg(lander_, LegNumber(3)), Leg(lander_, LegNumber(4))}};
-  GroundContact contact;
-  contact.normal = gait_.ground.normal();
-  contact.friction_coefficient = gait_.ground.friction_coefficient;
-  const RowContext c{lander_, gait_, legs, metric, sm, contact, plan_.front().motion.feet[0], SupportPlane(lander_.gravity_world),
+  const std::array<Leg, kLegCount> legs = lander_legs(lander_);
+  const RowContext c{lander_, gait_, legs, metric, sm, gait_contact(gait_), plan_.front().motion.feet[0], SupportPlane(lander_.gravity_world),
                      layout.options.clearance_height};
   const int N = gait_.samples_per_phase;
   CycleRowsResult res;
@@ -434,12 +505,23 @@ double GaitCycleEvaluator::smoothed_energy(EnergyMetric metric, const Smoothing&
 }
 
 CycleEnergyGradient GaitCycleEvaluator::energy_gradient(EnergyMetric metric, const Smoothing& sm) const {
-  const CycleRowLayout layout = row_layout(no_rows());
-  const CycleRowsResult r = evaluate_rows(metric, sm, layout, true);
+  // The energy alone: one reverse sweep per phase (phase_energy_reverse), not the Jet lanes of evaluate_rows.
+  const ParameterIndex ix(gait_);
+  const std::array<Leg, kLegCount> legs = lander_legs(lander_);
+  const RowContext c{lander_, gait_, legs, metric, sm, gait_contact(gait_), plan_.front().motion.feet[0], SupportPlane(lander_.gravity_world), 0.0};
   CycleEnergyGradient out;
   out.names = gait_parameter_names(gait_);
-  out.value = r.energy;
-  out.gradient = r.energy_gradient;
+  out.gradient = Eigen::VectorXd::Zero(ix.count());
+  Eigen::VectorXd de;
+  for (std::size_t ph = 0; ph < plan_.size(); ++ph) {
+    const PhaseMotion<double>& m = plan_[ph].motion;
+    const LocalMap map = local_map(ix, static_cast<int>(ph));
+    if (static_cast<int>(m.via.size()) * 3 + 5 != map.locals)
+      throw InputError("gait '" + gait_.name + "': phase '" + plan_[ph].name + "' has via points unlike its parameters");
+    out.value += phase_energy_reverse(c, m, gait_.ground, de);
+    const Eigen::VectorXd g = map.chain().transpose() * de;
+    for (std::size_t k = 0; k < map.parameters.size(); ++k) out.gradient(map.parameters[k]) += g(static_cast<Eigen::Index>(k));
+  }
   return out;
 }
 

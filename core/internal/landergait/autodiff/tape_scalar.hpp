@@ -1,0 +1,204 @@
+#pragma once
+// A recorded forward pass for reverse-mode derivatives (docs/energy.md,
+// "Cycle gradient by a recorded pass"). `Taped` is a scalar like ceres::Jet
+// for the templated model code: the value `a`, and the index of the tape
+// statement that made it (-1: a constant). Every operation on a Taped value
+// appends one statement, its result, with the partial derivatives on each
+// operand; the reverse sweep then reads the tape backwards once and gives the
+// derivative of one output with respect to every input. The model's own code
+// (the same templates as for double and Jet) makes the tape, so the forward
+// model and its derivative have one source.
+//
+// Why not ADOL-C (libadolc-dev, Debian 12): its tapes live in files/buffers
+// keyed by tags, every retrace (each evaluation, as the active set and the
+// phase's branches change) pays that, and the foot-force distribution needs a
+// hand-made adjoint (an implicit-function node, below in
+// taped_distribution.hpp), which ADOL-C only offers through its external-
+// function interface. The tape here is 150 lines, allocation-free once warm
+// (a thread's tape keeps its capacity) and rewinds to a checkpoint, so each
+// sample's part is swept and dropped while the phase's shared part stays.
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace landergait {
+namespace autodiff {
+
+/// One thread's tape: statement i made the value with index i; its operands
+/// are operations [begin[i], begin[i + 1]).
+struct Tape {
+  struct Operation {
+    std::int32_t index;
+    double partial;
+  };
+  std::vector<std::uint32_t> begin{0};  ///< size statements + 1
+  std::vector<Operation> operations;
+  std::vector<double> adjoint;          ///< per statement (reverse sweep)
+
+  int size() const { return static_cast<int>(begin.size()) - 1; }
+  void clear() {
+    begin.assign(1, 0);
+    operations.clear();
+  }
+  /// A statement whose operands are the last pushed operations.
+  int close() {
+    begin.push_back(static_cast<std::uint32_t>(operations.size()));
+    return size() - 1;
+  }
+  void push(int index, double partial) {
+    if (index >= 0) operations.push_back({index, partial});
+  }
+  /// Drop every statement from `checkpoint` on (their adjoints too).
+  void rewind(int checkpoint) {
+    begin.resize(static_cast<std::size_t>(checkpoint) + 1);
+    operations.resize(begin.back());
+    if (adjoint.size() > static_cast<std::size_t>(checkpoint)) adjoint.resize(static_cast<std::size_t>(checkpoint));
+  }
+  /// Zero adjoints for every statement now on the tape.
+  void reset_adjoints() { adjoint.assign(static_cast<std::size_t>(size()), 0.0); }
+  /// Grow the adjoints with zeros to the tape's size (after a rewind and re-record).
+  void extend_adjoints() { adjoint.resize(static_cast<std::size_t>(size()), 0.0); }
+  /// Propagate the adjoints of statements [to, end) onto their operands, last first.
+  void sweep(int to) {
+    for (int i = size() - 1; i >= to; --i) {
+      const double g = adjoint[static_cast<std::size_t>(i)];
+      if (g == 0.0) continue;
+      for (std::uint32_t o = begin[static_cast<std::size_t>(i)]; o < begin[static_cast<std::size_t>(i) + 1]; ++o)
+        adjoint[static_cast<std::size_t>(operations[o].index)] += operations[o].partial * g;
+    }
+  }
+  static Tape*& active() {
+    thread_local Tape* t = nullptr;
+    return t;
+  }
+};
+
+/// A value on the active tape. Comparisons compare values (as for a Jet).
+struct Taped {
+  double a = 0.0;
+  std::int32_t index = -1;  ///< statement on Tape::active(), -1: a constant
+
+  Taped() = default;
+  Taped(double v) : a(v) {}  // NOLINT: implicit like ceres::Jet's constants
+  Taped(double v, std::int32_t i) : a(v), index(i) {}
+  bool constant() const { return index < 0; }
+
+  /// An independent variable: a statement without operands.
+  static Taped variable(double v) { return Taped(v, Tape::active()->close()); }
+  /// The result of an operation with one / two operands.
+  static Taped unary(double v, const Taped& x, double dx) {
+    if (x.constant()) return Taped(v);
+    Tape& t = *Tape::active();
+    t.push(x.index, dx);
+    return Taped(v, t.close());
+  }
+  static Taped binary(double v, const Taped& x, double dx, const Taped& y, double dy) {
+    if (x.constant() && y.constant()) return Taped(v);
+    Tape& t = *Tape::active();
+    t.push(x.index, dx);
+    t.push(y.index, dy);
+    return Taped(v, t.close());
+  }
+
+  Taped& operator+=(const Taped& y) { return *this = *this + y; }
+  Taped& operator-=(const Taped& y) { return *this = *this - y; }
+  Taped& operator*=(const Taped& y) { return *this = *this * y; }
+  Taped& operator/=(const Taped& y) { return *this = *this / y; }
+
+  friend Taped operator+(const Taped& x) { return x; }
+  friend Taped operator-(const Taped& x) { return unary(-x.a, x, -1.0); }
+  friend Taped operator+(const Taped& x, const Taped& y) { return binary(x.a + y.a, x, 1.0, y, 1.0); }
+  friend Taped operator-(const Taped& x, const Taped& y) { return binary(x.a - y.a, x, 1.0, y, -1.0); }
+  friend Taped operator*(const Taped& x, const Taped& y) { return binary(x.a * y.a, x, y.a, y, x.a); }
+  friend Taped operator/(const Taped& x, const Taped& y) {
+    const double q = x.a / y.a;
+    return binary(q, x, 1.0 / y.a, y, -q / y.a);
+  }
+  friend bool operator<(const Taped& x, const Taped& y) { return x.a < y.a; }
+  friend bool operator>(const Taped& x, const Taped& y) { return x.a > y.a; }
+  friend bool operator<=(const Taped& x, const Taped& y) { return x.a <= y.a; }
+  friend bool operator>=(const Taped& x, const Taped& y) { return x.a >= y.a; }
+  friend bool operator==(const Taped& x, const Taped& y) { return x.a == y.a; }
+  friend bool operator!=(const Taped& x, const Taped& y) { return x.a != y.a; }
+};
+
+inline Taped sqrt(const Taped& x) {
+  const double r = std::sqrt(x.a);
+  return Taped::unary(r, x, 0.5 / r);
+}
+inline Taped exp(const Taped& x) {
+  const double e = std::exp(x.a);
+  return Taped::unary(e, x, e);
+}
+inline Taped log(const Taped& x) { return Taped::unary(std::log(x.a), x, 1.0 / x.a); }
+inline Taped sin(const Taped& x) { return Taped::unary(std::sin(x.a), x, std::cos(x.a)); }
+inline Taped cos(const Taped& x) { return Taped::unary(std::cos(x.a), x, -std::sin(x.a)); }
+inline Taped tan(const Taped& x) {
+  const double t = std::tan(x.a);
+  return Taped::unary(t, x, 1.0 + t * t);
+}
+inline Taped tanh(const Taped& x) {
+  const double t = std::tanh(x.a);
+  return Taped::unary(t, x, 1.0 - t * t);
+}
+inline Taped asin(const Taped& x) { return Taped::unary(std::asin(x.a), x, 1.0 / std::sqrt(1.0 - x.a * x.a)); }
+inline Taped acos(const Taped& x) { return Taped::unary(std::acos(x.a), x, -1.0 / std::sqrt(1.0 - x.a * x.a)); }
+inline Taped atan2(const Taped& y, const Taped& x) {
+  const double r2 = x.a * x.a + y.a * y.a;
+  return Taped::binary(std::atan2(y.a, x.a), y, x.a / r2, x, -y.a / r2);
+}
+inline Taped abs(const Taped& x) { return x.a < 0.0 ? -x : x; }  // as ceres::abs: the sign's side at 0
+inline Taped fabs(const Taped& x) { return abs(x); }
+inline Taped pow(const Taped& x, double p) { return Taped::unary(std::pow(x.a, p), x, p * std::pow(x.a, p - 1.0)); }
+inline Taped pow(const Taped& x, const Taped& p) {
+  const double v = std::pow(x.a, p.a);
+  return Taped::binary(v, x, p.a * std::pow(x.a, p.a - 1.0), p, x.a > 0.0 ? v * std::log(x.a) : 0.0);
+}
+inline Taped hypot(const Taped& x, const Taped& y) { return sqrt(x * x + y * y); }
+inline bool isfinite(const Taped& x) { return std::isfinite(x.a); }
+inline bool isnan(const Taped& x) { return std::isnan(x.a); }
+inline bool isinf(const Taped& x) { return std::isinf(x.a); }
+
+/// The model's scalar hooks (scalar_ops.hpp, leg_dynamics.hpp), found by ADL.
+inline Taped select(bool m, const Taped& x, const Taped& y) { return m ? x : y; }
+/// Zero with no derivative: only a constant (a value on the tape may depend on an input).
+inline bool exactly_zero(const Taped& x) { return x.constant() && x.a == 0.0; }
+
+/// Makes `tape` the thread's active tape while in scope.
+class ActiveTape {
+ public:
+  explicit ActiveTape(Tape& tape) : previous_(Tape::active()) { Tape::active() = &tape; }
+  ~ActiveTape() { Tape::active() = previous_; }
+  ActiveTape(const ActiveTape&) = delete;
+  ActiveTape& operator=(const ActiveTape&) = delete;
+
+ private:
+  Tape* previous_;
+};
+
+}  // namespace autodiff
+}  // namespace landergait
+
+namespace Eigen {
+template <> struct NumTraits<landergait::autodiff::Taped> : NumTraits<double> {
+  using Real = landergait::autodiff::Taped;
+  using NonInteger = landergait::autodiff::Taped;
+  using Nested = landergait::autodiff::Taped;
+  using Literal = landergait::autodiff::Taped;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 4, MulCost = 4 };
+  static Real epsilon() { return Real(std::numeric_limits<double>::epsilon()); }
+  static Real dummy_precision() { return Real(1e-12); }
+  static Real highest() { return Real(std::numeric_limits<double>::max()); }
+  static Real lowest() { return Real(std::numeric_limits<double>::lowest()); }
+  static int digits10() { return std::numeric_limits<double>::digits10; }
+};
+template <typename BinaryOp> struct ScalarBinaryOpTraits<landergait::autodiff::Taped, double, BinaryOp> {
+  using ReturnType = landergait::autodiff::Taped;
+};
+template <typename BinaryOp> struct ScalarBinaryOpTraits<double, landergait::autodiff::Taped, BinaryOp> {
+  using ReturnType = landergait::autodiff::Taped;
+};
+}  // namespace Eigen

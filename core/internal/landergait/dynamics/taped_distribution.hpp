@@ -1,0 +1,72 @@
+#pragma once
+// The foot-force distribution on a recorded pass (autodiff/tape_scalar.hpp):
+// one tape statement per foot-force component whose partials on the
+// problem's entries (f0, J, A, b) come from the implicit-function theorem,
+// the reverse-mode twin of foot_force_derivative.hpp's Jet version. With the
+// active set held and the KKT system K x = rhs, K dx = dR (that file's
+// formula), so dF_i = lambda_i^T dR with K^T lambda_i = e_i: one transposed
+// solve per component with K factorised once, instead of taping the
+// elimination. The values are the double solve's (the same functions).
+#include <Eigen/LU>
+
+#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/dynamics/foot_force_derivative.hpp"
+
+namespace landergait {
+namespace autodiff {
+
+/// Found by ADL from phase_pass<Taped> (the problem's scalar is Taped).
+inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<Taped>& problem,
+                                                                          const DistributionOptions& options) {
+  const auto value = [](const Taped& x) { return x.a; };
+  DistributionProblem values;
+  values.stance_count = problem.stance_count;
+  values.stance_legs = problem.stance_legs;
+  values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
+  values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
+  values.weights = problem.weights;
+  values.moment_point = problem.moment_point.unaryExpr(value);
+  values.balance = problem.balance.unaryExpr(value);
+  values.required = problem.required.unaryExpr(value);
+  ConeRows cones;
+  ActiveSet active;
+  distribution_active_set(values, options, cones, active);
+  detail::KktMatrix<double> K;
+  detail::KktVector<double> rhs;
+  const double scale = detail::distribution_kkt(values, cones, active, K, rhs);
+  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);  // solve_distribution's own solve
+  const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
+  const auto J = values.drive_jacobian.topLeftCorner(n, n);
+  const Vector w = values.weights.head(n);
+  const Vector F = x.head(n);
+  const Vector wf = w.cwiseProduct(J * F + values.drive_at_zero.head(n));
+  const Eigen::Matrix<double, 6, 1> y = x.segment(n, 6);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> E = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12>::Zero(m, n);
+  E.topRows(n).setIdentity();
+  const Eigen::PartialPivLU<detail::KktMatrix<double>> lu(K);
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = lu.transpose().solve(E);
+  Tape& tape = *Tape::active();
+  const double c = -2.0 / scale;
+  Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> out(n);
+  for (int i = 0; i < n; ++i) {
+    const Vector l1 = lambda.col(i).head(n);
+    const Eigen::Matrix<double, 6, 1> l2 = lambda.col(i).segment(n, 6);
+    const Vector wJl = w.cwiseProduct(J * l1);
+    const std::size_t before = tape.operations.size();
+    // dF_i = c (l1^T dJ^T w f + (W J l1)^T (dJ F + df0)) - y^T dA l1 + l2^T (db - dA F)
+    for (int b = 0; b < n; ++b) {
+      for (int a = 0; a < n; ++a) tape.push(problem.drive_jacobian(b, a).index, c * (l1(a) * wf(b) + wJl(b) * F(a)));
+      tape.push(problem.drive_at_zero(b).index, c * wJl(b));
+    }
+    for (int r = 0; r < 6; ++r) {
+      for (int a = 0; a < n; ++a) tape.push(problem.balance(r, a).index, -y(r) * l1(a) - l2(r) * F(a));
+      tape.push(problem.required(r).index, l2(r));
+    }
+    out(i) = tape.operations.size() == before ? Taped(F(i)) : Taped(F(i), tape.close());
+  }
+  return out;
+}
+
+}  // namespace autodiff
+}  // namespace landergait

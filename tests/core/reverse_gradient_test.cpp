@@ -1,0 +1,277 @@
+// The cycle's energy gradient by a reverse sweep of a recorded pass
+// (autodiff/tape_scalar.hpp), stage by stage against forward-mode Jets:
+//   1. the tape scalar on Eigen code (an LU solve, the math functions);
+//   2. the foot-force distribution's tape node against the implicit-function
+//      Jet lanes (least squares with three and four feet, friction-aware with
+//      facets held);
+//   3. the whole lander's dynamics on a moving, turning body (each leg's
+//      moving-base Newton-Euler, stance inverse kinematics, the body balance);
+//   4. the whole cycle: GaitCycleEvaluator::energy_gradient (reverse) against
+//      evaluate_rows' Jet gradient, on shift and swing phases, shared and own
+//      via points, level and sloped ground, least-squares and friction-aware.
+// Finite differences of the reverse gradient: gait_cycle_test.cpp
+// (GaitCycleGradient.MatchesCentralDifferencesOnEveryGaitParameter).
+#include <gtest/gtest.h>
+
+#include <ceres/jet.h>
+
+#include <random>
+
+#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/common/lu_solve.hpp"
+#include "landergait/dynamics/taped_distribution.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "moving_lander.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using autodiff::Taped;
+using autodiff::Tape;
+using landergait::test::reference_lander;
+
+namespace {
+
+/// d output / d inputs by one reverse sweep of `tape`.
+Eigen::VectorXd reverse_gradient(Tape& tape, const Taped& output, const std::vector<Taped>& inputs) {
+  tape.reset_adjoints();
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(inputs.size()));
+  if (output.constant()) return g;
+  tape.adjoint[static_cast<std::size_t>(output.index)] = 1.0;
+  tape.sweep(0);
+  for (std::size_t i = 0; i < inputs.size(); ++i) g(static_cast<Eigen::Index>(i)) = tape.adjoint[static_cast<std::size_t>(inputs[i].index)];
+  return g;
+}
+
+// Stage 1: a function of three inputs through a 3x3 LU solve and the math
+// functions the model uses, in Jets and on the tape.
+template <class S> S stage_one(const std::array<S, 3>& x) {
+  using std::atan2;
+  using std::exp;
+  using std::sqrt;
+  using std::tanh;
+  Eigen::Matrix<S, 3, 3> A;
+  A << S(4) + x[0], x[1], S(0.5), x[2] * x[0], S(3) - x[1], S(1), S(0.2), sqrt(x[2]), S(5);
+  const Eigen::Matrix<S, 3, 1> b(tanh(x[0]), exp(x[1] / S(3)), atan2(x[2], x[0]));
+  const Eigen::PartialPivLU<Eigen::Matrix<S, 3, 3>> lu(A);
+  const Eigen::Matrix<S, 3, 1> y = lu_solve(lu, b);
+  return y.norm() + y.dot(b) / (S(1) + x[2] * x[2]);
+}
+
+TEST(ReverseGradient, TapedScalarIsTheJetOnEigenCode) {
+  using J3 = ceres::Jet<double, 3>;
+  const std::array<double, 3> x{{0.7, -0.4, 1.3}};
+  const J3 j = stage_one<J3>({{J3(x[0], 0), J3(x[1], 1), J3(x[2], 2)}});
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  std::vector<Taped> in;
+  for (double v : x) in.push_back(Taped::variable(v));
+  const Taped y = stage_one<Taped>({{in[0], in[1], in[2]}});
+  EXPECT_NEAR(y.a, j.a, 1e-15 * std::abs(j.a));
+  const Eigen::VectorXd g = reverse_gradient(tape, y, in);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(g(i), j.v(i), 1e-14 * j.v.cwiseAbs().maxCoeff()) << i;
+}
+
+// Stage 2: the distribution's tape node.
+using Jet4 = ceres::Jet<double, 4>;
+
+/// The problem's entries as tape variables (constants where the Jet problem
+/// has no derivative), with the Jet problem's four lanes as directions.
+struct TapedProblem {
+  DistributionProblemT<Taped> problem;
+  std::vector<Taped> inputs;
+  std::vector<Eigen::Vector4d> lanes;
+};
+TapedProblem tape_problem(const DistributionProblemT<Jet4>& q) {
+  TapedProblem t;
+  const auto put = [&](const Jet4& j) {
+    if (j.v.isZero(0)) return Taped(j.a);
+    t.inputs.push_back(Taped::variable(j.a));
+    t.lanes.push_back(j.v);
+    return t.inputs.back();
+  };
+  DistributionProblemT<Taped>& p = t.problem;
+  p.stance_count = q.stance_count;
+  p.stance_legs = q.stance_legs;
+  p.weights = q.weights;
+  p.moment_point = q.moment_point.unaryExpr([](const Jet4& j) { return Taped(j.a); });
+  p.drive_at_zero = q.drive_at_zero.unaryExpr(put);
+  p.drive_jacobian = q.drive_jacobian.unaryExpr(put);
+  p.balance = q.balance.unaryExpr(put);
+  p.required = q.required.unaryExpr(put);
+  return t;
+}
+
+/// A Jet problem whose data (f0, J, A except A's constant identity, b) move
+/// along four random directions.
+DistributionProblemT<Jet4> moving_problem(const DistributionProblem& p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  const auto jet = [&](double v) {
+    Jet4 j(v);
+    if (v == 0.0) return j;  // structural zeros stay constant, as in distribution_problem
+    for (int l = 0; l < 4; ++l) j.v(l) = z(rng) * (0.1 + std::abs(v));
+    return j;
+  };
+  const int n = 3 * p.stance_count;
+  DistributionProblemT<Jet4> q;
+  q.stance_count = p.stance_count;
+  q.stance_legs = p.stance_legs;
+  q.weights = p.weights;
+  q.moment_point = p.moment_point.cast<Jet4>();
+  q.drive_at_zero.head(n) = p.drive_at_zero.head(n).unaryExpr(jet);
+  for (int k = 0; k < p.stance_count; ++k)
+    q.drive_jacobian.block<3, 3>(3 * k, 3 * k) = p.drive_jacobian.block<3, 3>(3 * k, 3 * k).unaryExpr(jet);
+  q.balance.topLeftCorner(3, n) = p.balance.topLeftCorner(3, n).cast<Jet4>();
+  q.balance.bottomLeftCorner(3, n) = p.balance.bottomLeftCorner(3, n).unaryExpr(jet);
+  q.required = p.required.unaryExpr(jet);
+  return q;
+}
+
+void expect_node_is_the_jet(const DistributionProblem& p, const DistributionOptions& o, unsigned seed) {
+  const DistributionProblemT<Jet4> q = moving_problem(p, seed);
+  const auto jet = distributed_forces(q, o);
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  const TapedProblem t = tape_problem(q);
+  const auto F = distributed_forces(t.problem, o);
+  ASSERT_EQ(F.size(), jet.size());
+  Eigen::Vector4d lane_scale = Eigen::Vector4d::Zero();
+  for (Eigen::Index i = 0; i < jet.size(); ++i) lane_scale = lane_scale.cwiseMax(jet(i).v.cwiseAbs());
+  for (Eigen::Index i = 0; i < F.size(); ++i) {
+    EXPECT_EQ(F(i).a, jet(i).a) << "force " << i;  // the same double solve
+    const Eigen::VectorXd g = reverse_gradient(tape, F(i), t.inputs);
+    Eigen::Vector4d d = Eigen::Vector4d::Zero();
+    for (std::size_t k = 0; k < t.inputs.size(); ++k) d += g(static_cast<Eigen::Index>(k)) * t.lanes[k];
+    for (int l = 0; l < 4; ++l) EXPECT_NEAR(d(l), jet(i).v(l), 1e-12 * lane_scale(l)) << "force " << i << " lane " << l;
+  }
+}
+
+LanderSample<double> at_rest(const LanderModel& m) {
+  LanderSample<double> s;
+  const auto g = test::ground_points(m);
+  for (std::size_t i = 0; i < g.size(); ++i) s.feet[i].position = g[i];
+  return s;
+}
+
+TEST(ReverseGradient, DistributionNodeIsTheImplicitFunctionJet) {
+  const LanderModel m = test::test_lander();
+  DistributionOptions options;
+  options.weights[1] = {{2.0, 0.5, 1.0}};
+  for (double t : {0.1, 0.6}) {  // three feet down, the body moving
+    LanderSample<double> s;
+    test::moving_sample(m, t, s);
+    expect_node_is_the_jet(distribution_problem(m, options, s), options, 21);
+  }
+  expect_node_is_the_jet(distribution_problem(m, options, at_rest(m)), options, 22);  // four feet
+  const LanderModel& r = reference_lander();
+  DistributionOptions o;
+  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
+  o.ground.friction_coefficient = 0.45;
+  o.min_normal_force = 20.0;
+  o.method = DistributionMethod::FrictionAware;
+  const DistributionProblem p = distribution_problem(r, o, at_rest(r));
+  ConeRows cones;
+  ActiveSet active;
+  distribution_active_set(p, o, cones, active);
+  ASSERT_GT(active.count, 0);  // facets held
+  expect_node_is_the_jet(p, o, 23);
+}
+
+// Stage 3: the whole lander on a body that sways and turns, one leg swinging;
+// the derivative with respect to time of a mix of every result.
+template <class S> S stage_three(const LanderModel& m, const S& t) {
+  LanderSample<S> s;
+  test::moving_sample(m, t, s);
+  S out = s.body_required.force.sum() + s.body_required.moment.sum();
+  for (std::size_t i = 0; i < kLegCount; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      out += S(1.0 + 0.1 * static_cast<double>(3 * i + j)) * s.legs[i].dynamics.drive_force[j] +
+             s.legs[i].dynamics.hooke_force[j].sum() + S(10) * s.legs[i].kinematics.struts[j].extension_rate;
+  return out;
+}
+
+TEST(ReverseGradient, MovingLanderDynamicsAreTheJet) {
+  const LanderModel m = test::test_lander();
+  for (double t : {0.15, 0.55, 0.9}) {
+    const test::J1 j = stage_three(m, test::J1(t, 0));
+    Tape tape;
+    const autodiff::ActiveTape on(tape);
+    const Taped x = Taped::variable(t);
+    const Taped y = stage_three(m, x);
+    EXPECT_NEAR(y.a, j.a, 1e-13 * std::abs(j.a));
+    const Eigen::VectorXd g = reverse_gradient(tape, y, {x});
+    EXPECT_NEAR(g(0), j.v(0), 1e-11 * std::abs(j.v(0))) << "t = " << t;
+  }
+}
+
+// Stage 4: the cycle.
+GaitSpec default_gait() { return parse_gait(test::default_gait_text(), "crawl.yaml", reference_lander()); }
+
+CycleRowOptions no_rows() {
+  CycleRowOptions o;
+  o.support_edges = o.contact = o.conditioning = o.clearance = false;
+  o.leg_margins.clear();
+  return o;
+}
+
+/// Reverse (energy_gradient) against Jet (evaluate_rows) on every gait
+/// parameter, to 1e-10 of the gradient's largest entry, for every metric.
+void expect_reverse_is_the_jet(const GaitSpec& g) {
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const CycleRowLayout layout = cycle.row_layout(no_rows());
+  const std::vector<std::string> names = gait_parameter_names(g);
+  for (EnergyMetric metric : {EnergyMetric::Electrical, EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork}) {
+    const Smoothing sm;
+    const CycleRowsResult jet = cycle.evaluate_rows(metric, sm, layout, true);
+    const CycleEnergyGradient rev = cycle.energy_gradient(metric, sm);
+    EXPECT_NEAR(rev.value, jet.energy, 1e-12 * std::abs(jet.energy)) << metric_name(metric);
+    ASSERT_EQ(rev.gradient.size(), jet.energy_gradient.size());
+    const double scale = jet.energy_gradient.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    for (Eigen::Index k = 0; k < rev.gradient.size(); ++k)
+      EXPECT_NEAR(rev.gradient(k), jet.energy_gradient(k), 1e-10 * scale) << names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
+  }
+}
+
+TEST(ReverseGradient, CycleGradientIsTheJetOnLevelGroundLeastSquares) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 6;
+  expect_reverse_is_the_jet(g);
+}
+
+TEST(ReverseGradient, CycleGradientIsTheJetFrictionAwareOnASlope) {
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 6;
+  g.ground.slope = 10.0 * M_PI / 180.0;
+  g.distribution.method = DistributionMethod::FrictionAware;
+  g.distribution.min_normal_force = 10.0;
+  int active = 0;
+  for (const CycleSample& s : GaitCycleEvaluator(reference_lander(), g).evaluate().samples)
+    active += s.distribution.active_facets + s.distribution.active_normals;
+  EXPECT_GT(active, 0);
+  expect_reverse_is_the_jet(g);
+}
+
+TEST(ReverseGradient, CycleGradientIsTheJetWithOwnAndNoViaPointsOnASideSlope) {
+  // Step 2: five own via points (20 locals, two Jet passes); step 4: one;
+  // steps 1 and 3 the shared ones; the ground rises sideways.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 5;
+  g.ground.slope = 4.0 * M_PI / 180.0;
+  g.ground.slope_direction = 0.5 * M_PI;
+  g.steps[1].own_via_points = true;
+  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
+                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
+                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
+  g.steps[3].own_via_points = true;
+  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
+  expect_reverse_is_the_jet(g);
+  // No via points at all: every swing is the plain quintic step.
+  GaitSpec none = default_gait();
+  none.samples_per_phase = 5;
+  none.swing_via_points.clear();
+  expect_reverse_is_the_jet(none);
+}
+
+}  // namespace
