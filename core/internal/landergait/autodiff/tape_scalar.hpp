@@ -24,37 +24,42 @@
 #include <limits>
 #include <vector>
 
+#include "landergait/common/scalar_ops.hpp"  // LANDERGAIT_ALWAYS_INLINE
+
 namespace landergait {
 namespace autodiff {
 
 /// One thread's tape: statement i made the value with index i; its operands
-/// are operations [begin[i], begin[i + 1]).
-struct Tape {
-  struct Operation {
-    std::int32_t index;
-    double partial;
-  };
-  std::vector<std::uint32_t> begin{0};  ///< size statements + 1
-  std::vector<Operation> operations;
-  std::vector<double> adjoint;          ///< per statement (reverse sweep)
+/// are operations [begin_[i], begin_[i + 1]) (operand index, partial). The
+/// buffers only grow (out of line), so recording is a store and a bump.
+class Tape {
+ public:
+  Tape() : index_(1 << 16), partial_(1 << 16), begin_(1 << 15, 0) {}
 
-  int size() const { return static_cast<int>(begin.size()) - 1; }
+  int size() const { return statements_; }
+  std::size_t operation_count() const { return operations_; }
   void clear() {
-    begin.assign(1, 0);
-    operations.clear();
+    statements_ = 0;
+    operations_ = 0;
   }
-  /// A statement whose operands are the last pushed operations.
-  int close() {
-    begin.push_back(static_cast<std::uint32_t>(operations.size()));
-    return size() - 1;
+  /// A statement whose operands are the operations pushed since the last one.
+  LANDERGAIT_ALWAYS_INLINE int close() {
+    if (static_cast<std::size_t>(statements_) + 2 > begin_.size()) begin_.resize(2 * begin_.size());
+    begin_[static_cast<std::size_t>(statements_) + 1] = static_cast<std::uint32_t>(operations_);
+    return statements_++;
   }
-  void push(int index, double partial) {
-    if (index >= 0) operations.push_back({index, partial});
+  /// An operand of the next statement (none for a constant or a zero partial).
+  LANDERGAIT_ALWAYS_INLINE void push(int index, double partial) {
+    if (index < 0 || partial == 0.0) return;
+    if (operations_ == index_.size()) grow();
+    index_[operations_] = index;
+    partial_[operations_] = partial;
+    ++operations_;
   }
   /// Drop every statement from `checkpoint` on (their adjoints too).
   void rewind(int checkpoint) {
-    begin.resize(static_cast<std::size_t>(checkpoint) + 1);
-    operations.resize(begin.back());
+    statements_ = checkpoint;
+    operations_ = begin_[static_cast<std::size_t>(checkpoint)];
     if (adjoint.size() > static_cast<std::size_t>(checkpoint)) adjoint.resize(static_cast<std::size_t>(checkpoint));
   }
   /// Zero adjoints for every statement now on the tape.
@@ -63,17 +68,35 @@ struct Tape {
   void extend_adjoints() { adjoint.resize(static_cast<std::size_t>(size()), 0.0); }
   /// Propagate the adjoints of statements [to, end) onto their operands, last first.
   void sweep(int to) {
+    double* a = adjoint.data();
+    const std::int32_t* index = index_.data();
+    const double* partial = partial_.data();
     for (int i = size() - 1; i >= to; --i) {
-      const double g = adjoint[static_cast<std::size_t>(i)];
+      const double g = a[i];
       if (g == 0.0) continue;
-      for (std::uint32_t o = begin[static_cast<std::size_t>(i)]; o < begin[static_cast<std::size_t>(i) + 1]; ++o)
-        adjoint[static_cast<std::size_t>(operations[o].index)] += operations[o].partial * g;
+      for (std::size_t o = begin_[static_cast<std::size_t>(i)]; o < begin_[static_cast<std::size_t>(i) + 1]; ++o) a[index[o]] += partial[o] * g;
     }
   }
+  std::vector<double> adjoint;  ///< per statement (reverse sweep)
+
   static Tape*& active() {
     thread_local Tape* t = nullptr;
     return t;
   }
+
+ private:
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void grow() {
+    index_.resize(2 * index_.size());
+    partial_.resize(2 * partial_.size());
+  }
+  std::vector<std::int32_t> index_;
+  std::vector<double> partial_;
+  std::vector<std::uint32_t> begin_;  ///< begin_[0] = 0; size >= statements + 1
+  int statements_ = 0;
+  std::size_t operations_ = 0;
 };
 
 /// A value on the active tape. Comparisons compare values (as for a Jet).
@@ -89,13 +112,13 @@ struct Taped {
   /// An independent variable: a statement without operands.
   static Taped variable(double v) { return Taped(v, Tape::active()->close()); }
   /// The result of an operation with one / two operands.
-  static Taped unary(double v, const Taped& x, double dx) {
+  LANDERGAIT_ALWAYS_INLINE static Taped unary(double v, const Taped& x, double dx) {
     if (x.constant()) return Taped(v);
     Tape& t = *Tape::active();
     t.push(x.index, dx);
     return Taped(v, t.close());
   }
-  static Taped binary(double v, const Taped& x, double dx, const Taped& y, double dy) {
+  LANDERGAIT_ALWAYS_INLINE static Taped binary(double v, const Taped& x, double dx, const Taped& y, double dy) {
     if (x.constant() && y.constant()) return Taped(v);
     Tape& t = *Tape::active();
     t.push(x.index, dx);

@@ -53,7 +53,7 @@ inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(cons
     const Vector l1 = lambda.col(i).head(n);
     const Eigen::Matrix<double, 6, 1> l2 = lambda.col(i).segment(n, 6);
     const Vector wJl = w.cwiseProduct(J * l1);
-    const std::size_t before = tape.operations.size();
+    const std::size_t before = tape.operation_count();
     // dF_i = c (l1^T dJ^T w f + (W J l1)^T (dJ F + df0)) - y^T dA l1 + l2^T (db - dA F)
     for (int b = 0; b < n; ++b) {
       for (int a = 0; a < n; ++a) tape.push(problem.drive_jacobian(b, a).index, c * (l1(a) * wf(b) + wJl(b) * F(a)));
@@ -63,7 +63,7 @@ inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(cons
       for (int a = 0; a < n; ++a) tape.push(problem.balance(r, a).index, -y(r) * l1(a) - l2(r) * F(a));
       tape.push(problem.required(r).index, l2(r));
     }
-    out(i) = tape.operations.size() == before ? Taped(F(i)) : Taped(F(i), tape.close());
+    out(i) = tape.operation_count() == before ? Taped(F(i)) : Taped(F(i), tape.close());
   }
   return out;
 }
