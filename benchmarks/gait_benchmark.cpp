@@ -1,6 +1,6 @@
 // Speed of the crawl-gait cycle (docs/gait.md): one evaluation of the
 // smoothed cycle energy against its exact gradient w.r.t. all 25 gait
-// parameters (forward mode, ceres::Jet<double, 14> per phase), and the full
+// parameters (a reverse sweep of a recorded pass per phase), and the full
 // report of evaluate(); and the 10 degree slope gait with each foot-force
 // distribution (argument 0 least squares, 1 friction-aware: docs/dynamics.md, section 6).
 #include <benchmark/benchmark.h>
