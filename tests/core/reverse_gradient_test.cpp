@@ -18,6 +18,7 @@
 #include <random>
 
 #include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/common/input_error.hpp"
 #include "landergait/common/lu_solve.hpp"
 #include "landergait/dynamics/taped_distribution.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
@@ -272,6 +273,31 @@ TEST(ReverseGradient, CycleGradientIsTheJetWithOwnAndNoViaPointsOnASideSlope) {
   none.samples_per_phase = 5;
   none.swing_via_points.clear();
   expect_reverse_is_the_jet(none);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ReverseGradient, NoDistributionIsAClearErrorAndTheTapeRecovers) {
+  // Friction-aware on 10 degrees with mu = 0.05: no foot forces stay in the
+  // cones. The recorded pass throws the distribution's InputError mid-phase;
+  // the next gradient on the same thread starts a clean tape.
+  GaitSpec bad = default_gait();
+  bad.samples_per_phase = 4;
+  bad.ground.slope = 10.0 * M_PI / 180.0;
+  bad.ground.friction_coefficient = 0.05;
+  bad.distribution.method = DistributionMethod::FrictionAware;
+  const GaitCycleEvaluator cycle(reference_lander(), bad);
+  try {
+    cycle.energy_gradient(EnergyMetric::Electrical, Smoothing());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("friction cones"), std::string::npos) << e.what();
+  }
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  expect_reverse_is_the_jet(g);
 }
 
 }  // namespace

@@ -39,6 +39,36 @@ inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(con
   return solve_distribution(problem, cones, active).forces;
 }
 
+/// The double side of a distribution in a derivative scalar (Jet or tape):
+/// its values' problem, the active set, the KKT system and its solution
+/// (solve_distribution's own solve), from which the derivative lanes or the
+/// tape node (taped_distribution.hpp) follow.
+struct DistributionAtValues {
+  DistributionProblem values;
+  ConeRows cones;
+  ActiveSet active;
+  detail::KktMatrix<double> K;
+  detail::KktVector<double> x;
+  double scale = 1.0;
+};
+template <class S, class Value>
+DistributionAtValues distribution_at_values(const DistributionProblemT<S>& problem, const DistributionOptions& options, const Value& value) {
+  DistributionAtValues d;
+  d.values.stance_count = problem.stance_count;
+  d.values.stance_legs = problem.stance_legs;
+  d.values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
+  d.values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
+  d.values.weights = problem.weights;
+  d.values.moment_point = problem.moment_point.unaryExpr(value);
+  d.values.balance = problem.balance.unaryExpr(value);
+  d.values.required = problem.required.unaryExpr(value);
+  distribution_active_set(d.values, options, d.cones, d.active);
+  detail::KktVector<double> rhs;
+  d.scale = detail::distribution_kkt(d.values, d.cones, d.active, d.K, rhs);
+  d.x = detail::solve_dense<double, 30>(d.K, rhs);
+  return d;
+}
+
 /// The same foot forces with their derivatives, by the implicit-function
 /// theorem instead of elimination in Jets: the values are the double solve's
 /// (the same functions on the Jets' values), and with the active set held
@@ -52,23 +82,11 @@ template <int L>
 Eigen::Matrix<ceres::Jet<double, L>, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<ceres::Jet<double, L>>& problem,
                                                                                      const DistributionOptions& options) {
   using Jet = ceres::Jet<double, L>;
-  const auto value = [](const Jet& x) { return x.a; };
-  DistributionProblem values;
-  values.stance_count = problem.stance_count;
-  values.stance_legs = problem.stance_legs;
-  values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
-  values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
-  values.weights = problem.weights;
-  values.moment_point = problem.moment_point.unaryExpr(value);
-  values.balance = problem.balance.unaryExpr(value);
-  values.required = problem.required.unaryExpr(value);
-  ConeRows cones;
-  ActiveSet active;
-  distribution_active_set(values, options, cones, active);
-  detail::KktMatrix<double> K;
-  detail::KktVector<double> rhs;
-  const double scale = detail::distribution_kkt(values, cones, active, K, rhs);
-  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);  // solve_distribution's own solve
+  const DistributionAtValues d = distribution_at_values(problem, options, [](const Jet& x) { return x.a; });
+  const DistributionProblem& values = d.values;
+  const detail::KktMatrix<double>& K = d.K;
+  const detail::KktVector<double>& x = d.x;
+  const double scale = d.scale;
   const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
   const auto J = values.drive_jacobian.topLeftCorner(n, n);

@@ -18,23 +18,11 @@ namespace autodiff {
 /// Found by ADL from phase_pass<Taped> (the problem's scalar is Taped).
 inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<Taped>& problem,
                                                                           const DistributionOptions& options) {
-  const auto value = [](const Taped& x) { return x.a; };
-  DistributionProblem values;
-  values.stance_count = problem.stance_count;
-  values.stance_legs = problem.stance_legs;
-  values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
-  values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
-  values.weights = problem.weights;
-  values.moment_point = problem.moment_point.unaryExpr(value);
-  values.balance = problem.balance.unaryExpr(value);
-  values.required = problem.required.unaryExpr(value);
-  ConeRows cones;
-  ActiveSet active;
-  distribution_active_set(values, options, cones, active);
-  detail::KktMatrix<double> K;
-  detail::KktVector<double> rhs;
-  const double scale = detail::distribution_kkt(values, cones, active, K, rhs);
-  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);  // solve_distribution's own solve
+  const DistributionAtValues d = distribution_at_values(problem, options, [](const Taped& x) { return x.a; });
+  const DistributionProblem& values = d.values;
+  const detail::KktMatrix<double>& K = d.K;
+  const detail::KktVector<double>& x = d.x;
+  const double scale = d.scale;
   const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
   const auto J = values.drive_jacobian.topLeftCorner(n, n);
