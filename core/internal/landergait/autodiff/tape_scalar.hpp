@@ -14,7 +14,7 @@
 // phase's branches change) pays that, and the foot-force distribution needs a
 // hand-made adjoint (an implicit-function node, below in
 // taped_distribution.hpp), which ADOL-C only offers through its external-
-// function interface. The tape here is 150 lines, allocation-free once warm
+// function interface. The tape here is about 100 lines, allocation-free once warm
 // (a thread's tape keeps its capacity) and rewinds to a checkpoint, so each
 // sample's part is swept and dropped while the phase's shared part stays.
 #include <Eigen/Core>
