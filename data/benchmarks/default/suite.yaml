@@ -3,7 +3,7 @@
 # Budgets are objective evaluations in multiples of (n + 1); every solver
 # runs from the same seeded random start per instance (seed index).
 name: default
-version: 1
+version: 2               # 2: best-known values of the current objective (problems at version 2)
 description: >-
   Swing steps of leg 1 (the paper's step with 3 and 6 via points, over a box,
   on a 10 degree slope, under Earth gravity): Ipopt against NLopt's SLSQP

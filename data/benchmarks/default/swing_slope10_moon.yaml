@@ -2,7 +2,7 @@
 # Raise 'version' whenever anything below changes: records of another
 # version no longer count on resume.
 name: swing_slope10_moon
-version: 1
+version: 2
 description: >-
   The paper's swing step of leg 1 on a 10 degree slope on the Moon: the lander stands with its body parallel to the ground, so in its frame gravity (1.62 m/s^2) leans 10 degrees towards world -x (downhill); K = 3 via points, 200 samples.
 lander: embedded
@@ -18,14 +18,15 @@ problem:
 dimension: 7
 constraints: 1399
 best_known:              # J, the objective as the solvers see it (smoothed positive work)
-  objective: 1.794228454910117
+  objective: 1.7849524784468085
   solver: nlopt:slsqp
-  seed: 2                # instance k: start and seed from derive_run_seed(1, k)
-  budget: 1000 (n + 1) evaluations, 20 s per run
+  seed: 10               # instance k: start and seed from derive_run_seed(1, k)
+  budget: 50 (n + 1) evaluations, 30 s per run
   date: 2026-12-16
   how: >-
-    best feasible run of a campaign of 10 seeded random starts each of ipopt,
-    nlopt:slsqp and nlopt:cobyla (lander-gait bench data/benchmarks/default
-    --solvers ipopt,nlopt:slsqp,nlopt:cobyla --runs 10 --budget 1000
-    --max-wall-time 20 --jobs 2; 143 of its 150 runs finished within the
-    10-minute limit, the last 7 COBYLA runs on swing_k3_earth did not)
+    best feasible run of the default campaign, 15 seeded random starts each
+    of ipopt, nlopt:slsqp and nlopt:cobyla (lander-gait bench --jobs 2 -o DIR
+    --no-plots: 225 runs in 239 s on the shared 2-core VM, load average 4 to
+    7). Version 1's 1.794228454910117 came from an earlier program whose
+    smoothed objective differed (f_0 was 2.89037, now 2.88211: the default
+    smoothing widths changed since), so it no longer bounds this objective
