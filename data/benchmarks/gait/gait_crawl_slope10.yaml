@@ -1,6 +1,6 @@
 # Benchmark problem (docs/benchmarks.md): a fixed, versioned definition.
 name: gait_crawl_slope10
-version: 1
+version: 2
 description: >-
   Crawl-gait timing walking straight up a 10 degree slope on the Moon with
   the friction-aware foot-force distribution (crawl_slope10.yaml: every
@@ -24,15 +24,18 @@ problem:
 dimension: 16
 constraints: 4433
 best_known:              # J/m, the objective as the solvers see it
-  objective: 1108.4955054655065
-  solver: nlopt:slsqp
-  seed: 2                # instance k: start and seed from derive_run_seed(1, k)
-  budget: 50 (n + 1) evaluations, 40 s per run
+  objective: 1108.200311354091
+  solver: nlopt:ccsaq
+  seed: 4                # instance k: start and seed from derive_run_seed(1, k)
+  budget: 200 (n + 1) evaluations, 120 s per run
   date: 2026-12-16
   how: >-
-    best feasible run of 3 seeded starts each of ipopt and nlopt:slsqp
-    (lander-gait bench data/benchmarks/gait --problems gait_crawl_slope10
-    --runs 3 --budget 50 --max-wall-time 40 --jobs 2, 6 runs in 83 s on the
-    shared 2-core VM); SLSQP's instance 2 converged (FTOL_REACHED), instance 0
-    ended 1e-7 above it, the three Ipopt runs within 2.4e-4 at the time cap;
-    SLSQP's instance 1 stopped where the distribution has no solution
+    best feasible run (Converged, 305 evaluations) of 12 seeded starts each
+    of ipopt, nlopt:slsqp and nlopt:ccsaq (nice -n 5 lander-gait bench
+    data/benchmarks/gait --solvers ipopt,nlopt:slsqp,nlopt:ccsaq --runs 12
+    --budget 200 --max-wall-time 120 --jobs 2, run in stages of 4 seeds with
+    --resume; 144 runs of the four problems in 2560 s on the shared 2-core
+    VM, load average 6.3 to 10.5); 24 of its 36 runs ended feasible, 17
+    within tau = 1e-3 of this value (8 ipopt, 4 nlopt:slsqp, 5 nlopt:ccsaq).
+    Version 1 had 1108.4955054655065 from 3 starts each of ipopt and
+    nlopt:slsqp at 50 (n + 1), 40 s per run

@@ -5,7 +5,7 @@
 # (against 8 ms for a swing problem), so it is a suite of its own:
 #   lander-gait bench data/benchmarks/gait --jobs 2
 name: gait
-version: 2
+version: 3               # 3: best-known values from a 144-run campaign (problems at version 2)
 description: >-
   Crawl-gait timing of the reference lander (level, 2 and 10 degree slopes,
   with every leg's swing via points): Ipopt against NLopt's SLSQP.
