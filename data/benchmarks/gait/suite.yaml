@@ -1,8 +1,8 @@
 # The crawl-gait benchmark suite (docs/benchmarks.md): the timing problem of
 # issue 12 on level ground, on a 2 degree slope (least-squares foot forces),
 # on a 10 degree slope (friction-aware foot forces; version 2 added it), and
-# with the swing via points of all four legs. One evaluation of a gait problem costs about 80 ms
-# (against 8 ms for a swing problem), so it is a suite of its own:
+# with the swing via points of all four legs. A gait run takes tens of seconds (a swing run
+# about one), so it is a suite of its own:
 #   lander-gait bench data/benchmarks/gait --jobs 2
 name: gait
 version: 3               # 3: best-known values from a 144-run campaign (problems at version 2)
