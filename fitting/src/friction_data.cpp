@@ -12,6 +12,7 @@
 #include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/common/yaml_reader.hpp"
+#include "landergait/energy/energy_model.hpp"
 
 namespace landergait::fitting {
 
@@ -61,7 +62,8 @@ std::vector<std::string> FrictionData::motions() const {
 std::optional<double> force_from_current(const DriveModel& d, double current, double velocity) {
   const double k = d.lead / (2.0 * M_PI * d.gear_ratio);  // m per motor radian
   const double omega = velocity / k;
-  if (d.holding_brake && velocity * velocity < d.brake_speed * d.brake_speed) return std::nullopt;
+  // The exact dead band of the energy model (no width: smoothing off).
+  if (d.holding_brake && brake_release(velocity, d.brake_speed, 1.0, false).released == 0.0) return std::nullopt;
   const double sgn = omega > 0.0 ? 1.0 : (omega < 0.0 ? -1.0 : 0.0);
   const double torque = d.torque_constant * (current - d.no_load_current * sgn);
   // Motoring (torque and speed agree): F k / eta_f = torque; back-driven: F k eta_b = torque.

@@ -433,6 +433,7 @@ GaitTimingOptions with_scaled_smoothing(const GaitTimingSetup& setup) {
   GaitTimingOptions o = setup.options();
   const GaitPeaks peaks = baseline_peaks(setup);
   if (peaks.speed > 0.0) o.energy.smoothing.velocity = kDefaultGaitVelocitySmoothing * peaks.speed;
+  if (peaks.speed > 0.0) o.energy.smoothing.brake = kDefaultGaitBrakeSmoothing * peaks.speed;
   if (peaks.power > 0.0) o.energy.smoothing.power = kDefaultGaitPowerSmoothing * peaks.power;
   return o;
 }

@@ -221,6 +221,7 @@ void GaitTimingStudyProblem::check(const std::string& context) const {
   };
   too_wide("velocity", sm.velocity, peak_speed, "m/s");
   too_wide("power", sm.power, peak_power, "W");
+  if (setup_->lander().has_holding_brake()) too_wide("brake", sm.brake, peak_speed, "m/s");
 }
 
 PointReport GaitTimingStudyProblem::describe(const Eigen::VectorXd& x) const {

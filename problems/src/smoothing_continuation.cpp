@@ -15,6 +15,7 @@ Smoothing tightened(Smoothing s, double factor) {
   s.velocity *= factor;
   s.power *= factor;
   s.force *= factor;
+  s.brake *= factor;
   return s;
 }
 
@@ -69,7 +70,8 @@ ContinuationSummary continue_smoothing(const StudyProblem& problem, const std::s
     out.warning = "smoothed objective " + format_number(out.smoothed, 6) + " and exact " + format_number(out.exact, 6) + " differ by " +
                   format_number(100.0 * out.gap, 3) + " % (more than " + format_number(100.0 * c.tolerance, 3) + " %) after " +
                   std::to_string(out.rounds.size() - 1) + " continuation round(s), smoothing velocity " +
-                  format_number(accepted.smoothing.velocity, 3) + " m/s, power " + format_number(accepted.smoothing.power, 3) + " W";
+                  format_number(accepted.smoothing.velocity, 3) + " m/s, power " + format_number(accepted.smoothing.power, 3) + " W, brake " +
+                  format_number(accepted.smoothing.brake, 3) + " m/s";
   return out;
 }
 

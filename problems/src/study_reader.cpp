@@ -129,12 +129,13 @@ void read_energy(YamlReader& r, EnergyOptions& e, std::string& smoothing_locatio
   }
   if (en.has("smoothing")) {
     YamlReader sm = en.child("smoothing");
-    if (!sm.is_map()) sm.fail("expected a map {enabled, power, velocity, force}");
+    if (!sm.is_map()) sm.fail("expected a map {enabled, power, velocity, force, brake}");
     smoothing_location = sm.file() + ":" + std::to_string(sm.node().Mark().line + 1);
     e.smoothing.enabled = sm.flag_or("enabled", e.smoothing.enabled);
     e.smoothing.power = positive(sm, "power", e.smoothing.power, "W", 1e7);
     e.smoothing.velocity = positive(sm, "velocity", e.smoothing.velocity, "m/s", 100.0);
     e.smoothing.force = positive(sm, "force", e.smoothing.force, "N", 1e7);
+    e.smoothing.brake = positive(sm, "brake", e.smoothing.brake, "m/s", 100.0);
     sm.reject_unknown_keys();
   }
   en.reject_unknown_keys();

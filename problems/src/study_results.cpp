@@ -112,14 +112,15 @@ void write_continuation_and_basins(const StudyState& s, std::ostream& out) {
   out << "\n## Smoothing continuation\n\n";
   out << "After each solver's best run, the smoothing widths are divided by 10 and the problem re-solved from the last point "
          "until the smoothed and exact objectives agree to 0.1 % (at most " << ContinuationOptions{}.max_rounds << " rounds; docs/studies.md).\n\n";
-  out << "| point | solver | rounds | smoothing velocity [m/s] | smoothing power [W] | smoothed [" << unit << "] | exact [" << unit
-      << "] | gap [%] | evaluations | agrees |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "| point | solver | rounds | smoothing velocity [m/s] | smoothing power [W] | smoothing brake [m/s] | smoothed [" << unit
+      << "] | exact [" << unit << "] | gap [%] | evaluations | agrees |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [key, b] : s.batches) {
     if (!b.continuation) continue;
     const ContinuationSummary& c = *b.continuation;
     const Smoothing& last = c.smoothing;
     out << "| " << key.first + 1 << " | " << md(study.solvers[static_cast<std::size_t>(key.second)].label) << " | " << c.rounds.size() - 1
-        << " | " << format_number(last.velocity, 3) << " | " << format_number(last.power, 3) << " | " << format_number(c.smoothed) << " | "
+        << " | " << format_number(last.velocity, 3) << " | " << format_number(last.power, 3) << " | " << format_number(last.brake, 3)
+        << " | " << format_number(c.smoothed) << " | "
         << format_number(c.exact) << " | " << format_number(100.0 * c.gap, 3) << " | " << c.evaluations << " | "
         << (c.converged ? "yes" : "**no**") << " |\n";
   }
@@ -272,6 +273,7 @@ void write_runs(const StudyState& s) {
         rounds.push_back({{"smoothing_velocity", r.smoothing.velocity},
                           {"smoothing_power", r.smoothing.power},
                           {"smoothing_force", r.smoothing.force},
+                          {"smoothing_brake", r.smoothing.brake},
                           {"smoothed", number_json(r.smoothed)},
                           {"exact", number_json(r.exact)},
                           {"gap", number_json(r.gap)},

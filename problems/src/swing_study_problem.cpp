@@ -197,6 +197,7 @@ class SwingType final : public StudyProblemType {
         // No 'energy.smoothing' in the study: widths scaled to this problem's own speeds and powers.
         const SwingPeaks peaks = start_path_peaks(*setup);
         if (peaks.speed > 0.0) o.energy.smoothing.velocity = kDefaultVelocitySmoothing * peaks.speed;
+        if (peaks.speed > 0.0) o.energy.smoothing.brake = kDefaultBrakeSmoothing * peaks.speed;
         if (peaks.power > 0.0) o.energy.smoothing.power = kDefaultPowerSmoothing * peaks.power;
         setup = std::make_shared<const SwingSetup>(inputs.lander, o);
       }
@@ -242,16 +243,17 @@ void SwingStudyProblem::check(const std::string& context) const {
   const std::string where = smoothing_location_.empty() ? source_ : smoothing_location_;
   // "study.yaml: sweep point 2 (...)" -> "sweep point 2 (...)": the file is named first already.
   const std::string point = !source_.empty() && context.rfind(source_ + ": ", 0) == 0 ? context.substr(source_.size() + 2) : context;
-  const auto too_wide = [&](const char* key, double width, double peak, const char* unit) {
+  const auto too_wide = [&](const char* key, double width, double peak, const char* unit, const char* smoothed) {
     const bool power = std::string(key) == "power";
     if (width > 0.5 * peak)
       throw InputError(where + ": 'energy.smoothing." + key + "'" + (smoothing_location_.empty() ? " (default)" : "") + ": " +
                        format_number(width) + " " + unit + " is not small against the start path's peak actuator " +
                        (power ? "power " : "speed ") + format_number(peak) + " " + unit + " at " + point + ": it would smooth the " +
-                       (power ? "power rectifier" : "friction") + " away; use at most " + format_number(0.5 * peak) + " " + unit);
+                       smoothed + " away; use at most " + format_number(0.5 * peak) + " " + unit);
   };
-  too_wide("velocity", sm.velocity, peak_speed, "m/s");
-  too_wide("power", sm.power, peak_power, "W");
+  too_wide("velocity", sm.velocity, peak_speed, "m/s", "friction");
+  too_wide("power", sm.power, peak_power, "W", "power rectifier");
+  if (setup.lander().has_holding_brake()) too_wide("brake", sm.brake, peak_speed, "m/s", "holding brake");
 }
 
 const std::vector<std::string>& swing_trajectory_columns() {

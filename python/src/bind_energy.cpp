@@ -76,7 +76,8 @@ Smoothing smoothing_from(bool enabled, const py::dict& scales) {
     if (key == "velocity") s.velocity = value;
     else if (key == "power") s.power = value;
     else if (key == "force") s.force = value;
-    else throw InputError("smoothing_scales: unknown key '" + key + "' (velocity, power, force)");
+    else if (key == "brake") s.brake = value;
+    else throw InputError("smoothing_scales: unknown key '" + key + "' (velocity, power, force, brake)");
   }
   return s;
 }

@@ -38,8 +38,9 @@ void bind_study(py::module_& m) {
         d["velocity"] = sm.velocity;
         d["power"] = sm.power;
         d["force"] = sm.force;
+        d["brake"] = sm.brake;
         return d;
-      }, "the smoothing widths the solvers optimise with (m/s, W, N): smoothing_scales for LegEnergyEvaluator")
+      }, "the smoothing widths the solvers optimise with (m/s, W, N, m/s): smoothing_scales for LegEnergyEvaluator")
       .def_property_readonly("sweep_points", [](const Study& s) {
         std::vector<std::string> labels;
         for (const problems::SweepPoint& p : problems::expand_sweeps(s)) labels.push_back(p.label);

@@ -142,6 +142,68 @@ TEST(Energy, SmoothCostApproachesExactAsSmoothingShrinks) {
   EXPECT_LT(previous, 1e-3);
 }
 
+TEST(Energy, SmoothedBrakeIsAStepThatTendsToTheExactDeadBand) {
+  // Pointwise: e_w(v) = (1 + tanh x) / (1 + tanh x0), x = (v_b^2 - v^2) / (2 v_b w),
+  // so |e_w - [|v| < v_b]| <= 1 - tanh|x| <= 2 exp(-2 |x|): the band's edge is a
+  // step of width w, and e_w(0) = 1 exactly for every width.
+  const double vb = 2e-4;
+  for (double w : {1e-3, 1e-4, 1e-5, 1e-6, 1e-8}) {
+    EXPECT_EQ(brake_release(0.0, vb, w, true).released, 0.0) << "w = " << w;
+    double previous = 2.0;
+    for (double r = 0.0; r <= 3.0; r += 0.0625) {
+      const double v = (r == 1.0 ? 1.0 + 1e-3 : r) * vb;
+      const double smooth = 1.0 - brake_release(v, vb, w, true).released;  // the engagement e
+      const double exact = 1.0 - brake_release(v, vb, w, false).released;
+      const double x = (vb * vb - v * v) / (2.0 * vb * w);
+      EXPECT_EQ(1.0 - brake_release(-v, vb, w, true).released, smooth);
+      EXPECT_GE(smooth, 0.0);
+      EXPECT_LE(smooth, 1.0 + 1e-15);
+      EXPECT_LE(smooth, previous) << "not monotone in |v| at v = " << v << ", w = " << w;
+      EXPECT_LE(std::abs(smooth - exact), 2.0 * std::exp(-2.0 * std::abs(x)) + 1e-15) << "v = " << v << ", w = " << w;
+      previous = smooth;
+    }
+  }
+  // On the energy: the 100 s step with a dead band of 0.5 mm/s, which the
+  // struts cross several times; only the brake's width shrinks, and the
+  // smoothed electrical energy closes on the exact one. The other widths are
+  // small enough that without a brake the gap is 1e-12, not so small that the
+  // exact sign's dead band (1e-8 of the velocity width) falls below the
+  // round-off of the rates at rest.
+  LanderModel m = reference_lander();
+  for (auto& leg : m.legs)
+    for (auto& st : leg.struts) {
+      st.actuator.drive.holding_brake = true;
+      st.actuator.drive.brake_speed = 5e-4;
+    }
+  const FootTrajectory tr = sample_in_leg(paper_swing_step(), step_frame(m, LegNumber(1)), 401);
+  EnergyOptions o;
+  o.metric = EnergyMetric::Electrical;
+  o.smoothing.velocity = 1e-9;
+  o.smoothing.power = 1e-9;
+  o.smoothing.force = 1e-9;
+  o.time_series = true;
+  double previous = 1e9, braked = 0;
+  for (double w : {1e-4, 1e-5, 1e-6, 1e-7, 1e-8}) {
+    o.smoothing.brake = w;
+    const EnergyReport r = LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr);
+    const double gap = std::abs(r.total - r.total_exact) / r.total_exact;
+    std::cout << "brake width " << w << " m/s: smoothed " << r.total << " J, exact " << r.total_exact << " J, gap " << gap << "\n";
+    EXPECT_LT(gap, previous) << "w = " << w;
+    previous = gap;
+    braked = 0;
+    for (std::size_t i = 0; i < tr.size(); ++i)
+      for (std::size_t j = 0; j < 3; ++j) braked += std::abs(r.series.power[i][j] / r.series.force[i][j]) < 5e-4 ? 1 : 0;
+  }
+  EXPECT_LT(previous, 1e-9);
+  // The test means something: exactly, the brake holds at a good share of the samples and saves energy.
+  EXPECT_GT(braked, 0.1 * 3 * tr.size());
+  LanderModel free = m;
+  for (auto& leg : free.legs)
+    for (auto& st : leg.struts) st.actuator.drive.holding_brake = false;
+  EXPECT_LT(LegEnergyEvaluator(m, LegNumber(1), o).evaluate(tr).total_exact,
+            0.9 * LegEnergyEvaluator(free, LegNumber(1), o).evaluate(tr).total_exact);
+}
+
 class EnergyGradient : public ::testing::TestWithParam<EnergyMetric> {};
 
 TEST_P(EnergyGradient, MatchesCentralFiniteDifferences) {

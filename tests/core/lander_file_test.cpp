@@ -208,6 +208,23 @@ TEST(LanderFileErrors, ActuatorParameterOutOfRange) {
                {"'legs.leg.main.actuator.friction.stribeck_velocity'", "out of range"});
 }
 
+TEST(LanderFileErrors, HoldingBrakeKeys) {
+  const std::string brake = "resistance: 0.5, no_load_current: 0.15, holding_brake: false";
+  const LanderModel braked = parse_lander(
+      replace_once(ref(), brake, "resistance: 0.5, no_load_current: 0.15, holding_brake: true, brake_speed: 2.0e-4"), "lander.yaml");
+  EXPECT_TRUE(braked.legs[2].struts[kMain].actuator.drive.holding_brake);
+  EXPECT_EQ(braked.legs[2].struts[kMain].actuator.drive.brake_speed, 2e-4);
+  EXPECT_TRUE(braked.has_holding_brake());
+  EXPECT_FALSE(parse_lander(ref(), "lander.yaml").has_holding_brake());
+  for (const char* bad : {"0", "-1e-5", "1e300"})
+    expect_error(replace_once(ref(), brake, "resistance: 0.5, no_load_current: 0.15, holding_brake: true, brake_speed: " + std::string(bad)),
+                 {"'legs.leg.main.actuator.drive.brake_speed'", "out of range: must lie in (0, 100]"});
+  expect_error(replace_once(ref(), brake, "resistance: 0.5, no_load_current: 0.15, holding_brake: maybe"),
+               {"'legs.leg.main.actuator.drive.holding_brake'"});
+  expect_error(replace_once(ref(), brake, "resistance: 0.5, no_load_current: 0.15, holding_brake: true, brake_width: 1e-6"),
+               {"'legs.leg.main.actuator.drive.brake_width'", "unknown key"});
+}
+
 // ---- hostile but fair input (issue 16): YAML strictness, ranges, messages ----
 
 TEST(YamlStrictness, DuplicateKeyIsAnError) {

@@ -30,7 +30,14 @@ double worst_relative(double a, double b) { return std::abs(a - b) / std::max(1.
 
 TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
   const LanderModel& m = reference_lander();
-  const Leg leg(m, LegNumber(3));
+  // Also with a holding brake whose dead band (20 mm/s, a smooth step 5 mm/s
+  // wide) the struts cross near the step's ends: the brake's step in batches.
+  LanderModel braked = m;
+  for (auto& l : braked.legs)
+    for (auto& st : l.struts) {
+      st.actuator.drive.holding_brake = true;
+      st.actuator.drive.brake_speed = 0.02;
+    }
   const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(m, LegNumber(3)), 37);
   ASSERT_FALSE(sample_kernels().empty());
   EXPECT_EQ(sample_kernels().front().name, "baseline");
@@ -41,11 +48,15 @@ TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
       continue;
     }
     tested += " " + k.name;
-    for (EnergyMetric metric : {EnergyMetric::PositiveWork, EnergyMetric::Electrical}) {
+    for (int variant = 0; variant < 4; ++variant) {
+      const bool brake = variant >= 2;
+      const EnergyMetric metric = variant % 2 == 0 ? EnergyMetric::PositiveWork : EnergyMetric::Electrical;
+      const Leg leg(brake ? braked : m, LegNumber(3));
       SampleBlockRequest rq;
       rq.leg = &leg;
       rq.metric = metric;
       rq.gradient = true;
+      rq.smoothing.brake = 5e-3;
       Smoothing exact = rq.smoothing;
       exact.enabled = false;
       double worst = 0.0;
@@ -83,7 +94,7 @@ TEST(SampleBlock, EveryInstructionSetGivesTheOneSampleModel) {
       }
       // Vector elementary functions are within 2 ulp of glibc's, and the AVX2
       // build contracts a*b+c into fused multiply-adds: round-off only.
-      EXPECT_LT(worst, 1e-13) << k.name << ", " << metric_name(metric);
+      EXPECT_LT(worst, 1e-13) << k.name << ", " << metric_name(metric) << (brake ? ", brake" : "");
     }
   }
   if (!avx2_kernel_built()) skipped += " avx2 (not built: " + std::string(kAvx2NotBuiltReason) + ")";

@@ -431,6 +431,72 @@ TEST(SampleCostAdjoint, MatchesCentralFiniteDifferences) {
   std::cout << "worst finite-difference mismatch " << worst << " of the largest component\n";
 }
 
+TEST(SampleCostAdjoint, MatchesDifferencesAndForwardModeAcrossTheBrakesBand) {
+  // Each sample gets its own braked lander: a width of a fifth of the
+  // slowest strut's rate there, and each strut's dead band v_b placed so its
+  // rate sits at x = (v_b^2 - v^2) / (2 v_b w) = 0.9, 0 and -1.1 of the
+  // brake's smooth step (inside, at and outside the band's edge), where the
+  // step's slope enters the gradient. Electrical metric (the brake acts on the current).
+  const LanderModel base = full_friction(reference_lander(), true);
+  Smoothing sm;
+  sm.velocity = 1e-3;
+  sm.power = 1e-2;
+  const FootTrajectory tr = sample_in_leg(fast_paper_swing_step(2.0), step_frame(base, LegNumber(2)), 13);
+  double worst_fd = 0.0, worst_jet = 0.0;
+  int tested = 0;
+  for (std::size_t i = 1; i + 1 < tr.size(); ++i) {
+    LegSample<double> s;
+    Leg(base, LegNumber(2)).evaluate(tr[i], s);
+    LanderModel m = base;
+    const std::array<double, 3> x{{0.9, 0.0, -1.1}};
+    double slowest = 1e300;
+    for (std::size_t j = 0; j < 3; ++j) slowest = std::min(slowest, std::abs(s.kinematics.struts[j].extension_rate));
+    if (slowest < 1e-4) continue;  // a strut (nearly) at rest: no step to place
+    ++tested;
+    sm.brake = 0.2 * slowest;
+    for (std::size_t j = 0; j < 3; ++j) {
+      DriveModel& d = m.legs[1].struts[j].actuator.drive;
+      const double v = s.kinematics.struts[j].extension_rate, tw = x[j] * sm.brake;
+      d.brake_speed = tw + std::sqrt(tw * tw + v * v);  // the root v_b > 0 of v_b^2 - 2 x w v_b - v^2 = 0
+      const double e = 1.0 - brake_release(s.kinematics.struts[j].extension_rate, d.brake_speed, sm.brake, true).released;
+      ASSERT_GT(e, 0.05) << "strut " << j << " at t = " << tr[i].time << " is outside the step";
+      ASSERT_LT(e, 0.95) << "strut " << j << " at t = " << tr[i].time << " is outside the step";
+    }
+    const Leg leg(m, LegNumber(2));
+    Vec9 g, gj, fd;
+    const double value = adjoint_gradient(leg, EnergyMetric::Electrical, sm, tr[i], g);
+    EXPECT_NEAR(jet_gradient(leg, EnergyMetric::Electrical, sm, tr[i], gj), value, 1e-12 * std::abs(value));
+    for (int k = 0; k < 9; ++k) {
+      const double h = k < 6 ? 1e-6 : 1e-4;  // m, m/s; m/s^2
+      auto at = [&](double t) {
+        FootSample<double> f = tr[i];
+        if (k < 3) f.position(k) += t;
+        else if (k < 6) f.velocity(k - 3) += t;
+        else f.acceleration(k - 6) += t;
+        return primal_value(leg, EnergyMetric::Electrical, sm, f);
+      };
+      fd(k) = numdiff::central_derivative(at, 0.0, h, numdiff::Stencil::FivePoint);
+    }
+    const double scale = g.cwiseAbs().maxCoeff();
+    worst_fd = std::max(worst_fd, (g - fd).cwiseAbs().maxCoeff() / scale);
+    worst_jet = std::max(worst_jet, (g - gj).cwiseAbs().maxCoeff() / scale);
+    EXPECT_LE((g - fd).cwiseAbs().maxCoeff(), 1e-6 * scale) << "t = " << tr[i].time << "\n adjoint " << g.transpose()
+                                                            << "\n fd      " << fd.transpose();
+    EXPECT_LE((g - gj).cwiseAbs().maxCoeff(), 1e-10 * scale) << "t = " << tr[i].time << "\n adjoint " << g.transpose()
+                                                             << "\n jet     " << gj.transpose();
+    // The brake's slope is a large part of the gradient here: without the
+    // brake (same widths) the gradient's rate components differ by far more than the tolerances.
+    LanderModel free = m;
+    for (auto& st : free.legs[1].struts) st.actuator.drive.holding_brake = false;
+    Vec9 g_free;
+    adjoint_gradient(Leg(free, LegNumber(2)), EnergyMetric::Electrical, sm, tr[i], g_free);
+    EXPECT_GT((g - g_free).cwiseAbs().maxCoeff(), 1e-2 * scale) << "t = " << tr[i].time;
+  }
+  EXPECT_GE(tested, 8);
+  std::cout << tested << " samples across the brake's band: worst finite-difference mismatch " << worst_fd << ", worst Jet mismatch " << worst_jet
+            << " of the largest component\n";
+}
+
 TEST(SampleCostAdjoint, RunsOnAJetScalarGivingHessianVectorProducts) {
   // Branch-free and generic in the scalar: with a Jet<double, 1> primal the
   // sweep returns the gradient (value parts) and H d (derivative parts).

@@ -26,7 +26,7 @@ namespace {
 /// The default study's step over the 30 mm ridge with 100 samples, on the
 /// electrical metric. Widths <= 0: the scaled defaults (fractions of the
 /// start path's peaks, swing_study_problem.hpp).
-std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, double power) {
+std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, double power, const LanderModel& lander = default_lander()) {
   SwingProblemOptions o;
   o.samples = 100;
   o.limit_samples = 20;
@@ -34,13 +34,26 @@ std::shared_ptr<const SwingStudyProblem> electrical_problem(double velocity, dou
   o.clearance = 0.005;
   o.energy.metric = EnergyMetric::Electrical;
   if (velocity <= 0.0 || power <= 0.0) {
-    const SwingPeaks peaks = start_path_peaks(SwingSetup(default_lander(), o));
+    const SwingPeaks peaks = start_path_peaks(SwingSetup(lander, o));
     velocity = kDefaultVelocitySmoothing * peaks.speed;
     power = kDefaultPowerSmoothing * peaks.power;
+    o.energy.smoothing.brake = kDefaultBrakeSmoothing * peaks.speed;
   }
   o.energy.smoothing.velocity = velocity;
   o.energy.smoothing.power = power;
-  return std::make_shared<const SwingStudyProblem>(std::make_shared<const SwingSetup>(default_lander(), o), "test", "test:1");
+  return std::make_shared<const SwingStudyProblem>(std::make_shared<const SwingSetup>(lander, o), "test", "test:1");
+}
+
+/// The reference lander with a holding brake (or self-locking screw) on every
+/// drive that carries the load below `brake_speed`.
+LanderModel braked_lander(double brake_speed) {
+  LanderModel m = default_lander();
+  for (auto& leg : m.legs)
+    for (auto& s : leg.struts) {
+      s.actuator.drive.holding_brake = true;
+      s.actuator.drive.brake_speed = brake_speed;
+    }
+  return m;
 }
 
 /// A short crawl (4 samples per phase) of the gait_timing type on the
@@ -66,8 +79,8 @@ ContinuationSummary solve_then_continue(const StudyProblem& problem, const optim
 /// tightening every width by the factor; its numbers recomputed at its point.
 void expect_closed(const StudyProblem& problem, const ContinuationSummary& c) {
   for (const ContinuationRound& r : c.rounds)
-    std::printf("velocity %.3g m/s, power %.3g W: smoothed %.9g, exact %.9g, gap %.3g %%\n", r.smoothing.velocity, r.smoothing.power,
-                r.smoothed, r.exact, 100.0 * r.gap);
+    std::printf("velocity %.3g m/s, power %.3g W, brake %.3g m/s: smoothed %.9g, exact %.9g, gap %.3g %%\n", r.smoothing.velocity,
+                r.smoothing.power, r.smoothing.brake, r.smoothed, r.exact, 100.0 * r.gap);
   ASSERT_GE(c.rounds.size(), 2u);
   EXPECT_GT(c.rounds.front().gap, 1e-3) << "the wide smoothing must mislead here, else the test proves nothing";
   EXPECT_TRUE(c.converged) << c.warning;
@@ -78,6 +91,7 @@ void expect_closed(const StudyProblem& problem, const ContinuationSummary& c) {
     EXPECT_TRUE(c.rounds[k].feasible) << "round " << k;
     EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.velocity, 0.1 * c.rounds[k - 1].smoothing.velocity);
     EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.power, 0.1 * c.rounds[k - 1].smoothing.power);
+    EXPECT_DOUBLE_EQ(c.rounds[k].smoothing.brake, 0.1 * c.rounds[k - 1].smoothing.brake);
   }
   // Independent recomputation at the final point: the exact energy and the smoothed objective at the final widths.
   EXPECT_NEAR(c.exact, problem.exact_objective(c.x), 1e-12 * std::abs(c.exact));
@@ -93,6 +107,27 @@ TEST(SmoothingContinuation, DrivesTheGapUnderTenthOfAPercentOnTheElectricalMetri
   const auto exact_problem = problem->with_smoothing(Smoothing{false, 1.0, 1.0, 1.0});
   const auto p = exact_problem->make_problem();
   EXPECT_LE(p->max_violation(c.x, p->constraints(c.x)), 1e-6);
+}
+
+TEST(SmoothingContinuation, ClosesOnTheElectricalMetricWithAHoldingBrake) {
+  // Every drive holds with zero current below 0.2 mm/s, a tenth of the
+  // step's peak strut speed: the brake's smooth step is tightened with the
+  // other widths, from the scaled default (1 % of the peak speed).
+  const auto problem = electrical_problem(0.0, 0.0, braked_lander(2e-4));
+  const ContinuationSummary c = solve_then_continue(*problem, optim::SolverOptions());
+  expect_closed(*problem, c);
+  // The brake's width had to shrink too: at the final point, with the final
+  // velocity, power and force widths but the brake's starting width, the
+  // smoothed and exact energies are more than 0.1 % apart.
+  Smoothing wide_brake = c.smoothing;
+  wide_brake.brake = c.rounds.front().smoothing.brake;
+  const double with_wide_brake = problem->with_smoothing(wide_brake)->make_problem()->objective(c.x);
+  std::printf("at the final point with the starting brake width %.3g m/s: smoothed %.9g, exact %.9g\n", wide_brake.brake,
+              with_wide_brake, c.exact);
+  EXPECT_GT(std::abs(with_wide_brake - c.exact) / c.exact, 1e-3);
+  // And the brake saves energy here: the same point without it costs more.
+  const auto unbraked = electrical_problem(c.smoothing.velocity, c.smoothing.power);
+  EXPECT_GT(unbraked->exact_objective(c.x), c.exact);
 }
 
 TEST(SmoothingContinuation, NoRoundsWhenTheGapIsAlreadySmall) {

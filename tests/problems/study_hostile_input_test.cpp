@@ -86,6 +86,18 @@ TEST(StudyRanges, SmoothingWiderThanTheProblemsOwnSpeedsAndPowersIsRefused) {
                {"'energy.smoothing.power': 100 W is not small", "power rectifier away"}, true);
 }
 
+TEST(StudyRanges, BrakeWidthWiderThanTheProblemsOwnSpeedsIsRefusedWhenADriveHasABrake) {
+  const std::string braked = "name: hostile\nlander: " + std::string(LANDERGAIT_TEST_DATA_DIR) + "/braked_lander.yaml\n";
+  const std::string wide = with("  metric: positive_work\n", "  metric: electrical\n  smoothing: {brake: 0.5}\n");
+  EXPECT_EQ(error_of(with("name: hostile\n", braked), true), "") << "the braked lander file is valid";
+  std::string text = wide;
+  text.replace(0, std::string("name: hostile\n").size(), braked);
+  expect_error(text, {"'energy.smoothing.brake': 0.5 m/s is not small against the start path's peak actuator speed", "holding brake away"},
+               true);
+  // Without a brake the width does nothing, and is not refused.
+  EXPECT_EQ(error_of(wide, true), "");
+}
+
 TEST(StudyMemory, CountsThatCannotFitStateTheMemoryTheyNeed) {
   expect_error(with("    max_evaluations: 5\n", "    max_evaluations: 5\n    starts: 1e12\n"),
                {"'solvers[0].starts'"});  // beyond a whole number: refused before any allocation

@@ -50,7 +50,7 @@ problem:
     - {time: 64, forward: 0.11, height: 0.02}
 energy:
   metric: electrical
-  smoothing: {enabled: true, power: 0.002, velocity: 0.0002, force: 0.00001}
+  smoothing: {enabled: true, power: 0.002, velocity: 0.0002, force: 0.00001, brake: 0.000003}
 solvers:
   - name: ipopt
     label: ip
@@ -155,6 +155,7 @@ TEST(StudyFile, FullExample) {
   EXPECT_EQ(o.energy.smoothing.power, 0.002);
   EXPECT_EQ(o.energy.smoothing.velocity, 0.0002);
   EXPECT_EQ(o.energy.smoothing.force, 0.00001);
+  EXPECT_EQ(o.energy.smoothing.brake, 0.000003);
 
   ASSERT_EQ(s.solvers.size(), 3u);
   const lp::StudySolver& ip = s.solvers[0];
@@ -347,6 +348,10 @@ TEST(StudyFileErrors, Energy) {
                {"study.yaml:2:", "'energy.metric'", "unknown energy metric 'kinetic' (positive_work, absolute_work, net_work, electrical)"});
   expect_error("energy:\n  metric: net_work\n  smoothing: {power: 0}\nsolvers: [ipopt]\n", {"'energy.smoothing.power': must be positive"});
   expect_error("energy:\n  smoothing: {velocity: 1e-4, width: 2}\nsolvers: [ipopt]\n", {"'energy.smoothing.width': unknown key"});
+  expect_error("energy:\n  smoothing: {brake: 0}\nsolvers: [ipopt]\n", {"study.yaml:2:", "'energy.smoothing.brake': must be positive"});
+  expect_error("energy:\n  smoothing: {brake: -1e-6}\nsolvers: [ipopt]\n", {"'energy.smoothing.brake': must be positive"});
+  expect_error("energy:\n  smoothing: {brake: 1e300}\nsolvers: [ipopt]\n", {"'energy.smoothing.brake'", "out of range"});
+  expect_error("energy:\n  smoothing: {brake: fast}\nsolvers: [ipopt]\n", {"'energy.smoothing.brake'"});
   expect_error("energy: positive_work\nsolvers: [ipopt]\n", {"'energy': expected a map"});
 }
 

@@ -55,10 +55,11 @@ LegEnergyEvaluator::LegEnergyEvaluator(const LanderModel& lander, LegNumber leg,
     : leg_(lander, leg), limits_(lander.limits), options_(options),
       kernel_(&detail::sample_kernel(options_.instruction_set)) {
   const Smoothing& s = options_.smoothing;
-  if (!(s.velocity > 0.0) || !(s.power > 0.0) || !(s.force > 0.0) || !std::isfinite(s.velocity + s.power + s.force))
+  if (!(s.velocity > 0.0) || !(s.power > 0.0) || !(s.force > 0.0) || !(s.brake > 0.0) ||
+      !std::isfinite(s.velocity + s.power + s.force + s.brake))
     throw InputError("energy options: smoothing parameters must be positive and finite (velocity " +
                      std::to_string(s.velocity) + " m/s, power " + std::to_string(s.power) + " W, force " +
-                     std::to_string(s.force) + " N)");
+                     std::to_string(s.force) + " N, brake " + std::to_string(s.brake) + " m/s)");
   if (options_.phase.empty()) throw InputError("energy options: the phase name is empty");
 }
 

@@ -28,6 +28,7 @@ struct Smoothing {
   double velocity = 1e-4;       ///< m/s: sgn(v) ~ tanh(v / velocity)
   double power = 1e-3;          ///< W: max(P,0) ~ (P + sqrt(P^2 + power^2)) / 2
   double force = 1e-6;          ///< N: |F_perp| ~ sqrt(Fy^2 + Fz^2 + force^2) - force
+  double brake = 1e-6;          ///< m/s: the holding brake's dead band |v| < v_b ~ a step of this width (brake_release)
 };
 
 namespace smooth {
@@ -76,6 +77,45 @@ template <class S> S motoring(const S& power, const S& v, double eps, double eps
   return select(moving * moving * power > S(0), S(1), S(0));
 }
 }  // namespace smooth
+
+/// The holding brake's engagement e (1: the brake carries the load, 0: the
+/// motor does) as the share of the motor's torque that is left, 1 - e, with
+/// tanh x, which the derivative reuses (brake_release_slope).
+template <class S> struct BrakeRelease {
+  S released{0};  ///< 1 - e: the torque is the unbraked torque times this
+  S tanh_x{1};
+};
+
+/// Exact: the dead band e = [|v| < v_b]. Smooth: a step of width w around
+/// |v| = v_b, e = (1 + tanh x) / (1 + tanh x0) with x = (v_b^2 - v^2) / (2 v_b w)
+/// and x0 = v_b / (2 w). Near the band's edge x ~ (v_b - |v|) / w; x is a
+/// polynomial in v, so e is smooth at v = 0 too; e = 1 at v = 0 for every
+/// width (a load held at rest costs no current, as in the exact band: the
+/// same reason as smooth::motoring's); e -> the exact band as w -> 0.
+/// 1 - e = (tanh x0 - tanh x) / (1 + tanh x0) is computed as such, so it is
+/// exactly 0 at rest on every scalar (a Jet divides by multiplying with the
+/// reciprocal, and (1 + t) / (1 + t) would leave round-off there).
+template <class S> BrakeRelease<S> brake_release(const S& v, double brake_speed, double width, bool on) {
+  BrakeRelease<S> b;
+  if (!on) {
+    b.released = select(v * v < S(brake_speed * brake_speed), S(0), S(1));
+    return b;
+  }
+  using std::tanh;
+  const double x0 = brake_speed * brake_speed / (2.0 * brake_speed * width);  // x at v = 0, computed as x is
+  const double t0 = std::tanh(x0);
+  b.tanh_x = tanh((S(brake_speed * brake_speed) - v * v) / S(2.0 * brake_speed * width));
+  b.released = (S(t0) - b.tanh_x) / S(1.0 + t0);
+  return b;
+}
+
+/// d(1 - e)/dv of brake_release (exact: 0, the derivative of the branch
+/// taken): -(1 - tanh^2 x) / (1 + tanh x0) dx/dv, dx/dv = -v / (v_b w).
+template <class S> S brake_release_slope(const BrakeRelease<S>& b, const S& v, double brake_speed, double width, bool on) {
+  if (!on) return S(0);
+  const double t0 = std::tanh(brake_speed * brake_speed / (2.0 * brake_speed * width));
+  return (S(1) - b.tanh_x * b.tanh_x) * v / S((1.0 + t0) * brake_speed * width);
+}
 
 /// Everything about one actuator at one sample.
 template <class S> struct ActuatorSample {
@@ -204,10 +244,7 @@ ActuatorSample<S> actuator_sample(const ActuatorModel& a, EnergyMetric metric, c
   S torque = out.force * S(k) * (motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward));
   if (d.holding_brake) {
     // The brake (or a self-locking screw) carries the load at rest, at zero current.
-    using std::exp;
-    const S engaged = sm.enabled ? exp(-(v * v) / S(d.brake_speed * d.brake_speed))
-                                 : select(v * v < S(d.brake_speed * d.brake_speed), S(1), S(0));
-    torque = torque * (S(1) - engaged);
+    torque = torque * brake_release(v, d.brake_speed, sm.brake, sm.enabled).released;
   }
   out.current = torque / S(d.torque_constant) + S(d.no_load_current) * smooth::sign(omega, sm.velocity / k, sm.enabled);
   out.electrical = S(d.torque_constant) * omega * out.current + S(d.resistance) * out.current * out.current;

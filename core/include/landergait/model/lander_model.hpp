@@ -83,6 +83,13 @@ struct LanderModel {
   Vec3 gravity_in_leg(LegNumber leg) const {
     return legs[static_cast<std::size_t>(leg.index())].mount_rotation.transpose() * gravity_world;
   }
+  /// Whether any drive has a holding brake (the brake's smoothing width matters).
+  bool has_holding_brake() const {
+    for (const LegModel& leg : legs)
+      for (const StrutModel& s : leg.struts)
+        if (s.actuator.drive.holding_brake) return true;
+    return false;
+  }
 };
 
 }  // namespace landergait

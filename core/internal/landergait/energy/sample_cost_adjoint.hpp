@@ -197,11 +197,11 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
     const S motoring = on ? S(0.5) * (S(1) + tp) * (S(1) - gp) : smooth::motoring(power, v, sm.power, sm.velocity, false);
     const S eff = motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward);
     const S torque0 = force * S(k) * eff;
-    S engaged{0}, torque = torque0;
+    BrakeRelease<S> brake;
+    S torque = torque0;
     if (d.holding_brake) {
-      engaged = on ? exp(-(v * v) / S(d.brake_speed * d.brake_speed))
-                   : select(v * v < S(d.brake_speed * d.brake_speed), S(1), S(0));
-      torque = torque0 * (S(1) - engaged);
+      brake = brake_release(v, d.brake_speed, sm.brake, on);
+      torque = torque0 * brake.released;
     }
     const S sgn_w = smooth::sign(omega, sm.velocity / k, on);
     const S current = torque / S(d.torque_constant) + S(d.no_load_current) * sgn_w;
@@ -221,9 +221,9 @@ S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothin
     const S torque_bar = current_bar / S(d.torque_constant);
     S torque0_bar = torque_bar;
     if (d.holding_brake) {
-      // torque = torque0 (1 - engaged), engaged = exp(-v^2 / v_b^2) (exact: a constant branch)
-      torque0_bar = torque_bar * (S(1) - engaged);
-      if (on) v_bar += torque_bar * torque0 * engaged * S(2.0 / (d.brake_speed * d.brake_speed)) * v;
+      // torque = torque0 (1 - e), 1 - e = brake_release(v) (exact: a constant branch)
+      torque0_bar = torque_bar * brake.released;
+      if (on) v_bar += torque_bar * torque0 * brake_release_slope(brake, v, d.brake_speed, sm.brake, on);
     }
     // torque0 = F k (s / eta_f + (1 - s) eta_b), s = step(P)
     force_bar = torque0_bar * S(k) * eff;

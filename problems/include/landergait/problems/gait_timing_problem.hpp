@@ -133,10 +133,11 @@ struct GaitPeaks {
 GaitPeaks baseline_peaks(const GaitTimingSetup& setup);
 /// The setup's options with default smoothing widths scaled to the
 /// baseline's own peaks (kDefaultGaitVelocitySmoothing and
-/// kDefaultGaitPowerSmoothing of them; a width stays as it is when its peak
-/// is zero): a crawl of 5 s phases moves its struts at mm/s, so the energy
-/// model's fixed 0.1 mm/s and 1 mW defaults are no fit for every gait.
-constexpr double kDefaultGaitVelocitySmoothing = 1e-2, kDefaultGaitPowerSmoothing = 1e-2;
+/// kDefaultGaitBrakeSmoothing of the peak speed, kDefaultGaitPowerSmoothing
+/// of the peak power; a width stays as it is when its peak is zero): a crawl
+/// of 5 s phases moves its struts at mm/s, so the energy model's fixed
+/// 0.1 mm/s and 1 mW defaults are no fit for every gait.
+constexpr double kDefaultGaitVelocitySmoothing = 1e-2, kDefaultGaitPowerSmoothing = 1e-2, kDefaultGaitBrakeSmoothing = 1e-2;
 GaitTimingOptions with_scaled_smoothing(const GaitTimingSetup& setup);
 
 /// The most violated requirement at x (after a solve that failed or was

@@ -19,7 +19,7 @@ namespace landergait::problems {
 struct ContinuationOptions {
   /// Stop when |smoothed - exact| <= tolerance * |exact| (0.1 %).
   double tolerance = 1e-3;
-  /// Each round multiplies the velocity, power and force widths by this.
+  /// Each round multiplies the velocity, power, force and brake widths by this.
   double factor = 0.1;
   /// Re-solves at most this many times; then the gap is reported as a warning.
   int max_rounds = 6;

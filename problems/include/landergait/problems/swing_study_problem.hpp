@@ -60,8 +60,9 @@ SwingPeaks start_path_peaks(const SwingSetup& setup);
 
 /// Default smoothing widths as fractions of the start path's own peaks
 /// (used when the study sets no 'energy.smoothing'): a 100 s step moves its
-/// struts at mm/s, a 1 s step at m/s, so no fixed width fits both.
-constexpr double kDefaultVelocitySmoothing = 1e-2, kDefaultPowerSmoothing = 1e-2;
+/// struts at mm/s, a 1 s step at m/s, so no fixed width fits both. The
+/// holding brake's width is a speed too, so it scales with the peak speed.
+constexpr double kDefaultVelocitySmoothing = 1e-2, kDefaultPowerSmoothing = 1e-2, kDefaultBrakeSmoothing = 1e-2;
 
 /// The options of a swing_via_points problem; throws std::invalid_argument for another type.
 const SwingProblemOptions& swing_options(const StudyProblem& problem);
