@@ -4,8 +4,10 @@
 // and NLopt's SLSQP, against the baseline gait (equal phases, the gait
 // file's shifts). Prints the variables, which of them lie on a bound, the
 // energy split, and for a failed solve the most violated requirement; with
-// --bound-scan also the split with each duration at its bounds, and with
-// --point all of it at a given point instead of a solve (docs/gait-timing.md).
+// --bound-scan also the split with each duration at its bounds (and the
+// step length, with --step-length-bounds, at its bounds and around its
+// optimum), and with --point all of it at a given point instead of a solve
+// (docs/gait-timing.md).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -41,7 +43,14 @@ int main(int argc, char** argv) {
   std::vector<double> point;
   app.add_option("--point", point, "evaluate this point (the variables in order, e.g. a study's best_x) instead of solving")->delimiter(',');
   app.add_option("--shift-forward-range", o.shift_forward_range, "m, half-width of the forward shift bounds");
+  std::vector<double> step_bounds;
+  app.add_option("--step-length-bounds", step_bounds, "m, MIN,MAX: the step length a variable too")->delimiter(',')->expected(2);
   CLI11_PARSE(app, argc, argv);
+  if (!step_bounds.empty()) {
+    o.optimise_step_length = true;
+    o.step_length_min = step_bounds[0];
+    o.step_length_max = step_bounds[1];
+  }
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress line by line, also into a file
   try {
     const LanderModel lander = default_lander();
@@ -60,7 +69,7 @@ int main(int argc, char** argv) {
           const optim::RunRecord r = optim::solve(solvers.front(), *problem, so);
           const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
           const auto exact = [&](const Eigen::VectorXd& at) {
-            return GaitCycleEvaluator(setup->lander(), setup->decode(at)).evaluate().energy_of(o.energy.metric).total / setup->distance();
+            return GaitCycleEvaluator(setup->lander(), setup->decode(at)).evaluate().energy_of(o.energy.metric).total / setup->distance(at);
           };
           std::printf("%-24s %14.2f %14.2f %s%s\n", name.c_str(), exact(setup->baseline()), exact(x), std::string(to_string(r.status)).c_str(),
                       r.feasible ? "" : " (infeasible)");
@@ -107,6 +116,23 @@ int main(int argc, char** argv) {
             const problems::GaitViolation mv = problems::most_violated(*setup, moved);
             if (mv.any && mv.scaled > 1e-6) std::printf("    violates: %s\n", mv.what.c_str());  // not the solver's round-off
           }
+      // The step length at its bounds and around the optimum (the closing shift takes the change).
+      const int L = setup->step_length_variable();
+      if (bound_scan && L >= 0)
+        for (const double at : {lo(L), 0.5 * x(L), 0.75 * x(L), 0.9 * x(L), 1.1 * x(L), 1.25 * x(L), 1.5 * x(L), hi(L)}) {
+          if (at < lo(L) || at > hi(L)) continue;
+          Eigen::VectorXd moved = x;
+          moved(L) = at;
+          char moved_name[64];
+          std::snprintf(moved_name, sizeof moved_name, "step_length=%.4g", at);
+          try {
+            report(moved_name, moved);
+            const problems::GaitViolation mv = problems::most_violated(*setup, moved);
+            if (mv.any && mv.scaled > 1e-6) std::printf("    violates: %s\n", mv.what.c_str());
+          } catch (const InputError& e) {  // a step the legs cannot make
+            std::printf("%-22s %s\n", moved_name, e.what());
+          }
+        }
     };
     if (!point.empty()) {  // a point from elsewhere (a study's best point), no solve
       if (static_cast<int>(point.size()) != problem->num_variables())

@@ -61,6 +61,15 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
   if (!(o.clearance >= 0.0)) bad("clearance", "must not be negative, got " + format_number(o.clearance) + " m");
   if (o.samples_per_phase != 0 && (o.samples_per_phase < 2 || o.samples_per_phase > 1000))
     bad("samples_per_phase", "must be 0 (the gait's) or 2..1000, got " + std::to_string(o.samples_per_phase));
+  const std::string step_bounds = "[" + format_number(o.step_length_min) + ", " + format_number(o.step_length_max) + "] m";
+  if (o.optimise_step_length) {
+    if (!(o.step_length_min > 0.0 && o.step_length_min < o.step_length_max && std::isfinite(o.step_length_max)))
+      bad("step_length_bounds", "need 0 < min < max, got " + step_bounds);
+    if (!(gait.step_length >= o.step_length_min && gait.step_length <= o.step_length_max))
+      bad("step_length_bounds", step_bounds + " must hold the gait's step_length " + format_number(gait.step_length) + " m (the baseline's)");
+  } else if (o.step_length_min != 0.0 || o.step_length_max != 0.0) {
+    bad("step_length_bounds", "given (" + step_bounds + ") but the step length is not a variable (optimise_step_length: true)");
+  }
 
   // The baseline: the gait's order, shifts and via points; equal phases.
   if (o.samples_per_phase) baseline_.samples_per_phase = o.samples_per_phase;
@@ -116,6 +125,13 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
     add(shifts, n, "m", n, optim::Bounds::between(v - o.shift_sideways_range, v + o.shift_sideways_range));
   }
   sets_ = {shift_d, swing_d, shifts};
+  if (o.optimise_step_length) {
+    GaitVariableSet step{"step_length", {}, {}, {}, {}};
+    add(step, "step_length", "m", "step_length", optim::Bounds::between(o.step_length_min, o.step_length_max));
+    step_length_variable_ = static_cast<int>(shift_d.components.size() + swing_d.components.size() + shifts.components.size());
+    step_length_parameter_ = index_of("step_length");
+    sets_.push_back(step);
+  }
   if (o.optimise_via_points)
     for (int k = 0; k < 4; ++k) {
       const GaitStep& s = baseline_.steps[static_cast<std::size_t>(k)];
@@ -152,8 +168,11 @@ GaitTimingSetup::GaitTimingSetup(const LanderModel& lander, const GaitSpec& gait
                     : o.min_speed > 0.0      ? distance_ / o.min_speed
                                              : optim::kInfinity;
   const std::string limit_key = o.cycle_time > 0.0 ? "cycle_time" : o.min_speed > 0.0 ? "min_speed" : "max_cycle_time";
-  if (max_cycle_time_ < 4 * (o.shift_duration_min + o.swing_duration_min))
-    bad(limit_key, "the cycle time " + std::string(o.cycle_time > 0.0 ? "" : "limit ") + format_number(max_cycle_time_) +
+  // With min_speed the longest step allows the longest cycle.
+  const double longest_limit = o.min_speed > 0.0 && o.optimise_step_length ? max_cycle_time_ * o.step_length_max / baseline_.step_length
+                                                                           : max_cycle_time_;
+  if (longest_limit < 4 * (o.shift_duration_min + o.swing_duration_min))
+    bad(limit_key, "the cycle time " + std::string(o.cycle_time > 0.0 ? "" : "limit ") + format_number(longest_limit) +
                        " s is below the shortest cycle the duration bounds allow (" +
                        format_number(4 * (o.shift_duration_min + o.swing_duration_min)) + " s)");
   if (o.cycle_time > 4 * (o.shift_duration_max + o.swing_duration_max))
@@ -236,7 +255,29 @@ std::string GaitTimingSetup::variable_unit(int index) const {
   return "";
 }
 
-double GaitTimingSetup::objective_of(double e) const { return options_.objective == GaitObjective::PerMetre ? e / distance_ : e; }
+double GaitTimingSetup::distance(const Eigen::VectorXd& x) const {
+  // The cycle's body path is linear in the step length (the closing shift ends one step on): so is its length.
+  return step_length_variable_ < 0 ? distance_ : distance_ * x(step_length_variable_) / baseline_.step_length;
+}
+
+double GaitTimingSetup::max_cycle_time(const Eigen::VectorXd& x) const {
+  return options_.min_speed > 0.0 && step_length_variable_ >= 0 ? distance(x) / options_.min_speed : max_cycle_time_;
+}
+
+double GaitTimingSetup::objective_of(double e, const Eigen::VectorXd& x) const {
+  return options_.objective == GaitObjective::PerMetre ? e / distance(x) : e;
+}
+
+Eigen::VectorXd GaitTimingSetup::objective_gradient(double e, const Eigen::VectorXd& de, const Eigen::VectorXd& x) const {
+  if (options_.objective == GaitObjective::PerCycle) return de;
+  // J = E / d with d proportional to the step length L: dJ/dL = (dE/dL - E / L) / d.
+  const double d = distance(x);
+  Eigen::VectorXd g = de / d;
+  if (step_length_variable_ >= 0) {
+    g(step_length_parameter_) -= e / x(step_length_variable_) / d;
+  }
+  return g;
+}
 
 optim::Bounds GaitTimingSetup::row_bounds(const CycleRow& row) const {
   const GaitTimingOptions& o = options_;
@@ -286,14 +327,14 @@ class EnergyCost : public optim::CostTerm {
   explicit EnergyCost(std::shared_ptr<GaitCache> c) : CostTerm("energy"), cache_(std::move(c)) {}
   double value(const optim::VariableValues& x) const override {
     cache_->at(x.flat(), false);
-    return cache_->setup->objective_of(cache_->rows.energy);
+    return cache_->setup->objective_of(cache_->rows.energy, x.flat());
   }
   bool fill_gradient_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     cache_->at(x.flat(), true);
+    const Eigen::VectorXd dJ = cache_->setup->objective_gradient(cache_->rows.energy, cache_->rows.energy_gradient, x.flat());
     for (const auto& s : cache_->setup->sets())
       if (s.name == set)
-        for (std::size_t i = 0; i < s.parameters.size(); ++i)
-          g(static_cast<Eigen::Index>(i)) = cache_->setup->objective_of(cache_->rows.energy_gradient(s.parameters[i]));
+        for (std::size_t i = 0; i < s.parameters.size(); ++i) g(static_cast<Eigen::Index>(i)) = dJ(s.parameters[i]);
     return true;
   }
 
@@ -302,17 +343,29 @@ class EnergyCost : public optim::CostTerm {
 };
 
 /// The cycle time: the sum of all eight durations, at most T (or exactly T).
+/// With min_speed and a variable step length the limit moves with the
+/// step: the row is T - L / (min_speed L0 / d0) (seconds per metre of step, `per_step`), at most 0.
 class CycleTime : public optim::ConstraintSet {
  public:
-  CycleTime(optim::Bounds bounds, double nominal) : ConstraintSet("cycle_time", {bounds}, {"T"}) { set_row_scales({nominal}); }
+  CycleTime(optim::Bounds bounds, double nominal, double per_step = 0.0)
+      : ConstraintSet("cycle_time", {bounds}, {per_step != 0.0 ? "T - distance / min_speed" : "T"}), per_step_(per_step) {
+    set_row_scales({nominal});
+  }
   void evaluate(const optim::VariableValues& x, Eigen::Ref<Eigen::VectorXd> g) const override {
     g(0) = x.at("shift_durations").sum() + x.at("swing_durations").sum();
+    if (per_step_ != 0.0) g(0) -= per_step_ * x.at("step_length")(0);
   }
-  bool fill_jacobian_block(const std::string&, const optim::VariableValues&, Eigen::Ref<Eigen::MatrixXd> b) const override {
-    b.setOnes();
+  bool fill_jacobian_block(const std::string& set, const optim::VariableValues&, Eigen::Ref<Eigen::MatrixXd> b) const override {
+    if (set == "step_length") b.setConstant(-per_step_);
+    else b.setOnes();
     return true;
   }
-  bool depends_on(const std::string& set) const override { return set == "shift_durations" || set == "swing_durations"; }
+  bool depends_on(const std::string& set) const override {
+    return set == "shift_durations" || set == "swing_durations" || (set == "step_length" && per_step_ != 0.0);
+  }
+
+ private:
+  double per_step_;
 };
 
 /// Sampled rows of the cycle layout (a subset, in layout order).
@@ -377,7 +430,11 @@ std::unique_ptr<optim::Problem> make_gait_timing_problem(std::shared_ptr<const G
   const GaitSpec& g = setup->baseline_gait();
   double base_cycle = 0.0;
   for (const GaitStep& s : g.steps) base_cycle += s.shift_duration + s.swing_duration;
-  if (std::isfinite(setup->max_cycle_time()))
+  const GaitTimingOptions& o = setup->options();
+  if (o.min_speed > 0.0 && setup->step_length_variable() >= 0)
+    problem->add_constraint_set(std::make_unique<CycleTime>(optim::Bounds::at_most(0.0), base_cycle,
+                                                            setup->distance() / g.step_length / o.min_speed));
+  else if (std::isfinite(setup->max_cycle_time()))
     problem->add_constraint_set(std::make_unique<CycleTime>(
         setup->cycle_time_fixed() ? optim::Bounds::equal_to(setup->max_cycle_time()) : optim::Bounds::at_most(setup->max_cycle_time()), base_cycle));
   const CycleRowLayout& layout = setup->layout();
@@ -413,7 +470,7 @@ std::unique_ptr<optim::Problem> make_gait_timing_problem(std::shared_ptr<const G
     problem->add_constraint_set(std::make_unique<CycleRows>(set, cache, rows, std::move(bounds), std::move(names), std::move(scales)));
   }
   const CycleRowsResult base = setup->baseline_evaluator().evaluate_rows(setup->options().energy.metric, setup->options().energy.smoothing, layout, false);
-  problem->set_objective_scale(std::max(std::abs(setup->objective_of(base.energy)), 1e-6));
+  problem->set_objective_scale(std::max(std::abs(setup->objective_of(base.energy, setup->baseline())), 1e-6));
   return problem;
 }
 
@@ -481,12 +538,12 @@ GaitViolation most_violated(const GaitTimingSetup& setup, const Eigen::VectorXd&
   const GaitSpec g = setup.decode(x);
   double T = 0.0;
   for (const GaitStep& s : g.steps) T += s.shift_duration + s.swing_duration;
-  consider(T - setup.max_cycle_time(), setup.max_cycle_time(),
+  const double limit = setup.max_cycle_time(x);
+  consider(T - limit, limit,
            "cycle time " + format_number(T) + " s above its " + (setup.cycle_time_fixed() ? "fixed value " : "limit ") +
-               format_number(setup.max_cycle_time()) + " s");
+               format_number(limit) + " s");
   if (setup.cycle_time_fixed())
-    consider(setup.max_cycle_time() - T, setup.max_cycle_time(),
-             "cycle time " + format_number(T) + " s below its fixed value " + format_number(setup.max_cycle_time()) + " s");
+    consider(limit - T, limit, "cycle time " + format_number(T) + " s below its fixed value " + format_number(limit) + " s");
   const GaitCycleEvaluator cycle(setup.lander(), g);
   const EnergyOptions& e = setup.options().energy;
   const CycleRowsResult rows = cycle.evaluate_rows(e.metric, e.smoothing, setup.layout(), false);

@@ -23,12 +23,13 @@ using namespace detail;  // the shared checked reads and ranges
 
 constexpr const char* kName = "gait_timing";
 
-void read_bounds(YamlReader& p, const std::string& key, double& lo, double& hi) {
+void read_bounds(YamlReader& p, const std::string& key, double& lo, double& hi, const std::string& unit = "s", double max = kMaxDuration) {
   if (!p.has(key)) return;
   const std::vector<double> b = p.numbers(key);
-  if (b.size() != 2) p.fail_at(key, "expected [min, max] (s)");
-  if (!(b[0] > 0.0 && b[0] < b[1])) p.fail_at(key, "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] s");
-  p.check_range(key, b[1], 0.0, kMaxDuration, "s (max)", true);
+  if (b.size() != 2) p.fail_at(key, "expected [min, max] (" + unit + ")");
+  if (!(b[0] > 0.0 && b[0] < b[1]))
+    p.fail_at(key, "need 0 < min < max, got [" + format_number(b[0]) + ", " + format_number(b[1]) + "] " + unit);
+  p.check_range(key, b[1], 0.0, max, unit + " (max)", true);
   lo = b[0];
   hi = b[1];
 }
@@ -65,6 +66,12 @@ std::string read_options(YamlReader& p, GaitTimingOptions& o, LegOrderOption& or
   o.optimise_via_points = p.flag_or("optimise_via_points", o.optimise_via_points);
   o.via_time_gap = positive(p, "via_time_gap", o.via_time_gap, "", 0.5);
   o.via_height_max = positive(p, "via_height_max", o.via_height_max, "m", kMaxDistance);
+  o.optimise_step_length = p.flag_or("optimise_step_length", o.optimise_step_length);
+  if (p.has("step_length_bounds") && !o.optimise_step_length)
+    p.fail_at("step_length_bounds", "the step length is not a variable: add 'optimise_step_length: true' or drop the bounds");
+  if (o.optimise_step_length && !p.has("step_length_bounds"))
+    p.fail_at("optimise_step_length", "needs 'step_length_bounds: [min, max]' (m)");
+  read_bounds(p, "step_length_bounds", o.step_length_min, o.step_length_max, "m", kMaxDistance);
   o.max_cycle_time = non_negative(p, "max_cycle_time", o.max_cycle_time, "s", 8 * kMaxDuration);
   o.min_speed = non_negative(p, "min_speed", o.min_speed, "m/s", kMaxDistance);
   if (p.has("max_cycle_time") && p.has("min_speed")) p.fail_at("min_speed", "give max_cycle_time or min_speed, not both");
@@ -179,9 +186,13 @@ std::string GaitTimingStudyProblem::summary() const {
   const GaitTimingSetup& s = *setup_;
   return std::string(kName) + ", gait '" + s.baseline_gait().name + "', energy " + s.objective_unit() + ", " +
          std::to_string(s.variable_count()) + " variables" + (s.options().optimise_via_points ? " (with every leg's via points)" : "") +
-         (std::isfinite(s.max_cycle_time()) ? std::string(s.cycle_time_fixed() ? ", cycle of " : ", cycle at most ") +
-                                                   format_number(s.max_cycle_time()) + " s"
-                                             : "") +
+         (s.step_length_variable() >= 0 ? " (with the step length in [" + format_number(s.options().step_length_min) + ", " +
+                                              format_number(s.options().step_length_max) + "] m)"
+                                        : "") +
+         (s.step_length_variable() >= 0 && s.options().min_speed > 0.0 ? ", speed at least " + format_number(s.options().min_speed) + " m/s"
+          : std::isfinite(s.max_cycle_time())
+              ? std::string(s.cycle_time_fixed() ? ", cycle of " : ", cycle at most ") + format_number(s.max_cycle_time()) + " s"
+              : "") +
          (every_leg_order_ ? ", every distinct leg order (swept)" : "") + ", " +
          std::to_string(s.baseline_gait().samples_per_phase) + " samples per phase";
 }
@@ -197,7 +208,7 @@ std::shared_ptr<const StudyProblem> GaitTimingStudyProblem::with_smoothing(const
 }
 
 double GaitTimingStudyProblem::exact_objective(const Eigen::VectorXd& x) const {
-  return setup_->objective_of(cycle_at(*setup_, x).energy_of(setup_->options().energy.metric).total);
+  return setup_->objective_of(cycle_at(*setup_, x).energy_of(setup_->options().energy.metric).total, x);
 }
 
 void GaitTimingStudyProblem::check(const std::string& context) const {
@@ -207,7 +218,7 @@ void GaitTimingStudyProblem::check(const std::string& context) const {
   } catch (const InputError& e) {
     throw InputError(context + ": the baseline gait: " + e.what());
   }
-  const double f = setup_->objective_of(r.energy_of(setup_->options().energy.metric).total);
+  const double f = setup_->objective_of(r.energy_of(setup_->options().energy.metric).total, setup_->baseline());
   if (!std::isfinite(f)) throw InputError(context + ": the baseline gait gives a non-finite energy");
   const Smoothing& sm = setup_->options().energy.smoothing;
   if (!sm.enabled) return;
@@ -249,14 +260,15 @@ PointReport GaitTimingStudyProblem::describe(const Eigen::VectorXd& x) const {
     if (hi(i) - x(i) <= tol) rep.active_bounds.push_back(v + ": at its upper bound " + format_number(hi(i)));
   }
   // Active rows, named by phase, leg and time.
-  const double off = r.duration - setup.max_cycle_time(), tolerance = kActiveTolerance * setup.max_cycle_time();
+  const double limit = setup.max_cycle_time(x);
+  const double off = r.duration - limit, tolerance = kActiveTolerance * limit;
   if (setup.cycle_time_fixed())
     rep.active_constraints.push_back("cycle time " + format_number(r.duration) + " s: " +
                                      (std::abs(off) > tolerance ? "violates its fixed value " : "at its fixed value ") +
-                                     format_number(setup.max_cycle_time()) + " s");
-  else if (std::isfinite(setup.max_cycle_time()) && -off <= tolerance)
+                                     format_number(limit) + " s");
+  else if (std::isfinite(limit) && -off <= tolerance)
     rep.active_constraints.push_back("cycle time " + format_number(r.duration) + " s: " +
-                                     (off > 0.0 ? "violates its limit " : "at its limit ") + format_number(setup.max_cycle_time()) + " s");
+                                     (off > 0.0 ? "violates its limit " : "at its limit ") + format_number(limit) + " s");
   const GaitCycleEvaluator cycle(setup.lander(), setup.decode(x));
   const EnergyOptions& e = setup.options().energy;
   const CycleRowsResult rows = cycle.evaluate_rows(e.metric, e.smoothing, setup.layout(), false);
@@ -276,7 +288,7 @@ PointReport GaitTimingStudyProblem::describe(const Eigen::VectorXd& x) const {
 double GaitTimingStudyProblem::write_solution(const std::filesystem::path& file, const Eigen::VectorXd& x) const {
   const GaitCycleResult r = cycle_at(*setup_, x);
   write_file_atomically(file.string(), gait_series_csv(r));
-  return setup_->objective_of(r.energy_of(setup_->options().energy.metric).total);
+  return setup_->objective_of(r.energy_of(setup_->options().energy.metric).total, x);
 }
 
 std::shared_ptr<const StudyProblemType> gait_timing_study_problem_type() { return std::make_shared<const GaitTimingType>(); }

@@ -109,7 +109,7 @@ void bind_cycle(py::module_& m) {
         return legs;
       }, "leg numbers 1..4 in swing order (docs/conventions.md)")
       .def_property_readonly("parameter_names", &gait_parameter_names, "the free parameters, in parameters() order")
-      .def("parameters", &gait_parameters, "the free parameters (start offset, shifts, durations, via points)")
+      .def("parameters", &gait_parameters, "the free parameters (start offset, shifts, durations, step length, via points)")
       .def("with_parameters", [](const GaitSpec& g, const Eigen::VectorXd& theta) {
         if (theta.size() != gait_parameters(g).size())
           throw InputError("gait parameters: " + std::to_string(theta.size()) + " values, expected " +

@@ -110,8 +110,9 @@ TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   g.steps[3].own_via_points = true;
   g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
   const std::vector<std::string> names = gait_parameter_names(g);
-  ASSERT_EQ(names.size(), 25u + 15u + 3u);
-  EXPECT_EQ(names[25], "step2_via_time1");
+  ASSERT_EQ(names.size(), 26u + 15u + 3u);
+  EXPECT_EQ(names[16], "step_length");
+  EXPECT_EQ(names[26], "step2_via_time1");
   EXPECT_EQ(names.back(), "step4_via_height1");
   CycleRowOptions o;
   o.leg_margins = {kStrokeLowerMargin, kForceMargin + 1, kPowerMargin, kHookeMargin + 3};  // a few of each kind, for speed
@@ -131,6 +132,9 @@ TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   EXPECT_FALSE(has(5, "step2_via_height5"));
   EXPECT_TRUE(has(7, "step4_via_time1"));
   EXPECT_FALSE(has(2, "swing_duration1"));
+  // The step length moves every phase but the first (no foot is one step on before swing 1).
+  EXPECT_FALSE(has(0, "step_length"));
+  for (int phase = 1; phase < 8; ++phase) EXPECT_TRUE(has(phase, "step_length")) << phase;
 }
 
 TEST(GaitCycleRows, AgreeWithTheEvaluatedCycle) {
@@ -195,27 +199,54 @@ TEST(GaitCycleRows, PerLegViaPointsAreReadFromTheGaitFile) {
 }
 
 TEST(GaitCycleRows, WantedParametersGiveTheSameDerivativesWithFewerLanes) {
-  // Durations and shifts only: every phase runs the 5-lane Jet; their columns equal the full pass's.
+  // Durations and shifts only: every phase runs the 5-lane Jet; with the step
+  // length too, the 6-lane one; their columns equal the full pass's.
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
   const GaitCycleEvaluator cycle(reference_lander(), g);
   const CycleRowLayout layout = cycle.row_layout(CycleRowOptions());
   const std::vector<std::string> names = gait_parameter_names(g);
-  std::vector<bool> wanted(names.size(), false);
-  for (std::size_t k = 0; k < names.size(); ++k) wanted[k] = names[k].rfind("via_", 0) != 0;
   const CycleRowsResult all = cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, true);
-  const CycleRowsResult some = cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, true, &wanted);
-  const Eigen::MatrixXd Ja = all.dense_jacobian(), Js = some.dense_jacobian();
-  EXPECT_EQ(all.energy, some.energy);
-  EXPECT_EQ((all.values - some.values).cwiseAbs().maxCoeff(), 0.0);
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const auto c = static_cast<Eigen::Index>(k);
-    if (wanted[k]) {
-      EXPECT_LE((Ja.col(c) - Js.col(c)).cwiseAbs().maxCoeff(), 1e-12 * (1 + Ja.col(c).cwiseAbs().maxCoeff())) << names[k];
-      EXPECT_NEAR(all.energy_gradient(c), some.energy_gradient(c), 1e-12 * (1 + std::abs(all.energy_gradient(c)))) << names[k];
-    } else {
-      EXPECT_EQ(Js.col(c).cwiseAbs().maxCoeff(), 0.0) << names[k];
-      EXPECT_EQ(some.energy_gradient(c), 0.0) << names[k];
+  const Eigen::MatrixXd Ja = all.dense_jacobian();
+  for (const bool with_step_length : {false, true}) {
+    std::vector<bool> wanted(names.size(), false);
+    for (std::size_t k = 0; k < names.size(); ++k) wanted[k] = names[k].rfind("via_", 0) != 0 && (with_step_length || names[k] != "step_length");
+    const CycleRowsResult some = cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, true, &wanted);
+    const Eigen::MatrixXd Js = some.dense_jacobian();
+    EXPECT_EQ(all.energy, some.energy);
+    EXPECT_EQ((all.values - some.values).cwiseAbs().maxCoeff(), 0.0);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto c = static_cast<Eigen::Index>(k);
+      if (wanted[k]) {
+        EXPECT_LE((Ja.col(c) - Js.col(c)).cwiseAbs().maxCoeff(), 1e-12 * (1 + Ja.col(c).cwiseAbs().maxCoeff())) << names[k];
+        EXPECT_NEAR(all.energy_gradient(c), some.energy_gradient(c), 1e-12 * (1 + std::abs(all.energy_gradient(c)))) << names[k];
+      } else {
+        EXPECT_EQ(Js.col(c).cwiseAbs().maxCoeff(), 0.0) << names[k];
+        EXPECT_EQ(some.energy_gradient(c), 0.0) << names[k];
+      }
     }
+  }
+}
+
+TEST(GaitCycleRows, NoFootForceDistributionNamesThePhaseTheStanceLegsAndTheTime) {
+  // Up 10 degrees with the friction-aware distribution, a 0.1 s first shift
+  // needs more friction than mu = 0.8 gives: no foot forces inside the cones
+  // exist. Values and derivatives both say where (the cycle's time, not the phase's).
+  GaitSpec g = load_gait(std::string(LANDERGAIT_DATA_DIR) + "/gaits/slope10.yaml", reference_lander());
+  g.samples_per_phase = 4;
+  g.steps[0].shift_duration = 0.1;
+  g.steps[1].shift_duration = 0.1;
+  const GaitCycleEvaluator cycle(reference_lander(), g);
+  const CycleRowLayout layout = cycle.row_layout(CycleRowOptions());
+  for (const bool derivatives : {false, true}) {
+    std::string what = "no error";
+    try {
+      cycle.evaluate_rows(EnergyMetric::Electrical, Smoothing(), layout, derivatives);
+    } catch (const InputError& e) {
+      what = e.what();
+    }
+    for (const char* part : {"gait 'reference crawl on a 10 degree slope', phase 'shift ", "', t = ", " s: friction-aware foot-force distribution",
+                             "friction cones (stance legs '"})
+      EXPECT_NE(what.find(part), std::string::npos) << part << " not in: " << what;
   }
 }

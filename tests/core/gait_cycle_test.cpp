@@ -110,6 +110,31 @@ TEST(GaitCycle, DefaultGaitBalancesAndStaysStable) {
   EXPECT_DOUBLE_EQ(r.phases.back().end, r.duration);
 }
 
+TEST(GaitCycle, TheStepLengthParameterMovesEveryFootTheBodyAndTheClosingShift) {
+  // On a 5-degree slope: the swing steps rise with the ground, and the cycle's distance is along it.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 4;
+  g.ground.slope = 5.0 * M_PI / 180.0;
+  const std::vector<std::string> names = gait_parameter_names(g);
+  const auto L = std::find(names.begin(), names.end(), "step_length") - names.begin();
+  Eigen::VectorXd theta = gait_parameters(g);
+  EXPECT_EQ(theta(L), g.step_length);
+  theta(L) = 0.12;
+  const GaitSpec longer = with_gait_parameters(g, theta);
+  EXPECT_EQ(longer.step_length, 0.12);
+  EXPECT_NEAR(longer.steps[3].shift_forward, 0.12 - g.step_length + g.steps[3].shift_forward, 1e-15);
+  const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), longer).evaluate();
+  const Vec3 step(0.12, 0, 0.12 * std::tan(g.ground.slope));
+  EXPECT_NEAR(r.distance, step.norm(), 1e-15);
+  const LanderSample<double>& first = r.samples.front().lander;
+  const LanderSample<double>& last = r.samples.back().lander;
+  EXPECT_LT((last.pose.position - first.pose.position - step).norm(), 1e-15);
+  for (std::size_t i = 0; i < first.feet.size(); ++i) EXPECT_LT((last.feet[i].position - first.feet[i].position - step).norm(), 1e-15) << i;
+  // A step length that is not positive is refused.
+  theta(L) = 0.0;
+  EXPECT_THROW(GaitCycleEvaluator(reference_lander(), with_gait_parameters(g, theta)), InputError);
+}
+
 TEST(GaitCycle, EnergyBookkeepingAddsUp) {
   const GaitCycleResult r = GaitCycleEvaluator(reference_lander(), default_gait()).evaluate();
   for (const CycleEnergy& e : r.energy) {
@@ -319,7 +344,7 @@ TEST(GaitCycleGradient, MatchesCentralDifferencesOnEveryGaitParameter) {
         grad.gradient, fd, [&](Eigen::Index, Eigen::Index, double, double d) { return 1e-6 * scale + 1e-6 * std::abs(d); });
     EXPECT_TRUE(worst.ok()) << worst << ": " << grad.names[static_cast<std::size_t>(worst.row)] << " (" << metric_name(metric) << ")";
     // Every kind of parameter matters.
-    for (const char* name : {"start_sideways", "shift_forward2", "shift_duration1", "swing_duration3", "via_height2"}) {
+    for (const char* name : {"start_sideways", "shift_forward2", "shift_duration1", "swing_duration3", "step_length", "via_height2"}) {
       const auto at = std::find(grad.names.begin(), grad.names.end(), name) - grad.names.begin();
       EXPECT_GT(std::abs(grad.gradient(at)), 1e-6 * scale) << name;
     }

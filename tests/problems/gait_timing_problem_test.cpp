@@ -42,19 +42,11 @@ std::string error_of(const GaitTimingOptions& o) {
   return "no error";
 }
 
-}  // namespace
-
-TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
-  GaitTimingOptions o = small_options();
-  o.optimise_via_points = true;
-  o.max_cycle_time = 60.0;
-  const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
-  const auto problem = make_gait_timing_problem(setup);
-  EXPECT_EQ(problem->num_variables(), 4 + 4 + 8 + 4 * 9);
-  for (const char* set : {"shift_durations", "swing_durations", "shifts", "via_points.leg_1", "via_points.leg_4"})
-    EXPECT_NO_THROW(problem->variable_set(set)) << set;
-  for (const char* set : {"cycle_time", "stability.shift_1", "stability.swing_4", "contact", "leg_limits", "clearance"})
-    EXPECT_GE(problem->constraint_offset(set), 0) << set;
+/// The objective's gradient and the constraints' Jacobian (dense and sparse,
+/// the pattern filling at most `max_fill` of the matrix) against central
+/// differences near the baseline.
+void expect_derivatives_match_differences(const std::shared_ptr<const GaitTimingSetup>& setup, const optim::Problem& p, double max_fill) {
+  const optim::Problem* problem = &p;
   // Near the baseline, off its symmetric values.
   Eigen::VectorXd x = setup->baseline();
   for (Eigen::Index i = 0; i < x.size(); ++i) x(i) += 1e-3 * std::sin(1.0 + i) * (setup->variable_unit(static_cast<int>(i)) == "s" ? 100 : 1);
@@ -68,7 +60,7 @@ TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
   Eigen::MatrixXd sparse = Eigen::MatrixXd::Zero(J.rows(), J.cols());
   for (int k = 0; k < st.nonzeros(); ++k) sparse(st.rows[static_cast<std::size_t>(k)], st.cols[static_cast<std::size_t>(k)]) += values(k);
   EXPECT_LE((sparse - J).cwiseAbs().maxCoeff(), 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
-  EXPECT_LT(st.nonzeros(), J.size() / 4) << "a phase's rows depend on its phase's variables only";
+  EXPECT_LT(st.nonzeros(), max_fill * static_cast<double>(J.size())) << "a phase's rows depend on its phase's variables only";
   const numdiff::StepRule step = numdiff::relative_step(1e-6);
   // Row 0 the objective, then the constraints.
   const Eigen::MatrixXd fd = numdiff::central_jacobian(
@@ -88,6 +80,49 @@ TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
   });
   EXPECT_TRUE(rows.ok()) << rows << ": " << problem->constraint_name(static_cast<int>(std::max<Eigen::Index>(rows.row, 0))) << " / "
                          << problem->variable_name(static_cast<int>(std::max<Eigen::Index>(rows.col, 0)));
+}
+
+}  // namespace
+
+TEST(GaitTimingProblem, DerivativesMatchCentralDifferences) {
+  GaitTimingOptions o = small_options();
+  o.optimise_via_points = true;
+  o.max_cycle_time = 60.0;
+  const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
+  const auto problem = make_gait_timing_problem(setup);
+  EXPECT_EQ(problem->num_variables(), 4 + 4 + 8 + 4 * 9);
+  for (const char* set : {"shift_durations", "swing_durations", "shifts", "via_points.leg_1", "via_points.leg_4"})
+    EXPECT_NO_THROW(problem->variable_set(set)) << set;
+  for (const char* set : {"cycle_time", "stability.shift_1", "stability.swing_4", "contact", "leg_limits", "clearance"})
+    EXPECT_GE(problem->constraint_offset(set), 0) << set;
+  expect_derivatives_match_differences(setup, *problem, 0.25);
+}
+
+TEST(GaitTimingProblem, StepLengthDerivativesMatchCentralDifferences) {
+  // The step length moves the swung feet, every swing step and the closing
+  // shift, and the metres of the energy per metre; with min_speed the cycle
+  // time's limit too (T <= d(L) / v: 60 s at the gait's 0.1 m).
+  GaitTimingOptions o = small_options();
+  o.optimise_step_length = true;
+  o.step_length_min = 0.06;
+  o.step_length_max = 0.14;
+  o.min_speed = 0.1 / 60.0;
+  const auto setup = std::make_shared<const GaitTimingSetup>(lander(), crawl(), o);
+  const auto problem = make_gait_timing_problem(setup);
+  ASSERT_EQ(problem->num_variables(), 4 + 4 + 8 + 1);
+  EXPECT_EQ(setup->step_length_variable(), 16);
+  EXPECT_EQ(setup->variable_name(16), "step_length");
+  EXPECT_EQ(setup->variable_unit(16), "m");
+  EXPECT_EQ(problem->variable_name(16), "step_length.step_length");
+  EXPECT_EQ(problem->lower_bounds()(16), 0.06);
+  EXPECT_EQ(problem->upper_bounds()(16), 0.14);
+  EXPECT_NEAR(setup->max_cycle_time(setup->baseline()), 60.0, 1e-12);
+  expect_derivatives_match_differences(setup, *problem, 0.5);  // 7 or 8 of 17 variables per phase
+  // Every phase's rows but the first shift's depend on it; the cycle time row too.
+  const Eigen::MatrixXd J = problem->jacobian(setup->baseline());
+  EXPECT_NE(J(problem->constraint_offset("cycle_time"), 16), 0.0);
+  EXPECT_EQ(J.col(16).segment(problem->constraint_offset("stability.shift_1"), 4 * 5).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(J.col(16).segment(problem->constraint_offset("stability.swing_1"), 3 * 5).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(GaitTimingProblem, BaselineHasEqualPhasesAndMidRangeShifts) {
@@ -130,6 +165,19 @@ TEST(GaitTimingProblem, BadOptionsNameTheKey) {
   o = small_options();
   o.min_stability_margin = -1;
   has(error_of(o), "'min_stability_margin'");
+  // The step length's bounds: positive, ordered, around the gait's 0.1 m; only with the variable.
+  for (const auto& [lo, hi] : {std::make_pair(0.0, 0.12), std::make_pair(-0.05, 0.12), std::make_pair(0.12, 0.08), std::make_pair(0.1, 0.1)}) {
+    o = small_options();
+    o.optimise_step_length = true;
+    o.step_length_min = lo;
+    o.step_length_max = hi;
+    has(error_of(o), "'step_length_bounds': need 0 < min < max, got [");
+  }
+  o.step_length_min = 0.11;
+  o.step_length_max = 0.2;
+  has(error_of(o), "'step_length_bounds': [0.11, 0.2] m must hold the gait's step_length 0.1 m");
+  o.optimise_step_length = false;
+  has(error_of(o), "'step_length_bounds': given ([0.11, 0.2] m) but the step length is not a variable");
 }
 
 // The study's formulation (data/studies/gait_timing.yaml): with every forward

@@ -7,6 +7,7 @@
 // short for the power limits) reported with the most violated row.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,6 +48,14 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
+/// The described quantity `name` (a failure when there is none).
+NamedQuantity quantity(const PointReport& d, const std::string& name) {
+  for (const NamedQuantity& q : d.via)
+    if (q.name == name) return q;
+  ADD_FAILURE() << "no " << name;
+  return NamedQuantity{};
+}
+
 void has(const std::string& text, const std::vector<std::string>& parts) {
   for (const auto& p : parts) EXPECT_NE(text.find(p), std::string::npos) << "'" << p << "' not in: " << text;
 }
@@ -69,6 +78,18 @@ TEST(GaitTimingStudyProblem, BadSectionsNameFileLineAndKey) {
   has(error_of(section("  leg_order: [rear_right, front_right, rear_left, front_leg]\n")), {"unknown leg 'front_leg'"});
   has(error_of("problem:\n  type: gait_timing\n  gait: missing.yaml\n"), {"missing.yaml"});
   has(error_of(section("  max_cycle_time: 3\n")), {"study.yaml:", "below the shortest cycle"});
+  // The step length as a variable: its bounds, positive and ordered, hold the gait's 0.1 m.
+  has(error_of(section("  step_length_bounds: [0.08, 0.14]\n")),
+      {"study.yaml:", "'problem.step_length_bounds': the step length is not a variable: add 'optimise_step_length: true'"});
+  has(error_of(section("  optimise_step_length: true\n")), {"'problem.optimise_step_length': needs 'step_length_bounds: [min, max]' (m)"});
+  has(error_of(section("  optimise_step_length: yes please\n")), {"'problem.optimise_step_length'"});
+  for (const char* bad : {"[0, 0.14]", "[-0.1, 0.14]", "[0.14, 0.08]", "[0.1, 0.1]"})
+    has(error_of(section("  optimise_step_length: true\n  step_length_bounds: " + std::string(bad) + "\n")),
+        {"study.yaml:", "'problem.step_length_bounds': need 0 < min < max, got [", "] m"});
+  has(error_of(section("  optimise_step_length: true\n  step_length_bounds: [0.08]\n")), {"'problem.step_length_bounds': expected [min, max] (m)"});
+  has(error_of(section("  optimise_step_length: true\n  step_length_bounds: [0.08, 20]\n")), {"'problem.step_length_bounds'", "out of range"});
+  has(error_of(section("  optimise_step_length: true\n  step_length_bounds: [0.11, 0.14]\n")),
+      {"study.yaml:", "[0.11, 0.14] m must hold the gait's step_length 0.1 m"});
 }
 
 TEST(GaitTimingStudyProblem, SolvesBelowTheBaselineAndDescribesThePoint) {
@@ -87,12 +108,7 @@ TEST(GaitTimingStudyProblem, SolvesBelowTheBaselineAndDescribesThePoint) {
   const double f = p->exact_objective(x);
   EXPECT_LT(f, 0.99 * f0) << "the optimum beats the baseline";
   const PointReport d = p->describe(x);
-  const auto find = [&](const std::string& n) {
-    for (const NamedQuantity& q : d.via)
-      if (q.name == n) return q;
-    ADD_FAILURE() << "no " << n;
-    return NamedQuantity{};
-  };
+  const auto find = [&](const std::string& n) { return quantity(d, n); };
   EXPECT_EQ(find("swing_duration3").unit, "s");
   EXPECT_EQ(find("shift_sideways2").unit, "m");
   EXPECT_NEAR(find("energy_per_metre").value, f, 1e-9 * f);
@@ -115,6 +131,42 @@ TEST(GaitTimingStudyProblem, SolvesBelowTheBaselineAndDescribesThePoint) {
   for (std::string line; std::getline(in, line);) ++lines;
   EXPECT_EQ(lines, 8 * 5);
   fs::remove(file);
+}
+
+TEST(GaitTimingStudyProblem, TheStepLengthAsAVariableSolvesAndIsReportedByName) {
+  const auto p = build(section("  max_cycle_time: 60\n  shift_forward_range: 0.005\n  shift_duration_bounds: [0.1, 12]\n"
+                               "  optimise_step_length: true\n  step_length_bounds: [0.07, 0.13]\n"));
+  has(p->summary(), {"17 variables (with the step length in [0.07, 0.13] m)"});
+  const auto problem = p->make_problem();
+  const Eigen::VectorXd x0 = p->reference_point();
+  EXPECT_EQ(x0(16), 0.1);
+  const double f0 = p->exact_objective(x0);
+  optim::SolverOptions so;
+  so.screening.near = 0.3;  // as the gait studies (docs/gait-timing.md)
+  so.run.max_evaluations = 400;
+  const optim::RunRecord r = optim::solve("nlopt:slsqp", *problem, so);
+  ASSERT_TRUE(r.feasible) << r.message << " " << r.solver_status;
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+  const double f = p->exact_objective(x);
+  EXPECT_LT(f, 0.9 * f0) << "the optimum beats the baseline";
+  const PointReport d = p->describe(x);
+  const auto find = [&](const std::string& n) { return quantity(d, n); };
+  const NamedQuantity L = find("step_length");
+  EXPECT_EQ(L.unit, "m");
+  EXPECT_EQ(L.value, x(16));
+  EXPECT_GE(L.value, 0.07);
+  EXPECT_LE(L.value, 0.13);
+  EXPECT_EQ(d.raw_names[16], "step_length.step_length");
+  // Per metre of this candidate's own step: the cycle's distance is its step length on level ground.
+  EXPECT_NEAR(find("energy_per_metre").value, f, 1e-9 * f);
+  EXPECT_NEAR(find("energy").value / L.value, f, 1e-9 * f);
+  // On its bound it is listed by name and unit.
+  Eigen::VectorXd on = x;
+  on(16) = 0.13;
+  const PointReport at = p->describe(on);
+  EXPECT_NE(std::find(at.active_bounds.begin(), at.active_bounds.end(), "step_length = 0.13 m: at its upper bound 0.13"), at.active_bounds.end());
+  std::cout << "step length at the optimum: " << L.value << " m, " << f << " J/m (baseline " << f0 << " J/m), " << r.objective_evaluations
+            << " evaluations\n";
 }
 
 TEST(GaitTimingStudyProblem, InfeasibleRequirementsNameTheMostViolatedRow) {
@@ -149,6 +201,26 @@ TEST(GaitTimingStudyProblem, InfeasibleRequirementsNameTheMostViolatedRow) {
   bool named = false;
   for (const std::string& a : d.active_constraints) named = named || a.find("violates its") != std::string::npos;
   EXPECT_TRUE(named) << "describe() lists the violated rows";
+}
+
+TEST(GaitTimingStudyProblem, NoFootForcesMidSolveStopTheRunWithTheBestFeasiblePointAndWhere) {
+  // Up 10 degrees with the level ground's shortest phases: SLSQP's early steps
+  // reach phases so fast that no foot forces inside the friction cones exist
+  // (docs/gait-timing.md, "Infeasible requirements"). The run stops, keeps its
+  // best feasible point and says which phase, stance legs and time; never a crash
+  // and never a converged "optimum".
+  const auto p = build("problem:\n  type: gait_timing\n  gait: ../gaits/slope10.yaml\n  samples_per_phase: 4\n  shift_forward_range: 0.005\n"
+                       "  shift_duration_bounds: [0.1, 12]\n  swing_duration_bounds: [1, 24]\n  max_cycle_time: 60\n");
+  const auto problem = p->make_problem();
+  optim::SolverOptions so;
+  so.run.max_evaluations = 300;
+  const optim::RunRecord r = optim::solve("nlopt:slsqp", *problem, so);
+  std::cout << to_string(r.status) << ": " << r.message << "\n";
+  ASSERT_NE(r.status, optim::Status::Converged) << "this start meets an infeasible distribution";
+  has(r.message, {"gait 'reference crawl on a 10 degree slope', phase '", "', t = ", "friction cones (stance legs '"});
+  EXPECT_TRUE(r.feasible);
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r.best_x.data(), static_cast<Eigen::Index>(r.best_x.size()));
+  EXPECT_LE(p->exact_objective(x), p->exact_objective(p->reference_point()));
 }
 
 TEST(GaitTimingStudyProblem, DefaultSmoothingScalesWithTheBaselinesPeaks) {

@@ -156,6 +156,8 @@ GaitSpec read_gait(YamlReader& r, const LanderModel& lander) {
 
 void validate_gait(const GaitSpec& g, const LanderModel& lander) {
   const std::string where = g.source.empty() ? std::string("gait") : g.source;
+  if (!(g.step_length > 0.0) || !std::isfinite(g.step_length))
+    throw InputError(where + ": step_length must be positive, got " + format_number(g.step_length) + " m");
   std::array<int, 4> count{{0, 0, 0, 0}};
   double forward = 0.0, sideways = 0.0;
   for (std::size_t k = 0; k < g.steps.size(); ++k) {

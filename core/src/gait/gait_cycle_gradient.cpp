@@ -1,11 +1,12 @@
 // The cycle's smoothed energy, its sampled constraint rows and their exact
 // derivatives, from one templated source: phase_pass<S> runs with double for
-// the values and with ceres::Jet<double, 14> for the derivatives. A phase
+// the values and with ceres::Jet<double, 15> for the derivatives. A phase
 // depends on a few local variables (body place at its start and end, its
-// duration, its swing's via points); their derivatives are chained to the
+// duration, its swing's via points, the step length, which moves the feet
+// swung before it and its swing step); their derivatives are chained to the
 // gait parameters by a fixed linear map. A phase with more local variables
 // than the Jet has lanes (more than 3 via points) runs several passes, each
-// seeding the next 14. The foot forces' derivative lanes come from the
+// seeding the next 15. The foot forces' derivative lanes come from the
 // distribution's KKT system factorised once in double (the implicit-function
 // theorem, foot_force_derivative.hpp), not from elimination in Jets.
 #include <ceres/jet.h>
@@ -18,6 +19,7 @@
 #include "landergait/dynamics/foot_force_derivative.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
+#include "landergait/common/format.hpp"
 #include "landergait/common/input_error.hpp"
 #include "landergait/kinematics/leg_limits.hpp"
 #include "landergait/kinematics/support_polygon.hpp"
@@ -26,8 +28,9 @@ namespace landergait {
 
 namespace {
 
-constexpr int kLanes = 14;     // body_from x, y; body_to x, y; duration; 3 via points x (time, forward, height)
-constexpr int kFewLanes = 5;  // a shift phase, or a swing whose via points are not wanted
+constexpr int kLanes = 15;      // body_from x, y; body_to x, y; duration; 3 via points x (time, forward, height); step length
+constexpr int kFewLanes = 5;   // a shift phase, or a swing whose via points are not wanted
+constexpr int kStepLanes = 6;  // the same with the step length
 
 /// Index of each gait parameter (gait_parameter_names order).
 struct ParameterIndex {
@@ -36,7 +39,7 @@ struct ParameterIndex {
   std::array<int, 4> own_offset{{0, 0, 0, 0}};
   int total = 0;
   explicit ParameterIndex(const GaitSpec& g) : K(static_cast<int>(g.swing_via_points.size())) {
-    total = 16 + 3 * K;
+    total = 17 + 3 * K;
     for (std::size_t k = 0; k < 4; ++k)
       if (g.steps[k].own_via_points) {
         own_count[k] = static_cast<int>(g.steps[k].via_points.size());
@@ -48,7 +51,8 @@ struct ParameterIndex {
   int shift(int k, int axis) const { return 2 + 3 * axis + k; }  ///< k = 0..2
   int shift_duration(int k) const { return 8 + k; }
   int swing_duration(int k) const { return 12 + k; }
-  int via(int i, int what) const { return 16 + what * K + i; }
+  int step_length() const { return 16; }
+  int via(int i, int what) const { return 17 + what * K + i; }
   /// Parameter of via point i's `what` (time, forward, height) of step k's swing.
   int step_via(int k, int i, int what) const {
     const auto ku = static_cast<std::size_t>(k);
@@ -73,16 +77,23 @@ struct LocalMap {
   }
 };
 
-/// Phase ph (shift k = ph / 2 or swing k): its locals in terms of the parameters.
+/// Phase ph (shift k = ph / 2 or swing k): its locals in terms of the
+/// parameters. Locals: body place at the start (x, y) and at the end (x, y),
+/// duration, the swing's via points (time, forward, height each), then the
+/// step length (the last), which moves the feet swung before this phase and
+/// the swing's own step.
 LocalMap local_map(const ParameterIndex& ix, int ph) {
   LocalMap m;
   const int step = ph / 2;
   const bool swing = ph % 2 == 1;
-  // Body place after `shifts_done` shifts: the start plus the shifts so far (step 4 closes the cycle).
+  // Body place after `shifts_done` shifts: the start plus the shifts so far;
+  // step 4's closes the cycle one step length on.
   const auto place = [&](int local, int shifts_done, int axis) {
     m.terms.push_back({local, ix.start(axis)});
     if (shifts_done < 4)
       for (int k = 0; k < shifts_done; ++k) m.terms.push_back({local, ix.shift(k, axis)});
+    else if (axis == 0)
+      m.terms.push_back({local, ix.step_length()});
   };
   const int before = swing ? step + 1 : step, after = step + 1;
   place(0, before, 0);
@@ -94,11 +105,21 @@ LocalMap local_map(const ParameterIndex& ix, int ph) {
   if (swing)
     for (int i = 0; i < ix.via_count(step); ++i)
       for (int w = 0; w < 3; ++w) m.terms.push_back({m.locals++, ix.step_via(step, i, w)});
+  // Every phase after the first has a foot one step on (swung before it, or its own swing's).
+  if (ph > 0) m.terms.push_back({m.locals, ix.step_length()});
+  ++m.locals;
   for (const auto& t : m.terms) m.parameters.push_back(t[1]);
   std::sort(m.parameters.begin(), m.parameters.end());
   m.parameters.erase(std::unique(m.parameters.begin(), m.parameters.end()), m.parameters.end());
   return m;
 }
+
+/// A sample of a phase pass that has no foot-force distribution (the
+/// friction-aware QP infeasible): evaluate_rows names the phase and the time.
+struct SampleError : InputError {
+  SampleError(int k, const std::string& what) : InputError(what), sample(k) {}
+  int sample;
+};
 
 /// What every sample's rows read besides the motion.
 struct RowContext {
@@ -130,7 +151,16 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
     const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
     phase_motion(p, S(0), tau, path ? &*path : nullptr, s);
     const DistributionProblemT<S> problem = distribution_problem<S>(c.lander, c.gait.distribution, s);
-    const auto F = distributed_forces(problem, c.gait.distribution);
+    const auto F = [&] {
+      try {
+        return distributed_forces(problem, c.gait.distribution);
+      } catch (const InputError& e) {
+        std::string legs;
+        for (int j = 0; j < problem.stance_count; ++j)
+          legs += (j ? ", '" : "'") + c.lander.legs[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].name + "'";
+        throw SampleError(k, std::string(e.what()) + " (stance legs " + legs + ")");
+      }
+    }();
     for (int j = 0; j < problem.stance_count; ++j)
       s.feet[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].force = F.template segment<3>(3 * j);
     solve_lander_dynamics(c.lander, s);
@@ -172,11 +202,28 @@ S phase_pass(const RowContext& c, const PhaseMotion<S>& p, const CycleRow* rows,
   return energy * p.duration / S(N);
 }
 
+/// How the step length L moves a phase: each foot swung before it (`moved`)
+/// sits L `direction` on (along the ground, W), and so does its swing foot's
+/// touch-down.
+struct StepMotion {
+  double length = 0.0;
+  Vec3 direction = Vec3::UnitX();
+  std::array<bool, kLegCount> moved{{false, false, false, false}};
+};
+
+StepMotion step_motion(const GaitSpec& g, int phase) {
+  StepMotion st;
+  st.length = g.step_length;
+  st.direction = Vec3(1.0, 0.0, g.ground.rise(1.0, 0.0));
+  for (int k = 0; k < phase / 2; ++k) st.moved[static_cast<std::size_t>(g.steps[static_cast<std::size_t>(k)].leg.index())] = true;
+  return st;
+}
+
 /// The phase's values and the derivatives w.r.t. the `seeded` locals (in
 /// passes of Lanes), into de (locals) and drows (rows x locals).
 template <int Lanes>
-void phase_derivatives(const RowContext& c, const PhaseMotion<double>& m, const GaitGround& ground, const CycleRow* rows, int row_count,
-                       const std::vector<int>& seeded, double& energy, double* values, Eigen::VectorXd& de, Eigen::MatrixXd& drows) {
+void phase_derivatives(const RowContext& c, const PhaseMotion<double>& m, const GaitGround& ground, const StepMotion& step, const CycleRow* rows,
+                       int row_count, const std::vector<int>& seeded, double& energy, double* values, Eigen::VectorXd& de, Eigen::MatrixXd& drows) {
   using J = ceres::Jet<double, Lanes>;
   std::vector<J> out(static_cast<std::size_t>(row_count));
   const int n = static_cast<int>(seeded.size());
@@ -190,8 +237,11 @@ void phase_derivatives(const RowContext& c, const PhaseMotion<double>& m, const 
     };
     PhaseMotion<J> j;
     j.swing_leg = m.swing_leg;
-    j.feet = m.feet;
-    j.swing_step = m.swing_step;
+    // The values stay the plan's; the step length's lane moves them along `direction`.
+    const J dL = jet(step.length, static_cast<int>(de.size()) - 1) - J(step.length);
+    const Vec3T<J> along = step.direction.template cast<J>() * dL;
+    for (std::size_t i = 0; i < m.feet.size(); ++i) j.feet[i] = m.feet[i].template cast<J>() + (step.moved[i] ? along : Vec3T<J>::Zero());
+    j.swing_step = m.swing_step.template cast<J>() + along;
     j.duration = jet(m.duration, 4);
     j.body_from = body_on_ground(ground, jet(m.body_from.x(), 0), jet(m.body_from.y(), 1));
     j.body_to = body_on_ground(ground, jet(m.body_to.x(), 2), jet(m.body_to.y(), 3));
@@ -220,6 +270,7 @@ std::vector<std::string> gait_parameter_names(const GaitSpec& gait) {
     for (int k = 1; k <= 3; ++k) n.push_back(std::string(a) + std::to_string(k));
   for (int k = 1; k <= 4; ++k) n.push_back("shift_duration" + std::to_string(k));
   for (int k = 1; k <= 4; ++k) n.push_back("swing_duration" + std::to_string(k));
+  n.push_back("step_length");
   for (const char* a : {"via_time", "via_forward", "via_height"})
     for (std::size_t i = 1; i <= gait.swing_via_points.size(); ++i) n.push_back(std::string(a) + std::to_string(i));
   for (std::size_t k = 0; k < 4; ++k)
@@ -235,6 +286,7 @@ Eigen::VectorXd gait_parameters(const GaitSpec& g) {
   Eigen::VectorXd theta(ix.count());
   theta(ix.start(0)) = g.start_forward;
   theta(ix.start(1)) = g.start_sideways;
+  theta(ix.step_length()) = g.step_length;
   for (int k = 0; k < 4; ++k) {
     const GaitStep& s = g.steps[static_cast<std::size_t>(k)];
     if (k < 3) {
@@ -262,6 +314,7 @@ GaitSpec with_gait_parameters(GaitSpec g, const Eigen::VectorXd& theta) {
     throw InputError("gait parameters: " + std::to_string(theta.size()) + " values, expected " + std::to_string(ix.count()));
   g.start_forward = theta(ix.start(0));
   g.start_sideways = theta(ix.start(1));
+  g.step_length = theta(ix.step_length());
   double forward = 0.0, sideways = 0.0;
   for (int k = 0; k < 4; ++k) {
     GaitStep& s = g.steps[static_cast<std::size_t>(k)];
@@ -383,7 +436,7 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
   res.times.resize(res.values.size());
   if (derivatives) res.energy_gradient = Eigen::VectorXd::Zero(ix.count());
   const GaitGround& ground = gait_.ground;
-  for (std::size_t ph = 0; ph < plan_.size(); ++ph) {
+  for (std::size_t ph = 0; ph < plan_.size(); ++ph) try {
     const PhaseMotion<double>& m = plan_[ph].motion;
     const CyclePhaseRows& pr = layout.phases[ph];
     const CycleRow* rows = layout.rows.data() + pr.first_row;
@@ -394,7 +447,7 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
       continue;
     }
     const LocalMap map = local_map(ix, static_cast<int>(ph));
-    if (static_cast<int>(m.via.size()) * 3 + 5 != map.locals)
+    if (static_cast<int>(m.via.size()) * 3 + 6 != map.locals)
       throw InputError("gait '" + gait_.name + "': phase '" + plan_[ph].name + "' has via points unlike its parameters");
     // Seed only the locals that move a wanted parameter; the others keep zero derivatives.
     std::vector<int> seeded;
@@ -407,15 +460,26 @@ CycleRowsResult GaitCycleEvaluator::evaluate_rows(EnergyMetric metric, const Smo
     Eigen::VectorXd de = Eigen::VectorXd::Zero(map.locals);
     Eigen::MatrixXd drows = Eigen::MatrixXd::Zero(pr.row_count, map.locals);
     double e = 0.0;
+    const StepMotion step = step_motion(gait_, static_cast<int>(ph));
+    double* values = res.values.data() + pr.first_row;
     if (seeded.size() <= static_cast<std::size_t>(kFewLanes))
-      phase_derivatives<kFewLanes>(c, m, ground, rows, pr.row_count, seeded, e, res.values.data() + pr.first_row, de, drows);
+      phase_derivatives<kFewLanes>(c, m, ground, step, rows, pr.row_count, seeded, e, values, de, drows);
+    else if (seeded.size() <= static_cast<std::size_t>(kStepLanes))
+      phase_derivatives<kStepLanes>(c, m, ground, step, rows, pr.row_count, seeded, e, values, de, drows);
     else
-      phase_derivatives<kLanes>(c, m, ground, rows, pr.row_count, seeded, e, res.values.data() + pr.first_row, de, drows);
+      phase_derivatives<kLanes>(c, m, ground, step, rows, pr.row_count, seeded, e, values, de, drows);
     res.energy += e;
-    const Eigen::MatrixXd chain = map.chain();
+    Eigen::MatrixXd chain = map.chain();
+    // A seeded local may move an unwanted parameter too (the closing body place moves with the start and the
+    // step length): its column would be partial; unwanted parameters come back zero.
+    for (std::size_t k = 0; k < map.parameters.size(); ++k)
+      if (wanted && !(*wanted)[static_cast<std::size_t>(map.parameters[k])]) chain.col(static_cast<Eigen::Index>(k)).setZero();
     const Eigen::VectorXd g = chain.transpose() * de;
     for (std::size_t k = 0; k < map.parameters.size(); ++k) res.energy_gradient(map.parameters[k]) += g(static_cast<Eigen::Index>(k));
     res.phase_jacobians.push_back(drows * chain);
+  } catch (const SampleError& e) {
+    throw InputError("gait '" + gait_.name + "', phase '" + plan_[ph].name + "', t = " +
+                     format_number(plan_[ph].start + plan_[ph].motion.duration * e.sample / N) + " s: " + e.what());
   }
   return res;
 }

@@ -78,7 +78,9 @@ struct GaitCycleResult {
 /// The gait's free parameters, in this order: start offset (forward,
 /// sideways), the shifts of steps 1..3 (forward 1..3, sideways 1..3; step 4's
 /// shift closes the cycle: forward step_length minus the others, sideways
-/// minus their sum), shift durations 1..4, swing durations 1..4, the shared
+/// minus their sum), shift durations 1..4, swing durations 1..4, the step
+/// length (it moves every foot swung so far, each swing's step and the
+/// closing shift; the cycle's distance is proportional to it), the shared
 /// swing via points (time fractions, forward fractions, heights), then the
 /// own via points of every step that has them, step by step in the same
 /// grouping ("step2_via_height1").

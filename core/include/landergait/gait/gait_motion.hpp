@@ -18,8 +18,8 @@ template <class S> struct PhaseMotion {
   S duration{1};                             ///< s
   Vec3T<S> body_from = Vec3T<S>::Zero();     ///< body origin at the start, W
   Vec3T<S> body_to = Vec3T<S>::Zero();       ///< at the end (= body_from in a swing)
-  std::array<Vec3, kLegCount> feet;          ///< ground points at the start, W
-  Vec3 swing_step = Vec3::Zero();            ///< touch-down minus lift-off of the swing foot, W
+  std::array<Vec3T<S>, kLegCount> feet;      ///< ground points at the start, W (move with the step length)
+  Vec3T<S> swing_step = Vec3T<S>::Zero();    ///< touch-down minus lift-off of the swing foot, W
   std::vector<std::array<S, 3>> via;         ///< (time, forward) fractions and height (m) of the swing's via points
 };
 
@@ -36,11 +36,11 @@ template <class S> FootPath<S> swing_foot_path(const PhaseMotion<S>& p) {
   for (const auto& v : p.via) {
     FootViaPoint<S> q;
     q.time = v[0] * p.duration;
-    q.forward = v[1] * S(p.swing_step.x());
-    q.height = v[2] + v[1] * S(p.swing_step.z());
+    q.forward = v[1] * p.swing_step.x();
+    q.height = v[2] + v[1] * p.swing_step.z();
     via.push_back(q);
   }
-  return FootPath<S>(p.duration, Vec3T<S>(p.swing_step.template cast<S>()), via);
+  return FootPath<S>(p.duration, p.swing_step, via);
 }
 
 /// Pose and feet (forces zero) at time tau into the phase; s.time = start + tau.
@@ -61,7 +61,7 @@ void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, const F
   s.pose.velocity = rate * shift;
   s.pose.acceleration = curvature * shift;
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
-    s.feet[i].position = p.feet[i].template cast<S>();
+    s.feet[i].position = p.feet[i];
     s.feet[i].stance = static_cast<int>(i) != p.swing_leg;
   }
   if (p.swing_leg < 0) return;

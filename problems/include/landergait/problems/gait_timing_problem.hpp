@@ -1,7 +1,7 @@
 #pragma once
 // The gait timing problem: choose the duration of every body-shift and
 // swing phase of a crawl cycle, the body shifts and optionally every leg's
-// swing via points, so that the lander walks on the least actuator energy
+// swing via points and the step length, so that the lander walks on the least actuator energy
 // (per metre or per cycle) while it stays statically stable, its stance
 // feet neither pull nor slip, its legs stay inside their limits, its swing
 // feet clear the ground and the cycle is fast enough. Assembled from named
@@ -32,6 +32,10 @@ struct GaitTimingOptions {
   bool optimise_via_points = false;              ///< every leg's own swing via points (time, forward, height)
   double via_time_gap = 0.05;                    ///< fraction of the swing kept between neighbouring via time bounds
   double via_height_max = 0.15;                  ///< m
+  /// The step length as a variable (set `step_length`, m) within
+  /// [step_length_min, step_length_max], which must hold the gait's.
+  bool optimise_step_length = false;
+  double step_length_min = 0.0, step_length_max = 0.0;  ///< m
   double max_cycle_time = 0.0;                   ///< s, 0: no limit
   double min_speed = 0.0;                        ///< m/s, 0: no limit (the cycle time at most distance / min_speed)
   /// s, 0: free; else the cycle lasts exactly this (an equality: one point of
@@ -71,8 +75,14 @@ class GaitTimingSetup {
   const CycleRowLayout& layout() const { return layout_; }
   const std::vector<GaitVariableSet>& sets() const { return sets_; }
   int variable_count() const { return variable_count_; }
-  double distance() const { return distance_; }                 ///< m travelled per cycle
-  double max_cycle_time() const { return max_cycle_time_; }     ///< s, infinite when unlimited (the fixed time when fixed)
+  double distance() const { return distance_; }                 ///< m travelled per cycle by the baseline
+  /// m travelled per cycle at x: the baseline's, scaled by the step length when it is a variable.
+  double distance(const Eigen::VectorXd& x) const;
+  double max_cycle_time() const { return max_cycle_time_; }     ///< s, infinite when unlimited (the fixed time when fixed); the baseline's
+  /// s, the limit at x: with min_speed and a variable step length it is distance(x) / min_speed.
+  double max_cycle_time(const Eigen::VectorXd& x) const;
+  /// Index of the step length in x, -1 when it is not a variable.
+  int step_length_variable() const { return step_length_variable_; }
   bool cycle_time_fixed() const { return options_.cycle_time > 0.0; }  ///< the cycle time is an equality
   std::string objective_unit() const { return options_.objective == GaitObjective::PerMetre ? "J/m" : "J"; }
   std::vector<std::string> leg_names() const;
@@ -84,8 +94,11 @@ class GaitTimingSetup {
   /// The variable's name in the user's terms ("swing_duration2", "via_points.leg_3.height1").
   std::string variable_name(int index) const;
   std::string variable_unit(int index) const;
-  /// Objective from a cycle energy (J per cycle).
-  double objective_of(double energy_per_cycle) const;
+  /// Objective at x from its cycle energy (J per cycle): per metre of distance(x), or per cycle.
+  double objective_of(double energy_per_cycle, const Eigen::VectorXd& x) const;
+  /// Its gradient w.r.t. the gait parameters from the energy's (dE/dtheta):
+  /// per metre, the step length's entry also carries the distance's change.
+  Eigen::VectorXd objective_gradient(double energy_per_cycle, const Eigen::VectorXd& energy_gradient, const Eigen::VectorXd& x) const;
   /// Nominal magnitude of each layout row (its kind's largest |value| on the baseline).
   const std::vector<double>& row_scales() const { return row_scales_; }
   optim::Bounds row_bounds(const CycleRow& row) const;
@@ -99,14 +112,14 @@ class GaitTimingSetup {
   std::shared_ptr<const GaitCycleEvaluator> evaluator_;
   CycleRowLayout layout_;
   std::vector<GaitVariableSet> sets_;
-  int variable_count_ = 0;
+  int variable_count_ = 0, step_length_variable_ = -1, step_length_parameter_ = -1;
   double distance_ = 0.0, max_cycle_time_ = 0.0;
   std::vector<double> row_scales_;
   std::vector<bool> wanted_;
 };
 
 /// Build the problem: variable sets shift_durations, swing_durations,
-/// shifts[, via_points.leg_N]; constraint sets cycle_time, stability.<phase>
+/// shifts[, step_length][, via_points.leg_N]; constraint sets cycle_time, stability.<phase>
 /// (one per phase), contact, leg_limits, clearance (sampled, screenable,
 /// sparse: a phase's rows depend on its phase's variables only); one cost
 /// term, the smoothed energy per metre or per cycle. Each call builds an
