@@ -16,6 +16,8 @@
 #include "landergait/dynamics/foot_force_distribution.hpp"
 #include "landergait/dynamics/ground_contact.hpp"
 #include "landergait/common/input_error.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/sample_terms.hpp"
 #include "landergait/kinematics/support_polygon.hpp"
 #include "moving_lander.hpp"
 
@@ -89,6 +91,91 @@ TEST(FootForceDistribution, BalancesTheWrenchAndSatisfiesKkt) {
       EXPECT_GT(f2.dot(W.asDiagonal() * f2), sum.cost);
     }
   }
+}
+
+namespace {
+
+/// The affine load (add_foot_forces_to_drives on the unloaded solve) against
+/// the legs re-solved with the distribution's forces: the drive forces, the
+/// prismatic joints' transverse forces and every actuator's energy integrand
+/// (each metric, exact and smoothed terms) agree to round-off.
+void expect_affine_load_is_the_re_solved(const LanderModel& m, const DistributionOptions& o, LanderSample<double> s) {
+  LanderSample<double> affine = s;
+  const DistributionProblem p = unloaded_distribution_problem(m, o, affine);
+  const auto F = distributed_forces(p, o);
+  add_foot_forces_to_drives(p, F, affine);
+  LanderSample<double> solved = affine;
+  solve_lander_dynamics(m, solved);
+  double force_scale = 0.0;
+  for (const LegSample<double>& l : solved.legs)
+    for (double f : l.dynamics.drive_force) force_scale = std::max(force_scale, std::abs(f));
+  ASSERT_GT(force_scale, 0.0);
+  Smoothing exact;
+  exact.enabled = false;
+  for (std::size_t i = 0; i < s.feet.size(); ++i) {
+    const Leg leg(m, LegNumber(static_cast<int>(i) + 1));
+    const LegSample<double>& a = affine.legs[i];
+    const LegSample<double>& r = solved.legs[i];
+    EXPECT_LT((a.dynamics.foot_force - r.dynamics.foot_force).norm(), 1e-12 * force_scale) << "leg " << i;
+    for (std::size_t j = 0; j < 3; ++j) {
+      EXPECT_NEAR(a.dynamics.drive_force[j], r.dynamics.drive_force[j], 1e-12 * force_scale) << "leg " << i << " strut " << j;
+      const Mat3& R = r.kinematics.struts[j].rotation;
+      const Vec3 fa = R.transpose() * a.dynamics.prismatic_force[j], fr = R.transpose() * r.dynamics.prismatic_force[j];
+      EXPECT_LT((fa - fr).norm(), 1e-12 * force_scale) << "leg " << i << " strut " << j;
+    }
+    for (EnergyMetric metric : {EnergyMetric::Electrical, EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork})
+      for (const Smoothing& sm : {exact, Smoothing()}) {
+        SampleTerms<double> ta, tr;
+        sample_terms(leg, metric, sm, a, ta);
+        sample_terms(leg, metric, sm, r, tr);
+        for (std::size_t j = 0; j < 3; ++j)
+          EXPECT_NEAR(ta.actuators[j].integrand, tr.actuators[j].integrand, 1e-12 * std::max(1.0, std::abs(tr.actuators[j].integrand)))
+              << "leg " << i << " strut " << j << " " << metric_name(metric) << (sm.enabled ? " smoothed" : " exact");
+      }
+  }
+}
+
+}  // namespace
+
+TEST(FootForceDistribution, AffineLoadIsTheReSolvedLegs) {
+  const LanderModel m = test_lander();
+  DistributionOptions options;
+  options.weights[1] = {{2.0, 0.5, 1.0}};
+  for (double t : {0.1, 0.35, 0.6, 0.85}) {
+    // Three feet on a body that sways and turns on all six coordinates.
+    LanderSample<double> s;
+    moving_sample(m, t, s);
+    expect_affine_load_is_the_re_solved(m, options, s);
+    // Four feet on the moving body: leg 0 down at its ground point.
+    s.feet[0].stance = true;
+    s.feet[0].position = ground_points(m)[0];
+    expect_affine_load_is_the_re_solved(m, options, s);
+  }
+  // Friction-aware with cone rows held: four feet at rest on ground tilted
+  // 20 degrees; the moving body on ground tilted 11.5 degrees, three and four feet.
+  const LanderModel& r = reference_lander();
+  DistributionOptions o;
+  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
+  o.ground.friction_coefficient = 0.45;
+  o.min_normal_force = 20.0;
+  o.method = DistributionMethod::FrictionAware;
+  const auto held = [](const LanderModel& lander, const DistributionOptions& opt, const LanderSample<double>& s) {
+    ConeRows cones;
+    ActiveSet active;
+    distribution_active_set(distribution_problem(lander, opt, s), opt, cones, active);
+    return active.count;
+  };
+  EXPECT_GT(held(r, o, at_rest(r)), 0);
+  expect_affine_load_is_the_re_solved(r, o, at_rest(r));
+  o.ground.normal = Vec3(0, -std::sin(0.2), std::cos(0.2));
+  o.ground.friction_coefficient = 0.8;
+  LanderSample<double> s;
+  moving_sample(m, 0.7, s);
+  EXPECT_GT(held(m, o, s), 0);
+  expect_affine_load_is_the_re_solved(m, o, s);
+  s.feet[0].stance = true;
+  s.feet[0].position = ground_points(m)[0];
+  expect_affine_load_is_the_re_solved(m, o, s);
 }
 
 TEST(FootForceDistribution, SymmetricPoseAndEqualWeightsGiveSymmetricForces) {

@@ -352,15 +352,24 @@ TEST(GaitCycleGradient, MatchesCentralDifferencesOnEveryGaitParameter) {
 }
 
 TEST(GaitCycleGradient, SmoothedEnergyWithExactTermsIsTheEvaluatedEnergy) {
-  // One source: the value the gradient differentiates is the cycle evaluator's energy.
-  GaitSpec g = default_gait();
-  g.samples_per_phase = 6;
-  const GaitCycleEvaluator cycle(reference_lander(), g);
-  const GaitCycleResult r = cycle.evaluate();
-  Smoothing exact;
-  exact.enabled = false;
-  for (EnergyMetric m : kEnergyMetrics)
-    EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total));
+  // One source: the value the gradient differentiates is the cycle evaluator's
+  // energy. (smoothed_energy loads the unloaded legs with the foot forces by
+  // their affine maps; evaluate() re-solves them.) Level ground with least
+  // squares, and friction-aware on a 10 degree slope with cone rows held.
+  GaitSpec level = default_gait();
+  level.samples_per_phase = 6;
+  GaitSpec slope = level;
+  slope.ground.slope = 10.0 * M_PI / 180.0;
+  slope.distribution.method = DistributionMethod::FrictionAware;
+  slope.distribution.min_normal_force = 10.0;
+  for (const GaitSpec& g : {level, slope}) {
+    const GaitCycleEvaluator cycle(reference_lander(), g);
+    const GaitCycleResult r = cycle.evaluate();
+    Smoothing exact;
+    exact.enabled = false;
+    for (EnergyMetric m : kEnergyMetrics)
+      EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total)) << metric_name(m);
+  }
 }
 
 TEST(GaitCycleGradient, SmoothedEnergyTendsToTheExactOneAsEveryWidthShrinks) {

@@ -150,14 +150,19 @@ double trapezoid_weight(int k, int N) { return k == 0 || k == N ? 0.5 : 1.0; }
 
 /// Sample k of N + 1 in a phase: the motion, the distribution's foot forces,
 /// the lander's dynamics into `s`, and the sum of the twelve actuators'
-/// energy integrands (their terms into `terms`).
+/// energy integrands (their terms into `terms`). One whole-lander solve: the
+/// distribution's, with no foot force; the foot forces then enter the stance
+/// legs' drive and prismatic forces by their affine maps
+/// (add_foot_forces_to_drives), which is all the terms and the rows read of
+/// the dynamics. The other joint forces and the body's wrenches in `s` stay
+/// those of no foot force (GaitCycleEvaluator::evaluate re-solves for them).
 template <class S>
 S sample_integrand(const RowContext& c, const PhaseMotion<S>& p, const FootPath<S>* path, int k, LanderSample<S>& s,
                    std::array<SampleTerms<S>, kLegCount>& terms) {
   const int N = c.gait.samples_per_phase;
   const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
   phase_motion(p, S(0), tau, path, s);
-  const DistributionProblemT<S> problem = distribution_problem<S>(c.lander, c.gait.distribution, s);
+  const DistributionProblemT<S> problem = unloaded_distribution_problem<S>(c.lander, c.gait.distribution, s);
   const auto F = [&] {
     try {
       return distributed_forces(problem, c.gait.distribution);
@@ -168,9 +173,7 @@ S sample_integrand(const RowContext& c, const PhaseMotion<S>& p, const FootPath<
       throw SampleError(k, std::string(e.what()) + " (stance legs " + legs + ")");
     }
   }();
-  for (int j = 0; j < problem.stance_count; ++j)
-    s.feet[static_cast<std::size_t>(problem.stance_legs[static_cast<std::size_t>(j)])].force = F.template segment<3>(3 * j);
-  solve_lander_dynamics(c.lander, s);
+  add_foot_forces_to_drives(problem, F, s);
   S integrand(0);
   for (std::size_t i = 0; i < c.legs.size(); ++i) {
     sample_terms(c.legs[i], c.metric, c.smoothing, s.legs[i], terms[i]);

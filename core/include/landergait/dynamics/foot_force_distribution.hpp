@@ -94,10 +94,12 @@ template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& leg, const
 }
 }  // namespace detail
 
-/// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
+/// The maps f0, J, A, b for `s` (its pose and feet set): its stance forces
+/// are set to zero and it is solved (solve_lander_dynamics), and it keeps
+/// that unloaded solve, which add_foot_forces_to_drives can then load.
 template <class S>
-DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
-                                             LanderSample<S> s) {
+DistributionProblemT<S> unloaded_distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                                      LanderSample<S>& s) {
   DistributionProblemT<S> p;
   for (auto& f : s.feet) f.force.setZero();
   solve_lander_dynamics(lander, s);
@@ -124,6 +126,42 @@ DistributionProblemT<S> distribution_problem(const LanderModel& lander, const Di
     p.balance.template block<3, 3>(3, 3 * k) = rx;
   }
   return p;
+}
+
+/// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
+template <class S>
+DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                             LanderSample<S> s) {
+  return unloaded_distribution_problem(lander, options, s);
+}
+
+/// Loads `s`, solved with no foot force (unloaded_distribution_problem, whose
+/// maps are `p`), with the stance feet's forces F (3 per stance block) by the
+/// legs' affine maps instead of a second solve, for what the energy terms read
+/// (sample_terms.hpp): each stance leg's drive forces f = f0 + J F and
+/// prismatic forces. The main strut's sliding part carries the foot force
+/// (its prismatic force loses it, in O0); an auxiliary strut's ball force
+/// changes only along the strut (the foot force enters the main strut's two
+/// conditions alone, not the auxiliary struts' across parts), so its
+/// prismatic force changes by its drive's change along it. Sets
+/// feet[i].force and legs[i].dynamics.foot_force. Everything else of `s`
+/// (ball, Hooke and base joint forces, prismatic moments, leg_on_body,
+/// body_required) stays that of no foot force: re-solve with
+/// solve_lander_dynamics where those are read.
+template <class S, class Forces>
+void add_foot_forces_to_drives(const DistributionProblemT<S>& p, const Forces& F, LanderSample<S>& s) {
+  for (int k = 0; k < p.stance_count; ++k) {
+    const auto i = static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)]);
+    const Vec3T<S> force = F.template segment<3>(3 * k);
+    s.feet[i].force = force;
+    LegSample<S>& leg = s.legs[i];
+    LegDynamics<S>& d = leg.dynamics;
+    d.foot_force = s.bases[i].rotation.transpose() * force;
+    const Vec3T<S> change = p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) * force;
+    for (std::size_t j = 0; j < 3; ++j) d.drive_force[j] = p.drive_at_zero(3 * k + static_cast<Eigen::Index>(j)) + change(static_cast<Eigen::Index>(j));
+    d.prismatic_force[0] -= d.foot_force;
+    for (std::size_t j = 1; j < 3; ++j) d.prismatic_force[j] += change(static_cast<Eigen::Index>(j)) * leg.kinematics.struts[j].rotation.col(0);
+  }
 }
 
 namespace detail {
