@@ -40,16 +40,25 @@ inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(con
 }
 
 /// The double side of a distribution in a derivative scalar (Jet or tape):
-/// its values' problem, the active set, the KKT system and its solution
-/// (solve_distribution's own solve), from which the derivative lanes or the
-/// tape node (taped_distribution.hpp) follow.
+/// its values' problem, the active set, the KKT solution by
+/// solve_distribution's own solve (so the values are the double path's to
+/// the last bit; an LU solve differs by round-off), and K factorised once for
+/// the derivative solves, with the pieces both derivative forms read.
 struct DistributionAtValues {
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
   DistributionProblem values;
   ConeRows cones;
   ActiveSet active;
-  detail::KktMatrix<double> K;
-  detail::KktVector<double> x;
-  double scale = 1.0;
+  Eigen::PartialPivLU<detail::KktMatrix<double>> lu;  ///< K
+  double scale = 1.0;                     ///< of H and g (their largest diagonal), held constant: F does not depend on it
+  int n = 0;                              ///< unknowns: 3 per stance foot
+  Vector forces;                          ///< F
+  Vector weights;                         ///< w
+  Vector drive;                           ///< f = J F + f0
+  Eigen::Matrix<double, 6, 1> balance_scaled;  ///< y: the balance rows of the solution (-lambda / scale)
+  /// J, the stance blocks of the drive Jacobian.
+  auto jacobian() const { return values.drive_jacobian.topLeftCorner(n, n); }
+  int kkt_size() const { return static_cast<int>(lu.rows()); }
 };
 template <class S, class Value>
 DistributionAtValues distribution_at_values(const DistributionProblemT<S>& problem, const DistributionOptions& options, const Value& value) {
@@ -63,9 +72,16 @@ DistributionAtValues distribution_at_values(const DistributionProblemT<S>& probl
   d.values.balance = problem.balance.unaryExpr(value);
   d.values.required = problem.required.unaryExpr(value);
   distribution_active_set(d.values, options, d.cones, d.active);
+  detail::KktMatrix<double> K;
   detail::KktVector<double> rhs;
-  d.scale = detail::distribution_kkt(d.values, d.cones, d.active, d.K, rhs);
-  d.x = detail::solve_dense<double, 30>(d.K, rhs);
+  d.scale = detail::distribution_kkt(d.values, d.cones, d.active, K, rhs);
+  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);
+  d.lu.compute(K);
+  d.n = 3 * problem.stance_count;
+  d.forces = x.head(d.n);
+  d.weights = d.values.weights.head(d.n);
+  d.drive = d.jacobian() * d.forces + d.values.drive_at_zero.head(d.n);
+  d.balance_scaled = x.segment(d.n, 6);
   return d;
 }
 
@@ -83,17 +99,13 @@ Eigen::Matrix<ceres::Jet<double, L>, Eigen::Dynamic, 1, 0, 12, 1> distributed_fo
                                                                                      const DistributionOptions& options) {
   using Jet = ceres::Jet<double, L>;
   const DistributionAtValues d = distribution_at_values(problem, options, [](const Jet& x) { return x.a; });
-  const DistributionProblem& values = d.values;
-  const detail::KktMatrix<double>& K = d.K;
-  const detail::KktVector<double>& x = d.x;
-  const double scale = d.scale;
-  const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
-  const auto J = values.drive_jacobian.topLeftCorner(n, n);
-  const Vector w = values.weights.head(n);
-  const Vector F = x.head(n);
-  const Vector f = J * F + values.drive_at_zero.head(n);
-  const Eigen::Matrix<double, 6, 1> y = x.segment(n, 6);
+  using Vector = DistributionAtValues::Vector;
+  const int n = d.n, m = d.kkt_size();
+  const auto J = d.jacobian();
+  const Vector& w = d.weights;
+  const Vector& F = d.forces;
+  const Vector& f = d.drive;
+  const Eigen::Matrix<double, 6, 1>& y = d.balance_scaled;
   Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L> R = Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L>::Zero(m, L);
   Eigen::Matrix<double, 12, 12> dJ;
   Eigen::Matrix<double, 6, 12> dA;
@@ -102,12 +114,11 @@ Eigen::Matrix<ceres::Jet<double, L>, Eigen::Dynamic, 1, 0, 12, 1> distributed_fo
     dJ.topLeftCorner(n, n) = problem.drive_jacobian.topLeftCorner(n, n).unaryExpr(lane);
     dA.leftCols(n) = problem.balance.leftCols(n).unaryExpr(lane);
     const Vector df = dJ.topLeftCorner(n, n) * F + problem.drive_at_zero.head(n).unaryExpr(lane);
-    R.col(l).head(n) = -(2.0 * (dJ.topLeftCorner(n, n).transpose() * w.cwiseProduct(f) + J.transpose() * w.cwiseProduct(df))) / scale -
+    R.col(l).head(n) = -(2.0 * (dJ.topLeftCorner(n, n).transpose() * w.cwiseProduct(f) + J.transpose() * w.cwiseProduct(df))) / d.scale -
                        dA.leftCols(n).transpose() * y;
     R.col(l).segment(n, 6) = problem.required.unaryExpr(lane) - dA.leftCols(n) * F;
   }
-  const Eigen::PartialPivLU<detail::KktMatrix<double>> lu(K);
-  const Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L> dx = lu.solve(R);
+  const Eigen::Matrix<double, Eigen::Dynamic, L, 0, 30, L> dx = d.lu.solve(R);
   Eigen::Matrix<Jet, Eigen::Dynamic, 1, 0, 12, 1> out(n);
   for (int i = 0; i < n; ++i) {
     out(i).a = F(i);

@@ -19,23 +19,18 @@ namespace autodiff {
 inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<Taped>& problem,
                                                                           const DistributionOptions& options) {
   const DistributionAtValues d = distribution_at_values(problem, options, [](const Taped& x) { return x.a; });
-  const DistributionProblem& values = d.values;
-  const detail::KktMatrix<double>& K = d.K;
-  const detail::KktVector<double>& x = d.x;
-  const double scale = d.scale;
-  const int n = 3 * problem.stance_count, m = static_cast<int>(K.rows());
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
-  const auto J = values.drive_jacobian.topLeftCorner(n, n);
-  const Vector w = values.weights.head(n);
-  const Vector F = x.head(n);
-  const Vector wf = w.cwiseProduct(J * F + values.drive_at_zero.head(n));
-  const Eigen::Matrix<double, 6, 1> y = x.segment(n, 6);
+  using Vector = DistributionAtValues::Vector;
+  const int n = d.n, m = d.kkt_size();
+  const auto J = d.jacobian();
+  const Vector& w = d.weights;
+  const Vector& F = d.forces;
+  const Vector wf = w.cwiseProduct(d.drive);
+  const Eigen::Matrix<double, 6, 1>& y = d.balance_scaled;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> E = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12>::Zero(m, n);
   E.topRows(n).setIdentity();
-  const Eigen::PartialPivLU<detail::KktMatrix<double>> lu(K);
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = lu.transpose().solve(E);
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = d.lu.transpose().solve(E);
   Tape& tape = *Tape::active();
-  const double c = -2.0 / scale;
+  const double c = -2.0 / d.scale;
   Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> out(n);
   for (int i = 0; i < n; ++i) {
     const Vector l1 = lambda.col(i).head(n);
