@@ -19,7 +19,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/energy/sample_terms.hpp"
 #include "landergait/kinematics/support_polygon.hpp"
-#include "moving_lander.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
 using namespace landergait::test;
@@ -27,16 +27,6 @@ using namespace landergait::test;
 namespace {
 
 double weight(const LanderModel& m) { return lander_mass(m) * m.gravity_world.norm(); }
-
-LanderSample<double> at_rest(const LanderModel& m, int swing_leg = -1) {
-  LanderSample<double> s;
-  const auto g = ground_points(m);
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    s.feet[i].position = g[i];
-    s.feet[i].stance = static_cast<int>(i) != swing_leg;
-  }
-  return s;
-}
 
 Eigen::VectorXd drive_forces(const DistributionProblem& p, const LanderSample<double>& s) {
   Eigen::VectorXd f(3 * p.stance_count);
@@ -154,24 +144,14 @@ TEST(FootForceDistribution, AffineLoadIsTheReSolvedLegs) {
   // Friction-aware with cone rows held: four feet at rest on ground tilted
   // 20 degrees; the moving body on ground tilted 11.5 degrees, three and four feet.
   const LanderModel& r = reference_lander();
-  DistributionOptions o;
-  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
-  o.ground.friction_coefficient = 0.45;
-  o.min_normal_force = 20.0;
-  o.method = DistributionMethod::FrictionAware;
-  const auto held = [](const LanderModel& lander, const DistributionOptions& opt, const LanderSample<double>& s) {
-    ConeRows cones;
-    ActiveSet active;
-    distribution_active_set(distribution_problem(lander, opt, s), opt, cones, active);
-    return active.count;
-  };
-  EXPECT_GT(held(r, o, at_rest(r)), 0);
+  DistributionOptions o = tilted_friction_aware();
+  EXPECT_GT(held_cone_rows(r, o, at_rest(r)), 0);
   expect_affine_load_is_the_re_solved(r, o, at_rest(r));
   o.ground.normal = Vec3(0, -std::sin(0.2), std::cos(0.2));
   o.ground.friction_coefficient = 0.8;
   LanderSample<double> s;
   moving_sample(m, 0.7, s);
-  EXPECT_GT(held(m, o, s), 0);
+  EXPECT_GT(held_cone_rows(m, o, s), 0);
   expect_affine_load_is_the_re_solved(m, o, s);
   s.feet[0].stance = true;
   s.feet[0].position = ground_points(m)[0];
@@ -297,10 +277,8 @@ TEST(FootForceDistribution, FrictionAwareHoldsTheLanderOnTiltedGroundWithKkt) {
   // mu = 0.45; the friction-aware forces stay inside the pyramids, balance the
   // lander and meet the KKT conditions.
   const LanderModel& m = reference_lander();
-  DistributionOptions o;
-  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
-  o.ground.friction_coefficient = 0.45;
-  o.min_normal_force = 20.0;
+  DistributionOptions o = tilted_friction_aware();
+  o.method = DistributionMethod::LeastSquares;
   LanderSample<double> ls = at_rest(m);
   distribute_foot_forces(m, o, ls);
   std::vector<ContactFlag> flags;
@@ -408,34 +386,10 @@ TEST(SupportPolygon, SignedDistanceToTheNearestEdge) {
 
 namespace {
 
-/// A problem in Jets whose data (f0, J, A, b) move along four arbitrary
-/// directions: the foot forces' derivative is that of the KKT solution.
-using Jet4 = ceres::Jet<double, 4>;
-DistributionProblemT<Jet4> moving_problem(const DistributionProblem& p, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> z(0.0, 1.0);
-  const auto jet = [&](double v) {
-    Jet4 j(v);
-    for (int l = 0; l < 4; ++l) j.v(l) = z(rng) * (0.1 + std::abs(v));
-    return j;
-  };
-  const int n = 3 * p.stance_count;
-  DistributionProblemT<Jet4> q;
-  q.stance_count = p.stance_count;
-  q.stance_legs = p.stance_legs;
-  q.weights = p.weights;
-  q.moment_point = p.moment_point.cast<Jet4>();
-  q.drive_at_zero.head(n) = p.drive_at_zero.head(n).unaryExpr(jet);
-  q.drive_jacobian.topLeftCorner(n, n) = p.drive_jacobian.topLeftCorner(n, n).unaryExpr(jet);
-  q.balance.leftCols(n) = p.balance.leftCols(n).unaryExpr(jet);
-  q.required = p.required.unaryExpr(jet);
-  return q;
-}
-
 /// The implicit-function lanes (foot_force_derivative.hpp) against Gaussian
 /// elimination in Jets with the same active set: equal to round-off.
 void expect_derivatives_agree(const DistributionProblem& p, const DistributionOptions& o, unsigned seed) {
-  const DistributionProblemT<Jet4> q = moving_problem(p, seed);
+  const DistributionProblemT<Jet4> q = moving_problem(p, seed, ProblemMotion::Everything);
   ConeRows cones;
   ActiveSet active;
   distribution_active_set(p, o, cones, active);
@@ -468,15 +422,7 @@ TEST(FootForceDistribution, ImplicitFunctionDerivativeIsTheJetElimination) {
   // Four feet down, and the friction-aware method with facets held.
   expect_derivatives_agree(distribution_problem(m, options, at_rest(m)), options, 12);
   const LanderModel& r = reference_lander();
-  DistributionOptions o;
-  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
-  o.ground.friction_coefficient = 0.45;
-  o.min_normal_force = 20.0;
-  o.method = DistributionMethod::FrictionAware;
-  const DistributionProblem p = distribution_problem(r, o, at_rest(r));
-  ConeRows cones;
-  ActiveSet active;
-  distribution_active_set(p, o, cones, active);
-  EXPECT_GT(active.count, 0);
-  expect_derivatives_agree(p, o, 13);
+  const DistributionOptions o = tilted_friction_aware();
+  EXPECT_GT(held_cone_rows(r, o, at_rest(r)), 0);
+  expect_derivatives_agree(distribution_problem(r, o, at_rest(r)), o, 13);
 }

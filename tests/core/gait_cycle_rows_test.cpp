@@ -14,15 +14,15 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
 #include "numdiff.hpp"
-#include "test_support.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
+using landergait::test::default_gait;
 using landergait::test::default_gait_text;
 using landergait::test::reference_lander;
 
 namespace {
 
-GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
 
 /// Central differences of every row and the energy against the exact
 /// derivatives on every parameter: |exact - fd| <= 1e-6 (|fd| + the row's
@@ -87,13 +87,8 @@ TEST(GaitCycleRows, FrictionAwareOnASlopeMatchCentralDifferences) {
   // relative; the error falls as h^2 with the step, and five-point's as h^4).
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
-  g.ground.slope = 10.0 * M_PI / 180.0;
-  g.distribution.method = DistributionMethod::FrictionAware;
-  g.distribution.min_normal_force = 10.0;
-  int active = 0;
-  for (const CycleSample& s : GaitCycleEvaluator(reference_lander(), g).evaluate().samples)
-    active += s.distribution.active_facets + s.distribution.active_normals;
-  EXPECT_GT(active, 0);
+  g = test::friction_aware_on_a_slope(g);
+  EXPECT_GT(test::held_cone_rows(g), 0);
   CycleRowOptions o;
   o.clearance_height = 0.02;
   expect_rows_match_differences(g, o, Smoothing(), numdiff::Stencil::FivePoint);

@@ -17,15 +17,15 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
 #include "numdiff.hpp"
-#include "test_support.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
+using landergait::test::default_gait;
 using landergait::test::default_gait_text;
 using landergait::test::reference_lander;
 
 namespace {
 
-GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
 
 /// The default gait text with the first occurrence of each `from` replaced, in turn.
 std::string edited(const std::vector<std::pair<std::string, std::string>>& edits) {
@@ -358,10 +358,8 @@ TEST(GaitCycleGradient, SmoothedEnergyWithExactTermsIsTheEvaluatedEnergy) {
   // squares, and friction-aware on a 10 degree slope with cone rows held.
   GaitSpec level = default_gait();
   level.samples_per_phase = 6;
-  GaitSpec slope = level;
-  slope.ground.slope = 10.0 * M_PI / 180.0;
-  slope.distribution.method = DistributionMethod::FrictionAware;
-  slope.distribution.min_normal_force = 10.0;
+  const GaitSpec slope = test::friction_aware_on_a_slope(level);
+  EXPECT_GT(test::held_cone_rows(slope), 0);
   for (const GaitSpec& g : {level, slope}) {
     const GaitCycleEvaluator cycle(reference_lander(), g);
     const GaitCycleResult r = cycle.evaluate();

@@ -23,12 +23,14 @@
 #include "landergait/dynamics/taped_distribution.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
-#include "moving_lander.hpp"
-#include "test_support.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
 using autodiff::Taped;
 using autodiff::Tape;
+using landergait::test::at_rest;
+using landergait::test::default_gait;
+using landergait::test::Jet4;
 using landergait::test::reference_lander;
 
 namespace {
@@ -74,7 +76,6 @@ TEST(ReverseGradient, TapedScalarIsTheJetOnEigenCode) {
 }
 
 // Stage 2: the distribution's tape node.
-using Jet4 = ceres::Jet<double, 4>;
 
 /// The problem's entries as tape variables (constants where the Jet problem
 /// has no derivative), with the Jet problem's four lanes as directions.
@@ -103,34 +104,8 @@ TapedProblem tape_problem(const DistributionProblemT<Jet4>& q) {
   return t;
 }
 
-/// A Jet problem whose data (f0, J, A except A's constant identity, b) move
-/// along four random directions.
-DistributionProblemT<Jet4> moving_problem(const DistributionProblem& p, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> z(0.0, 1.0);
-  const auto jet = [&](double v) {
-    Jet4 j(v);
-    if (v == 0.0) return j;  // structural zeros stay constant, as in distribution_problem
-    for (int l = 0; l < 4; ++l) j.v(l) = z(rng) * (0.1 + std::abs(v));
-    return j;
-  };
-  const int n = 3 * p.stance_count;
-  DistributionProblemT<Jet4> q;
-  q.stance_count = p.stance_count;
-  q.stance_legs = p.stance_legs;
-  q.weights = p.weights;
-  q.moment_point = p.moment_point.cast<Jet4>();
-  q.drive_at_zero.head(n) = p.drive_at_zero.head(n).unaryExpr(jet);
-  for (int k = 0; k < p.stance_count; ++k)
-    q.drive_jacobian.block<3, 3>(3 * k, 3 * k) = p.drive_jacobian.block<3, 3>(3 * k, 3 * k).unaryExpr(jet);
-  q.balance.topLeftCorner(3, n) = p.balance.topLeftCorner(3, n).cast<Jet4>();
-  q.balance.bottomLeftCorner(3, n) = p.balance.bottomLeftCorner(3, n).unaryExpr(jet);
-  q.required = p.required.unaryExpr(jet);
-  return q;
-}
-
 void expect_node_is_the_jet(const DistributionProblem& p, const DistributionOptions& o, unsigned seed) {
-  const DistributionProblemT<Jet4> q = moving_problem(p, seed);
+  const DistributionProblemT<Jet4> q = test::moving_problem(p, seed, test::ProblemMotion::StructureHeld);
   const auto jet = distributed_forces(q, o);
   Tape tape;
   const autodiff::ActiveTape on(tape);
@@ -148,13 +123,6 @@ void expect_node_is_the_jet(const DistributionProblem& p, const DistributionOpti
   }
 }
 
-LanderSample<double> at_rest(const LanderModel& m) {
-  LanderSample<double> s;
-  const auto g = test::ground_points(m);
-  for (std::size_t i = 0; i < g.size(); ++i) s.feet[i].position = g[i];
-  return s;
-}
-
 TEST(ReverseGradient, DistributionNodeIsTheImplicitFunctionJet) {
   const LanderModel m = test::test_lander();
   DistributionOptions options;
@@ -166,17 +134,9 @@ TEST(ReverseGradient, DistributionNodeIsTheImplicitFunctionJet) {
   }
   expect_node_is_the_jet(distribution_problem(m, options, at_rest(m)), options, 22);  // four feet
   const LanderModel& r = reference_lander();
-  DistributionOptions o;
-  o.ground.normal = Vec3(0, -std::sin(0.35), std::cos(0.35));
-  o.ground.friction_coefficient = 0.45;
-  o.min_normal_force = 20.0;
-  o.method = DistributionMethod::FrictionAware;
-  const DistributionProblem p = distribution_problem(r, o, at_rest(r));
-  ConeRows cones;
-  ActiveSet active;
-  distribution_active_set(p, o, cones, active);
-  ASSERT_GT(active.count, 0);  // facets held
-  expect_node_is_the_jet(p, o, 23);
+  const DistributionOptions o = test::tilted_friction_aware();
+  ASSERT_GT(test::held_cone_rows(r, o, at_rest(r)), 0);  // facets held
+  expect_node_is_the_jet(distribution_problem(r, o, at_rest(r)), o, 23);
 }
 
 // Stage 3: the whole lander on a body that sways and turns, one leg swinging;
@@ -207,8 +167,6 @@ TEST(ReverseGradient, MovingLanderDynamicsAreTheJet) {
 }
 
 // Stage 4: the cycle.
-GaitSpec default_gait() { return parse_gait(test::default_gait_text(), "crawl.yaml", reference_lander()); }
-
 CycleRowOptions no_rows() {
   CycleRowOptions o;
   o.support_edges = o.contact = o.conditioning = o.clearance = false;
@@ -244,13 +202,8 @@ TEST(ReverseGradient, CycleGradientIsTheJetOnLevelGroundLeastSquares) {
 TEST(ReverseGradient, CycleGradientIsTheJetFrictionAwareOnASlope) {
   GaitSpec g = default_gait();
   g.samples_per_phase = 6;
-  g.ground.slope = 10.0 * M_PI / 180.0;
-  g.distribution.method = DistributionMethod::FrictionAware;
-  g.distribution.min_normal_force = 10.0;
-  int active = 0;
-  for (const CycleSample& s : GaitCycleEvaluator(reference_lander(), g).evaluate().samples)
-    active += s.distribution.active_facets + s.distribution.active_normals;
-  EXPECT_GT(active, 0);
+  g = test::friction_aware_on_a_slope(g);
+  EXPECT_GT(test::held_cone_rows(g), 0);
   expect_reverse_is_the_jet(g);
 }
 
