@@ -294,9 +294,9 @@ double phase_energy_reverse(const RowContext& c, const PhaseMotion<double>& m, c
   tape.reset_adjoints();
   const int N = c.gait.samples_per_phase;
   double sum = 0.0;  // sum_k w_k integrand_k
+  LanderSample<T> s;  // phase_motion resets it at every sample
+  std::array<SampleTerms<T>, kLegCount> terms;
   for (int k = 0; k <= N; ++k) {
-    LanderSample<T> s;
-    std::array<SampleTerms<T>, kLegCount> terms;
     const T integrand = sample_integrand(c, p, path ? &*path : nullptr, k, s, terms);
     sum += trapezoid_weight(k, N) * integrand.a;
     tape.extend_adjoints();

@@ -72,23 +72,30 @@ using DistributionProblem = DistributionProblemT<double>;
 namespace detail {
 /// d(drive forces)/d(foot force, W) of one leg, J_i: the leg is affine in its
 /// foot force for a given motion, so J_i is solve_leg_dynamics' foot-force
-/// part alone, the same three ball solves with no inertial wrench (a
-/// massless leg at rest), each strut's drive the axial part of minus its tip
-/// load. A fraction of the cost of three unit-force solves of the whole leg.
+/// part alone, its ball solves with no inertial wrench (a massless leg at
+/// rest). There the auxiliary struts' across parts vanish (their revolute
+/// conditions carry no foot force), so the main strut's two conditions alone
+/// fix the ball forces, l_a along auxiliary strut a:
+///   M l = (z_b . (tip x F), z_a . (tip x F)) = (F . (z_b x tip), F . (z_a x tip)),
+/// M main_ball_solve's matrix, one 2x2 solve per column; each strut's drive
+/// is the axial part of minus its tip load: -x_0 . F and -l_a |x_a|^2.
 /// `rotation` takes O0 to W (the foot force in O0 is rotation^T F).
-template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<S>& k, const Mat3T<S>& rotation) {
-  const std::array<Wrench<S>, kBodyCount> none{};  // zero wrenches
-  std::array<Vec3T<S>, 2> across, along;
-  for (std::size_t a = 0; a < 2; ++a) {
-    across[a] = auxiliary_ball_solve(leg, k.struts[a + 1], none, a + 1).across();
-    along[a] = k.struts[a + 1].rotation.col(0);
-  }
+template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& /*leg*/, const LegKinematics<S>& k, const Mat3T<S>& rotation) {
+  const StrutState<S>& s = k.struts[kMain];
+  const Vec3T<S>& zb = s.axis_b;
+  const Vec3T<S>& za = s.axis_a;
+  const std::array<Vec3T<S>, 2> along{{k.struts[1].rotation.col(0), k.struts[2].rotation.col(0)}};
+  const Solve2x2<S> M(zb.cross(k.ball[0]).dot(along[0]), zb.cross(k.ball[1]).dot(along[1]), za.cross(k.ball[0]).dot(along[0]),
+                      za.cross(k.ball[1]).dot(along[1]));
+  const Vec3T<S> pb = zb.cross(s.tip), pa = za.cross(s.tip);
+  const Vec3T<S> axis = s.rotation.col(0);
+  const std::array<S, 2> length2{{along[0].squaredNorm(), along[1].squaredNorm()}};
   Mat3T<S> J;
   for (int c = 0; c < 3; ++c) {
     const Vec3T<S> foot(rotation.row(c).transpose());
-    const MainBallSolve<S> main = main_ball_solve(k, none, foot, across, along);
-    J(0, c) = -k.struts[0].rotation.col(0).dot(foot);
-    for (std::size_t a = 0; a < 2; ++a) J(static_cast<Eigen::Index>(a) + 1, c) = -along[a].dot(Vec3T<S>(across[a] + main.l[a] * along[a]));
+    const std::array<S, 2> l = M.solve(foot.dot(pb), foot.dot(pa));
+    J(0, c) = -axis.dot(foot);
+    for (std::size_t a = 0; a < 2; ++a) J(static_cast<Eigen::Index>(a) + 1, c) = -l[a] * length2[a];
   }
   return J;
 }
