@@ -98,12 +98,7 @@ TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   // Step 2 has five own via points: its swing has 20 local variables, two passes of 14 lanes.
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
-  g.steps[1].own_via_points = true;
-  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
-                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
-                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
-  g.steps[3].own_via_points = true;
-  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
+  g = test::with_own_via_points(g);
   const std::vector<std::string> names = gait_parameter_names(g);
   ASSERT_EQ(names.size(), 26u + 15u + 3u);
   EXPECT_EQ(names[16], "step_length");

@@ -2,7 +2,8 @@
 // Fixtures shared by the foot-force distribution, gait cycle and reverse
 // gradient tests: the lander at rest on its home feet, the friction-aware
 // distribution on tilted ground, a distribution problem whose data move in
-// Jet lanes, and the default gait with its friction-aware slope variant.
+// Jet lanes, and the default gait with its friction-aware slope and own via
+// point variants.
 #include <ceres/jet.h>
 
 #include <cmath>
@@ -96,6 +97,19 @@ inline GaitSpec friction_aware_on_a_slope(GaitSpec g) {
   g.ground.slope = 10.0 * M_PI / 180.0;
   g.distribution.method = DistributionMethod::FrictionAware;
   g.distribution.min_normal_force = 10.0;
+  return g;
+}
+
+/// `g` with own via points on two steps: five on step 2 (its swing has 20
+/// local variables, more than one Jet pass), one on step 4; steps 1 and 3 keep
+/// the shared ones.
+inline GaitSpec with_own_via_points(GaitSpec g) {
+  g.steps[1].own_via_points = true;
+  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
+                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
+                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
+  g.steps[3].own_via_points = true;
+  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
   return g;
 }
 

@@ -214,12 +214,7 @@ TEST(ReverseGradient, CycleGradientIsTheJetWithOwnAndNoViaPointsOnASideSlope) {
   g.samples_per_phase = 5;
   g.ground.slope = 4.0 * M_PI / 180.0;
   g.ground.slope_direction = 0.5 * M_PI;
-  g.steps[1].own_via_points = true;
-  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
-                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
-                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
-  g.steps[3].own_via_points = true;
-  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
+  g = test::with_own_via_points(g);
   expect_reverse_is_the_jet(g);
   // No via points at all: every swing is the plain quintic step.
   GaitSpec none = default_gait();
