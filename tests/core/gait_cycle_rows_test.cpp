@@ -14,15 +14,15 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
 #include "numdiff.hpp"
-#include "test_support.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
+using landergait::test::default_gait;
 using landergait::test::default_gait_text;
 using landergait::test::reference_lander;
 
 namespace {
 
-GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
 
 /// Central differences of every row and the energy against the exact
 /// derivatives on every parameter: |exact - fd| <= 1e-6 (|fd| + the row's
@@ -87,13 +87,8 @@ TEST(GaitCycleRows, FrictionAwareOnASlopeMatchCentralDifferences) {
   // relative; the error falls as h^2 with the step, and five-point's as h^4).
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
-  g.ground.slope = 10.0 * M_PI / 180.0;
-  g.distribution.method = DistributionMethod::FrictionAware;
-  g.distribution.min_normal_force = 10.0;
-  int active = 0;
-  for (const CycleSample& s : GaitCycleEvaluator(reference_lander(), g).evaluate().samples)
-    active += s.distribution.active_facets + s.distribution.active_normals;
-  EXPECT_GT(active, 0);
+  g = test::friction_aware_on_a_slope(g);
+  EXPECT_GT(test::held_cone_rows(g), 0);
   CycleRowOptions o;
   o.clearance_height = 0.02;
   expect_rows_match_differences(g, o, Smoothing(), numdiff::Stencil::FivePoint);
@@ -103,12 +98,7 @@ TEST(GaitCycleRows, PerLegViaPointsBeyondTheJetsLanesMatchCentralDifferences) {
   // Step 2 has five own via points: its swing has 20 local variables, two passes of 14 lanes.
   GaitSpec g = default_gait();
   g.samples_per_phase = 4;
-  g.steps[1].own_via_points = true;
-  g.steps[1].via_points = {GaitViaPoint::at(0.15).with_forward(0.03).with_height(0.015), GaitViaPoint::at(0.3).with_forward(0.2).with_height(0.04),
-                          GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.06), GaitViaPoint::at(0.7).with_forward(0.8).with_height(0.04),
-                          GaitViaPoint::at(0.85).with_forward(0.97).with_height(0.015)};
-  g.steps[3].own_via_points = true;
-  g.steps[3].via_points = {GaitViaPoint::at(0.5).with_forward(0.5).with_height(0.05)};
+  g = test::with_own_via_points(g);
   const std::vector<std::string> names = gait_parameter_names(g);
   ASSERT_EQ(names.size(), 26u + 15u + 3u);
   EXPECT_EQ(names[16], "step_length");

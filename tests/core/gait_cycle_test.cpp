@@ -17,15 +17,15 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "landergait/common/input_error.hpp"
 #include "numdiff.hpp"
-#include "test_support.hpp"
+#include "gait_fixtures.hpp"
 
 using namespace landergait;
+using landergait::test::default_gait;
 using landergait::test::default_gait_text;
 using landergait::test::reference_lander;
 
 namespace {
 
-GaitSpec default_gait() { return parse_gait(default_gait_text(), "crawl.yaml", reference_lander()); }
 
 /// The default gait text with the first occurrence of each `from` replaced, in turn.
 std::string edited(const std::vector<std::pair<std::string, std::string>>& edits) {
@@ -352,15 +352,22 @@ TEST(GaitCycleGradient, MatchesCentralDifferencesOnEveryGaitParameter) {
 }
 
 TEST(GaitCycleGradient, SmoothedEnergyWithExactTermsIsTheEvaluatedEnergy) {
-  // One source: the value the gradient differentiates is the cycle evaluator's energy.
-  GaitSpec g = default_gait();
-  g.samples_per_phase = 6;
-  const GaitCycleEvaluator cycle(reference_lander(), g);
-  const GaitCycleResult r = cycle.evaluate();
-  Smoothing exact;
-  exact.enabled = false;
-  for (EnergyMetric m : kEnergyMetrics)
-    EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total));
+  // One source: the value the gradient differentiates is the cycle evaluator's
+  // energy. (smoothed_energy loads the unloaded legs with the foot forces by
+  // their affine maps; evaluate() re-solves them.) Level ground with least
+  // squares, and friction-aware on a 10 degree slope with cone rows held.
+  GaitSpec level = default_gait();
+  level.samples_per_phase = 6;
+  const GaitSpec slope = test::friction_aware_on_a_slope(level);
+  EXPECT_GT(test::held_cone_rows(slope), 0);
+  for (const GaitSpec& g : {level, slope}) {
+    const GaitCycleEvaluator cycle(reference_lander(), g);
+    const GaitCycleResult r = cycle.evaluate();
+    Smoothing exact;
+    exact.enabled = false;
+    for (EnergyMetric m : kEnergyMetrics)
+      EXPECT_NEAR(cycle.smoothed_energy(m, exact), r.energy_of(m).total, 1e-12 * std::abs(r.energy_of(m).total)) << metric_name(m);
+  }
 }
 
 TEST(GaitCycleGradient, SmoothedEnergyTendsToTheExactOneAsEveryWidthShrinks) {

@@ -72,32 +72,41 @@ using DistributionProblem = DistributionProblemT<double>;
 namespace detail {
 /// d(drive forces)/d(foot force, W) of one leg, J_i: the leg is affine in its
 /// foot force for a given motion, so J_i is solve_leg_dynamics' foot-force
-/// part alone, the same three ball solves with no inertial wrench (a
-/// massless leg at rest), each strut's drive the axial part of minus its tip
-/// load. A fraction of the cost of three unit-force solves of the whole leg.
+/// part alone, its ball solves with no inertial wrench (a massless leg at
+/// rest). There the auxiliary struts' across parts vanish (their revolute
+/// conditions carry no foot force), so the main strut's two conditions alone
+/// fix the ball forces, l_a along auxiliary strut a:
+///   M l = (z_b . (tip x F), z_a . (tip x F)) = (F . (z_b x tip), F . (z_a x tip)),
+/// M main_ball_solve's matrix, one 2x2 solve per column; each strut's drive
+/// is the axial part of minus its tip load: -x_0 . F and -l_a |x_a|^2.
 /// `rotation` takes O0 to W (the foot force in O0 is rotation^T F).
-template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<S>& k, const Mat3T<S>& rotation) {
-  const std::array<Wrench<S>, kBodyCount> none{};  // zero wrenches
-  std::array<Vec3T<S>, 2> across, along;
-  for (std::size_t a = 0; a < 2; ++a) {
-    across[a] = auxiliary_ball_solve(leg, k.struts[a + 1], none, a + 1).across();
-    along[a] = k.struts[a + 1].rotation.col(0);
-  }
+template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& /*leg*/, const LegKinematics<S>& k, const Mat3T<S>& rotation) {
+  const StrutState<S>& s = k.struts[kMain];
+  const Vec3T<S>& zb = s.axis_b;
+  const Vec3T<S>& za = s.axis_a;
+  const std::array<Vec3T<S>, 2> along{{k.struts[1].rotation.col(0), k.struts[2].rotation.col(0)}};
+  const Solve2x2<S> M(zb.cross(k.ball[0]).dot(along[0]), zb.cross(k.ball[1]).dot(along[1]), za.cross(k.ball[0]).dot(along[0]),
+                      za.cross(k.ball[1]).dot(along[1]));
+  const Vec3T<S> pb = zb.cross(s.tip), pa = za.cross(s.tip);
+  const Vec3T<S> axis = s.rotation.col(0);
+  const std::array<S, 2> length2{{along[0].squaredNorm(), along[1].squaredNorm()}};
   Mat3T<S> J;
   for (int c = 0; c < 3; ++c) {
     const Vec3T<S> foot(rotation.row(c).transpose());
-    const MainBallSolve<S> main = main_ball_solve(k, none, foot, across, along);
-    J(0, c) = -k.struts[0].rotation.col(0).dot(foot);
-    for (std::size_t a = 0; a < 2; ++a) J(static_cast<Eigen::Index>(a) + 1, c) = -along[a].dot(Vec3T<S>(across[a] + main.l[a] * along[a]));
+    const std::array<S, 2> l = M.solve(foot.dot(pb), foot.dot(pa));
+    J(0, c) = -axis.dot(foot);
+    for (std::size_t a = 0; a < 2; ++a) J(static_cast<Eigen::Index>(a) + 1, c) = -l[a] * length2[a];
   }
   return J;
 }
 }  // namespace detail
 
-/// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
+/// The maps f0, J, A, b for `s` (its pose and feet set): its stance forces
+/// are set to zero and it is solved (solve_lander_dynamics), and it keeps
+/// that unloaded solve, which add_foot_forces_to_drives can then load.
 template <class S>
-DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
-                                             LanderSample<S> s) {
+DistributionProblemT<S> unloaded_distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                                      LanderSample<S>& s) {
   DistributionProblemT<S> p;
   for (auto& f : s.feet) f.force.setZero();
   solve_lander_dynamics(lander, s);
@@ -124,6 +133,42 @@ DistributionProblemT<S> distribution_problem(const LanderModel& lander, const Di
     p.balance.template block<3, 3>(3, 3 * k) = rx;
   }
   return p;
+}
+
+/// The maps f0, J, A, b for `s` (its pose and feet set; stance forces are ignored).
+template <class S>
+DistributionProblemT<S> distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                             LanderSample<S> s) {
+  return unloaded_distribution_problem(lander, options, s);
+}
+
+/// Loads `s`, solved with no foot force (unloaded_distribution_problem, whose
+/// maps are `p`), with the stance feet's forces F (3 per stance block) by the
+/// legs' affine maps instead of a second solve, for what the energy terms read
+/// (sample_terms.hpp): each stance leg's drive forces f = f0 + J F and
+/// prismatic forces. The main strut's sliding part carries the foot force
+/// (its prismatic force loses it, in O0); an auxiliary strut's ball force
+/// changes only along the strut (the foot force enters the main strut's two
+/// conditions alone, not the auxiliary struts' across parts), so its
+/// prismatic force changes by its drive's change along it. Sets
+/// feet[i].force and legs[i].dynamics.foot_force. Everything else of `s`
+/// (ball, Hooke and base joint forces, prismatic moments, leg_on_body,
+/// body_required) stays that of no foot force: re-solve with
+/// solve_lander_dynamics where those are read.
+template <class S, class Forces>
+void add_foot_forces_to_drives(const DistributionProblemT<S>& p, const Forces& F, LanderSample<S>& s) {
+  for (int k = 0; k < p.stance_count; ++k) {
+    const auto i = static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)]);
+    const Vec3T<S> force = F.template segment<3>(3 * k);
+    s.feet[i].force = force;
+    LegSample<S>& leg = s.legs[i];
+    LegDynamics<S>& d = leg.dynamics;
+    d.foot_force = s.bases[i].rotation.transpose() * force;
+    const Vec3T<S> change = p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) * force;
+    for (std::size_t j = 0; j < 3; ++j) d.drive_force[j] = p.drive_at_zero(3 * k + static_cast<Eigen::Index>(j)) + change(static_cast<Eigen::Index>(j));
+    d.prismatic_force[0] -= d.foot_force;
+    for (std::size_t j = 1; j < 3; ++j) d.prismatic_force[j] += change(static_cast<Eigen::Index>(j)) * leg.kinematics.struts[j].rotation.col(0);
+  }
 }
 
 namespace detail {
