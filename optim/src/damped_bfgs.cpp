@@ -57,6 +57,9 @@ LagrangianBfgs::LagrangianBfgs(const Eigen::VectorXd& scales, JacobianStructure 
     : structure_(std::move(structure)), lagrangian_{DampedBfgs(scales), {}, {}, {}},
       restoration_{DampedBfgs(scales), {}, {}, {}} {}
 
+LagrangianBfgs::LagrangianBfgs(const DampedBfgs& warm, JacobianStructure structure)
+    : structure_(std::move(structure)), lagrangian_{warm, {}, {}, {}}, restoration_{DampedBfgs(warm.scales()), {}, {}, {}} {}
+
 const Eigen::MatrixXd& LagrangianBfgs::hessian_at(const Eigen::VectorXd& x, const Eigen::VectorXd& grad,
                                                   const Eigen::VectorXd& jacobian_values, double obj_factor,
                                                   const double* lambda) {

@@ -6,9 +6,11 @@
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpoptConfig.h>
 
+#include "ipopt_clock.hpp"
 #include "ipopt_tnlp.hpp"
 #include "ipopt_worker.hpp"
 #include "json_number.hpp"
+#include "landergait/optim/warm_start.hpp"
 #include "record_finish.hpp"
 
 namespace landergait::optim {
@@ -30,6 +32,7 @@ const std::vector<IpoptOptionField>& ipopt_option_fields() {
       {"mu_strategy", nullptr, nullptr, &O::mu_strategy, 0, {"adaptive", "monotone"}},
       {"nlp_scaling_method", nullptr, nullptr, &O::nlp_scaling_method, 0, {"user-scaling", "gradient-based", "none"}},
       {"bound_relax_factor", &O::bound_relax_factor, nullptr, nullptr, 0, {}, true},
+      {"mumps_mem_percent", nullptr, &O::mumps_mem_percent, nullptr, 1},
   };
   return fields;
 }
@@ -166,6 +169,7 @@ std::string set_options(Ipopt::OptionsList& opts, const IpoptOptions& o) {
 }
 
 RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& asked, const RunOptions& run) {
+  detail::arm_ipopt_clock();  // Ipopt's per-task timing without a system call each (ipopt_clock.cpp)
   EvaluationTracker tracker(problem, run);
   IpoptOptions o = asked;
   o.hessian_approximation = resolved_hessian_approximation(asked, problem.num_variables());
@@ -194,7 +198,11 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& asked, cons
       r.solver_status = status_name(init);
       return detail::invalid_input_record(tracker, r, std::string("Ipopt initialisation failed: ") + status_name(init));
     }
-    Ipopt::SmartPtr<detail::TrackedTnlp> tnlp = new detail::TrackedTnlp(tracker, o.hessian_approximation == "dense-bfgs");
+    WarmStart* warm = run.warm_start.get();
+    const DampedBfgs* warm_hessian =
+        warm && warm->lagrangian_hessian && warm->lagrangian_hessian->updates() > 0 ? &*warm->lagrangian_hessian : nullptr;
+    Ipopt::SmartPtr<detail::TrackedTnlp> tnlp =
+        new detail::TrackedTnlp(tracker, o.hessian_approximation == "dense-bfgs", warm_hessian);
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     r.solver_status = status_name(status);
     detail::finish_record(tracker, map_status(status), r);
@@ -202,8 +210,14 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& asked, cons
       r.message = std::string("Ipopt: ") + status_name(status) + " after " + std::to_string(tnlp->iterations()) +
                   " iterations";
     if (const LagrangianBfgs* bfgs = tnlp->bfgs()) {
-      r.message += " (dense BFGS: " + std::to_string(bfgs->lagrangian().updates()) + " updates, " +
+      const bool warmed = warm_hessian != nullptr;
+      r.message += std::string(" (dense BFGS") + (warmed ? ", warm from the last round" : "") + ": " +
+                   std::to_string(bfgs->lagrangian().updates()) + " updates, " +
                    std::to_string(bfgs->lagrangian().damped_updates()) + " damped";
+      if (warm) {
+        if (warmed) ++warm->warm_solves;
+        warm->lagrangian_hessian = bfgs->lagrangian();
+      }
       if (bfgs->restoration().updates() > 0)
         r.message += "; restoration phase: " + std::to_string(bfgs->restoration().updates()) + " updates";
       r.message += ")";

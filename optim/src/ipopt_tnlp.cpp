@@ -29,13 +29,15 @@ bool guarded(EvaluationTracker& tracker, const char* where, F&& body) {
 }
 }  // namespace
 
-TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs)
+TrackedTnlp::TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs, const DampedBfgs* warm)
     : tracker_(tracker),
       n_(tracker.problem().num_variables()),
       m_(tracker.problem().num_constraints()),
       x_(n_),
       structure_(tracker.problem().jacobian_structure()) {
-  if (dense_bfgs) bfgs_.emplace(tracker.problem().variable_scales(), structure_);
+  const Eigen::VectorXd scales = tracker.problem().variable_scales();
+  if (dense_bfgs && warm && warm->scales() == scales) bfgs_.emplace(*warm, structure_);
+  else if (dense_bfgs) bfgs_.emplace(scales, structure_);
 }
 
 void TrackedTnlp::load(const Number* x) { x_ = Eigen::Map<const Eigen::VectorXd>(x, n_); }

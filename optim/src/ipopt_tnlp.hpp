@@ -18,7 +18,8 @@ class TrackedTnlp : public Ipopt::TNLP {
   using Index = Ipopt::Index;
   using Number = Ipopt::Number;
 
-  TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs);
+  // `warm` (dense BFGS only, may be null): the Lagrangian's matrix to start from.
+  TrackedTnlp(EvaluationTracker& tracker, bool dense_bfgs, const DampedBfgs* warm = nullptr);
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "landergait/optim/cpu_time.hpp"
+#include "landergait/optim/warm_start.hpp"
 
 namespace landergait::optim::detail {
 
@@ -135,12 +136,17 @@ RunRecord solve_screened(const Problem& full, const SolverOptions& options, cons
     screen(full, full.constraints(x), options.screening.near, run.feasibility_tolerance, rows);
   }
 
+  // One state for every round; a caller's own (if any) is continued.
+  std::shared_ptr<WarmStart> warm = run.warm_start;
+  if (!warm && options.screening.warm_start) warm = std::make_shared<WarmStart>();
+
   RunRecord total;
   long used = 0;
   std::vector<int> sizes;
   for (int round = 1;; ++round) {
     SolverOptions o = options;
     o.run.start = x;
+    o.run.warm_start = warm;
     if (run.max_evaluations > 0) o.run.max_evaluations = std::max(1L, run.max_evaluations - used);
     if (run.max_wall_time > 0.0) {
       const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - t0;

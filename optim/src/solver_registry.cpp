@@ -64,7 +64,7 @@ long whole_at_least(const std::string& solver, const std::string& key, const nlo
 // Options every solver takes: the active-set screening of optim::solve.
 bool apply_common(const std::string& solver, const std::string& key, const nlohmann::json& v, SolverOptions& o) {
   if (key != "screening") return false;
-  if (!v.is_object()) bad_value(solver, key, "must be a map {enabled, near, max_rounds}");
+  if (!v.is_object()) bad_value(solver, key, "must be a map {enabled, near, max_rounds, warm_start}");
   for (const auto& [k, x] : v.items()) {
     if (k == "enabled") {
       if (!x.is_boolean()) bad_value(solver, "screening.enabled", "must be true or false");
@@ -74,15 +74,19 @@ bool apply_common(const std::string& solver, const std::string& key, const nlohm
       if (!(o.screening.near > 0.0)) bad_value(solver, "screening.near", "must be positive");
     } else if (k == "max_rounds") {
       o.screening.max_rounds = static_cast<int>(whole_at_least(solver, "screening.max_rounds", x, 1));
+    } else if (k == "warm_start") {
+      if (!x.is_boolean()) bad_value(solver, "screening.warm_start", "must be true or false");
+      o.screening.warm_start = x.get<bool>();
     } else {
-      bad_value(solver, "screening." + k, "is unknown (screening takes enabled, near, max_rounds)");
+      bad_value(solver, "screening." + k, "is unknown (screening takes enabled, near, max_rounds, warm_start)");
     }
   }
   return true;
 }
 
 nlohmann::json screening_values(const SolverOptions& o) {
-  return {{"enabled", o.screening.enabled}, {"near", o.screening.near}, {"max_rounds", o.screening.max_rounds}};
+  return {{"enabled", o.screening.enabled}, {"near", o.screening.near}, {"max_rounds", o.screening.max_rounds},
+          {"warm_start", o.screening.warm_start}};
 }
 
 // ---- Ipopt ------------------------------------------------------------------

@@ -174,10 +174,11 @@ void read_ipopt(YamlReader i, optim::IpoptOptions& o) {
 }
 
 void read_screening(YamlReader sc, optim::ScreeningOptions& o) {
-  if (!sc.is_map()) sc.fail("expected a map {enabled, near, max_rounds}");
+  if (!sc.is_map()) sc.fail("expected a map {enabled, near, max_rounds, warm_start}");
   o.enabled = sc.flag_or("enabled", o.enabled);
   o.near = positive(sc, "near", o.near, "");
   o.max_rounds = int_at_least(sc, "max_rounds", o.max_rounds, 1);
+  o.warm_start = sc.flag_or("warm_start", o.warm_start);
   sc.reject_unknown_keys();
 }
 

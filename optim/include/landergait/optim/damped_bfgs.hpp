@@ -33,6 +33,7 @@ class DampedBfgs {
   Eigen::MatrixXd hessian() const;
 
   int updates() const { return updates_; }
+  const Eigen::VectorXd& scales() const { return scales_; }
   int damped_updates() const { return damped_; }
 
  private:
@@ -53,6 +54,10 @@ class DampedBfgs {
 class LagrangianBfgs {
  public:
   LagrangianBfgs(const Eigen::VectorXd& scales, JacobianStructure structure);
+  // Starts the Lagrangian's matrix from `warm` (a previous solve's, same
+  // variables and scales) instead of the identity; its first pair then
+  // updates that matrix (no initial rescaling).
+  LagrangianBfgs(const DampedBfgs& warm, JacobianStructure structure);
   // At x, with the objective's gradient and the Jacobian's values (in
   // `structure` order) there: takes the secant pair from this phase's last
   // point, y = obj_factor (grad - grad_last) + (J - J_last)' lambda (this

@@ -44,6 +44,13 @@ struct IpoptOptions {
   // ground rows sit 1e-8 m inside the obstacle, worth 4.9e-4 J, and Ipopt and
   // SLSQP disagree at 1e-4 (docs/optimisation.md §9).
   double bound_relax_factor = 0.0;
+  // MUMPS's work space above its own estimate, in percent (Ipopt's default
+  // 1000). Each factorisation allocates it afresh, and on the swing problem's
+  // small KKT systems touching 10x the estimate cost 40 % of a run's CPU. If
+  // the estimate is short (fill-in from pivoting), Ipopt 3.11 doubles the
+  // percentage and refactorises (MUMPS error -8/-9), so a small value is safe;
+  // at least 1, since 0 would never grow (docs/optimisation.md §9).
+  int mumps_mem_percent = 5;
   // Passed verbatim after the options above, for anything not listed.
   std::map<std::string, std::string> string_options;
   std::map<std::string, double> numeric_options;

@@ -3,12 +3,15 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 namespace landergait::optim {
+
+struct WarmStart;  // warm_start.hpp
 
 struct RunOptions {
   // Seeds every stochastic part of the run (NLopt's RNG via nlopt::srand). Never the clock.
@@ -26,6 +29,10 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
   // Overrides the problem's starting point (multi-start).
   std::optional<Eigen::VectorXd> start;
+  // Read at the start of the solve and rewritten at its end by solvers that
+  // can continue from their last state (the screening rounds share one).
+  // Not serialised; null: start cold.
+  std::shared_ptr<WarmStart> warm_start;
 };
 
 nlohmann::json to_json(const RunOptions& options);

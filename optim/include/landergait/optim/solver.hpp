@@ -32,6 +32,9 @@ struct ScreeningOptions {
   // (ConstraintSet::row_scales, 1 by default).
   double near = 0.1;
   int max_rounds = 6;
+  // Each round after the first continues from the last round's solver state
+  // (WarmStart: Ipopt's dense BFGS matrix), not only from its point.
+  bool warm_start = true;
 };
 
 struct SolverOptions {
