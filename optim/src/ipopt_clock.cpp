@@ -86,9 +86,11 @@ void arm_ipopt_clock() {
   });
 }
 
-IpoptClockCalls ipopt_clock_calls() { return {g_cached.load(), g_kernel.load()}; }
-
 }  // namespace landergait::optim::detail
+
+namespace landergait::optim {
+IpoptClockCalls ipopt_clock_calls() { return {detail::g_cached.load(), detail::g_kernel.load()}; }
+}  // namespace landergait::optim
 
 extern "C" int getrusage(__rusage_who_t who, struct rusage* usage) noexcept {
   using namespace landergait::optim::detail;

@@ -170,3 +170,25 @@ TEST(LagrangianBfgs, RestorationCallsWithObjFactorZeroLeaveTheLagrangiansMatrixA
   const Eigen::VectorXd g0 = a * restoration_points[2], j0 = c * restoration_points[2];
   EXPECT_EQ(with_restoration.hessian_at(restoration_points[2], g0, j0, 0.0, &lr), with_restoration.restoration().hessian());
 }
+
+// A warm start (the screening rounds): the Lagrangian's matrix starts as the
+// last solve's, is returned unchanged until the first pair of the new solve,
+// and that pair updates it (BFGS from the warm matrix, no initial rescaling).
+TEST(LagrangianBfgs, WarmStartContinuesFromTheGivenMatrix) {
+  const Eigen::VectorXd scales = (Eigen::VectorXd(2) << 1.0, 2.0).finished();
+  lo::DampedBfgs warm(scales);
+  ASSERT_TRUE(warm.update((Eigen::VectorXd(2) << 0.3, 0.1).finished(), (Eigen::VectorXd(2) << 1.0, 0.2).finished()));
+  ASSERT_TRUE(warm.update((Eigen::VectorXd(2) << -0.1, 0.4).finished(), (Eigen::VectorXd(2) << -0.2, 0.3).finished()));
+  const lo::JacobianStructure no_rows{{}, {}};
+  lo::LagrangianBfgs b(warm, no_rows);
+  const Eigen::Vector2d x0(0.5, 0.5), x1(0.7, 0.4);
+  const Eigen::Matrix2d a = (Eigen::Matrix2d() << 3.0, 0.5, 0.5, 2.0).finished();  // the new objective's Hessian
+  const Eigen::VectorXd none(0);
+  EXPECT_EQ(b.hessian_at(x0, a * x0, none, 1.0, nullptr), warm.hessian());  // first call: no pair yet
+  const Eigen::MatrixXd h = b.hessian_at(x1, a * x1, none, 1.0, nullptr);
+  lo::DampedBfgs expected = warm;
+  ASSERT_TRUE(expected.update(x1 - x0, a * (x1 - x0)));
+  EXPECT_LE((h - expected.hessian()).norm(), 1e-14 * h.norm());  // y's round-off differs: a x1 - a x0 against a (x1 - x0)
+  EXPECT_EQ(b.lagrangian().updates(), warm.updates() + 1);
+  EXPECT_LE((h * (x1 - x0) - a * (x1 - x0)).norm(), 1e-12);  // the new secant pair holds
+}

@@ -286,3 +286,44 @@ TEST(Screening, RowsJoinMidSolveAndEverySampleEndsFeasible) {
     EXPECT_NEAR(r.best_objective, reference.best_objective, 1e-6) << solver;
   }
 }
+
+namespace {
+// (x0 - 2)^2 + (x1 - 2)^2: its unconstrained optimum (2, 2) lies outside the
+// polygon, so round 1 (no rows) ends there with a BFGS matrix built from
+// its iterates, and round 2 starts from it.
+class DistanceToTwoTwo : public lo::CostTerm {
+ public:
+  DistanceToTwoTwo() : CostTerm("distance") {}
+  double value(const lo::VariableValues& v) const override { return (v.at("x").array() - 2.0).square().sum(); }
+  bool fill_gradient_block(const std::string&, const lo::VariableValues& v, Eigen::Ref<Eigen::VectorXd> g) const override {
+    g = 2.0 * (v.at("x").array() - 2.0).matrix();
+    return true;
+  }
+};
+}  // namespace
+
+TEST(Screening, WarmRoundsStartFromTheLastRoundsBfgsMatrixAndReachTheSameOptimum) {
+  lo::Problem p("polygon_distance");
+  p.add_variable_set(lo::VariableSet("x", 2, lo::Bounds::between(0.0, 2.0), 0.0));
+  p.add_cost_term(std::make_unique<DistanceToTwoTwo>());
+  p.add_constraint_set(std::make_unique<Polygon>(64));
+  lo::SolverOptions warm;
+  warm.screening.near = 0.005;
+  lo::SolverOptions cold = warm;
+  cold.screening.warm_start = false;
+  const lo::RunRecord w = lo::solve("ipopt", p, warm), c = lo::solve("ipopt", p, cold);
+  ASSERT_TRUE(lo::is_converged(w.status)) << w.message;
+  ASSERT_TRUE(lo::is_converged(c.status)) << c.message;
+  EXPECT_GE(w.options.at("screening").at("rounds").get<int>(), 2);
+  EXPECT_NE(w.message.find("warm from the last round"), std::string::npos) << w.message;
+  EXPECT_EQ(c.message.find("warm from the last round"), std::string::npos) << c.message;
+  // The closest point of the polygon's edge to (2, 2) (every sample feasible).
+  for (const lo::RunRecord* r : {&w, &c}) {
+    EXPECT_TRUE(r->feasible);
+    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(r->best_x.data(), 2);
+    EXPECT_LE(p.max_violation(x, p.constraints(x)), 1e-7);
+  }
+  EXPECT_NEAR(w.best_objective, c.best_objective, 1e-7);
+  EXPECT_NEAR(w.best_x[0], c.best_x[0], 1e-6);
+  EXPECT_NEAR(w.best_x[1], c.best_x[1], 1e-6);
+}

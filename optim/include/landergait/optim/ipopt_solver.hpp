@@ -90,6 +90,18 @@ nlohmann::json to_json(const IpoptOptions& options);
 // rejected, e.g. "max_iterations=5". Asks Ipopt itself, without solving.
 std::string check_ipopt_options(const IpoptOptions& options);
 
+// Ipopt 3.11 reads the CPU clock (getrusage) at the start and end of every
+// task of every iteration, with no option to stop it. The program's
+// getrusage answers libipopt's calls from a per-thread cache refreshed once
+// per tick of CLOCK_MONOTONIC_COARSE (a few ms), and every other caller's
+// from the kernel (optim/src/ipopt_clock.cpp, docs/optimisation.md §9).
+// These count libipopt's calls since the process started.
+struct IpoptClockCalls {
+  long cached = 0;  // answered from the cache
+  long kernel = 0;  // passed on to the kernel (one per tick)
+};
+IpoptClockCalls ipopt_clock_calls();
+
 // Never throws for problem or callback errors: they come back as the record's status.
 RunRecord solve_ipopt(const Problem& problem, const IpoptOptions& ipopt, const RunOptions& run);
 
