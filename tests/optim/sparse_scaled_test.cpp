@@ -307,10 +307,11 @@ TEST(Screening, WarmRoundsStartFromTheLastRoundsBfgsMatrixAndReachTheSameOptimum
   p.add_variable_set(lo::VariableSet("x", 2, lo::Bounds::between(0.0, 2.0), 0.0));
   p.add_cost_term(std::make_unique<DistanceToTwoTwo>());
   p.add_constraint_set(std::make_unique<Polygon>(64));
-  lo::SolverOptions warm;
-  warm.screening.near = 0.005;
-  lo::SolverOptions cold = warm;
-  cold.screening.warm_start = false;
+  lo::SolverOptions cold;
+  cold.screening.near = 0.005;
+  EXPECT_FALSE(cold.screening.warm_start);  // the default
+  lo::SolverOptions warm = cold;
+  warm.screening.warm_start = true;
   const lo::RunRecord w = lo::solve("ipopt", p, warm), c = lo::solve("ipopt", p, cold);
   ASSERT_TRUE(lo::is_converged(w.status)) << w.message;
   ASSERT_TRUE(lo::is_converged(c.status)) << c.message;

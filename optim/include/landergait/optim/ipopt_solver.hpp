@@ -46,7 +46,7 @@ struct IpoptOptions {
   double bound_relax_factor = 0.0;
   // MUMPS's work space above its own estimate, in percent (Ipopt's default
   // 1000). Each factorisation allocates it afresh, and on the swing problem's
-  // small KKT systems touching 10x the estimate cost 40 % of a run's CPU. If
+  // small KKT systems touching 11x the estimate cost up to 40 % of a run's CPU. If
   // the estimate is short (fill-in from pivoting), Ipopt 3.11 doubles the
   // percentage and refactorises (MUMPS error -8/-9), so a small value is safe;
   // at least 1, since 0 would never grow (docs/optimisation.md §9).

@@ -33,8 +33,10 @@ struct ScreeningOptions {
   double near = 0.1;
   int max_rounds = 6;
   // Each round after the first continues from the last round's solver state
-  // (WarmStart: Ipopt's dense BFGS matrix), not only from its point.
-  bool warm_start = true;
+  // (WarmStart: Ipopt's dense BFGS matrix), not only from its point. Off by
+  // default: on the default study it saved one run's evaluations and cost
+  // another's, and moved the optima by 1e-6 (docs/optimisation.md §9).
+  bool warm_start = false;
 };
 
 struct SolverOptions {
