@@ -214,10 +214,7 @@ RunRecord solve_unlocked(const Problem& problem, const IpoptOptions& asked, cons
       r.message += std::string(" (dense BFGS") + (warmed ? ", warm from the last round" : "") + ": " +
                    std::to_string(bfgs->lagrangian().updates()) + " updates, " +
                    std::to_string(bfgs->lagrangian().damped_updates()) + " damped";
-      if (warm) {
-        if (warmed) ++warm->warm_solves;
-        warm->lagrangian_hessian = bfgs->lagrangian();
-      }
+      if (warm) warm->lagrangian_hessian = bfgs->lagrangian();  // for the next round
       if (bfgs->restoration().updates() > 0)
         r.message += "; restoration phase: " + std::to_string(bfgs->restoration().updates()) + " updates";
       r.message += ")";

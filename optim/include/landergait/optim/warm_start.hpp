@@ -17,8 +17,6 @@ struct WarmStart {
   // the last solve. New rows start with multiplier 0, so it is still an
   // approximation of the new Lagrangian's Hessian at that point.
   std::optional<DampedBfgs> lagrangian_hessian;
-  // How many solves took a warm matrix (for the run's message and the tests).
-  int warm_solves = 0;
 };
 
 }  // namespace landergait::optim
