@@ -44,6 +44,13 @@ struct IpoptOptions {
   // ground rows sit 1e-8 m inside the obstacle, worth 4.9e-4 J, and Ipopt and
   // SLSQP disagree at 1e-4 (docs/optimisation.md §9).
   double bound_relax_factor = 0.0;
+  // MUMPS's work space above its own estimate, in percent (Ipopt's default
+  // 1000). Each factorisation allocates it afresh, and on the swing problem's
+  // small KKT systems touching 11x the estimate cost up to 40 % of a run's CPU. If
+  // the estimate is short (fill-in from pivoting), Ipopt 3.11 doubles the
+  // percentage and refactorises (MUMPS error -8/-9), so a small value is safe;
+  // at least 1, since 0 would never grow (docs/optimisation.md §9).
+  int mumps_mem_percent = 5;
   // Passed verbatim after the options above, for anything not listed.
   std::map<std::string, std::string> string_options;
   std::map<std::string, double> numeric_options;
@@ -82,6 +89,18 @@ nlohmann::json to_json(const IpoptOptions& options);
 // Empty when Ipopt accepts every option (named and free-form), else what it
 // rejected, e.g. "max_iterations=5". Asks Ipopt itself, without solving.
 std::string check_ipopt_options(const IpoptOptions& options);
+
+// Ipopt 3.11 reads the CPU clock (getrusage) at the start and end of every
+// task of every iteration, with no option to stop it. The program's
+// getrusage answers libipopt's calls from a per-thread cache refreshed once
+// per tick of CLOCK_MONOTONIC_COARSE (a few ms), and every other caller's
+// from the kernel (optim/src/ipopt_clock.cpp, docs/optimisation.md §9).
+// These count libipopt's calls since the process started.
+struct IpoptClockCalls {
+  long cached = 0;  // answered from the cache
+  long kernel = 0;  // passed on to the kernel (one per tick)
+};
+IpoptClockCalls ipopt_clock_calls();
 
 // Never throws for problem or callback errors: they come back as the record's status.
 RunRecord solve_ipopt(const Problem& problem, const IpoptOptions& ipopt, const RunOptions& run);

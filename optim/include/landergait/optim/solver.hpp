@@ -32,6 +32,11 @@ struct ScreeningOptions {
   // (ConstraintSet::row_scales, 1 by default).
   double near = 0.1;
   int max_rounds = 6;
+  // Each round after the first continues from the last round's solver state
+  // (WarmStart: Ipopt's dense BFGS matrix), not only from its point. Off by
+  // default: on the default study it saved one run's evaluations and cost
+  // another's, and moved the optima by 1e-6 (docs/optimisation.md §9).
+  bool warm_start = false;
 };
 
 struct SolverOptions {
