@@ -333,4 +333,14 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<S>& k, const Ba
   }
 }
 
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), one leg's Newton-Euler is a single
+/// tape node with a hand-written reverse (core/src/dynamics/leg_dynamics_node.cpp):
+/// found by argument-dependent lookup wherever the template above would run
+/// with Taped, so every translation unit gets the same function.
+void solve_leg_dynamics(const LegModel& leg, const LegKinematics<Taped>& k, const BaseMotion<Taped>& base,
+                        const Vec3T<Taped>& foot_force, LegDynamics<Taped>& out);
+}  // namespace autodiff
+
 }  // namespace landergait

@@ -41,6 +41,9 @@ class Tape {
   void clear() {
     statements_ = 0;
     operations_ = 0;
+    nodes_.clear();
+    node_values_.clear();
+    node_inputs_.clear();
   }
   /// A statement whose operands are the operations pushed since the last one.
   LANDERGAIT_ALWAYS_INLINE int close() {
@@ -58,6 +61,11 @@ class Tape {
   }
   /// Drop every statement from `checkpoint` on (their adjoints too).
   void rewind(int checkpoint) {
+    while (!nodes_.empty() && nodes_.back().first_output >= checkpoint) {
+      node_values_.resize(nodes_.back().values);
+      node_inputs_.resize(nodes_.back().inputs);
+      nodes_.pop_back();
+    }
     statements_ = checkpoint;
     operations_ = begin_[static_cast<std::size_t>(checkpoint)];
     if (adjoint.size() > static_cast<std::size_t>(checkpoint)) adjoint.resize(static_cast<std::size_t>(checkpoint));
@@ -67,16 +75,37 @@ class Tape {
   /// Grow the adjoints with zeros to the tape's size (after a rewind and re-record).
   void extend_adjoints() { adjoint.resize(static_cast<std::size_t>(size()), 0.0); }
   /// Propagate the adjoints of statements [to, end) onto their operands, last first.
+  /// Nodes (below) run their reverse when the sweep reaches their outputs.
   void sweep(int to) {
-    double* a = adjoint.data();
-    const std::int32_t* index = index_.data();
-    const double* partial = partial_.data();
-    for (int i = size() - 1; i >= to; --i) {
-      const double g = a[i];
-      if (g == 0.0) continue;
-      for (std::size_t o = begin_[static_cast<std::size_t>(i)]; o < begin_[static_cast<std::size_t>(i) + 1]; ++o) a[index[o]] += partial[o] * g;
+    int end = size();
+    for (std::size_t n = nodes_.size(); n > 0 && nodes_[n - 1].first_output >= to; --n) {
+      const Node& node = nodes_[n - 1];
+      sweep_statements(node.first_output + node.output_count, end);
+      node.reverse(node.context, node_values_.data() + node.values, node_inputs_.data() + node.inputs,
+                   adjoint.data() + node.first_output, adjoint.data());
+      end = node.first_output;
     }
+    sweep_statements(to, end);
   }
+
+  /// A node: `output_count` statements computed together from the values at
+  /// tape indices `inputs` (-1: a constant, ignored), with a hand-written
+  /// reverse instead of recorded operations. Its reverse adds to `adjoint`
+  /// at each input index the vector-Jacobian product of the outputs'
+  /// adjoints; it reads the node's `values` (copied here: what the forward
+  /// pass kept) and `context` (not owned, must outlive the tape's use).
+  /// Returns the first output's index; the outputs are consecutive.
+  using NodeReverse = void (*)(const void* context, const double* values, const std::int32_t* inputs,
+                               const double* output_adjoint, double* adjoint);
+  int node(NodeReverse reverse, const void* context, const double* values, std::size_t value_count,
+           const std::int32_t* inputs, std::size_t input_count, int output_count) {
+    nodes_.push_back({reverse, context, node_values_.size(), node_inputs_.size(), statements_, output_count});
+    node_values_.insert(node_values_.end(), values, values + value_count);
+    node_inputs_.insert(node_inputs_.end(), inputs, inputs + input_count);
+    for (int k = 0; k < output_count; ++k) close();
+    return nodes_.back().first_output;
+  }
+  std::size_t node_count() const { return nodes_.size(); }
   std::vector<double> adjoint;  ///< per statement (reverse sweep)
 
   static Tape*& active() {
@@ -92,6 +121,26 @@ class Tape {
     index_.resize(2 * index_.size());
     partial_.resize(2 * partial_.size());
   }
+  /// Propagate statements [from, end) onto their operands, last first.
+  void sweep_statements(int from, int end) {
+    double* a = adjoint.data();
+    const std::int32_t* index = index_.data();
+    const double* partial = partial_.data();
+    for (int i = end - 1; i >= from; --i) {
+      const double g = a[i];
+      if (g == 0.0) continue;
+      for (std::size_t o = begin_[static_cast<std::size_t>(i)]; o < begin_[static_cast<std::size_t>(i) + 1]; ++o) a[index[o]] += partial[o] * g;
+    }
+  }
+  struct Node {
+    NodeReverse reverse;
+    const void* context;
+    std::size_t values, inputs;  ///< offsets into node_values_, node_inputs_
+    int first_output, output_count;
+  };
+  std::vector<Node> nodes_;  ///< in recording order (first_output increasing)
+  std::vector<double> node_values_;
+  std::vector<std::int32_t> node_inputs_;
   std::vector<std::int32_t> index_;
   std::vector<double> partial_;
   std::vector<std::uint32_t> begin_;  ///< begin_[0] = 0; size >= statements + 1

@@ -1,0 +1,366 @@
+#pragma once
+// One leg's Newton-Euler (solve_leg_dynamics, leg_dynamics.hpp) as a single
+// node of a recorded pass (autodiff/tape_scalar.hpp, Tape::node): the
+// forward runs solve_leg_dynamics<double> on the inputs' values, and the
+// reverse below is the hand-written vector-Jacobian product of every output
+// (joint forces, inertial wrenches, body motions) with respect to every
+// input solve_leg_dynamics reads: each strut's state (frames, axes, rates,
+// end-point motion), the ball centres, the base motion (angular velocity and
+// acceleration, origin velocity and acceleration, gravity in O0) and the
+// foot force. Unlike leg_dynamics_adjoint.hpp (the swing kernel's reverse,
+// base at rest, rotation adjoints as rotation vectors), it takes every
+// matrix entry as an independent input, so its result is the tape's own
+// adjoint of solve_leg_dynamics<Taped>, entry by entry, for a moving base.
+// It recomputes the forward's intermediates with the same helpers
+// (detail::body_motion, auxiliary_ball_solve, main_ball_solve) and reverses
+// the stages: joint-force recursion -> main 2x2 solve -> auxiliary 2x2
+// solves -> inertial wrenches and body motions. Templated on the scalar,
+// branch-free on values, allocation-free. Derivation: docs/dynamics.md,
+// "The reverse of one leg's Newton-Euler".
+#include <array>
+
+#include "landergait/dynamics/leg_dynamics.hpp"
+
+namespace landergait {
+namespace node_detail {
+
+/// Calls f(x) for every scalar that solve_leg_dynamics reads, in a fixed
+/// order (the node's input layout). Works on the inputs' adjoints too: the
+/// same structs, holding adjoints.
+template <class K, class B, class V, class F> void for_each_input(K& k, B& base, V& foot_force, F&& f) {
+  const auto vec = [&](auto& v) {
+    for (int i = 0; i < 3; ++i) f(v[i]);
+  };
+  const auto mat = [&](auto& m) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r) f(m(r, c));
+  };
+  for (auto& s : k.struts) {
+    mat(s.rotation);
+    mat(s.cross_rotation);
+    vec(s.axis_a);
+    vec(s.axis_b);
+    vec(s.omega);
+    vec(s.alpha);
+    vec(s.tip);
+    vec(s.tip_velocity);
+    vec(s.tip_acceleration);
+    f(s.rate_a);
+    f(s.acc_a);
+  }
+  for (auto& b : k.ball) vec(b);
+  vec(base.angular_velocity);
+  vec(base.angular_acceleration);
+  vec(base.velocity);
+  vec(base.acceleration);
+  vec(base.gravity);
+  vec(foot_force);
+}
+inline constexpr int kInputCount = 3 * 41 + 6 + 15 + 3;
+
+/// Calls f(x) for every output the node makes (LegDynamics less the body
+/// frames, which are the struts' frames, the foot force, a copy of the
+/// input, and the diagnostics).
+template <class D, class F> void for_each_output(D& d, F&& f) {
+  const auto vec = [&](auto& v) {
+    for (int i = 0; i < 3; ++i) f(v[i]);
+  };
+  for (auto& b : d.bodies) {
+    vec(b.com);
+    vec(b.com_velocity);
+    vec(b.com_acceleration);
+    vec(b.angular_velocity);
+    vec(b.angular_acceleration);
+  }
+  for (auto& w : d.inertial) {
+    vec(w.force);
+    vec(w.moment);
+  }
+  for (auto& x : d.drive_force) f(x);
+  for (auto& v : d.prismatic_force) vec(v);
+  for (auto& v : d.prismatic_moment) vec(v);
+  for (auto& v : d.ball_force) vec(v);
+  for (auto& v : d.hooke_force) vec(v);
+  for (auto& v : d.hooke_moment) vec(v);
+  for (auto& v : d.base_force) vec(v);
+  for (auto& v : d.base_moment) vec(v);
+}
+inline constexpr int kOutputCount = kBodyCount * 15 + kBodyCount * 6 + 3 + 7 * 9;
+
+/// Adjoints of one body's motion inputs (frame, origin motion, relative
+/// angular velocity and acceleration).
+template <class S> struct BodyInputAdjoint {
+  Mat3T<S> R = Mat3T<S>::Zero();
+  Vec3T<S> o = Vec3T<S>::Zero(), vo = Vec3T<S>::Zero(), ao = Vec3T<S>::Zero();
+  Vec3T<S> w = Vec3T<S>::Zero(), al = Vec3T<S>::Zero();
+};
+
+/// Reverse of detail::inertial_wrench after detail::body_motion (moving
+/// base, whose at-rest values are the same) for one body. Seeds: the
+/// adjoints of its inertial wrench (F_bar, M_bar) and of its motion outputs
+/// (bar); adds to the body's input adjoints `in` and the base's `base_bar`.
+template <class S>
+void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& o,
+                  const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w, const Vec3T<S>& al, const Vec3T<S>& F_bar_in,
+                  const Vec3T<S>& M_bar, const BodyMotion<S>& bar, BodyInputAdjoint<S>& in, BaseMotion<S>& base_bar) {
+  const Vec3T<S>& w0 = base.angular_velocity;
+  const Vec3T<S>& al0 = base.angular_acceleration;
+  const Vec3T<S> cl = m.com.template cast<S>();
+  const Mat3T<S> I = m.inertia.template cast<S>();
+  // Forward, as body_motion and inertial_wrench compute it.
+  const Vec3T<S> c = R * cl;
+  const Vec3T<S> wc = w.cross(c);
+  const Vec3T<S> com = o + c;
+  const Vec3T<S> v_rel = vo + wc;
+  const Vec3T<S> a_rel = ao + al.cross(c) + w.cross(wc);
+  const Vec3T<S> t = w0.cross(com);
+  const Vec3T<S> a_abs = base.acceleration + al0.cross(com) + w0.cross(t) + S(2) * w0.cross(v_rel) + a_rel;
+  const Vec3T<S> W = w0 + w;
+  const Vec3T<S> AL = al0 + al + w0.cross(w);
+  const Vec3T<S> wl = R.transpose() * W;
+  const Vec3T<S> all = R.transpose() * AL;
+  const Vec3T<S> Iwl = I * wl;
+  const Vec3T<S> h = I * all + wl.cross(Iwl);
+  const Vec3T<S> F = S(m.mass) * (a_abs - base.gravity);
+  // M = R h + com x F
+  Vec3T<S> F_bar = F_bar_in + M_bar.cross(com);
+  Vec3T<S> com_bar = bar.com + F.cross(M_bar);
+  in.R += M_bar * h.transpose();
+  const Vec3T<S> h_bar = R.transpose() * M_bar;
+  // F = m (a_abs - g)
+  const Vec3T<S> a_abs_bar = bar.com_acceleration + S(m.mass) * F_bar;
+  base_bar.gravity -= S(m.mass) * F_bar;
+  // h = I all + wl x I wl
+  const Vec3T<S> all_bar = I.transpose() * h_bar;
+  const Vec3T<S> wl_bar = Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(wl));
+  // wl = R^T W, all = R^T AL
+  const Vec3T<S> W_bar = bar.angular_velocity + R * wl_bar;
+  const Vec3T<S> AL_bar = bar.angular_acceleration + R * all_bar;
+  in.R += W * wl_bar.transpose() + AL * all_bar.transpose();
+  // AL = al0 + al + w0 x w, W = w0 + w
+  base_bar.angular_acceleration += AL_bar;
+  in.al += AL_bar;
+  base_bar.angular_velocity += w.cross(AL_bar) + W_bar;
+  in.w += AL_bar.cross(w0) + W_bar;
+  // a_abs = a0 + al0 x com + w0 x (w0 x com) + 2 w0 x v_rel + a_rel
+  base_bar.acceleration += a_abs_bar;
+  base_bar.angular_acceleration += com.cross(a_abs_bar);
+  com_bar += a_abs_bar.cross(al0);
+  const Vec3T<S> t_bar = a_abs_bar.cross(w0);
+  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(t_bar) + S(2) * v_rel.cross(a_abs_bar);
+  com_bar += t_bar.cross(w0);
+  Vec3T<S> v_rel_bar = S(2) * a_abs_bar.cross(w0);
+  // v_abs = v0 + w0 x com + v_rel
+  base_bar.velocity += bar.com_velocity;
+  base_bar.angular_velocity += com.cross(bar.com_velocity);
+  com_bar += bar.com_velocity.cross(w0);
+  v_rel_bar += bar.com_velocity;
+  // a_rel = ao + al x c + w x wc, v_rel = vo + wc, wc = w x c
+  const Vec3T<S>& a_rel_bar = a_abs_bar;
+  in.ao += a_rel_bar;
+  in.al += c.cross(a_rel_bar);
+  Vec3T<S> c_bar = a_rel_bar.cross(al);
+  in.w += wc.cross(a_rel_bar);
+  const Vec3T<S> wc_bar = a_rel_bar.cross(w) + v_rel_bar;
+  in.vo += v_rel_bar;
+  in.w += c.cross(wc_bar);
+  c_bar += wc_bar.cross(w);
+  // com = o + c, c = R c_local
+  in.o += com_bar;
+  c_bar += com_bar;
+  in.R += c_bar * cl.transpose();
+}
+
+}  // namespace node_detail
+
+/// The adjoints of solve_leg_dynamics' inputs (k_bar, base_bar, foot_bar,
+/// added to) from its outputs' adjoints `seed` (LegDynamics as adjoint
+/// container: the node's outputs, for_each_output), at the primal (k, base,
+/// foot_force) with its forward's result d.
+template <class S>
+void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
+                          const Vec3T<S>& foot_force, const LegDynamics<S>& d, const LegDynamics<S>& seed,
+                          LegKinematics<S>& k_bar, BaseMotion<S>& base_bar, Vec3T<S>& foot_bar) {
+  const auto& D = d.inertial;
+  std::array<Vec3T<S>, kBodyCount> DF_bar, DM_bar;  // adjoints of the inertial wrenches
+  for (std::size_t b = 0; b < kBodyCount; ++b) {
+    DF_bar[b] = seed.inertial[b].force;
+    DM_bar[b] = seed.inertial[b].moment;
+  }
+  std::array<Vec3T<S>, 2> ball_bar{{seed.ball_force[0], seed.ball_force[1]}};
+
+  // Joint-force recursion, strut by strut (sliding part -> fixed part -> cross).
+  for (std::size_t j = 0; j < 3; ++j) {
+    const StrutState<S>& s = k.struts[j];
+    StrutState<S>& sb = k_bar.struts[j];
+    const HookeJointModel& h = leg.hooke[j];
+    const Vec3T<S> U = h.position.template cast<S>();
+    const Vec3T<S> u = s.rotation.col(0);
+    const Vec3T<S> tip_load = (j == 0) ? foot_force : d.ball_force[j - 1];
+    const Vec3T<S> WsF = D[sliding_body(j)].force - tip_load;
+    // base_moment = Wb.M - U x Wb.F, Wb = D_cross + Wh
+    const Vec3T<S> WbF_bar = seed.base_force[j] + U.cross(seed.base_moment[j]);
+    const Vec3T<S>& WbM_bar = seed.base_moment[j];
+    DF_bar[cross_body(j)] += WbF_bar;
+    DM_bar[cross_body(j)] += WbM_bar;
+    // hooke_moment = Wh.M - q x Wh.F, q = U + offset zb
+    const Vec3T<S> q = U + S(h.force_offset) * s.axis_b;
+    const Vec3T<S> WhF = d.hooke_force[j];
+    const Vec3T<S> WhF_bar = seed.hooke_force[j] + WbF_bar + q.cross(seed.hooke_moment[j]);
+    const Vec3T<S> WhM_bar = seed.hooke_moment[j] + WbM_bar;
+    sb.axis_b -= S(h.force_offset) * WhF.cross(seed.hooke_moment[j]);
+    if (j == 0) {  // + the ball reactions on link 1
+      for (std::size_t b = 0; b < 2; ++b) {
+        ball_bar[b] += WhF_bar + WhM_bar.cross(k.ball[b]);
+        k_bar.ball[b] += d.ball_force[b].cross(WhM_bar);
+      }
+    }
+    // Wh = D_fixed + Ws
+    DF_bar[fixed_body(j)] += WhF_bar;
+    DM_bar[fixed_body(j)] += WhM_bar;
+    // drive = u . Ws.F, prismatic_moment = Ws.M - e x Ws.F with e = U + B u, prismatic_force = Ws.F
+    const Vec3T<S> e = U + S(leg.struts[j].fixed_length) * u;
+    const Vec3T<S> WsF_bar = WhF_bar + seed.drive_force[j] * u + e.cross(seed.prismatic_moment[j]) + seed.prismatic_force[j];
+    const Vec3T<S> WsM_bar = WhM_bar + seed.prismatic_moment[j];
+    Vec3T<S> u_bar = seed.drive_force[j] * WsF - S(leg.struts[j].fixed_length) * WsF.cross(seed.prismatic_moment[j]);
+    // Ws = D_sliding - (load, tip x load)
+    DF_bar[sliding_body(j)] += WsF_bar;
+    DM_bar[sliding_body(j)] += WsM_bar;
+    const Vec3T<S> load_bar = -WsF_bar - WsM_bar.cross(s.tip);
+    sb.tip -= tip_load.cross(WsM_bar);
+    if (j == 0)
+      foot_bar += load_bar;
+    else
+      ball_bar[j - 1] += load_bar;
+    sb.rotation.col(0) += u_bar;
+  }
+
+  // The main strut's solve: F_ball[a] = across_a + l_a along_a, M l = (rb, ra).
+  std::array<Vec3T<S>, 2> across, along, across_bar;
+  for (std::size_t a = 0; a < 2; ++a) {
+    along[a] = k.struts[a + 1].rotation.col(0);
+    const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(leg, k.struts[a + 1], D, a + 1);
+    across[a] = aux.across();
+  }
+  {
+    const detail::MainBallSolve<S> ms = detail::main_ball_solve(k, D, foot_force, across, along);
+    const StrutState<S>& s = k.struts[kMain];
+    StrutState<S>& sb = k_bar.struts[kMain];
+    const Vec3T<S>& zb = s.axis_b;
+    const Vec3T<S>& za = s.axis_a;
+    std::array<S, 2> l_bar;
+    for (std::size_t a = 0; a < 2; ++a) {
+      across_bar[a] = ball_bar[a];
+      l_bar[a] = along[a].dot(ball_bar[a]);
+    }
+    std::array<Vec3T<S>, 2> along_bar{{Vec3T<S>(ms.l[0] * ball_bar[0]), Vec3T<S>(ms.l[1] * ball_bar[1])}};
+    const std::array<S, 2> lambda = ms.M.solve_transposed(l_bar[0], l_bar[1]);
+    const S& rb_bar = lambda[0];
+    const S& ra_bar = lambda[1];
+    const S m11_bar = -rb_bar * ms.l[0], m12_bar = -rb_bar * ms.l[1], m21_bar = -ra_bar * ms.l[0], m22_bar = -ra_bar * ms.l[1];
+    // m11 = b0 . along0, m12 = b1 . along1, m21 = a0 . along0, m22 = a1 . along1
+    along_bar[0] += m11_bar * ms.b0 + m21_bar * ms.a0;
+    along_bar[1] += m12_bar * ms.b1 + m22_bar * ms.a1;
+    // rb = -zb . m_links - b0 . across0 - b1 . across1, ra = -za . (m_links + n_cross1) - a0 . across0 - a1 . across1
+    const Vec3T<S> b0_bar = m11_bar * along[0] - rb_bar * across[0];
+    const Vec3T<S> b1_bar = m12_bar * along[1] - rb_bar * across[1];
+    const Vec3T<S> a0_bar = m21_bar * along[0] - ra_bar * across[0];
+    const Vec3T<S> a1_bar = m22_bar * along[1] - ra_bar * across[1];
+    across_bar[0] -= rb_bar * ms.b0 + ra_bar * ms.a0;
+    across_bar[1] -= rb_bar * ms.b1 + ra_bar * ms.a1;
+    const Vec3T<S> m_links_bar = -rb_bar * zb - ra_bar * za;
+    sb.axis_b += -rb_bar * ms.m_links + k.ball[0].cross(b0_bar) + k.ball[1].cross(b1_bar);
+    sb.axis_a += -ra_bar * Vec3T<S>(ms.m_links + D[kCross1].moment) + k.ball[0].cross(a0_bar) + k.ball[1].cross(a1_bar);
+    DM_bar[kCross1] -= ra_bar * za;
+    // b_k = zb x S_k, a_k = za x S_k
+    k_bar.ball[0] += b0_bar.cross(zb) + a0_bar.cross(za);
+    k_bar.ball[1] += b1_bar.cross(zb) + a1_bar.cross(za);
+    // m_links = n_1 + n_2 - tip x F_e
+    DM_bar[kLink1] += m_links_bar;
+    DM_bar[kLink2] += m_links_bar;
+    sb.tip -= foot_force.cross(m_links_bar);
+    foot_bar += s.tip.cross(m_links_bar);
+    for (std::size_t a = 0; a < 2; ++a) k_bar.struts[a + 1].rotation.col(0) += along_bar[a];
+  }
+
+  // The auxiliary struts' solves: across = x1 c1 + x2 c2, G x = (r1, r2).
+  for (std::size_t a = 0; a < 2; ++a) {
+    const std::size_t j = a + 1;
+    const StrutState<S>& s = k.struts[j];
+    StrutState<S>& sb = k_bar.struts[j];
+    const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(leg, s, D, j);
+    const Vec3T<S>& zb = s.axis_b;
+    const Vec3T<S>& za = s.axis_a;
+    const S& x1 = aux.x[0];
+    const S& x2 = aux.x[1];
+    const S x1_bar = aux.c1.dot(across_bar[a]), x2_bar = aux.c2.dot(across_bar[a]);
+    const std::array<S, 2> mu = aux.gram.solve_transposed(x1_bar, x2_bar);
+    const S g11_bar = -mu[0] * x1, g22_bar = -mu[1] * x2, g12_bar = -(mu[0] * x2 + mu[1] * x1);
+    const Vec3T<S> c1_bar = x1 * across_bar[a] + (S(2) * g11_bar) * aux.c1 + g12_bar * aux.c2;
+    const Vec3T<S> c2_bar = x2 * across_bar[a] + (S(2) * g22_bar) * aux.c2 + g12_bar * aux.c1;
+    // r1 = zb . m_strut, r2 = za . (m_strut + m_cross)
+    const Vec3T<S> ms_bar = mu[0] * zb + mu[1] * za;
+    const Vec3T<S> mc_bar = mu[1] * za;
+    const Vec3T<S> m_cross = aux.U.cross(D[cross_body(j)].force);
+    sb.axis_b += mu[0] * aux.m_strut + aux.r.cross(c1_bar);
+    sb.axis_a += mu[1] * Vec3T<S>(aux.m_strut + D[cross_body(j)].moment - m_cross) + aux.r.cross(c2_bar);
+    // c1 = zb x r, c2 = za x r, r = tip - U
+    sb.tip += c1_bar.cross(zb) + c2_bar.cross(za);
+    // m_strut = n_f + n_s - U x (f_f + f_s), m_cross = n_c - U x f_c
+    const Vec3T<S> Fs_bar = aux.U.cross(ms_bar);
+    DM_bar[fixed_body(j)] += ms_bar;
+    DM_bar[sliding_body(j)] += ms_bar;
+    DF_bar[fixed_body(j)] += Fs_bar;
+    DF_bar[sliding_body(j)] += Fs_bar;
+    DM_bar[cross_body(j)] += mc_bar;
+    DF_bar[cross_body(j)] += aux.U.cross(mc_bar);
+  }
+
+  // Inertial wrenches and body motions.
+  const Vec3T<S> zero = Vec3T<S>::Zero();
+  for (std::size_t j = 0; j < 3; ++j) {
+    const StrutState<S>& s = k.struts[j];
+    StrutState<S>& sb = k_bar.struts[j];
+    const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
+    const std::size_t cross = cross_body(j), fixed = fixed_body(j), sliding = sliding_body(j);
+    {  // cross: frame C, origin U, w = rate_a za, al = acc_a za
+      node_detail::BodyInputAdjoint<S> in;
+      node_detail::body_reverse(leg.hooke[j].cross, base, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
+                                Vec3T<S>(s.acc_a * s.axis_a), DF_bar[cross], DM_bar[cross], seed.bodies[cross], in, base_bar);
+      sb.cross_rotation += in.R;
+      sb.rate_a += s.axis_a.dot(in.w);
+      sb.acc_a += s.axis_a.dot(in.al);
+      sb.axis_a += s.rate_a * in.w + s.acc_a * in.al;
+    }
+    {  // fixed part: frame R, origin U, (omega, alpha)
+      node_detail::BodyInputAdjoint<S> in;
+      node_detail::body_reverse(leg.struts[j].fixed_part, base, s.rotation, U, zero, zero, s.omega, s.alpha, DF_bar[fixed],
+                                DM_bar[fixed], seed.bodies[fixed], in, base_bar);
+      sb.rotation += in.R;
+      sb.omega += in.w;
+      sb.alpha += in.al;
+    }
+    {  // sliding part: frame R, origin the tip with (v, a), (omega, alpha)
+      node_detail::BodyInputAdjoint<S> in;
+      node_detail::body_reverse(leg.struts[j].sliding_part, base, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
+                                s.omega, s.alpha, DF_bar[sliding], DM_bar[sliding], seed.bodies[sliding], in, base_bar);
+      sb.rotation += in.R;
+      sb.omega += in.w;
+      sb.alpha += in.al;
+      sb.tip += in.o;
+      sb.tip_velocity += in.vo;
+      sb.tip_acceleration += in.ao;
+    }
+  }
+}
+
+/// Zero every input adjoint (the structs' defaults are not zero: frames are the identity).
+template <class S> void zero_inputs(LegKinematics<S>& k, BaseMotion<S>& base, Vec3T<S>& foot) {
+  node_detail::for_each_input(k, base, foot, [](S& x) { x = S(0); });
+}
+/// Zero every output adjoint.
+template <class S> void zero_outputs(LegDynamics<S>& d) {
+  node_detail::for_each_output(d, [](S& x) { x = S(0); });
+}
+
+}  // namespace landergait
