@@ -1,0 +1,91 @@
+// One leg's Newton-Euler on a recorded pass (docs/gait.md, "Exact gradient
+// of the cycle energy"): the tape node with its hand-written reverse
+// (dynamics/leg_dynamics_node.hpp) against recording solve_leg_dynamics<Taped>
+// operation by operation and sweeping it back, both seeded on every output,
+// on a stance leg under a moving, turning body; and the double forward alone.
+#include <benchmark/benchmark.h>
+
+#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/dynamics/leg_dynamics_node.hpp"
+#include "landergait/model/lander_io.hpp"
+
+namespace {
+
+using namespace landergait;
+using autodiff::Taped;
+
+struct Case {
+  LanderModel lander = default_lander();
+  LegKinematics<double> k;
+  BaseMotion<double> base;
+  Vec3 foot = Vec3(12.0, -7.0, 95.0);
+  Case() {
+    FootSample<double> f;
+    f.position = lander.legs[1].home_foot + Vec3(0.03, -0.02, 0.04);
+    f.velocity = Vec3(-0.05, 0.02, 0.03);
+    f.acceleration = Vec3(0.2, -0.15, 0.1);
+    solve_leg_kinematics(lander.legs[1], f, k);
+    base.angular_velocity = Vec3(0.11, -0.07, 0.19);
+    base.angular_acceleration = Vec3(-0.4, 0.3, 0.25);
+    base.velocity = Vec3(0.05, 0.02, -0.03);
+    base.acceleration = Vec3(0.3, -0.2, 0.45);
+    base.gravity = Vec3(0.1, -0.2, -1.62);
+  }
+};
+const Case& leg_case() {
+  static const Case c;
+  return c;
+}
+
+/// Record one leg (by the node or the template), seed every output, sweep.
+template <bool Node> void taped_leg(benchmark::State& state) {
+  const Case& c = leg_case();
+  const LegModel& leg = c.lander.legs[1];
+  autodiff::Tape tape;
+  const autodiff::ActiveTape on(tape);
+  LegKinematics<double> k = c.k;
+  BaseMotion<double> base = c.base;
+  Vec3 foot = c.foot;
+  std::vector<double> values;
+  node_detail::for_each_input(k, base, foot, [&](double& x) { values.push_back(x); });
+  LegKinematics<Taped> kt;
+  BaseMotion<Taped> bt;
+  Vec3T<Taped> ft;
+  LegDynamics<Taped> d;
+  std::size_t statements = 0;
+  for (auto _ : state) {
+    tape.clear();
+    std::size_t i = 0;
+    node_detail::for_each_input(kt, bt, ft, [&](Taped& x) { x = Taped::variable(values[i++]); });
+    if constexpr (Node)
+      autodiff::solve_leg_dynamics(leg, kt, bt, ft, d);
+    else
+      landergait::solve_leg_dynamics<Taped>(leg, kt, bt, ft, d);
+    tape.reset_adjoints();
+    node_detail::for_each_output(d, [&](Taped& x) {
+      if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
+    });
+    tape.sweep(0);
+    benchmark::DoNotOptimize(tape.adjoint.data());
+    statements = static_cast<std::size_t>(tape.size());
+  }
+  state.counters["statements"] = static_cast<double>(statements);
+}
+void BM_LegDynamicsRecordedTape(benchmark::State& state) { taped_leg<false>(state); }
+BENCHMARK(BM_LegDynamicsRecordedTape)->Unit(benchmark::kMicrosecond);
+void BM_LegDynamicsNode(benchmark::State& state) { taped_leg<true>(state); }
+BENCHMARK(BM_LegDynamicsNode)->Unit(benchmark::kMicrosecond);
+
+void BM_LegDynamicsDouble(benchmark::State& state) {
+  const Case& c = leg_case();
+  LegDynamics<double> d;
+  for (auto _ : state) {
+    solve_leg_dynamics(c.lander.legs[1], c.k, c.base, c.foot, d);
+    benchmark::DoNotOptimize(d.drive_force.data());
+  }
+}
+BENCHMARK(BM_LegDynamicsDouble)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
