@@ -176,7 +176,8 @@ void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Ma
 /// The adjoints of solve_leg_dynamics' inputs (k_bar, base_bar, foot_bar,
 /// added to) from its outputs' adjoints `seed` (LegDynamics as adjoint
 /// container: the node's outputs, for_each_output), at the primal (k, base,
-/// foot_force) with its forward's result d.
+/// foot_force) with its forward's result d, of which it reads only the
+/// inertial wrenches, the ball forces and the Hooke forces.
 template <class S>
 void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
                           const Vec3T<S>& foot_force, const LegDynamics<S>& d, const LegDynamics<S>& seed,
