@@ -75,7 +75,8 @@ class Tape {
   /// Grow the adjoints with zeros to the tape's size (after a rewind and re-record).
   void extend_adjoints() { adjoint.resize(static_cast<std::size_t>(size()), 0.0); }
   /// Propagate the adjoints of statements [to, end) onto their operands, last first.
-  /// Nodes (below) run their reverse when the sweep reaches their outputs.
+  /// Nodes (below) run their reverse when the sweep reaches their outputs;
+  /// `to` must not fall inside a node's outputs.
   void sweep(int to) {
     int end = size();
     for (std::size_t n = nodes_.size(); n > 0 && nodes_[n - 1].first_output >= to; --n) {
