@@ -3,7 +3,7 @@
 // problem (leg 1, K = 3, 100 s, 400 samples, the 30 mm ridge, 5 mm
 // clearance, positive work): the full call sequence of an Ipopt iteration
 // (value, gradient, constraints, sparse Jacobian of every row), the
-// gradient alone, and, for comparison, the same setup's evaluator on a
+// gradient alone, the same on a first screening round's NLP, and, for comparison, the same setup's evaluator on a
 // prebuilt trajectory and the trajectory build on its own.
 #include <benchmark/benchmark.h>
 
@@ -75,6 +75,50 @@ void BM_SwingProblemNewPointValues(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SwingProblemNewPointValues)->Unit(benchmark::kMicrosecond);
+
+// The same calls on the NLP of a first screening round (docs/optimisation.md
+// §9): every row of the duration, and the ground and leg-limit rows near
+// their bounds at the start (distance below 0.1 x the row's scale, the
+// default `near`), their Jacobian through fill_jacobian_rows. Leg-limit rows
+// cost their samples' margin Jacobian only.
+void BM_SwingProblemNewPointScreened(benchmark::State& state) {
+  Fixture& f = fixture();
+  // Its own problem: the fixture's has been asked for every leg-limit row.
+  const std::unique_ptr<optim::Problem> own = problems::make_swing_problem(f.setup);
+  const optim::Problem& p = *own;
+  const Eigen::VectorXd g0 = p.constraints(f.x), lo = p.constraint_lower_bounds(), up = p.constraint_upper_bounds(),
+                        scale = p.constraint_scales();
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(p.num_constraint_sets()));
+  int held = 0, leg_limit_rows = 0;
+  for (int k = 0; k < p.num_constraint_sets(); ++k) {
+    const optim::ConstraintSet& c = p.constraint_set(k);
+    const int row0 = p.constraint_offset(c.name());
+    for (int r = 0; r < c.rows(); ++r) {
+      const int i = row0 + r;
+      if (!c.screenable() || std::min(g0[i] - lo[i], up[i] - g0[i]) < 0.1 * scale[i]) rows[static_cast<std::size_t>(k)].push_back(r);
+    }
+    held += static_cast<int>(rows[static_cast<std::size_t>(k)].size());
+    if (c.name() == "leg_limits") leg_limit_rows = static_cast<int>(rows[static_cast<std::size_t>(k)].size());
+  }
+  Eigen::VectorXd x = f.x;
+  Eigen::MatrixXd block;
+  for (auto _ : state) {
+    next_point(x, *f.setup);
+    benchmark::DoNotOptimize(p.objective(x));
+    benchmark::DoNotOptimize(p.constraints(x).sum());
+    benchmark::DoNotOptimize(p.gradient(x).sum());
+    const optim::VariableValues values = p.values(x);
+    for (int k = 0; k < p.num_constraint_sets(); ++k)
+      for (const auto& v : p.variable_sets()) {
+        block.setZero(static_cast<Eigen::Index>(rows[static_cast<std::size_t>(k)].size()), p.layout().slice(v.name()).size);
+        p.constraint_set(k).fill_jacobian_rows(v.name(), values, rows[static_cast<std::size_t>(k)], block);
+        benchmark::DoNotOptimize(block.sum());
+      }
+  }
+  state.counters["rows"] = held;
+  state.counters["leg_limit_rows"] = leg_limit_rows;
+}
+BENCHMARK(BM_SwingProblemNewPointScreened)->Unit(benchmark::kMicrosecond);
 
 // The reference: the setup's own evaluator (gradient and the margin
 // Jacobian at the limit samples) on a trajectory built beforehand.

@@ -25,6 +25,14 @@ bool ConstraintSet::fill_jacobian_block(const std::string&, const VariableValues
   return false;
 }
 
+bool ConstraintSet::fill_jacobian_rows(const std::string& var_set, const VariableValues& x, const std::vector<int>& rows,
+                                       Eigen::Ref<Eigen::MatrixXd> block) const {
+  Eigen::MatrixXd all = Eigen::MatrixXd::Zero(this->rows(), block.cols());
+  if (!fill_jacobian_block(var_set, x, all)) return false;
+  for (std::size_t i = 0; i < rows.size(); ++i) block.row(static_cast<Eigen::Index>(i)) = all.row(rows[i]);
+  return true;
+}
+
 bool ConstraintSet::depends_on(const std::string&) const { return true; }
 
 std::optional<SparsityPattern> ConstraintSet::jacobian_pattern(const std::string&) const { return std::nullopt; }

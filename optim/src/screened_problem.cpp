@@ -39,10 +39,7 @@ class RowSubset : public ConstraintSet {
   }
   bool fill_jacobian_block(const std::string& var_set, const VariableValues& x,
                            Eigen::Ref<Eigen::MatrixXd> block) const override {
-    Eigen::MatrixXd all = Eigen::MatrixXd::Zero(full_.rows(), block.cols());
-    if (!full_.fill_jacobian_block(var_set, x, all)) return false;
-    for (std::size_t i = 0; i < rows_.size(); ++i) block.row(static_cast<Eigen::Index>(i)) = all.row(rows_[i]);
-    return true;
+    return full_.fill_jacobian_rows(var_set, x, rows_, block);
   }
   bool depends_on(const std::string& var_set) const override { return full_.depends_on(var_set); }
   std::optional<SparsityPattern> jacobian_pattern(const std::string& var_set) const override {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <memory>
+#include <numeric>
 #include <sstream>
 
 #include "landergait/common/input_error.hpp"
@@ -231,10 +234,16 @@ namespace {
 /// such: its methods are const because every answer is a function of x
 /// alone, whatever was asked before; the mutable members only remember the
 /// last x. Values come from a values-only evaluation; the trajectory's
-/// parameter derivatives, the gradient and the margin Jacobian (together
-/// about three times dearer) are built once per new point, when a solver
-/// first asks for a derivative there, so line-search trials cost a plain
-/// evaluation.
+/// parameter derivatives and the gradient (together about three times
+/// dearer) are built once per new point, when a solver first asks for a
+/// derivative there, so line-search trials cost a plain evaluation. The
+/// leg limits' margin Jacobian (at all 50 limit samples, about as dear again
+/// as the gradient) is built only at the samples whose rows a solver has
+/// asked for: a screened NLP pays for its own leg-limit rows' samples, none
+/// if it holds no leg-limit row. Once asked for, a sample's rows come with
+/// every later point's derivatives (one evaluation). The gradient is the
+/// same, bit for bit, with or without them (test
+/// SwingProblem.GradientIsTheSameWithAndWithoutTheMarginJacobian).
 class SwingPointCache {
  public:
   struct Values {
@@ -243,7 +252,6 @@ class SwingPointCache {
   };
   struct Derivatives {
     Eigen::VectorXd gradient;         ///< d total / d x
-    Eigen::MatrixXd margin_jacobian;  ///< rows of the limit samples' margins
     Eigen::MatrixXd d_step_position;  ///< 3N x V
   };
 
@@ -254,6 +262,11 @@ class SwingPointCache {
           o.gradient = false;
           o.margin_jacobian = false;
           o.margins = true;
+          return o;
+        }()),
+        gradient_only_(setup_->lander(), setup_->options().leg, [&] {
+          EnergyOptions o = setup_->evaluator().options();
+          o.margin_jacobian = false;
           return o;
         }()),
         frame_(step_frame(setup_->lander(), setup_->options().leg)) {}
@@ -270,13 +283,29 @@ class SwingPointCache {
   }
   const Derivatives& derivatives(const Eigen::VectorXd& point) const {
     select(point);
-    if (!has_derivatives_) {
-      EnergyReport r = setup_->evaluator().evaluate(setup_->trajectory(point, nullptr, &derivatives_.d_step_position));
-      derivatives_.gradient = std::move(r.gradient);
-      derivatives_.margin_jacobian = std::move(r.margin_jacobian);
-      has_derivatives_ = true;
-    }
+    if (!has_derivatives_) evaluate_derivatives(margins_evaluator_ != nullptr);
     return derivatives_;
+  }
+  /// The margins' Jacobian at every sample asked for so far (EnergyReport::
+  /// margin_jacobian; sample i's rows start at kMarginsPerSample *
+  /// margin_block(i)). `samples` (ascending) join that set, which only grows,
+  /// so each screening round adds its samples once.
+  const Eigen::MatrixXd& margin_jacobian(const Eigen::VectorXd& point, const std::vector<int>& samples) const {
+    select(point);
+    std::vector<int> joined;
+    std::set_union(margin_samples_.begin(), margin_samples_.end(), samples.begin(), samples.end(), std::back_inserter(joined));
+    if (!margins_evaluator_ || joined != margin_samples_) {
+      margin_samples_ = std::move(joined);
+      EnergyOptions o = setup_->evaluator().options();
+      o.jacobian_samples = margin_samples_;
+      margins_evaluator_ = std::make_unique<LegEnergyEvaluator>(setup_->lander(), setup_->options().leg, o);
+      has_margin_jacobian_ = false;
+    }
+    if (!has_margin_jacobian_) evaluate_derivatives(true);
+    return margin_jacobian_;
+  }
+  int margin_block(int sample) const {
+    return static_cast<int>(std::lower_bound(margin_samples_.begin(), margin_samples_.end(), sample) - margin_samples_.begin());
   }
 
  private:
@@ -284,16 +313,29 @@ class SwingPointCache {
   void select(const Eigen::VectorXd& point) const {
     if (x_.size() == point.size() && x_ == point) return;
     x_ = point;
-    has_values_ = has_derivatives_ = false;
+    has_values_ = has_derivatives_ = has_margin_jacobian_ = false;
+  }
+  void evaluate_derivatives(bool margins) const {
+    const LegEnergyEvaluator& evaluator = margins ? *margins_evaluator_ : gradient_only_;
+    EnergyReport r = evaluator.evaluate(setup_->trajectory(x_, nullptr, &derivatives_.d_step_position));
+    derivatives_.gradient = std::move(r.gradient);
+    has_derivatives_ = true;
+    if (margins) {
+      margin_jacobian_ = std::move(r.margin_jacobian);
+      has_margin_jacobian_ = true;
+    }
   }
 
   std::shared_ptr<const SwingSetup> setup_;
-  LegEnergyEvaluator values_only_;
+  LegEnergyEvaluator values_only_, gradient_only_;
   StepFrame frame_;
   mutable Eigen::VectorXd x_;
-  mutable bool has_values_ = false, has_derivatives_ = false;
+  mutable bool has_values_ = false, has_derivatives_ = false, has_margin_jacobian_ = false;
+  mutable std::vector<int> margin_samples_;  ///< ascending: the samples whose margin rows were asked for
+  mutable std::unique_ptr<LegEnergyEvaluator> margins_evaluator_;  ///< gradient and those samples' margin Jacobian
   mutable Values values_;
   mutable Derivatives derivatives_;
+  mutable Eigen::MatrixXd margin_jacobian_;
 };
 
 /// Split a flat-variable gradient row into one variable set's block.
@@ -373,7 +415,6 @@ class LegLimits : public optim::ConstraintSet {
  public:
   struct Row {
     int sample, margin;
-    int block;  ///< the sample's row block in the margin Jacobian
   };
   LegLimits(std::shared_ptr<const SwingPointCache> c, std::vector<Row> rows, std::vector<optim::Bounds> b, std::vector<std::string> n,
             std::vector<double> scales)
@@ -387,11 +428,25 @@ class LegLimits : public optim::ConstraintSet {
   }
   bool screenable() const override { return true; }
   bool fill_jacobian_block(const std::string& set, const optim::VariableValues& x, Eigen::Ref<Eigen::MatrixXd> b) const override {
-    const Eigen::MatrixXd& jacobian = cache_->derivatives(x.flat()).margin_jacobian;
+    std::vector<int> all(rows_.size());
+    std::iota(all.begin(), all.end(), 0);
+    return fill_jacobian_rows(set, x, all, b);
+  }
+  // Only the asked rows' samples get margin-Jacobian rows (none for none).
+  bool fill_jacobian_rows(const std::string& set, const optim::VariableValues& x, const std::vector<int>& rows,
+                          Eigen::Ref<Eigen::MatrixXd> b) const override {
+    if (rows.empty()) return true;
+    std::vector<int> samples;
+    for (int r : rows) samples.push_back(rows_[static_cast<std::size_t>(r)].sample);
+    std::sort(samples.begin(), samples.end());
+    samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
+    const Eigen::MatrixXd& jacobian = cache_->margin_jacobian(x.flat(), samples);
     const optim::VariableSlice s = x.layout().slice(set);
-    for (std::size_t r = 0; r < rows_.size(); ++r)
-      b.row(static_cast<Eigen::Index>(r)) =
-          jacobian.block(kMarginsPerSample * rows_[r].block + rows_[r].margin, s.offset, 1, s.size);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows_[static_cast<std::size_t>(rows[i])];
+      b.row(static_cast<Eigen::Index>(i)) =
+          jacobian.block(kMarginsPerSample * cache_->margin_block(r.sample) + r.margin, s.offset, 1, s.size);
+    }
     return true;
   }
 
@@ -434,7 +489,7 @@ std::unique_ptr<optim::Problem> make_swing_problem(std::shared_ptr<const SwingSe
       else if (m < kPowerMargin) { if (!o.force_limits) continue; lower = 0.0; }
       else if (m < kHookeMargin) { if (!o.power_limits) continue; lower = 0.0; }
       else lower = o.angle_margin;
-      rows.push_back({i, m, static_cast<int>(k)});
+      rows.push_back({i, m});
       bounds.push_back(optim::Bounds::at_least(lower));
       names.push_back(margin[static_cast<std::size_t>(m)] + "@" + std::to_string(i));
       scales.push_back(nominal[static_cast<std::size_t>(m)] > 0.0 ? nominal[static_cast<std::size_t>(m)] : 1.0);

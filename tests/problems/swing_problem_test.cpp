@@ -295,3 +295,37 @@ TEST(SwingProblem, DeclaredJacobianStructureCoversEveryDerivative) {
   for (int k = 0; k < s.nonzeros(); ++k)
     EXPECT_EQ(values[k], J(s.rows[static_cast<std::size_t>(k)], s.cols[static_cast<std::size_t>(k)]));
 }
+
+// The point cache builds the leg limits' margin Jacobian only once a solver
+// asks for a leg-limit derivative; the gradient must not depend on whether
+// it did (the evaluator's gradient with and without the margin Jacobian),
+// and a screened NLP's rows must equal the same rows of the whole block.
+TEST(SwingProblem, GradientIsTheSameWithAndWithoutTheMarginJacobian) {
+  auto setup = std::make_shared<const SwingSetup>(lander(), paper_step_over_obstacle(120));
+  const auto with = make_swing_problem(setup), without = make_swing_problem(setup);
+  Eigen::VectorXd x = with->start();
+  int leg_limits = -1;
+  for (int k = 0; k < with->num_constraint_sets(); ++k)
+    if (with->constraint_set(k).name() == "leg_limits") leg_limits = k;
+  ASSERT_GE(leg_limits, 0);
+  const optim::ConstraintSet& limits = with->constraint_set(leg_limits);
+  ASSERT_GT(limits.rows(), 10);
+  for (int step = 0; step < 4; ++step) {
+    x(0) *= 0.97;
+    x(x.size() - 1) += 1e-3;
+    const Eigen::MatrixXd J = with->jacobian(x);  // asks for every leg-limit row first
+    const Eigen::VectorXd g_with = with->gradient(x), g_without = without->gradient(x);
+    for (Eigen::Index j = 0; j < x.size(); ++j) EXPECT_EQ(g_with(j), g_without(j)) << "variable " << j << ", step " << step;
+
+    const std::vector<int> rows = {0, 3, limits.rows() / 2, limits.rows() - 1};
+    for (const auto& v : with->variable_sets()) {
+      const int cols = with->layout().slice(v.name()).size;
+      Eigen::MatrixXd all = Eigen::MatrixXd::Zero(limits.rows(), cols), some = Eigen::MatrixXd::Zero(4, cols), none(0, cols);
+      ASSERT_TRUE(limits.fill_jacobian_block(v.name(), with->values(x), all));
+      ASSERT_TRUE(limits.fill_jacobian_rows(v.name(), with->values(x), rows, some));
+      ASSERT_TRUE(limits.fill_jacobian_rows(v.name(), with->values(x), {}, none));
+      for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(some.row(static_cast<Eigen::Index>(i)), all.row(rows[i])) << v.name();
+    }
+    EXPECT_GT(J.cwiseAbs().sum(), 0.0);
+  }
+}

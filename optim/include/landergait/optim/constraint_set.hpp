@@ -35,6 +35,13 @@ class ConstraintSet {
   virtual bool fill_jacobian_block(const std::string& var_set, const VariableValues& x,
                                    Eigen::Ref<Eigen::MatrixXd> block) const;
 
+  // d g[rows] / d x[var_set] into block (rows.size() x size of var_set,
+  // zeroed; rows ascending): what a screened NLP (screening, solver.hpp)
+  // asks for. The default fills the whole block and keeps those rows;
+  // override when a few rows cost less than all of them.
+  virtual bool fill_jacobian_rows(const std::string& var_set, const VariableValues& x, const std::vector<int>& rows,
+                                  Eigen::Ref<Eigen::MatrixXd> block) const;
+
   // Return false for variable sets this constraint ignores: the block stays
   // zero and is never differenced.
   virtual bool depends_on(const std::string& var_set) const;
