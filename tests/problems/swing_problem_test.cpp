@@ -299,10 +299,11 @@ TEST(SwingProblem, DeclaredJacobianStructureCoversEveryDerivative) {
 // The point cache builds the leg limits' margin Jacobian only once a solver
 // asks for a leg-limit derivative; the gradient must not depend on whether
 // it did (the evaluator's gradient with and without the margin Jacobian),
-// and a screened NLP's rows must equal the same rows of the whole block.
+// and a screened NLP's rows, built at their own samples only, must equal
+// the same rows of the whole block.
 TEST(SwingProblem, GradientIsTheSameWithAndWithoutTheMarginJacobian) {
   auto setup = std::make_shared<const SwingSetup>(lander(), paper_step_over_obstacle(120));
-  const auto with = make_swing_problem(setup), without = make_swing_problem(setup);
+  const auto with = make_swing_problem(setup), without = make_swing_problem(setup), screened = make_swing_problem(setup);
   Eigen::VectorXd x = with->start();
   int leg_limits = -1;
   for (int k = 0; k < with->num_constraint_sets(); ++k)
@@ -322,9 +323,12 @@ TEST(SwingProblem, GradientIsTheSameWithAndWithoutTheMarginJacobian) {
       const int cols = with->layout().slice(v.name()).size;
       Eigen::MatrixXd all = Eigen::MatrixXd::Zero(limits.rows(), cols), some = Eigen::MatrixXd::Zero(4, cols), none(0, cols);
       ASSERT_TRUE(limits.fill_jacobian_block(v.name(), with->values(x), all));
-      ASSERT_TRUE(limits.fill_jacobian_rows(v.name(), with->values(x), rows, some));
-      ASSERT_TRUE(limits.fill_jacobian_rows(v.name(), with->values(x), {}, none));
+      // A problem that only ever asks for these rows: its margin Jacobian covers their samples alone.
+      const optim::ConstraintSet& own = screened->constraint_set(leg_limits);
+      ASSERT_TRUE(own.fill_jacobian_rows(v.name(), screened->values(x), rows, some));
+      ASSERT_TRUE(own.fill_jacobian_rows(v.name(), screened->values(x), {}, none));
       for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(some.row(static_cast<Eigen::Index>(i)), all.row(rows[i])) << v.name();
+      EXPECT_EQ(screened->gradient(x), g_without);
     }
     EXPECT_GT(J.cwiseAbs().sum(), 0.0);
   }
