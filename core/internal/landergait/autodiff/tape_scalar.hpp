@@ -31,7 +31,11 @@ namespace autodiff {
 
 /// One thread's tape: statement i made the value with index i; its operands
 /// are operations [begin_[i], begin_[i + 1]) (operand index, partial). The
-/// buffers only grow (out of line), so recording is a store and a bump.
+/// buffers only grow (out of line), so recording is a store and a bump: the
+/// operators below are always inlined (out of line they were a call per
+/// operation, ~35 % of the gradient), push is branch-free (it stores, then
+/// counts the operand only if it has a derivative) and each buffer's
+/// capacity is a member (no size from the vector's pointers per operation).
 class Tape {
  public:
   Tape() : index_(1 << 16), partial_(1 << 16), begin_(1 << 15, 0) {}
@@ -47,17 +51,48 @@ class Tape {
   }
   /// A statement whose operands are the operations pushed since the last one.
   LANDERGAIT_ALWAYS_INLINE int close() {
-    if (static_cast<std::size_t>(statements_) + 2 > begin_.size()) begin_.resize(2 * begin_.size());
+    if (static_cast<std::size_t>(statements_) + 2 > statement_capacity_) grow_statements();
     begin_[static_cast<std::size_t>(statements_) + 1] = static_cast<std::uint32_t>(operations_);
     return statements_++;
   }
   /// An operand of the next statement (none for a constant or a zero partial).
   LANDERGAIT_ALWAYS_INLINE void push(int index, double partial) {
-    if (index < 0 || partial == 0.0) return;
-    if (operations_ == index_.size()) grow();
+    if (operations_ == operation_capacity_) grow();
     index_[operations_] = index;
     partial_[operations_] = partial;
-    ++operations_;
+    operations_ += static_cast<std::size_t>((index >= 0) & (partial != 0.0));
+  }
+  /// A statement with one / two operands (each dropped if a constant or a
+  /// zero partial): close() after push()es in one step, with the counters in
+  /// registers (the stores into the int buffers could alias them otherwise).
+  LANDERGAIT_ALWAYS_INLINE int record(int index, double partial) {
+    if (operations_ + 2 > operation_capacity_ || static_cast<std::size_t>(statements_) + 2 > statement_capacity_) grow_both();
+    std::size_t o = operations_;
+    const int s = statements_;
+    index_.data()[o] = index;
+    partial_.data()[o] = partial;
+    o += static_cast<std::size_t>((index >= 0) & (partial != 0.0));
+    begin_.data()[s + 1] = static_cast<std::uint32_t>(o);
+    operations_ = o;
+    statements_ = s + 1;
+    return s;
+  }
+  LANDERGAIT_ALWAYS_INLINE int record(int x, double dx, int y, double dy) {
+    if (operations_ + 2 > operation_capacity_ || static_cast<std::size_t>(statements_) + 2 > statement_capacity_) grow_both();
+    std::size_t o = operations_;
+    const int s = statements_;
+    std::int32_t* index = index_.data();
+    double* partial = partial_.data();
+    index[o] = x;
+    partial[o] = dx;
+    o += static_cast<std::size_t>((x >= 0) & (dx != 0.0));
+    index[o] = y;
+    partial[o] = dy;
+    o += static_cast<std::size_t>((y >= 0) & (dy != 0.0));
+    begin_.data()[s + 1] = static_cast<std::uint32_t>(o);
+    operations_ = o;
+    statements_ = s + 1;
+    return s;
   }
   /// Drop every statement from `checkpoint` on (their adjoints too).
   void rewind(int checkpoint) {
@@ -121,16 +156,35 @@ class Tape {
   void grow() {
     index_.resize(2 * index_.size());
     partial_.resize(2 * partial_.size());
+    operation_capacity_ = index_.size();
+  }
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void grow_statements() {
+    begin_.resize(2 * begin_.size());
+    statement_capacity_ = begin_.size();
+  }
+#if defined(__GNUC__)
+  __attribute__((noinline))
+#endif
+  void grow_both() {
+    if (operations_ + 2 > operation_capacity_) grow();
+    if (static_cast<std::size_t>(statements_) + 2 > statement_capacity_) grow_statements();
   }
   /// Propagate statements [from, end) onto their operands, last first.
   void sweep_statements(int from, int end) {
     double* a = adjoint.data();
     const std::int32_t* index = index_.data();
     const double* partial = partial_.data();
+    const std::uint32_t* begin = begin_.data();
+    std::uint32_t last = begin[end];  // statement i's operations end where i + 1's begin
     for (int i = end - 1; i >= from; --i) {
+      const std::uint32_t first = begin[i];
       const double g = a[i];
-      if (g == 0.0) continue;
-      for (std::size_t o = begin_[static_cast<std::size_t>(i)]; o < begin_[static_cast<std::size_t>(i) + 1]; ++o) a[index[o]] += partial[o] * g;
+      if (g != 0.0)
+        for (std::uint32_t o = first; o < last; ++o) a[index[o]] += partial[o] * g;
+      last = first;
     }
   }
   struct Node {
@@ -145,6 +199,8 @@ class Tape {
   std::vector<std::int32_t> index_;
   std::vector<double> partial_;
   std::vector<std::uint32_t> begin_;  ///< begin_[0] = 0; size >= statements + 1
+  std::size_t operation_capacity_ = index_.size();
+  std::size_t statement_capacity_ = begin_.size();
   int statements_ = 0;
   std::size_t operations_ = 0;
 };
@@ -155,38 +211,33 @@ struct Taped {
   std::int32_t index = -1;  ///< statement on Tape::active(), -1: a constant
 
   Taped() = default;
-  Taped(double v) : a(v) {}  // NOLINT: implicit like ceres::Jet's constants
-  Taped(double v, std::int32_t i) : a(v), index(i) {}
+  LANDERGAIT_ALWAYS_INLINE Taped(double v) : a(v) {}  // NOLINT: implicit like ceres::Jet's constants
+  LANDERGAIT_ALWAYS_INLINE Taped(double v, std::int32_t i) : a(v), index(i) {}
   bool constant() const { return index < 0; }
 
   /// An independent variable: a statement without operands.
-  static Taped variable(double v) { return Taped(v, Tape::active()->close()); }
+  LANDERGAIT_ALWAYS_INLINE static Taped variable(double v) { return Taped(v, Tape::active()->close()); }
   /// The result of an operation with one / two operands.
   LANDERGAIT_ALWAYS_INLINE static Taped unary(double v, const Taped& x, double dx) {
     if (x.constant()) return Taped(v);
-    Tape& t = *Tape::active();
-    t.push(x.index, dx);
-    return Taped(v, t.close());
+    return Taped(v, Tape::active()->record(x.index, dx));
   }
   LANDERGAIT_ALWAYS_INLINE static Taped binary(double v, const Taped& x, double dx, const Taped& y, double dy) {
     if (x.constant() && y.constant()) return Taped(v);
-    Tape& t = *Tape::active();
-    t.push(x.index, dx);
-    t.push(y.index, dy);
-    return Taped(v, t.close());
+    return Taped(v, Tape::active()->record(x.index, dx, y.index, dy));
   }
 
-  Taped& operator+=(const Taped& y) { return *this = *this + y; }
-  Taped& operator-=(const Taped& y) { return *this = *this - y; }
-  Taped& operator*=(const Taped& y) { return *this = *this * y; }
-  Taped& operator/=(const Taped& y) { return *this = *this / y; }
+  LANDERGAIT_ALWAYS_INLINE Taped& operator+=(const Taped& y) { return *this = *this + y; }
+  LANDERGAIT_ALWAYS_INLINE Taped& operator-=(const Taped& y) { return *this = *this - y; }
+  LANDERGAIT_ALWAYS_INLINE Taped& operator*=(const Taped& y) { return *this = *this * y; }
+  LANDERGAIT_ALWAYS_INLINE Taped& operator/=(const Taped& y) { return *this = *this / y; }
 
-  friend Taped operator+(const Taped& x) { return x; }
-  friend Taped operator-(const Taped& x) { return unary(-x.a, x, -1.0); }
-  friend Taped operator+(const Taped& x, const Taped& y) { return binary(x.a + y.a, x, 1.0, y, 1.0); }
-  friend Taped operator-(const Taped& x, const Taped& y) { return binary(x.a - y.a, x, 1.0, y, -1.0); }
-  friend Taped operator*(const Taped& x, const Taped& y) { return binary(x.a * y.a, x, y.a, y, x.a); }
-  friend Taped operator/(const Taped& x, const Taped& y) {
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator+(const Taped& x) { return x; }
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator-(const Taped& x) { return unary(-x.a, x, -1.0); }
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator+(const Taped& x, const Taped& y) { return binary(x.a + y.a, x, 1.0, y, 1.0); }
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator-(const Taped& x, const Taped& y) { return binary(x.a - y.a, x, 1.0, y, -1.0); }
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator*(const Taped& x, const Taped& y) { return binary(x.a * y.a, x, y.a, y, x.a); }
+  LANDERGAIT_ALWAYS_INLINE friend Taped operator/(const Taped& x, const Taped& y) {
     const double q = x.a / y.a;
     return binary(q, x, 1.0 / y.a, y, -q / y.a);
   }
@@ -198,45 +249,45 @@ struct Taped {
   friend bool operator!=(const Taped& x, const Taped& y) { return x.a != y.a; }
 };
 
-inline Taped sqrt(const Taped& x) {
+LANDERGAIT_ALWAYS_INLINE Taped sqrt(const Taped& x) {
   const double r = std::sqrt(x.a);
   return Taped::unary(r, x, 0.5 / r);
 }
-inline Taped exp(const Taped& x) {
+LANDERGAIT_ALWAYS_INLINE Taped exp(const Taped& x) {
   const double e = std::exp(x.a);
   return Taped::unary(e, x, e);
 }
-inline Taped log(const Taped& x) { return Taped::unary(std::log(x.a), x, 1.0 / x.a); }
-inline Taped sin(const Taped& x) { return Taped::unary(std::sin(x.a), x, std::cos(x.a)); }
-inline Taped cos(const Taped& x) { return Taped::unary(std::cos(x.a), x, -std::sin(x.a)); }
-inline Taped tan(const Taped& x) {
+LANDERGAIT_ALWAYS_INLINE Taped log(const Taped& x) { return Taped::unary(std::log(x.a), x, 1.0 / x.a); }
+LANDERGAIT_ALWAYS_INLINE Taped sin(const Taped& x) { return Taped::unary(std::sin(x.a), x, std::cos(x.a)); }
+LANDERGAIT_ALWAYS_INLINE Taped cos(const Taped& x) { return Taped::unary(std::cos(x.a), x, -std::sin(x.a)); }
+LANDERGAIT_ALWAYS_INLINE Taped tan(const Taped& x) {
   const double t = std::tan(x.a);
   return Taped::unary(t, x, 1.0 + t * t);
 }
-inline Taped tanh(const Taped& x) {
+LANDERGAIT_ALWAYS_INLINE Taped tanh(const Taped& x) {
   const double t = std::tanh(x.a);
   return Taped::unary(t, x, 1.0 - t * t);
 }
-inline Taped asin(const Taped& x) { return Taped::unary(std::asin(x.a), x, 1.0 / std::sqrt(1.0 - x.a * x.a)); }
-inline Taped acos(const Taped& x) { return Taped::unary(std::acos(x.a), x, -1.0 / std::sqrt(1.0 - x.a * x.a)); }
-inline Taped atan2(const Taped& y, const Taped& x) {
+LANDERGAIT_ALWAYS_INLINE Taped asin(const Taped& x) { return Taped::unary(std::asin(x.a), x, 1.0 / std::sqrt(1.0 - x.a * x.a)); }
+LANDERGAIT_ALWAYS_INLINE Taped acos(const Taped& x) { return Taped::unary(std::acos(x.a), x, -1.0 / std::sqrt(1.0 - x.a * x.a)); }
+LANDERGAIT_ALWAYS_INLINE Taped atan2(const Taped& y, const Taped& x) {
   const double r2 = x.a * x.a + y.a * y.a;
   return Taped::binary(std::atan2(y.a, x.a), y, x.a / r2, x, -y.a / r2);
 }
-inline Taped abs(const Taped& x) { return x.a < 0.0 ? -x : x; }  // as ceres::abs: the sign's side at 0
-inline Taped fabs(const Taped& x) { return abs(x); }
-inline Taped pow(const Taped& x, double p) { return Taped::unary(std::pow(x.a, p), x, p * std::pow(x.a, p - 1.0)); }
-inline Taped pow(const Taped& x, const Taped& p) {
+LANDERGAIT_ALWAYS_INLINE Taped abs(const Taped& x) { return x.a < 0.0 ? -x : x; }  // as ceres::abs: the sign's side at 0
+LANDERGAIT_ALWAYS_INLINE Taped fabs(const Taped& x) { return abs(x); }
+LANDERGAIT_ALWAYS_INLINE Taped pow(const Taped& x, double p) { return Taped::unary(std::pow(x.a, p), x, p * std::pow(x.a, p - 1.0)); }
+LANDERGAIT_ALWAYS_INLINE Taped pow(const Taped& x, const Taped& p) {
   const double v = std::pow(x.a, p.a);
   return Taped::binary(v, x, p.a * std::pow(x.a, p.a - 1.0), p, x.a > 0.0 ? v * std::log(x.a) : 0.0);
 }
-inline Taped hypot(const Taped& x, const Taped& y) { return sqrt(x * x + y * y); }
+LANDERGAIT_ALWAYS_INLINE Taped hypot(const Taped& x, const Taped& y) { return sqrt(x * x + y * y); }
 inline bool isfinite(const Taped& x) { return std::isfinite(x.a); }
 inline bool isnan(const Taped& x) { return std::isnan(x.a); }
 inline bool isinf(const Taped& x) { return std::isinf(x.a); }
 
 /// The model's scalar hooks (scalar_ops.hpp, leg_dynamics.hpp), found by ADL.
-inline Taped select(bool m, const Taped& x, const Taped& y) { return m ? x : y; }
+LANDERGAIT_ALWAYS_INLINE Taped select(bool m, const Taped& x, const Taped& y) { return m ? x : y; }
 /// Zero with no derivative: only a constant (a value on the tape may depend on an input).
 inline bool exactly_zero(const Taped& x) { return x.constant() && x.a == 0.0; }
 
