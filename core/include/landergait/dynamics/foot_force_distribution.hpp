@@ -173,31 +173,89 @@ void add_foot_forces_to_drives(const DistributionProblemT<S>& p, const Forces& F
 
 namespace detail {
 /// Gaussian elimination with partial pivoting (on the values) for a small
-/// dense system. Written out because Eigen's triangular solves skip
-/// right-hand-side entries equal to zero, which for a ceres::Jet compares the
-/// value only and drops its derivative part.
+/// dense system, kept as its factors: U above the diagonal, each column's
+/// multipliers below it (where the step made them: a pivot swaps only the
+/// columns still to eliminate) and the pivots, so more right-hand sides and
+/// transposed ones reuse one elimination. Written out because Eigen's
+/// triangular solves skip right-hand-side entries equal to zero, which for a
+/// ceres::Jet compares the value only and drops its derivative part. The
+/// two-argument constructor eliminates b with A in one pass (solve_dense);
+/// solve() does the same operations to each column of a later B.
+template <class S, int Max> class DenseLu {
+ public:
+  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max>;
+  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1>;
+  DenseLu() = default;
+  explicit DenseLu(Matrix A) : lu_(std::move(A)) { factor(nullptr); }
+  /// Factorises A and solves A x = b into b (b eliminated alongside A).
+  DenseLu(Matrix A, Vector& b) : lu_(std::move(A)) {
+    factor(&b);
+    back_substitute(b, 0);
+  }
+  Eigen::Index rows() const { return lu_.rows(); }
+  /// X with A X = B, column by column.
+  template <class B> B solve(B b) const {
+    const Eigen::Index n = lu_.rows();
+    for (Eigen::Index j = 0; j < b.cols(); ++j) {
+      for (Eigen::Index c = 0; c < n; ++c) {
+        std::swap(b(c, j), b(pivot_[static_cast<std::size_t>(c)], j));
+        for (Eigen::Index r = c + 1; r < n; ++r) b(r, j) -= lu_(r, c) * b(c, j);
+      }
+      back_substitute(b, j);
+    }
+    return b;
+  }
+  /// Y with A^T Y = B: U^T Z = B, then the steps' transposes, last first.
+  template <class B> B solve_transposed(B b) const {
+    const Eigen::Index n = lu_.rows();
+    for (Eigen::Index j = 0; j < b.cols(); ++j) {
+      for (Eigen::Index c = 0; c < n; ++c) {
+        S sum = b(c, j);
+        for (Eigen::Index k = 0; k < c; ++k) sum -= lu_(k, c) * b(k, j);
+        b(c, j) = sum / lu_(c, c);
+      }
+      for (Eigen::Index c = n - 1; c >= 0; --c) {
+        for (Eigen::Index r = c + 1; r < n; ++r) b(c, j) -= lu_(r, c) * b(r, j);
+        std::swap(b(c, j), b(pivot_[static_cast<std::size_t>(c)], j));
+      }
+    }
+    return b;
+  }
+
+ private:
+  void factor(Vector* b) {
+    using std::abs;
+    const Eigen::Index n = lu_.rows();
+    for (Eigen::Index c = 0; c < n; ++c) {
+      Eigen::Index pivot = c;
+      for (Eigen::Index r = c + 1; r < n; ++r)
+        if (abs(lu_(r, c)) > abs(lu_(pivot, c))) pivot = r;
+      lu_.row(c).tail(n - c).swap(lu_.row(pivot).tail(n - c));
+      pivot_[static_cast<std::size_t>(c)] = static_cast<int>(pivot);
+      if (b) std::swap((*b)(c), (*b)(pivot));
+      for (Eigen::Index r = c + 1; r < n; ++r) {
+        const S f = lu_(r, c) / lu_(c, c);
+        lu_.row(r).tail(n - c - 1) -= f * lu_.row(c).tail(n - c - 1);
+        lu_(r, c) = f;
+        if (b) (*b)(r) -= f * (*b)(c);
+      }
+    }
+  }
+  template <class B> void back_substitute(B& b, Eigen::Index j) const {
+    for (Eigen::Index c = lu_.rows() - 1; c >= 0; --c) {
+      S sum = b(c, j);
+      for (Eigen::Index k = c + 1; k < lu_.rows(); ++k) sum -= lu_(c, k) * b(k, j);
+      b(c, j) = sum / lu_(c, c);
+    }
+  }
+  Matrix lu_;
+  std::array<int, static_cast<std::size_t>(Max)> pivot_{};
+};
+
 template <class S, int Max>
 Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1> solve_dense(Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, Max, Max> A,
                                                           Eigen::Matrix<S, Eigen::Dynamic, 1, 0, Max, 1> b) {
-  using std::abs;
-  const Eigen::Index n = A.rows();
-  for (Eigen::Index c = 0; c < n; ++c) {
-    Eigen::Index pivot = c;
-    for (Eigen::Index r = c + 1; r < n; ++r)
-      if (abs(A(r, c)) > abs(A(pivot, c))) pivot = r;
-    A.row(c).swap(A.row(pivot));
-    std::swap(b(c), b(pivot));
-    for (Eigen::Index r = c + 1; r < n; ++r) {
-      const S f = A(r, c) / A(c, c);
-      A.row(r).tail(n - c) -= f * A.row(c).tail(n - c);
-      b(r) -= f * b(c);
-    }
-  }
-  for (Eigen::Index c = n - 1; c >= 0; --c) {
-    S sum = b(c);
-    for (Eigen::Index k = c + 1; k < n; ++k) sum -= A(c, k) * b(k);
-    b(c) = sum / A(c, c);
-  }
+  const DenseLu<S, Max> lu(std::move(A), b);
   return b;
 }
 }  // namespace detail

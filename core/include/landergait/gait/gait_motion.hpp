@@ -5,6 +5,8 @@
 // axis (minimum jerk); swing foot: the quintic via-point spline
 // from lift-off to touch-down, via heights above the straight step line.
 #include <array>
+#include <new>
+#include <type_traits>
 #include <vector>
 
 #include "landergait/trajectory/foot_path.hpp"
@@ -48,7 +50,10 @@ template <class S> FootPath<S> swing_foot_path(const PhaseMotion<S>& p) {
 /// (its spline factorisation costs more than a sample); nullptr in a shift.
 template <class S>
 void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, const FootPath<S>* swing_path, LanderSample<S>& s) {
-  s = LanderSample<S>();
+  // A fresh sample, made in place: `s = LanderSample<S>()` built a temporary
+  // and copied it (for a taped scalar ~3 % of the cycle gradient).
+  static_assert(std::is_trivially_destructible<LanderSample<S>>::value, "phase_motion remakes the sample in place");
+  new (&s) LanderSample<S>();
   s.time = start + tau;
   // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form:
   // the same curve as a FootPath without via points, at a fraction of the cost.

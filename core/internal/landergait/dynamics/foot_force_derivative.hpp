@@ -40,16 +40,16 @@ inline Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(con
 }
 
 /// The double side of a distribution in a derivative scalar (Jet or tape):
-/// its values' problem, the active set, the KKT solution by
-/// solve_distribution's own solve (so the values are the double path's to
-/// the last bit; an LU solve differs by round-off), and K factorised once for
-/// the derivative solves, with the pieces both derivative forms read.
+/// its values' problem, the active set, K factorised once by
+/// solve_distribution's own elimination (detail::DenseLu, so the KKT solution
+/// is the double path's to the last bit) for the solution and the derivative
+/// solves, with the pieces both derivative forms read.
 struct DistributionAtValues {
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
   DistributionProblem values;
   ConeRows cones;
   ActiveSet active;
-  Eigen::PartialPivLU<detail::KktMatrix<double>> lu;  ///< K
+  detail::DenseLu<double, 30> lu;         ///< K
   double scale = 1.0;                     ///< of H and g (their largest diagonal), held constant: F does not depend on it
   int n = 0;                              ///< unknowns: 3 per stance foot
   Vector forces;                          ///< F
@@ -75,8 +75,8 @@ DistributionAtValues distribution_at_values(const DistributionProblemT<S>& probl
   detail::KktMatrix<double> K;
   detail::KktVector<double> rhs;
   d.scale = detail::distribution_kkt(d.values, d.cones, d.active, K, rhs);
-  const detail::KktVector<double> x = detail::solve_dense<double, 30>(K, rhs);
-  d.lu.compute(K);
+  detail::KktVector<double> x = rhs;
+  d.lu = detail::DenseLu<double, 30>(K, x);
   d.n = 3 * problem.stance_count;
   d.forces = x.head(d.n);
   d.weights = d.values.weights.head(d.n);

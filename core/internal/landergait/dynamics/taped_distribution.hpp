@@ -1,13 +1,16 @@
 #pragma once
 // The foot-force distribution on a recorded pass (autodiff/tape_scalar.hpp):
-// one tape statement per foot-force component whose partials on the
-// problem's entries (f0, J, A, b) come from the implicit-function theorem,
+// one tape node for the foot forces whose reverse takes the problem's
+// entries (f0, J, A, b) from the implicit-function theorem,
 // the reverse-mode twin of foot_force_derivative.hpp's Jet version. With the
 // active set held and the KKT system K x = rhs, K dx = dR (that file's
 // formula), so dF_i = lambda_i^T dR with K^T lambda_i = e_i: one transposed
 // solve per component with K factorised once, instead of taping the
-// elimination. The values are the double solve's (the same functions).
-#include <Eigen/LU>
+// elimination. The values are the double solve's (the same functions and
+// the same elimination, detail::DenseLu). As one node rather than one
+// statement of ~230 operands per component, recording keeps ~400 values and
+// the sweep makes one pass over the inputs.
+#include <array>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/foot_force_derivative.hpp"
@@ -15,39 +18,97 @@
 namespace landergait {
 namespace autodiff {
 
-/// Found by ADL from phase_pass<Taped> (the problem's scalar is Taped).
+namespace distribution_node {
+/// Layout of the node's kept values: n, c, F (n), w f (n), W J (n x n,
+/// column-major), y (6), Lambda = K^-T [I; 0] restricted to its first n + 6
+/// rows ((n + 6) x n, column-major).
+constexpr int kMaxValues = 2 + 2 * 12 + 12 * 12 + 6 + 18 * 12;
+constexpr int kMaxInputs = 12 * 12 + 12 + 6 * 12 + 6;
+
+/// dF^T Fbar for every input at once: with l = Lambda Fbar (l1: its first n,
+/// l2: its next 6) the per-component formula below, summed over the
+/// components, is linear in l, so one pass over the inputs instead of one per
+/// component. Inputs in the order of the formula: for each drive row b the
+/// row's J(b, .) then f0(b); then for each balance row r, A(r, .) then b(r).
+inline void reverse(const void* /*context*/, const double* v, const std::int32_t* inputs, const double* F_bar, double* adjoint) {
+  const int n = static_cast<int>(v[0]), m = n + 6;
+  const double c = v[1];
+  const double* F = v + 2;
+  const double* wf = F + n;
+  const double* WJ = wf + n;
+  const double* y = WJ + n * n;
+  const double* Lambda = y + 6;
+  std::array<double, 18> l{};
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < m; ++r) l[static_cast<std::size_t>(r)] += Lambda[r + m * i] * F_bar[i];
+  std::array<double, 12> wJl{};
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) wJl[static_cast<std::size_t>(b)] += WJ[b + n * a] * l[static_cast<std::size_t>(a)];
+  int k = 0;
+  const auto add = [&](double partial) {
+    const std::int32_t at = inputs[k++];
+    if (at >= 0) adjoint[at] += partial;
+  };
+  for (int b = 0; b < n; ++b) {
+    const double wjl = wJl[static_cast<std::size_t>(b)];
+    for (int a = 0; a < n; ++a) add(c * (l[static_cast<std::size_t>(a)] * wf[b] + wjl * F[a]));
+    add(c * wjl);
+  }
+  for (int r = 0; r < 6; ++r) {
+    const double l2 = l[static_cast<std::size_t>(n + r)];
+    for (int a = 0; a < n; ++a) add(-y[r] * l[static_cast<std::size_t>(a)] - l2 * F[a]);
+    add(l2);
+  }
+}
+}  // namespace distribution_node
+
+/// Found by ADL from phase_pass<Taped> (the problem's scalar is Taped). The
+/// foot forces are one node (Tape::node): per component i,
+///   dF_i = c (l1^T dJ^T w f + (W J l1)^T (dJ F + df0)) - y^T dA l1 + l2^T (db - dA F)
+/// with (l1, l2) the first n + 6 entries of K^-T e_i, c = -2 / scale; its
+/// reverse (above) sums these over the components with the forces' adjoints.
 inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<Taped>& problem,
                                                                           const DistributionOptions& options) {
   const DistributionAtValues d = distribution_at_values(problem, options, [](const Taped& x) { return x.a; });
-  using Vector = DistributionAtValues::Vector;
   const int n = d.n, m = d.kkt_size();
-  const auto J = d.jacobian();
-  const Vector& w = d.weights;
-  const Vector& F = d.forces;
-  const Vector wf = w.cwiseProduct(d.drive);
-  const Eigen::Matrix<double, 6, 1>& y = d.balance_scaled;
+  Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> out(n);
+  std::array<std::int32_t, distribution_node::kMaxInputs> inputs;
+  int k = 0;
+  bool on_tape = false;
+  const auto input = [&](const Taped& x) {
+    inputs[static_cast<std::size_t>(k++)] = x.index;
+    on_tape = on_tape || !x.constant();
+  };
+  for (int b = 0; b < n; ++b) {
+    for (int a = 0; a < n; ++a) input(problem.drive_jacobian(b, a));
+    input(problem.drive_at_zero(b));
+  }
+  for (int r = 0; r < 6; ++r) {
+    for (int a = 0; a < n; ++a) input(problem.balance(r, a));
+    input(problem.required(r));
+  }
+  if (!on_tape) {
+    for (int i = 0; i < n; ++i) out(i) = Taped(d.forces(i));
+    return out;
+  }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> E = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12>::Zero(m, n);
   E.topRows(n).setIdentity();
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = d.lu.transpose().solve(E);
-  Tape& tape = *Tape::active();
-  const double c = -2.0 / d.scale;
-  Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> out(n);
-  for (int i = 0; i < n; ++i) {
-    const Vector l1 = lambda.col(i).head(n);
-    const Eigen::Matrix<double, 6, 1> l2 = lambda.col(i).segment(n, 6);
-    const Vector wJl = w.cwiseProduct(J * l1);
-    const std::size_t before = tape.operation_count();
-    // dF_i = c (l1^T dJ^T w f + (W J l1)^T (dJ F + df0)) - y^T dA l1 + l2^T (db - dA F)
-    for (int b = 0; b < n; ++b) {
-      for (int a = 0; a < n; ++a) tape.push(problem.drive_jacobian(b, a).index, c * (l1(a) * wf(b) + wJl(b) * F(a)));
-      tape.push(problem.drive_at_zero(b).index, c * wJl(b));
-    }
-    for (int r = 0; r < 6; ++r) {
-      for (int a = 0; a < n; ++a) tape.push(problem.balance(r, a).index, -y(r) * l1(a) - l2(r) * F(a));
-      tape.push(problem.required(r).index, l2(r));
-    }
-    out(i) = tape.operation_count() == before ? Taped(F(i)) : Taped(F(i), tape.close());
-  }
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = d.lu.solve_transposed(E);
+  std::array<double, distribution_node::kMaxValues> v;
+  std::size_t at = 0;
+  v[at++] = n;
+  v[at++] = -2.0 / d.scale;
+  for (int i = 0; i < n; ++i) v[at++] = d.forces(i);
+  for (int i = 0; i < n; ++i) v[at++] = d.weights(i) * d.drive(i);
+  const auto J = d.jacobian();
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) v[at++] = d.weights(b) * J(b, a);
+  for (int r = 0; r < 6; ++r) v[at++] = d.balance_scaled(r);
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < n + 6; ++r) v[at++] = lambda(r, i);
+  const int first = Tape::active()->node(&distribution_node::reverse, nullptr, v.data(), at, inputs.data(),
+                                         static_cast<std::size_t>(k), n);
+  for (int i = 0; i < n; ++i) out(i) = Taped(d.forces(i), first + i);
   return out;
 }
 
