@@ -32,8 +32,9 @@ TEST(TapeRecord, IsPushAndCloseAndGrowsPastItsCapacity) {
   const int xa = a.close(), ya = a.close();
   const int xb = b.close(), yb = b.close();
   int last_a = ya, last_b = yb;
+  double dx = 0.0, dy = 1.0;  // d last / d (x, y), carried forward
   for (int k = 0; k < n; ++k) {
-    const double p = k % 1000 == 999 ? 0.0 : (k % 2 == 0 ? 1.0 : -1.0), q = k % 7 == 0 ? 0.0 : -0.5;
+    const double p = k % 1000 == 500 ? 0.0 : (k % 2 == 0 ? 1.0 : -1.0), q = k % 7 == 0 ? 0.0 : -0.5;
     const int c = k % 3 == 0 ? -1 : xa;
     const int ra = k % 2 == 0 ? a.record(last_a, p, c, q) : a.record(last_a, p);
     if (k % 2 == 0) {
@@ -47,62 +48,83 @@ TEST(TapeRecord, IsPushAndCloseAndGrowsPastItsCapacity) {
     ASSERT_EQ(a.operation_count(), b.operation_count()) << "statement " << k;
     last_a = ra;
     last_b = rb;
+    dx = p * dx + (k % 2 == 0 && c >= 0 ? q : 0.0);
+    dy = p * dy;
   }
   EXPECT_EQ(a.size(), n + 2);
   const auto ga = sweep_back(a, last_a, xa, ya), gb = sweep_back(b, last_b, xb, yb);
   EXPECT_EQ(ga[0], gb[0]);
   EXPECT_EQ(ga[1], gb[1]);
-  EXPECT_GT(std::abs(ga[0]), 0.0);
+  EXPECT_EQ(ga[0], dx);  // sums of +-0.5: exact in either order
+  EXPECT_EQ(ga[1], dy);
 }
 
+namespace {
+
+using KktMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 30>;
+using KktVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 30, 1>;
+using KktColumns = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 30, 3>;
+
+/// The one-pass elimination solve_dense was (b eliminated with A), written out.
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+KktVector one_pass_solve(KktMatrix M, KktVector x) {
+  const Eigen::Index n = M.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    Eigen::Index pivot = c;
+    for (Eigen::Index r = c + 1; r < n; ++r)
+      if (std::abs(M(r, c)) > std::abs(M(pivot, c))) pivot = r;
+    M.row(c).swap(M.row(pivot));
+    std::swap(x(c), x(pivot));
+    for (Eigen::Index r = c + 1; r < n; ++r) {
+      const double f = M(r, c) / M(c, c);
+      M.row(r).tail(n - c) -= f * M.row(c).tail(n - c);
+      x(r) -= f * x(c);
+    }
+  }
+  for (Eigen::Index c = n - 1; c >= 0; --c) {
+    double sum = x(c);
+    for (Eigen::Index k = c + 1; k < n; ++k) sum -= M(c, k) * x(k);
+    x(c) = sum / M(c, c);
+  }
+  return x;
+}
+
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+void check_dense_lu(const KktMatrix& A, const KktColumns& B) {
+  const Eigen::Index n = A.rows();
+  const detail::DenseLu<double, 30> lu(A);
+  const KktColumns X = lu.solve(B), Y = lu.solve_transposed(B);
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    const KktVector x = one_pass_solve(A, B.col(j));
+    for (Eigen::Index r = 0; r < n; ++r) EXPECT_EQ(X(r, j), x(r)) << "n " << n << " row " << r;
+  }
+  const KktVector x0 = one_pass_solve(A, B.col(0));
+  const KktVector z = detail::solve_dense<double, 30>(A, B.col(0));
+  KktVector v = B.col(0);
+  const detail::DenseLu<double, 30> with_b(A, v);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    EXPECT_EQ(z(r), x0(r)) << "n " << n << " row " << r;
+    EXPECT_EQ(v(r), x0(r)) << "n " << n << " row " << r;
+  }
+  EXPECT_LT((A * X - B).norm(), 1e-12 * (1.0 + X.norm()) * static_cast<double>(n)) << "n " << n;
+  EXPECT_LT((A.transpose() * Y - B).norm(), 1e-12 * (1.0 + Y.norm()) * static_cast<double>(n)) << "n " << n;
+}
+
+}  // namespace
+
 TEST(DenseLu, SolvesAsTheOnePassEliminationAndTransposed) {
-  // The one-pass elimination solve_dense was (b eliminated with A), written
-  // out here: DenseLu's solve must give the same bits, its transposed solve
-  // A^T y = e to round-off.
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 30>;
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 30, 1>;
+  // DenseLu's solve (and solve_dense, and the constructor with b) must give
+  // the one-pass elimination's bits; its transposed solve A^T Y = B holds to
+  // round-off.
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int n : {1, 5, 18, 30}) {
-    Matrix A(n, n);
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) A(r, c) = u(rng);
-    Vector b(n);
-    for (int r = 0; r < n; ++r) b(r) = u(rng);
-    Matrix M = A;
-    Vector x = b;
-    for (Eigen::Index c = 0; c < n; ++c) {
-      Eigen::Index pivot = c;
-      for (Eigen::Index r = c + 1; r < n; ++r)
-        if (std::abs(M(r, c)) > std::abs(M(pivot, c))) pivot = r;
-      M.row(c).swap(M.row(pivot));
-      std::swap(x(c), x(pivot));
-      for (Eigen::Index r = c + 1; r < n; ++r) {
-        const double f = M(r, c) / M(c, c);
-        M.row(r).tail(n - c) -= f * M.row(c).tail(n - c);
-        x(r) -= f * x(c);
-      }
-    }
-    for (Eigen::Index c = n - 1; c >= 0; --c) {
-      double sum = x(c);
-      for (Eigen::Index k = c + 1; k < n; ++k) sum -= M(c, k) * x(k);
-      x(c) = sum / M(c, c);
-    }
-    const detail::DenseLu<double, 30> lu(A);
-    const Vector y = lu.solve(b);
-    for (int r = 0; r < n; ++r) EXPECT_EQ(y(r), x(r)) << "n " << n << " row " << r;
-    const Vector z = detail::solve_dense<double, 30>(A, b);
-    for (int r = 0; r < n; ++r) EXPECT_EQ(z(r), x(r)) << "n " << n << " row " << r;
-    Vector v = b;
-    const detail::DenseLu<double, 30> with_b(A, v);
-    for (int r = 0; r < n; ++r) EXPECT_EQ(v(r), x(r)) << "n " << n << " row " << r;
-    const Vector w = lu.solve_transposed(b);
-    EXPECT_LT((A.transpose() * w - b).norm(), 1e-12 * (1.0 + w.norm()) * n) << "n " << n;
-    Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 30, 3> B(n, 3);
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < 3; ++c) B(r, c) = u(rng);
-    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 30, 3> X = lu.solve(B), Y = lu.solve_transposed(B);
-    EXPECT_LT((A * X - B).norm(), 1e-12 * (1.0 + X.norm()) * n) << "n " << n;
-    EXPECT_LT((A.transpose() * Y - B).norm(), 1e-12 * (1.0 + Y.norm()) * n) << "n " << n;
+    const KktMatrix A = KktMatrix::NullaryExpr(n, n, [&]() { return u(rng); });
+    const KktColumns B = KktColumns::NullaryExpr(n, 3, [&]() { return u(rng); });
+    check_dense_lu(A, B);
   }
 }
