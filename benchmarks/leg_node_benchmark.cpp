@@ -3,10 +3,12 @@
 // (dynamics/leg_dynamics_node.hpp) against recording solve_leg_dynamics<Taped>
 // operation by operation and sweeping it back, both seeded on every output,
 // on a stance leg under a moving, turning body; and the double forward alone.
+// The same three for the leg's inverse kinematics (kinematics/leg_kinematics_node.hpp).
 #include <benchmark/benchmark.h>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/leg_dynamics_node.hpp"
+#include "landergait/kinematics/leg_kinematics_node.hpp"
 #include "landergait/model/lander_io.hpp"
 
 namespace {
@@ -16,11 +18,11 @@ using autodiff::Taped;
 
 struct Case {
   LanderModel lander = default_lander();
+  FootSample<double> f;
   LegKinematics<double> k;
   BaseMotion<double> base;
   Vec3 foot = Vec3(12.0, -7.0, 95.0);
   Case() {
-    FootSample<double> f;
     f.position = lander.legs[1].home_foot + Vec3(0.03, -0.02, 0.04);
     f.velocity = Vec3(-0.05, 0.02, 0.03);
     f.acceleration = Vec3(0.2, -0.15, 0.1);
@@ -85,6 +87,52 @@ void BM_LegDynamicsDouble(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LegDynamicsDouble)->Unit(benchmark::kMicrosecond);
+
+/// One leg's inverse kinematics (the node, kinematics/leg_kinematics_node.hpp,
+/// or the template solve_leg_kinematics<Taped>): record from the 9 foot inputs, seed every field, sweep.
+template <bool Node> void taped_kinematics(benchmark::State& state) {
+  const Case& c = leg_case();
+  const LegModel& leg = c.lander.legs[1];
+  autodiff::Tape tape;
+  const autodiff::ActiveTape on(tape);
+  FootSample<Taped> ft;
+  LegKinematics<Taped> k;
+  std::size_t statements = 0;
+  for (auto _ : state) {
+    tape.clear();
+    for (int i = 0; i < 3; ++i) {
+      ft.position[i] = Taped::variable(c.f.position[i]);
+      ft.velocity[i] = Taped::variable(c.f.velocity[i]);
+      ft.acceleration[i] = Taped::variable(c.f.acceleration[i]);
+    }
+    if constexpr (Node)
+      autodiff::solve_leg_kinematics(leg, ft, k);
+    else
+      landergait::solve_leg_kinematics<Taped>(leg, ft, k);
+    tape.reset_adjoints();
+    kinematics_node::for_each_output(k, [&](Taped& x) {
+      if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
+    });
+    tape.sweep(0);
+    benchmark::DoNotOptimize(tape.adjoint.data());
+    statements = static_cast<std::size_t>(tape.size());
+  }
+  state.counters["statements"] = static_cast<double>(statements);
+}
+void BM_LegKinematicsRecordedTape(benchmark::State& state) { taped_kinematics<false>(state); }
+BENCHMARK(BM_LegKinematicsRecordedTape)->Unit(benchmark::kMicrosecond);
+void BM_LegKinematicsNode(benchmark::State& state) { taped_kinematics<true>(state); }
+BENCHMARK(BM_LegKinematicsNode)->Unit(benchmark::kMicrosecond);
+
+void BM_LegKinematicsDouble(benchmark::State& state) {
+  const Case& c = leg_case();
+  LegKinematics<double> k;
+  for (auto _ : state) {
+    solve_leg_kinematics(c.lander.legs[1], c.f, k);
+    benchmark::DoNotOptimize(k.struts.data());
+  }
+}
+BENCHMARK(BM_LegKinematicsDouble)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -64,4 +64,13 @@ Eigen::Matrix<S, 3, 1> actuator_extensions(const LegModel& leg, const Vec3T<S>& 
   return {k.struts[0].extension, k.struts[1].extension, k.struts[2].extension};
 }
 
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), one leg's inverse kinematics is a
+/// single tape node with a hand-written reverse (core/src/kinematics/leg_kinematics_node.cpp):
+/// found by argument-dependent lookup wherever the template above would run
+/// with Taped, so every translation unit gets the same function.
+void solve_leg_kinematics(const LegModel& leg, const FootSample<Taped>& foot, LegKinematics<Taped>& out);
+}  // namespace autodiff
+
 }  // namespace landergait
