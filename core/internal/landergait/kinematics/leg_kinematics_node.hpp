@@ -16,6 +16,21 @@
 namespace landergait {
 namespace kinematics_node {
 
+/// Calls f(x) for a strut's joint coordinates, rates, accelerations, length and cos(theta_b).
+template <class St, class F> void for_each_strut_scalar(St& s, F&& f) {
+  f(s.angle_a);
+  f(s.angle_b);
+  f(s.extension);
+  f(s.rate_a);
+  f(s.rate_b);
+  f(s.extension_rate);
+  f(s.acc_a);
+  f(s.acc_b);
+  f(s.extension_acc);
+  f(s.length);
+  f(s.cos_b);
+}
+
 /// Calls f(x) for every LegKinematics scalar the node makes, in a fixed
 /// order (the node's output layout): per strut everything but the first
 /// Hooke axis (a constant of the model) and the end point's motion (the
@@ -29,17 +44,7 @@ template <class K, class F> void for_each_output(K& k, F&& f) {
       for (int r = 0; r < 3; ++r) f(m(r, c));
   };
   for (auto& s : k.struts) {
-    f(s.angle_a);
-    f(s.angle_b);
-    f(s.extension);
-    f(s.rate_a);
-    f(s.rate_b);
-    f(s.extension_rate);
-    f(s.acc_a);
-    f(s.acc_b);
-    f(s.extension_acc);
-    f(s.length);
-    f(s.cos_b);
+    for_each_strut_scalar(s, f);
     mat(s.rotation);
     mat(s.cross_rotation);
     vec(s.axis_b);
@@ -58,17 +63,7 @@ template <class St, class F> void for_each_strut_field(St& s, F&& f) {
   const auto vec = [&](auto& v) {
     for (int i = 0; i < 3; ++i) f(v[i]);
   };
-  f(s.angle_a);
-  f(s.angle_b);
-  f(s.extension);
-  f(s.rate_a);
-  f(s.rate_b);
-  f(s.extension_rate);
-  f(s.acc_a);
-  f(s.acc_b);
-  f(s.extension_acc);
-  f(s.length);
-  f(s.cos_b);
+  for_each_strut_scalar(s, f);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) {
       f(s.rotation(r, c));
