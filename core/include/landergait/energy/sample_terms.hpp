@@ -46,4 +46,14 @@ void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, cons
   }
 }
 
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), one leg's energy terms are a single
+/// tape node with a hand-written reverse (core/src/energy/sample_terms_node.cpp):
+/// found by argument-dependent lookup wherever the template above would run
+/// with Taped, so every translation unit gets the same function.
+void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<Taped>& ws,
+                  SampleTerms<Taped>& out);
+}  // namespace autodiff
+
 }  // namespace landergait

@@ -155,89 +155,138 @@ void actuator_force_adjoint(const FrictionModel& fm, const Smoothing& sm, const 
   }
 }
 
-/// Reverse of actuator_sample(...).integrand (energy_model.hpp): returns the
-/// integrand and adds its derivatives w.r.t. the drive force f, the rate v and
-/// the transverse components fy, fz. The forward part repeats actuator_sample's
+/// The drive's intermediates (motor speed, efficiency, brake, current and
+/// terminal power) from the actuator force F, the power P and the rate v:
+/// actuator_sample's expressions in the same order (same values), with the
+/// tanh and exp its reverse reuses.
+template <class S> struct DriveTape {
+  double k = 0.0;  ///< m per motor radian
+  S omega{0}, xp{0}, tp{0}, gp{0}, eff{0}, torque0{0}, sgn_w{0}, current{0}, electrical{0};
+  BrakeRelease<S> brake;
+};
+template <class S> DriveTape<S> drive_forward(const DriveModel& d, const Smoothing& sm, const S& force, const S& power, const S& v) {
+  using std::exp;
+  using std::tanh;
+  const bool on = sm.enabled;
+  DriveTape<S> t;
+  t.k = d.lead / (2.0 * M_PI * d.gear_ratio);
+  t.omega = v / S(t.k);
+  // motoring = (1 + tanh x)/2 (1 - exp(-x^2)), x = P / eps (smooth::motoring); tanh and exp kept for the derivative.
+  t.xp = power / S(sm.power);
+  t.tp = on ? tanh(t.xp) : S(0);
+  t.gp = on ? exp(-(t.xp * t.xp)) : S(0);
+  const S motoring = on ? S(0.5) * (S(1) + t.tp) * (S(1) - t.gp) : smooth::motoring(power, v, sm.power, sm.velocity, false);
+  t.eff = motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward);
+  t.torque0 = force * S(t.k) * t.eff;
+  S torque = t.torque0;
+  if (d.holding_brake) {
+    t.brake = brake_release(v, d.brake_speed, sm.brake, on);
+    torque = t.torque0 * t.brake.released;
+  }
+  t.sgn_w = smooth::sign(t.omega, sm.velocity / t.k, on);
+  t.current = torque / S(d.torque_constant) + S(d.no_load_current) * t.sgn_w;
+  t.electrical = S(d.torque_constant) * t.omega * t.current + S(d.resistance) * t.current * t.current;
+  return t;
+}
+
+/// Reverse of drive_forward: from the adjoints of the terminal power and the
+/// current, adds the derivatives w.r.t. F, P and v. Exact mode: the
+/// derivative of the branch taken.
+template <class S>
+void drive_adjoint(const DriveModel& d, const Smoothing& sm, const DriveTape<S>& t, const S& force, const S& v,
+                   const S& electrical_bar, const S& current_seed, S& force_bar, S& power_bar, S& v_bar) {
+  const bool on = sm.enabled;
+  const double k = t.k;
+  // electrical = kt omega I + R I^2
+  const S current_bar = (S(d.torque_constant) * t.omega + S(2.0 * d.resistance) * t.current) * electrical_bar + current_seed;
+  S omega_bar = S(d.torque_constant) * t.current * electrical_bar;
+  // current = torque / kt + I0 sgn(omega): d tanh(x/e)/dx = (1 - tanh^2)/e
+  if (on) omega_bar += S(d.no_load_current * k / sm.velocity) * (S(1) - t.sgn_w * t.sgn_w) * current_bar;
+  const S torque_bar = current_bar / S(d.torque_constant);
+  S torque0_bar = torque_bar;
+  if (d.holding_brake) {
+    // torque = torque0 (1 - e), 1 - e = brake_release(v) (exact: a constant branch)
+    torque0_bar = torque_bar * t.brake.released;
+    if (on) v_bar += torque_bar * t.torque0 * brake_release_slope(t.brake, v, d.brake_speed, sm.brake, on);
+  }
+  // torque0 = F k (s / eta_f + (1 - s) eta_b), s = step(P)
+  force_bar += torque0_bar * S(k) * t.eff;
+  if (on) {
+    const S motoring_bar = torque0_bar * force * S(k * (1.0 / d.efficiency_forward - d.efficiency_backward));
+    // d motoring / dP = ((1 - tanh^2 x)(1 - exp(-x^2))/2 + (1 + tanh x) x exp(-x^2)) / eps
+    power_bar += motoring_bar * (S(0.5) * (S(1) - t.tp * t.tp) * (S(1) - t.gp) + (S(1) + t.tp) * t.xp * t.gp) / S(sm.power);
+  }
+  // omega = v / k
+  v_bar += omega_bar / S(k);
+}
+
+/// Reverse of actuator_sample (energy_model.hpp) for seeds on any of its
+/// outputs (`seed`: the adjoints of friction, force, power, current,
+/// electrical and integrand): returns the integrand and adds the derivatives
+/// w.r.t. the drive force f, the rate v and the transverse components fy,
+/// fz. The drive (current, terminal power) is reversed for the Electrical
+/// metric, or for every metric when `drive_outputs` (seeds on the current
+/// or the terminal power). The forward part repeats actuator_sample's
 /// expressions in the same order (same value); each reverse block names the
 /// forward line it reverses. Exact mode: the derivative of the branch taken.
 template <class S>
-S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothing& sm, const S& f, const S& v,
-                   const S& fy, const S& fz, S& f_bar, S& v_bar, S& fy_bar, S& fz_bar) {
-  using std::exp;
-  using std::tanh;
+S actuator_sample_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothing& sm, const S& f, const S& v,
+                          const S& fy, const S& fz, const ActuatorSample<S>& seed, bool drive_outputs, S& f_bar,
+                          S& v_bar, S& fy_bar, S& fz_bar) {
   const DriveModel& d = act.drive;
   const bool on = sm.enabled;
   // ---- forward ----
   const ActuatorForceTape<S> t = actuator_force(act.friction, sm, f, v, fy, fz);
-  const S& force = t.force;
   const S& power = t.power;
-  S integrand{0}, power_bar{0}, force_bar{0};
-  if (metric != EnergyMetric::Electrical) {
-    switch (metric) {
-      case EnergyMetric::PositiveWork:
-        // integrand = positive_part(P)
-        integrand = positive_part_with_derivative(power, sm.power, on, power_bar);
-        break;
-      case EnergyMetric::AbsoluteWork:
-        // integrand = |P|
-        integrand = abs_with_derivative(power, sm.power, on, power_bar);
-        break;
-      default:  // NetWork: integrand = P
-        integrand = power;
-        power_bar = S(1);
-        break;
+  // friction = F - f: its seed is F's, less f's.
+  S force_bar = seed.force + seed.friction, power_bar = seed.power;
+  f_bar -= seed.friction;
+  S integrand{0}, slope{0};
+  switch (metric) {
+    case EnergyMetric::PositiveWork:
+      // integrand = positive_part(P)
+      integrand = positive_part_with_derivative(power, sm.power, on, slope);
+      power_bar += seed.integrand * slope;
+      break;
+    case EnergyMetric::AbsoluteWork:
+      // integrand = |P|
+      integrand = abs_with_derivative(power, sm.power, on, slope);
+      power_bar += seed.integrand * slope;
+      break;
+    case EnergyMetric::NetWork:  // integrand = P
+      integrand = power;
+      power_bar += seed.integrand;
+      break;
+    case EnergyMetric::Electrical: break;
+  }
+  if (metric == EnergyMetric::Electrical || drive_outputs) {
+    const DriveTape<S> dt = drive_forward(d, sm, t.force, power, v);
+    S electrical_bar = seed.electrical;
+    if (metric == EnergyMetric::Electrical) {
+      // integrand = drawn + eta_r (P_e - drawn), drawn = positive_part(P_e)
+      S drawn_bar;
+      const S drawn = positive_part_with_derivative(dt.electrical, sm.power, on, drawn_bar);
+      const double eta_r = d.regeneration_efficiency;
+      integrand = battery_power(dt.electrical, drawn, eta_r);
+      electrical_bar += seed.integrand * (S(eta_r) + S(1.0 - eta_r) * drawn_bar);
     }
-  } else {
-    const double k = d.lead / (2.0 * M_PI * d.gear_ratio);
-    const S omega = v / S(k);
-    // motoring = (1 + tanh x)/2 (1 - exp(-x^2)), x = P / eps (smooth::motoring); tanh and exp kept for the derivative.
-    const S xp = power / S(sm.power);
-    const S tp = on ? tanh(xp) : S(0);
-    const S gp = on ? exp(-(xp * xp)) : S(0);
-    const S motoring = on ? S(0.5) * (S(1) + tp) * (S(1) - gp) : smooth::motoring(power, v, sm.power, sm.velocity, false);
-    const S eff = motoring / S(d.efficiency_forward) + (S(1) - motoring) * S(d.efficiency_backward);
-    const S torque0 = force * S(k) * eff;
-    BrakeRelease<S> brake;
-    S torque = torque0;
-    if (d.holding_brake) {
-      brake = brake_release(v, d.brake_speed, sm.brake, on);
-      torque = torque0 * brake.released;
-    }
-    const S sgn_w = smooth::sign(omega, sm.velocity / k, on);
-    const S current = torque / S(d.torque_constant) + S(d.no_load_current) * sgn_w;
-    const S electrical = S(d.torque_constant) * omega * current + S(d.resistance) * current * current;
-    // integrand = drawn + eta_r (P_e - drawn), drawn = positive_part(P_e)
-    S drawn_bar;
-    const S drawn = positive_part_with_derivative(electrical, sm.power, on, drawn_bar);
-    const double eta_r = d.regeneration_efficiency;
-    integrand = battery_power(electrical, drawn, eta_r);
     // ---- reverse of the drive ----
-    const S electrical_bar = S(eta_r) + S(1.0 - eta_r) * drawn_bar;
-    // electrical = kt omega I + R I^2
-    const S current_bar = (S(d.torque_constant) * omega + S(2.0 * d.resistance) * current) * electrical_bar;
-    S omega_bar = S(d.torque_constant) * current * electrical_bar;
-    // current = torque / kt + I0 sgn(omega): d tanh(x/e)/dx = (1 - tanh^2)/e
-    if (on) omega_bar += S(d.no_load_current * k / sm.velocity) * (S(1) - sgn_w * sgn_w) * current_bar;
-    const S torque_bar = current_bar / S(d.torque_constant);
-    S torque0_bar = torque_bar;
-    if (d.holding_brake) {
-      // torque = torque0 (1 - e), 1 - e = brake_release(v) (exact: a constant branch)
-      torque0_bar = torque_bar * brake.released;
-      if (on) v_bar += torque_bar * torque0 * brake_release_slope(brake, v, d.brake_speed, sm.brake, on);
-    }
-    // torque0 = F k (s / eta_f + (1 - s) eta_b), s = step(P)
-    force_bar = torque0_bar * S(k) * eff;
-    if (on) {
-      const S motoring_bar = torque0_bar * force * S(k * (1.0 / d.efficiency_forward - d.efficiency_backward));
-      // d motoring / dP = ((1 - tanh^2 x)(1 - exp(-x^2))/2 + (1 + tanh x) x exp(-x^2)) / eps
-      power_bar = motoring_bar * (S(0.5) * (S(1) - tp * tp) * (S(1) - gp) + (S(1) + tp) * xp * gp) / S(sm.power);
-    }
-    // omega = v / k
-    v_bar += omega_bar / S(k);
+    drive_adjoint(d, sm, dt, t.force, v, electrical_bar, seed.current, force_bar, power_bar, v_bar);
   }
   // ---- reverse of the mechanical part ----
   actuator_force_adjoint(act.friction, sm, t, v, fy, fz, force_bar, power_bar, f_bar, v_bar, fy_bar, fz_bar);
   return integrand;
+}
+
+/// Reverse of actuator_sample(...).integrand alone: returns the integrand and
+/// adds its derivatives w.r.t. f, v, fy, fz (actuator_sample_adjoint seeded
+/// on the integrand).
+template <class S>
+S actuator_adjoint(const ActuatorModel& act, EnergyMetric metric, const Smoothing& sm, const S& f, const S& v,
+                   const S& fy, const S& fz, S& f_bar, S& v_bar, S& fy_bar, S& fz_bar) {
+  ActuatorSample<S> seed;
+  seed.integrand = S(1);
+  return actuator_sample_adjoint(act, metric, sm, f, v, fy, fz, seed, false, f_bar, v_bar, fy_bar, fz_bar);
 }
 
 /// The adjoint of a strut's end point p from the adjoints of its frame (tau),

@@ -1,0 +1,305 @@
+// One leg's energy terms as a single tape node (energy/sample_terms_node.hpp,
+// core/src/energy/sample_terms_node.cpp) against independent references:
+//   - the node's adjoint of every input (each frame entry independent)
+//     against the recorded tape of the template sample_terms<Taped>, seeded
+//     on every output (each actuator's friction, force, power, current,
+//     terminal power, integrand and the 24 margins), for every metric,
+//     smoothing on and off, on the reference leg and on one with asymmetric
+//     friction, a Stribeck exponent other than 2, a holding brake and
+//     regeneration; at rates inside the sign's width and the brake's band,
+//     powers negative and within the smoothing's width;
+//   - central differences of the double sample_terms on every input;
+//   - the node's outputs are the double path's values, and a sample with no
+//     input on the tape records nothing;
+//   - end to end: the cycle's reverse gradient (the node wired by ADL) against
+//     evaluate_rows' Jet gradient on a lander whose actuators have all of the
+//     above, for every metric (reverse_gradient_test.cpp does the reference lander).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/sample_terms_node.hpp"
+#include "landergait/gait/gait_cycle.hpp"
+#include "gait_fixtures.hpp"
+#include "test_support.hpp"
+
+using namespace landergait;
+using autodiff::Tape;
+using autodiff::Taped;
+
+namespace {
+
+constexpr std::array<EnergyMetric, 4> kMetrics{
+    {EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork, EnergyMetric::Electrical}};
+
+/// Every branch of actuator_sample: asymmetric friction, Stribeck exponent
+/// 1.5 on one strut, a holding brake, regeneration.
+ActuatorModel featured(ActuatorModel a, std::size_t j) {
+  a.friction.asymmetric = true;
+  a.friction.retraction.coulomb = 0.7 * a.friction.coulomb;
+  a.friction.retraction.static_force = 0.8 * a.friction.static_force;
+  a.friction.retraction.stribeck_velocity = 1.5 * a.friction.stribeck_velocity;
+  a.friction.retraction.viscous = 1.3 * a.friction.viscous;
+  if (j == 1) a.friction.stribeck_exponent = 1.5;
+  a.drive.holding_brake = true;
+  a.drive.brake_speed = 1e-5;
+  a.drive.regeneration_efficiency = 0.6;
+  a.drive.no_load_current = 0.2;
+  return a;
+}
+LegModel featured_leg(LegModel leg) {
+  for (std::size_t j = 0; j < 3; ++j) leg.struts[j].actuator = featured(leg.struts[j].actuator, j);
+  return leg;
+}
+
+enum class Regime { Moving, Slow, Braking, NearZeroPower };
+const char* regime_name(Regime r) {
+  switch (r) {
+    case Regime::Moving: return "moving";
+    case Regime::Slow: return "slow";
+    case Regime::Braking: return "braking";
+    case Regime::NearZeroPower: return "near zero power";
+  }
+  return "";
+}
+
+/// A stance leg under a moving body with a foot force, then the rates and
+/// drive forces set for the regime (the node's inputs are independent).
+LegSample<double> leg_sample(const Leg& leg, Regime regime, const Smoothing& sm) {
+  FootSample<double> f;
+  f.position = leg.model().home_foot + Vec3(0.03, -0.02, 0.04);
+  f.velocity = Vec3(0.3, -0.1, 0.2);
+  f.acceleration = Vec3(-1.1, 0.7, 2.3);
+  BaseMotion<double> base;
+  base.angular_velocity = Vec3(0.11, -0.07, 0.19);
+  base.angular_acceleration = Vec3(-0.4, 0.3, 0.25);
+  base.velocity = Vec3(0.05, 0.02, -0.03);
+  base.acceleration = Vec3(0.3, -0.2, 0.45);
+  base.gravity = Vec3(0.1, -0.2, -1.62);
+  LegSample<double> s;
+  leg.evaluate(f, base, Vec3(12.0, -7.0, 95.0), s);
+  for (std::size_t j = 0; j < 3; ++j) {
+    double& v = s.kinematics.struts[j].extension_rate;
+    double& drive = s.dynamics.drive_force[j];
+    switch (regime) {
+      case Regime::Moving: break;
+      case Regime::Slow:  // inside the sign's width; strut 2 inside the brake's band
+        v = std::array<double, 3>{{3e-5, -2e-5, 6e-6}}[j];
+        break;
+      case Regime::Braking:  // the drive force against the motion: P < 0
+        drive = -std::copysign(std::abs(drive) + 20.0, v);
+        break;
+      case Regime::NearZeroPower: {  // |F v| within the power smoothing's width, both signs
+        v = std::array<double, 3>{{2e-4, -3e-4, 4e-4}}[j];
+        const StrutState<double>& st = s.kinematics.struts[j];
+        const Vec3 F = st.rotation.transpose() * s.dynamics.prismatic_force[j];
+        const ActuatorSample<double> a = actuator_sample(leg.model().struts[j].actuator, EnergyMetric::NetWork, sm, 0.0,
+                                                         v, F.y(), F.z());
+        drive = -a.friction + std::array<double, 3>{{1.5, 2.0, -2.5}}[j];  // F = f + friction
+        break;
+      }
+    }
+  }
+  return s;
+}
+
+std::vector<double> input_values(const LegSample<double>& s) {
+  LegSample<double> copy = s;
+  std::vector<double> v;
+  terms_node_detail::for_each_input(copy, [&](double& x) { v.push_back(x); });
+  return v;
+}
+LegSample<double> with_inputs(LegSample<double> s, const std::vector<double>& v) {
+  std::size_t i = 0;
+  terms_node_detail::for_each_input(s, [&](double& x) { x = v[i++]; });
+  return s;
+}
+
+/// Fixed pseudo-random weights, one per output.
+std::vector<double> output_weights() {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> w(terms_node_detail::kOutputCount);
+  for (double& x : w) x = u(rng);
+  return w;
+}
+
+double weighted(SampleTerms<double>& t, const std::vector<double>& w) {
+  double sum = 0.0;
+  std::size_t o = 0;
+  terms_node_detail::for_each_output(t, [&](double& x) { sum += w[o++] * x; });
+  return sum;
+}
+
+struct Recorded {
+  std::vector<double> outputs;
+  Eigen::VectorXd gradient;  ///< of the weighted outputs w.r.t. every input
+  std::size_t nodes = 0;
+  int statements = 0;
+};
+
+/// The terms recorded by the node (node = true) or by the template's operations, swept with every output seeded.
+Recorded record(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<double>& s, bool node,
+                const std::vector<double>& w) {
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  const std::vector<double> v = input_values(s);
+  LegSample<Taped> ws;
+  std::vector<std::int32_t> index;
+  std::size_t i = 0;
+  terms_node_detail::for_each_input(ws, [&](Taped& x) {
+    x = Taped::variable(v[i++]);
+    index.push_back(x.index);
+  });
+  const int inputs = tape.size();
+  SampleTerms<Taped> t;
+  if (node)
+    sample_terms(leg, metric, sm, ws, t);  // ADL: autodiff::sample_terms
+  else
+    landergait::sample_terms<Taped>(leg, metric, sm, ws, t);
+  Recorded r;
+  r.nodes = tape.node_count();
+  r.statements = tape.size() - inputs;
+  tape.reset_adjoints();
+  std::size_t o = 0;
+  terms_node_detail::for_each_output(t, [&](Taped& x) {
+    r.outputs.push_back(x.a);
+    if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += w[o];
+    ++o;
+  });
+  tape.sweep(0);
+  r.gradient.resize(static_cast<Eigen::Index>(index.size()));
+  for (std::size_t k = 0; k < index.size(); ++k) r.gradient(static_cast<Eigen::Index>(k)) = tape.adjoint[static_cast<std::size_t>(index[k])];
+  return r;
+}
+
+std::string label(EnergyMetric metric, const Smoothing& sm, Regime regime, bool featured_leg) {
+  return metric_name(metric) + (sm.enabled ? ", smooth, " : ", exact, ") + regime_name(regime) +
+         (featured_leg ? ", featured leg" : ", reference leg");
+}
+
+void expect_node_is_the_tape(const Leg& leg, bool featured_leg) {
+  const std::vector<double> w = output_weights();
+  for (const bool smooth : {true, false}) {
+    Smoothing sm;
+    sm.enabled = smooth;
+    for (const Regime regime : {Regime::Moving, Regime::Slow, Regime::Braking, Regime::NearZeroPower}) {
+      const LegSample<double> s = leg_sample(leg, regime, sm);
+      for (const EnergyMetric metric : kMetrics) {
+        const std::string what = label(metric, sm, regime, featured_leg);
+        const Recorded ref = record(leg, metric, sm, s, false, w);
+        const Recorded got = record(leg, metric, sm, s, true, w);
+        EXPECT_EQ(ref.nodes, 0u);
+        EXPECT_EQ(got.nodes, 1u);
+        EXPECT_EQ(got.statements, terms_node_detail::kOutputCount) << what;
+        ASSERT_EQ(got.outputs.size(), ref.outputs.size());
+        for (std::size_t o = 0; o < ref.outputs.size(); ++o)
+          EXPECT_NEAR(got.outputs[o], ref.outputs[o], 1e-14 * std::max(1.0, std::abs(ref.outputs[o]))) << what << ", output " << o;
+        const double scale = ref.gradient.cwiseAbs().maxCoeff();
+        ASSERT_GT(scale, 0.0) << what;
+        for (Eigen::Index i = 0; i < ref.gradient.size(); ++i)
+          EXPECT_NEAR(got.gradient(i), ref.gradient(i), 1e-12 * scale) << what << ", input " << i;
+      }
+    }
+  }
+}
+
+TEST(EnergyTermsNode, AdjointsAreTheRecordedTemplateOnTheReferenceLeg) {
+  const Leg leg(test::reference_lander(), LegNumber(2));
+  expect_node_is_the_tape(leg, false);
+}
+
+TEST(EnergyTermsNode, AdjointsAreTheRecordedTemplateWithAsymmetricFrictionBrakeAndRegeneration) {
+  const Leg leg(featured_leg(test::reference_lander().legs[1]), Vec3(0.1, -0.2, -1.62), LegNumber(2));
+  expect_node_is_the_tape(leg, true);
+}
+
+/// The node's input adjoints against central differences (h = 1e-6 of each
+/// input's scale) of the double sample_terms, smoothing on, every input.
+TEST(EnergyTermsNode, AdjointsAreCentralDifferences) {
+  const std::vector<double> w = output_weights();
+  const Smoothing sm;
+  for (const bool feat : {false, true}) {
+    const Leg leg = feat ? Leg(featured_leg(test::reference_lander().legs[1]), Vec3(0.1, -0.2, -1.62), LegNumber(2))
+                         : Leg(test::reference_lander(), LegNumber(2));
+    for (const Regime regime : {Regime::Moving, Regime::Braking}) {
+      const LegSample<double> s = leg_sample(leg, regime, sm);
+      const std::vector<double> x = input_values(s);
+      for (const EnergyMetric metric : kMetrics) {
+        const std::string what = label(metric, sm, regime, feat);
+        const Recorded got = record(leg, metric, sm, s, true, w);
+        const double scale = got.gradient.cwiseAbs().maxCoeff();
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+          std::vector<double> xp = x, xm = x;
+          xp[i] += h;
+          xm[i] -= h;
+          SampleTerms<double> tp, tm;
+          sample_terms(leg, metric, sm, with_inputs(s, xp), tp);
+          sample_terms(leg, metric, sm, with_inputs(s, xm), tm);
+          const double fd = (weighted(tp, w) - weighted(tm, w)) / (2.0 * h);
+          EXPECT_NEAR(got.gradient(static_cast<Eigen::Index>(i)), fd, 1e-6 * scale) << what << ", input " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(EnergyTermsNode, ConstantInputsRecordNothing) {
+  const Leg leg(test::reference_lander(), LegNumber(2));
+  const Smoothing sm;
+  const LegSample<double> s = leg_sample(leg, Regime::Moving, sm);
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  LegSample<Taped> ws;
+  const std::vector<double> v = input_values(s);
+  std::size_t i = 0;
+  terms_node_detail::for_each_input(ws, [&](Taped& x) { x = Taped(v[i++]); });
+  SampleTerms<Taped> t;
+  sample_terms(leg, EnergyMetric::Electrical, sm, ws, t);
+  EXPECT_EQ(tape.size(), 0);
+  EXPECT_EQ(tape.node_count(), 0u);
+  SampleTerms<double> d;
+  sample_terms(leg, EnergyMetric::Electrical, sm, s, d);
+  std::vector<double> expected;
+  terms_node_detail::for_each_output(d, [&](double& x) { expected.push_back(x); });
+  std::size_t o = 0;
+  terms_node_detail::for_each_output(t, [&](Taped& x) {
+    EXPECT_TRUE(x.constant());
+    EXPECT_EQ(x.a, expected[o++]);
+  });
+}
+
+/// End to end on a lander whose twelve actuators have asymmetric friction, a
+/// holding brake and regeneration: the cycle's reverse gradient (every
+/// sample's terms through the node) against evaluate_rows' Jet gradient on
+/// every gait parameter, to 1e-10 of the largest entry, for every metric.
+TEST(EnergyTermsNode, CycleReverseGradientIsTheJetWithEveryActuatorBranch) {
+  LanderModel lander = test::reference_lander();
+  for (LegModel& leg : lander.legs) leg = featured_leg(leg);
+  GaitSpec g = test::default_gait();
+  g.samples_per_phase = 5;
+  const GaitCycleEvaluator cycle(lander, g);
+  CycleRowOptions no_rows;
+  no_rows.support_edges = no_rows.contact = no_rows.conditioning = no_rows.clearance = false;
+  no_rows.leg_margins.clear();
+  const CycleRowLayout layout = cycle.row_layout(no_rows);
+  const std::vector<std::string> names = gait_parameter_names(g);
+  for (const EnergyMetric metric : kMetrics) {
+    const Smoothing sm;
+    const CycleRowsResult jet = cycle.evaluate_rows(metric, sm, layout, true);
+    const CycleEnergyGradient rev = cycle.energy_gradient(metric, sm);
+    EXPECT_NEAR(rev.value, jet.energy, 1e-12 * std::abs(jet.energy)) << metric_name(metric);
+    ASSERT_EQ(rev.gradient.size(), jet.energy_gradient.size());
+    const double scale = jet.energy_gradient.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    for (Eigen::Index k = 0; k < rev.gradient.size(); ++k)
+      EXPECT_NEAR(rev.gradient(k), jet.energy_gradient(k), 1e-10 * scale)
+          << names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
+  }
+}
+
+}  // namespace
