@@ -5,9 +5,12 @@
 // (only the integrands: the cycle gradient's use), for the Electrical
 // metric (the longest) and PositiveWork, smoothing on; and the double
 // forward alone. The counters give the statements and operands recorded.
+// Likewise what one leg puts on the body (leg_wrench_on_body,
+// dynamics/leg_wrench_node.hpp), the next recorded stage of a sample.
 #include <benchmark/benchmark.h>
 
 #include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/dynamics/leg_wrench_node.hpp"
 #include "landergait/energy/sample_terms_node.hpp"
 #include "landergait/model/lander_io.hpp"
 
@@ -37,20 +40,36 @@ const Case& terms_case() {
   return c;
 }
 
-/// Record one leg's terms (by the node or the template), seed the outputs, sweep.
+/// Per iteration: clear the tape, record(tape) (the inputs as variables, the
+/// stage, then the adjoints reset and the outputs seeded; it returns the
+/// stage's statements), sweep. The counters are the last iteration's.
+template <class Record> void record_and_sweep(benchmark::State& state, Record&& record) {
+  autodiff::Tape tape;
+  const autodiff::ActiveTape on(tape);
+  int statements = 0;
+  for (auto _ : state) {
+    tape.clear();
+    statements = record(tape);
+    tape.sweep(0);
+    benchmark::DoNotOptimize(tape.adjoint.data());
+  }
+  state.counters["statements"] = static_cast<double>(statements);
+  state.counters["operands"] = static_cast<double>(tape.operation_count());
+}
+void seed(autodiff::Tape& tape, const Taped& x) {
+  if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
+}
+
+/// One leg's terms (by the node or the template), every output or only the integrands seeded.
 template <bool Node, bool IntegrandsOnly> void taped_terms(benchmark::State& state, EnergyMetric metric) {
   const Case& c = terms_case();
   const Smoothing sm;
-  autodiff::Tape tape;
-  const autodiff::ActiveTape on(tape);
   LegSample<double> s = c.s;
   std::vector<double> values;
   terms_node_detail::for_each_input(s, [&](double& x) { values.push_back(x); });
   LegSample<Taped> ws;
   SampleTerms<Taped> t;
-  std::size_t statements = 0, operations = 0;
-  for (auto _ : state) {
-    tape.clear();
+  record_and_sweep(state, [&](autodiff::Tape& tape) {
     std::size_t i = 0;
     terms_node_detail::for_each_input(ws, [&](Taped& x) { x = Taped::variable(values[i++]); });
     const int inputs = tape.size();
@@ -58,22 +77,14 @@ template <bool Node, bool IntegrandsOnly> void taped_terms(benchmark::State& sta
       autodiff::sample_terms(c.leg, metric, sm, ws, t);
     else
       landergait::sample_terms<Taped>(c.leg, metric, sm, ws, t);
+    const int statements = tape.size() - inputs;
     tape.reset_adjoints();
-    if constexpr (IntegrandsOnly) {
-      for (const auto& a : t.actuators)
-        if (!a.integrand.constant()) tape.adjoint[static_cast<std::size_t>(a.integrand.index)] += 1.0;
-    } else {
-      terms_node_detail::for_each_output(t, [&](Taped& x) {
-        if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
-      });
-    }
-    tape.sweep(0);
-    benchmark::DoNotOptimize(tape.adjoint.data());
-    statements = static_cast<std::size_t>(tape.size() - inputs);
-    operations = tape.operation_count();
-  }
-  state.counters["statements"] = static_cast<double>(statements);
-  state.counters["operands"] = static_cast<double>(operations);
+    if constexpr (IntegrandsOnly)
+      for (const auto& a : t.actuators) seed(tape, a.integrand);
+    else
+      terms_node_detail::for_each_output(t, [&](Taped& x) { seed(tape, x); });
+    return statements;
+  });
 }
 void BM_EnergyTermsRecordedTape(benchmark::State& state, EnergyMetric metric) { taped_terms<false, false>(state, metric); }
 void BM_EnergyTermsNode(benchmark::State& state, EnergyMetric metric) { taped_terms<true, false>(state, metric); }
@@ -96,6 +107,38 @@ void BM_EnergyTermsDouble(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EnergyTermsDouble)->Unit(benchmark::kMicrosecond);
+
+/// One leg's wrench on the body (node or template) under a turned body, all six outputs seeded.
+/// The base frame's rotation is a constant, as on the cycle's pass (a fixed attitude); the rest are variables.
+template <bool Node> void taped_wrench(benchmark::State& state) {
+  const Case& c = terms_case();
+  const LegModel& leg = c.lander.legs[1];
+  BodyPose<double> pose;
+  pose.rotation = Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix();
+  LegBase<double> base = leg_base(leg, pose, c.lander.gravity_world);
+  LegDynamics<double> d = c.s.dynamics;
+  std::vector<double> values;
+  wrench_node_detail::for_each_input(base, d, [&](double& x) { values.push_back(x); });
+  LegBase<Taped> bt;
+  LegDynamics<Taped> dt;
+  record_and_sweep(state, [&](autodiff::Tape& tape) {
+    std::size_t i = 0;
+    wrench_node_detail::for_each_input(bt, dt, [&](Taped& x) {
+      x = i < 9 ? Taped(values[i]) : Taped::variable(values[i]);
+      ++i;
+    });
+    const int inputs = tape.size();
+    const Wrench<Taped> w = Node ? autodiff::leg_wrench_on_body(leg, bt, dt) : landergait::leg_wrench_on_body<Taped>(leg, bt, dt);
+    const int statements = tape.size() - inputs;
+    tape.reset_adjoints();
+    wrench_node_detail::for_each_output(w, [&](const Taped& x) { seed(tape, x); });
+    return statements;
+  });
+}
+void BM_LegWrenchRecordedTape(benchmark::State& state) { taped_wrench<false>(state); }
+BENCHMARK(BM_LegWrenchRecordedTape)->Unit(benchmark::kMicrosecond);
+void BM_LegWrenchNode(benchmark::State& state) { taped_wrench<true>(state); }
+BENCHMARK(BM_LegWrenchNode)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -23,6 +23,7 @@
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/energy/sample_terms_node.hpp"
 #include "landergait/gait/gait_cycle.hpp"
+#include "cycle_gradient_check.hpp"
 #include "gait_fixtures.hpp"
 #include "test_support.hpp"
 
@@ -282,24 +283,7 @@ TEST(EnergyTermsNode, CycleReverseGradientIsTheJetWithEveryActuatorBranch) {
   for (LegModel& leg : lander.legs) leg = featured_leg(leg);
   GaitSpec g = test::default_gait();
   g.samples_per_phase = 5;
-  const GaitCycleEvaluator cycle(lander, g);
-  CycleRowOptions no_rows;
-  no_rows.support_edges = no_rows.contact = no_rows.conditioning = no_rows.clearance = false;
-  no_rows.leg_margins.clear();
-  const CycleRowLayout layout = cycle.row_layout(no_rows);
-  const std::vector<std::string> names = gait_parameter_names(g);
-  for (const EnergyMetric metric : kMetrics) {
-    const Smoothing sm;
-    const CycleRowsResult jet = cycle.evaluate_rows(metric, sm, layout, true);
-    const CycleEnergyGradient rev = cycle.energy_gradient(metric, sm);
-    EXPECT_NEAR(rev.value, jet.energy, 1e-12 * std::abs(jet.energy)) << metric_name(metric);
-    ASSERT_EQ(rev.gradient.size(), jet.energy_gradient.size());
-    const double scale = jet.energy_gradient.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 0.0);
-    for (Eigen::Index k = 0; k < rev.gradient.size(); ++k)
-      EXPECT_NEAR(rev.gradient(k), jet.energy_gradient(k), 1e-10 * scale)
-          << names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
-  }
+  test::expect_cycle_reverse_is_the_jet(lander, g);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "landergait/dynamics/taped_distribution.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
+#include "cycle_gradient_check.hpp"
 #include "gait_fixtures.hpp"
 
 using namespace landergait;
@@ -167,31 +168,9 @@ TEST(ReverseGradient, MovingLanderDynamicsAreTheJet) {
 }
 
 // Stage 4: the cycle.
-CycleRowOptions no_rows() {
-  CycleRowOptions o;
-  o.support_edges = o.contact = o.conditioning = o.clearance = false;
-  o.leg_margins.clear();
-  return o;
-}
-
 /// Reverse (energy_gradient) against Jet (evaluate_rows) on every gait
 /// parameter, to 1e-10 of the gradient's largest entry, for every metric.
-void expect_reverse_is_the_jet(const GaitSpec& g) {
-  const GaitCycleEvaluator cycle(reference_lander(), g);
-  const CycleRowLayout layout = cycle.row_layout(no_rows());
-  const std::vector<std::string> names = gait_parameter_names(g);
-  for (EnergyMetric metric : {EnergyMetric::Electrical, EnergyMetric::PositiveWork, EnergyMetric::AbsoluteWork, EnergyMetric::NetWork}) {
-    const Smoothing sm;
-    const CycleRowsResult jet = cycle.evaluate_rows(metric, sm, layout, true);
-    const CycleEnergyGradient rev = cycle.energy_gradient(metric, sm);
-    EXPECT_NEAR(rev.value, jet.energy, 1e-12 * std::abs(jet.energy)) << metric_name(metric);
-    ASSERT_EQ(rev.gradient.size(), jet.energy_gradient.size());
-    const double scale = jet.energy_gradient.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 0.0);
-    for (Eigen::Index k = 0; k < rev.gradient.size(); ++k)
-      EXPECT_NEAR(rev.gradient(k), jet.energy_gradient(k), 1e-10 * scale) << names[static_cast<std::size_t>(k)] << " (" << metric_name(metric) << ")";
-  }
-}
+void expect_reverse_is_the_jet(const GaitSpec& g) { test::expect_cycle_reverse_is_the_jet(reference_lander(), g); }
 
 TEST(ReverseGradient, CycleGradientIsTheJetOnLevelGroundLeastSquares) {
   GaitSpec g = default_gait();

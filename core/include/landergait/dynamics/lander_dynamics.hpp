@@ -107,4 +107,13 @@ template <class S> Vec3T<S> lander_mass_centre(const LanderModel& lander, const 
   return sum / S(lander_mass(lander));
 }
 
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), what one leg puts on the body is a
+/// single tape node with a hand-written reverse (core/src/dynamics/leg_wrench_node.cpp):
+/// found by argument-dependent lookup wherever leg_wrench_on_body would run
+/// with Taped, so every translation unit gets the same function.
+Wrench<Taped> leg_wrench_on_body(const LegModel& leg, const LegBase<Taped>& base, const LegDynamics<Taped>& d);
+}  // namespace autodiff
+
 }  // namespace landergait
