@@ -246,11 +246,12 @@ TEST(StudyRun, StopWhileRunningReturnsBestPointsAsStopped) {
   // No evaluation budget: the runs would take long; stop 1.5 s after the
   // batch starts (time for the workers to evaluate at least once even on a
   // loaded machine). With two jobs the two Ipopt runs run in worker processes.
-  // 400 samples and the limited-memory Hessian: each Ipopt run takes tens of
-  // seconds, far longer than the wait (the default dense BFGS can converge
-  // within it on an idle machine).
+  // 2000 samples and the limited-memory Hessian: an evaluation takes about
+  // 15 ms and each Ipopt run 500-1500 of them (9-19 s at load 2 on the 2-core
+  // VM, 2026-12-17), far longer than the wait. 400 samples were not enough
+  // once Ipopt got cheaper: a run converged in 1.8 s, within the wait.
   std::string text = tiny_study(0);
-  text.replace(text.find("samples: 100"), 12, "samples: 400");
+  text.replace(text.find("samples: 100"), 12, "samples: 2000");
   text.replace(text.find("  - name: ipopt\n"), 16, "  - name: ipopt\n    ipopt: {hessian_approximation: limited-memory}\n");
   const lp::Study study = lp::parse_study(text, "tiny.yaml");
   const fs::path out = temp_dir("stop_running");
