@@ -12,97 +12,144 @@
 // matrix entry as an independent input, so its result is the tape's own
 // adjoint of solve_leg_dynamics<Taped>, entry by entry, for a moving base.
 // It recomputes the forward's intermediates with the same helpers
-// (detail::body_motion, auxiliary_ball_solve, main_ball_solve) and reverses
-// the stages: joint-force recursion -> main 2x2 solve -> auxiliary 2x2
-// solves -> inertial wrenches and body motions. Templated on the scalar,
+// (auxiliary_ball_solve, main_ball_solve; body_motion's arithmetic) and
+// reverses the stages: joint-force recursion -> main 2x2 solve -> auxiliary
+// 2x2 solves -> inertial wrenches and body motions, where a strut's fixed and
+// sliding parts share their frame's rates (one reverse of them for both).
+// Templated on the scalar,
 // branch-free on values, allocation-free. Derivation: docs/dynamics.md,
 // "The reverse of one leg's Newton-Euler".
 #include <array>
 
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/leg_dynamics.hpp"
 
 namespace landergait {
 namespace node_detail {
 
-/// Calls f(x) for every scalar that solve_leg_dynamics reads, in a fixed
-/// order (the node's input layout). Works on the inputs' adjoints too: the
-/// same structs, holding adjoints.
-template <class K, class B, class V, class F> void for_each_input(K& k, B& base, V& foot_force, F&& f) {
-  const auto vec = [&](auto& v) {
-    for (int i = 0; i < 3; ++i) f(v[i]);
-  };
-  const auto mat = [&](auto& m) {
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) f(m(r, c));
-  };
-  for (auto& s : k.struts) {
-    mat(s.rotation);
-    mat(s.cross_rotation);
-    vec(s.axis_a);
-    vec(s.axis_b);
-    vec(s.omega);
-    vec(s.alpha);
-    vec(s.tip);
-    vec(s.tip_velocity);
-    vec(s.tip_acceleration);
-    f(s.rate_a);
-    f(s.acc_a);
+/// References to solve_leg_dynamics' inputs (or to same-shaped structs:
+/// their values, their adjoints), as for_each_input_of walks them.
+template <class K, class B, class V> struct InputRefs {
+  K& k;
+  B& base;
+  V& foot;
+};
+
+/// Calls f(x, y, ...) for every scalar that solve_leg_dynamics reads, in a
+/// fixed order (the node's input layout), on the same entry of each of the
+/// same-shaped inputs p (members k, base, foot: the Taped inputs, their
+/// values, their adjoints).
+template <class F, class... P> void for_each_input_of(F&& f, P&... p) {
+  using node_layout::mat3;
+  using node_layout::vec3;
+  for (std::size_t j = 0; j < 3; ++j) {
+    mat3(f, p.k.struts[j].rotation...);
+    mat3(f, p.k.struts[j].cross_rotation...);
+    vec3(f, p.k.struts[j].axis_a...);
+    vec3(f, p.k.struts[j].axis_b...);
+    vec3(f, p.k.struts[j].omega...);
+    vec3(f, p.k.struts[j].alpha...);
+    vec3(f, p.k.struts[j].tip...);
+    vec3(f, p.k.struts[j].tip_velocity...);
+    vec3(f, p.k.struts[j].tip_acceleration...);
+    f(p.k.struts[j].rate_a...);
+    f(p.k.struts[j].acc_a...);
   }
-  for (auto& b : k.ball) vec(b);
-  vec(base.angular_velocity);
-  vec(base.angular_acceleration);
-  vec(base.velocity);
-  vec(base.acceleration);
-  vec(base.gravity);
-  vec(foot_force);
+  for (std::size_t b = 0; b < 2; ++b) vec3(f, p.k.ball[b]...);
+  vec3(f, p.base.angular_velocity...);
+  vec3(f, p.base.angular_acceleration...);
+  vec3(f, p.base.velocity...);
+  vec3(f, p.base.acceleration...);
+  vec3(f, p.base.gravity...);
+  vec3(f, p.foot...);
+}
+/// Calls f(x) for every scalar that solve_leg_dynamics reads (for_each_input_of on one set).
+template <class K, class B, class V, class F> void for_each_input(K& k, B& base, V& foot_force, F&& f) {
+  InputRefs<K, B, V> p{k, base, foot_force};
+  for_each_input_of(f, p);
 }
 inline constexpr int kInputCount = 3 * 41 + 6 + 15 + 3;
 
-/// Calls f(x) for every output the node makes (LegDynamics less the body
-/// frames, which are the struts' frames, the foot force, a copy of the
-/// input, and the diagnostics).
-template <class D, class F> void for_each_output(D& d, F&& f) {
-  const auto vec = [&](auto& v) {
-    for (int i = 0; i < 3; ++i) f(v[i]);
-  };
-  for (auto& b : d.bodies) {
-    vec(b.com);
-    vec(b.com_velocity);
-    vec(b.com_acceleration);
-    vec(b.angular_velocity);
-    vec(b.angular_acceleration);
+/// Calls f(x, y, ...) for every output the node makes, on the same entry of
+/// each of the LegDynamics d (LegDynamics less the body frames, which are
+/// the struts' frames, the foot force, a copy of the input, and the
+/// diagnostics).
+template <class F, class... D> void for_each_output_of(F&& f, D&... d) {
+  using node_layout::vec3;
+  for (std::size_t b = 0; b < kBodyCount; ++b) {
+    vec3(f, d.bodies[b].com...);
+    vec3(f, d.bodies[b].com_velocity...);
+    vec3(f, d.bodies[b].com_acceleration...);
+    vec3(f, d.bodies[b].angular_velocity...);
+    vec3(f, d.bodies[b].angular_acceleration...);
   }
-  for (auto& w : d.inertial) {
-    vec(w.force);
-    vec(w.moment);
+  for (std::size_t b = 0; b < kBodyCount; ++b) {
+    vec3(f, d.inertial[b].force...);
+    vec3(f, d.inertial[b].moment...);
   }
-  for (auto& x : d.drive_force) f(x);
-  for (auto& v : d.prismatic_force) vec(v);
-  for (auto& v : d.prismatic_moment) vec(v);
-  for (auto& v : d.ball_force) vec(v);
-  for (auto& v : d.hooke_force) vec(v);
-  for (auto& v : d.hooke_moment) vec(v);
-  for (auto& v : d.base_force) vec(v);
-  for (auto& v : d.base_moment) vec(v);
+  for (std::size_t j = 0; j < 3; ++j) f(d.drive_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.prismatic_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.prismatic_moment[j]...);
+  for (std::size_t b = 0; b < 2; ++b) vec3(f, d.ball_force[b]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.hooke_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.hooke_moment[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_moment[j]...);
 }
+/// Calls f(x) for every output the node makes (for_each_output_of on one LegDynamics).
+template <class D, class F> void for_each_output(D& d, F&& f) { for_each_output_of(f, d); }
 inline constexpr int kOutputCount = kBodyCount * 15 + kBodyCount * 6 + 3 + 7 * 9;
 
-/// Adjoints of one body's motion inputs (frame, origin motion, relative
-/// angular velocity and acceleration).
-template <class S> struct BodyInputAdjoint {
-  Mat3T<S> R = Mat3T<S>::Zero();
-  Vec3T<S> o = Vec3T<S>::Zero(), vo = Vec3T<S>::Zero(), ao = Vec3T<S>::Zero();
-  Vec3T<S> w = Vec3T<S>::Zero(), al = Vec3T<S>::Zero();
+/// A frame's absolute rates, shared by the bodies on it (a strut's fixed and
+/// sliding parts): W = w0 + w, AL = al0 + al + w0 x w in O0 and (wl, all) in
+/// the frame, as body_motion and inertial_wrench compute them; and the
+/// adjoints the bodies' reverses add to them.
+template <class S> struct FrameRates {
+  Vec3T<S> W, AL, wl, all;
+  Vec3T<S> W_bar = Vec3T<S>::Zero(), AL_bar = Vec3T<S>::Zero();
+  Vec3T<S> wl_bar = Vec3T<S>::Zero(), all_bar = Vec3T<S>::Zero();
 };
+template <class S>
+FrameRates<S> frame_rates(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& w, const Vec3T<S>& al) {
+  FrameRates<S> f;
+  f.W = base.angular_velocity + w;
+  f.AL = base.angular_acceleration + al + base.angular_velocity.cross(w);
+  f.wl = R.transpose() * f.W;
+  f.all = R.transpose() * f.AL;
+  return f;
+}
+
+/// Reverse of frame_rates once every body on the frame has added its
+/// adjoints to fr: adds to the frame's (R_bar, w_bar, al_bar) and the base's.
+template <class S>
+void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& w, const FrameRates<S>& fr,
+                         Mat3T<S>& R_bar, Vec3T<S>& w_bar, Vec3T<S>& al_bar, BaseMotion<S>& base_bar) {
+  // wl = R^T W, all = R^T AL
+  const Vec3T<S> W_bar = fr.W_bar + R * fr.wl_bar;
+  const Vec3T<S> AL_bar = fr.AL_bar + R * fr.all_bar;
+  R_bar += fr.W * fr.wl_bar.transpose() + fr.AL * fr.all_bar.transpose();
+  // AL = al0 + al + w0 x w, W = w0 + w
+  base_bar.angular_acceleration += AL_bar;
+  al_bar += AL_bar;
+  base_bar.angular_velocity += w.cross(AL_bar) + W_bar;
+  w_bar += AL_bar.cross(base.angular_velocity) + W_bar;
+}
 
 /// Reverse of detail::inertial_wrench after detail::body_motion (moving
-/// base, whose at-rest values are the same) for one body. Seeds: the
-/// adjoints of its inertial wrench (F_bar, M_bar) and of its motion outputs
-/// (bar); adds to the body's input adjoints `in` and the base's `base_bar`.
-template <class S>
+/// base, whose at-rest values are the same) for one body on a frame R with
+/// rates fr (frame_rates), less the frame rates' own reverse
+/// (frame_rates_reverse). Seeds: the adjoints of its inertial wrench (F_bar,
+/// M_bar) and of its motion outputs (bar); adds to the adjoints of the
+/// frame (R_bar), of its relative rates (w_bar, al_bar, through the centre
+/// of mass), to fr's, the base's and, for a body whose origin moves
+/// (MovingOrigin: the sliding parts), to its origin's (o_bar, vo_bar,
+/// ao_bar; else they stay untouched and vo, ao are not read: zero).
+template <bool MovingOrigin, class S>
 void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& o,
-                  const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w, const Vec3T<S>& al, const Vec3T<S>& F_bar_in,
-                  const Vec3T<S>& M_bar, const BodyMotion<S>& bar, BodyInputAdjoint<S>& in, BaseMotion<S>& base_bar) {
+                  const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w, const Vec3T<S>& al, FrameRates<S>& fr,
+                  const Vec3T<S>& F_bar_in, const Vec3T<S>& M_bar, const BodyMotion<S>& bar, Mat3T<S>& R_bar,
+                  Vec3T<S>& w_bar, Vec3T<S>& al_bar, Vec3T<S>& o_bar, Vec3T<S>& vo_bar, Vec3T<S>& ao_bar,
+                  BaseMotion<S>& base_bar) {
   const Vec3T<S>& w0 = base.angular_velocity;
   const Vec3T<S>& al0 = base.angular_acceleration;
   const Vec3T<S> cl = m.com.template cast<S>();
@@ -111,64 +158,54 @@ void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Ma
   const Vec3T<S> c = R * cl;
   const Vec3T<S> wc = w.cross(c);
   const Vec3T<S> com = o + c;
-  const Vec3T<S> v_rel = vo + wc;
-  const Vec3T<S> a_rel = ao + al.cross(c) + w.cross(wc);
+  Vec3T<S> v_rel, a_rel;
+  if constexpr (MovingOrigin) {
+    v_rel = vo + wc;
+    a_rel = ao + al.cross(c) + w.cross(wc);
+  } else {
+    v_rel = wc;
+    a_rel = al.cross(c) + w.cross(wc);
+  }
   const Vec3T<S> t = w0.cross(com);
   const Vec3T<S> a_abs = base.acceleration + al0.cross(com) + w0.cross(t) + S(2) * w0.cross(v_rel) + a_rel;
-  const Vec3T<S> W = w0 + w;
-  const Vec3T<S> AL = al0 + al + w0.cross(w);
-  const Vec3T<S> wl = R.transpose() * W;
-  const Vec3T<S> all = R.transpose() * AL;
-  const Vec3T<S> Iwl = I * wl;
-  const Vec3T<S> h = I * all + wl.cross(Iwl);
+  const Vec3T<S> Iwl = I * fr.wl;
+  const Vec3T<S> h = I * fr.all + fr.wl.cross(Iwl);
   const Vec3T<S> F = S(m.mass) * (a_abs - base.gravity);
   // M = R h + com x F
-  Vec3T<S> F_bar = F_bar_in + M_bar.cross(com);
+  const Vec3T<S> F_bar = F_bar_in + M_bar.cross(com);
   Vec3T<S> com_bar = bar.com + F.cross(M_bar);
-  in.R += M_bar * h.transpose();
+  R_bar += M_bar * h.transpose();
   const Vec3T<S> h_bar = R.transpose() * M_bar;
   // F = m (a_abs - g)
   const Vec3T<S> a_abs_bar = bar.com_acceleration + S(m.mass) * F_bar;
   base_bar.gravity -= S(m.mass) * F_bar;
-  // h = I all + wl x I wl
-  const Vec3T<S> all_bar = I.transpose() * h_bar;
-  const Vec3T<S> wl_bar = Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(wl));
-  // wl = R^T W, all = R^T AL
-  const Vec3T<S> W_bar = bar.angular_velocity + R * wl_bar;
-  const Vec3T<S> AL_bar = bar.angular_acceleration + R * all_bar;
-  in.R += W * wl_bar.transpose() + AL * all_bar.transpose();
-  // AL = al0 + al + w0 x w, W = w0 + w
-  base_bar.angular_acceleration += AL_bar;
-  in.al += AL_bar;
-  base_bar.angular_velocity += w.cross(AL_bar) + W_bar;
-  in.w += AL_bar.cross(w0) + W_bar;
-  // a_abs = a0 + al0 x com + w0 x (w0 x com) + 2 w0 x v_rel + a_rel
-  base_bar.acceleration += a_abs_bar;
-  base_bar.angular_acceleration += com.cross(a_abs_bar);
-  com_bar += a_abs_bar.cross(al0);
+  // h = I all + wl x I wl; the body's angular velocity and acceleration outputs are W, AL
+  fr.all_bar += I.transpose() * h_bar;
+  fr.wl_bar += Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(fr.wl));
+  fr.W_bar += bar.angular_velocity;
+  fr.AL_bar += bar.angular_acceleration;
+  // a_abs = a0 + al0 x com + w0 x (w0 x com) + 2 w0 x v_rel + a_rel, v_abs = v0 + w0 x com + v_rel
   const Vec3T<S> t_bar = a_abs_bar.cross(w0);
-  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(t_bar) + S(2) * v_rel.cross(a_abs_bar);
-  com_bar += t_bar.cross(w0);
-  Vec3T<S> v_rel_bar = S(2) * a_abs_bar.cross(w0);
-  // v_abs = v0 + w0 x com + v_rel
+  const Vec3T<S> com_t_bar = t_bar + bar.com_velocity;  // what w0 x com feeds
+  base_bar.acceleration += a_abs_bar;
   base_bar.velocity += bar.com_velocity;
-  base_bar.angular_velocity += com.cross(bar.com_velocity);
-  com_bar += bar.com_velocity.cross(w0);
-  v_rel_bar += bar.com_velocity;
+  base_bar.angular_acceleration += com.cross(a_abs_bar);
+  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(com_t_bar) + S(2) * v_rel.cross(a_abs_bar);
+  com_bar += a_abs_bar.cross(al0) + com_t_bar.cross(w0);
+  const Vec3T<S> v_rel_bar = S(2) * t_bar + bar.com_velocity;
   // a_rel = ao + al x c + w x wc, v_rel = vo + wc, wc = w x c
   const Vec3T<S>& a_rel_bar = a_abs_bar;
-  in.ao += a_rel_bar;
-  in.al += c.cross(a_rel_bar);
-  Vec3T<S> c_bar = a_rel_bar.cross(al);
-  in.w += wc.cross(a_rel_bar);
+  if constexpr (MovingOrigin) {
+    ao_bar += a_rel_bar;
+    vo_bar += v_rel_bar;
+  }
+  al_bar += c.cross(a_rel_bar);
   const Vec3T<S> wc_bar = a_rel_bar.cross(w) + v_rel_bar;
-  in.vo += v_rel_bar;
-  in.w += c.cross(wc_bar);
-  c_bar += wc_bar.cross(w);
+  w_bar += wc.cross(a_rel_bar) + c.cross(wc_bar);
   // com = o + c, c = R c_local
-  in.o += com_bar;
-  c_bar += com_bar;
-  in.R += c_bar * cl.transpose();
+  if constexpr (MovingOrigin) o_bar += com_bar;
+  const Vec3T<S> c_bar = a_rel_bar.cross(al) + wc_bar.cross(w) + com_bar;
+  R_bar += c_bar * cl.transpose();
 }
 
 }  // namespace node_detail
@@ -238,10 +275,11 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
 
   // The main strut's solve: F_ball[a] = across_a + l_a along_a, M l = (rb, ra).
   std::array<Vec3T<S>, 2> across, along, across_bar;
+  std::array<detail::AuxiliaryBallSolve<S>, 2> auxiliary;  // once, for both stages
   for (std::size_t a = 0; a < 2; ++a) {
     along[a] = k.struts[a + 1].rotation.col(0);
-    const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(leg, k.struts[a + 1], D, a + 1);
-    across[a] = aux.across();
+    auxiliary[a] = detail::auxiliary_ball_solve(leg, k.struts[a + 1], D, a + 1);
+    across[a] = auxiliary[a].across();
   }
   {
     const detail::MainBallSolve<S> ms = detail::main_ball_solve(k, D, foot_force, across, along);
@@ -289,7 +327,7 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     const std::size_t j = a + 1;
     const StrutState<S>& s = k.struts[j];
     StrutState<S>& sb = k_bar.struts[j];
-    const detail::AuxiliaryBallSolve<S> aux = detail::auxiliary_ball_solve(leg, s, D, j);
+    const detail::AuxiliaryBallSolve<S>& aux = auxiliary[a];
     const Vec3T<S>& zb = s.axis_b;
     const Vec3T<S>& za = s.axis_a;
     const S& x1 = aux.x[0];
@@ -318,40 +356,35 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
   }
 
   // Inertial wrenches and body motions.
-  const Vec3T<S> zero = Vec3T<S>::Zero();
+  Vec3T<S> unused = Vec3T<S>::Zero();  // the origin adjoints of the bodies whose origin is U
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = k.struts[j];
     StrutState<S>& sb = k_bar.struts[j];
     const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
     const std::size_t cross = cross_body(j), fixed = fixed_body(j), sliding = sliding_body(j);
-    {  // cross: frame C, origin U, w = rate_a za, al = acc_a za
-      node_detail::BodyInputAdjoint<S> in;
-      node_detail::body_reverse(leg.hooke[j].cross, base, s.cross_rotation, U, zero, zero, Vec3T<S>(s.rate_a * s.axis_a),
-                                Vec3T<S>(s.acc_a * s.axis_a), DF_bar[cross], DM_bar[cross], seed.bodies[cross], in, base_bar);
-      sb.cross_rotation += in.R;
-      sb.rate_a += s.axis_a.dot(in.w);
-      sb.acc_a += s.axis_a.dot(in.al);
-      sb.axis_a += s.rate_a * in.w + s.acc_a * in.al;
+    {  // cross: frame C, origin U at rest, w = rate_a za, al = acc_a za
+      const Vec3T<S> w = s.rate_a * s.axis_a, al = s.acc_a * s.axis_a;
+      node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.cross_rotation, w, al);
+      Vec3T<S> w_bar = Vec3T<S>::Zero(), al_bar = Vec3T<S>::Zero();
+      node_detail::body_reverse<false>(leg.hooke[j].cross, base, s.cross_rotation, U, unused, unused, w, al, fr,
+                                       DF_bar[cross], DM_bar[cross], seed.bodies[cross], sb.cross_rotation, w_bar,
+                                       al_bar, unused, unused, unused, base_bar);
+      node_detail::frame_rates_reverse(base, s.cross_rotation, w, fr, sb.cross_rotation, w_bar, al_bar, base_bar);
+      sb.rate_a += s.axis_a.dot(w_bar);
+      sb.acc_a += s.axis_a.dot(al_bar);
+      sb.axis_a += s.rate_a * w_bar + s.acc_a * al_bar;
     }
-    {  // fixed part: frame R, origin U, (omega, alpha)
-      node_detail::BodyInputAdjoint<S> in;
-      node_detail::body_reverse(leg.struts[j].fixed_part, base, s.rotation, U, zero, zero, s.omega, s.alpha, DF_bar[fixed],
-                                DM_bar[fixed], seed.bodies[fixed], in, base_bar);
-      sb.rotation += in.R;
-      sb.omega += in.w;
-      sb.alpha += in.al;
-    }
-    {  // sliding part: frame R, origin the tip with (v, a), (omega, alpha)
-      node_detail::BodyInputAdjoint<S> in;
-      node_detail::body_reverse(leg.struts[j].sliding_part, base, s.rotation, s.tip, s.tip_velocity, s.tip_acceleration,
-                                s.omega, s.alpha, DF_bar[sliding], DM_bar[sliding], seed.bodies[sliding], in, base_bar);
-      sb.rotation += in.R;
-      sb.omega += in.w;
-      sb.alpha += in.al;
-      sb.tip += in.o;
-      sb.tip_velocity += in.vo;
-      sb.tip_acceleration += in.ao;
-    }
+    // The fixed part (origin U at rest) and the sliding part (origin the tip
+    // with (v, a)) are both on the strut's frame R with (omega, alpha).
+    node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.rotation, s.omega, s.alpha);
+    node_detail::body_reverse<false>(leg.struts[j].fixed_part, base, s.rotation, U, unused, unused, s.omega, s.alpha,
+                                     fr, DF_bar[fixed], DM_bar[fixed], seed.bodies[fixed], sb.rotation, sb.omega,
+                                     sb.alpha, unused, unused, unused, base_bar);
+    node_detail::body_reverse<true>(leg.struts[j].sliding_part, base, s.rotation, s.tip, s.tip_velocity,
+                                    s.tip_acceleration, s.omega, s.alpha, fr, DF_bar[sliding], DM_bar[sliding],
+                                    seed.bodies[sliding], sb.rotation, sb.omega, sb.alpha, sb.tip, sb.tip_velocity,
+                                    sb.tip_acceleration, base_bar);
+    node_detail::frame_rates_reverse(base, s.rotation, s.omega, fr, sb.rotation, sb.omega, sb.alpha, base_bar);
   }
 }
 
