@@ -1,8 +1,9 @@
 // One leg's inverse kinematics on a recorded pass as a single tape node
 // (kinematics/leg_kinematics_node.hpp): the forward is
 // solve_leg_kinematics<double> on the foot's motion, the reverse its
-// hand-written vector-Jacobian product. The node keeps only the 9 input
-// values; its reverse recomputes the forward.
+// hand-written vector-Jacobian product. The node keeps the 9 input values
+// and the forward's result (its outputs' values), which the reverse reads
+// instead of solving again.
 #include "landergait/kinematics/leg_kinematics_node.hpp"
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -11,72 +12,51 @@ namespace landergait {
 namespace autodiff {
 namespace {
 
-template <class F, class V> void for_each_input(F& foot, V&& f) {
-  for (int i = 0; i < 3; ++i) f(foot.position[i]);
-  for (int i = 0; i < 3; ++i) f(foot.velocity[i]);
-  for (int i = 0; i < 3; ++i) f(foot.acceleration[i]);
+template <class V, class... F> void for_each_input_of(V&& f, F&... foot) {
+  node_layout::vec3(f, foot.position...);
+  node_layout::vec3(f, foot.velocity...);
+  node_layout::vec3(f, foot.acceleration...);
 }
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
-  FootSample<double> foot;
-  int i = 0;
-  for_each_input(foot, [&](double& x) { x = values[i++]; });
-  LegKinematics<double> seed;
+  FootSample<double> foot, bar;
+  node_layout::PrimalReader read{values};
+  for_each_input_of(read, foot, bar);
+  LegKinematics<double> k, seed;
   kinematics_node::zero(seed);
-  int o = 0;
-  kinematics_node::for_each_output(seed, [&](double& x) { x = output_adjoint[o++]; });
-  FootSample<double> bar;
-  leg_kinematics_reverse(leg, foot, seed, bar);
-  i = 0;
-  for_each_input(bar, [&](double& x) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += x;
-  });
+  kinematics_node::for_each_output_of(
+      [&](double& x, double& x_bar) {
+        x = *read.value++;
+        x_bar = *output_adjoint++;
+      },
+      k, seed);
+  kinematics_node::set_copies(leg, foot, k);
+  leg_kinematics_reverse(leg, foot, k, seed, bar);
+  for_each_input_of(node_layout::AdjointAdder{inputs, adjoint}, bar);
 }
 
 }  // namespace
 
 void solve_leg_kinematics(const LegModel& leg, const FootSample<Taped>& foot, LegKinematics<Taped>& out) {
-  std::array<double, kinematics_node::kInputCount> values;
+  // The node's values: the inputs', then the forward's result.
+  std::array<double, kinematics_node::kInputCount + kinematics_node::kOutputCount> values;
   std::array<std::int32_t, kinematics_node::kInputCount> inputs;
-  int i = 0;
-  bool on_tape = false;
-  for_each_input(foot, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
+  node_layout::InputRecorder record{values.data(), inputs.data()};
   FootSample<double> f;
-  i = 0;
-  for_each_input(f, [&](double& x) { x = values[static_cast<std::size_t>(i++)]; });
+  for_each_input_of(record, foot, f);
   f.time = foot.time.a;
   LegKinematics<double> k;
   landergait::solve_leg_kinematics(leg, f, k);
-  const int first = on_tape ? Tape::active()->node(&reverse, &leg, values.data(), values.size(), inputs.data(),
-                                                   inputs.size(), kinematics_node::kOutputCount)
-                            : -1;  // no input on the tape: constant outputs
-  // Walk k and out in the same output order.
-  std::array<double*, kinematics_node::kOutputCount> from;
-  int n = 0;
-  kinematics_node::for_each_output(k, [&](double& x) { from[static_cast<std::size_t>(n++)] = &x; });
-  int o = 0;
-  kinematics_node::for_each_output(out, [&](Taped& x) {
-    const double v = *from[static_cast<std::size_t>(o)];
-    x = first < 0 ? Taped(v) : Taped(v, first + o);
-    ++o;
-  });
-  // The copies: the first Hooke axis is the model's, the end point's motion is the strut's input.
-  for (std::size_t j = 0; j < 3; ++j) out.struts[j].axis_a = k.struts[j].axis_a.cast<Taped>();
-  out.struts[kMain].tip = foot.position;
-  out.struts[kMain].tip_velocity = foot.velocity;
-  out.struts[kMain].tip_acceleration = foot.acceleration;
-  for (std::size_t b = 0; b < 2; ++b) {
-    out.struts[b + 1].tip = out.ball[b];
-    out.struts[b + 1].tip_velocity = out.ball_velocity[b];
-    out.struts[b + 1].tip_acceleration = out.ball_acceleration[b];
+  node_layout::OutputIndices index;
+  if (record.on_tape()) {
+    kinematics_node::for_each_output(k, [&](double x) { *record.value++ = x; });
+    index.start(Tape::active()->node(&reverse, &leg, values.data(), values.size(), inputs.data(), inputs.size(),
+                                     kinematics_node::kOutputCount));
   }
+  kinematics_node::for_each_output_of([&](double x, Taped& to) { to = Taped(x, index.next()); }, k, out);
+  kinematics_node::set_copies(leg, foot, out);
 }
 
 }  // namespace autodiff

@@ -4,13 +4,14 @@
 // the forward runs solve_leg_kinematics<double> on the foot's motion (9
 // values: position, velocity, acceleration in O0), and the reverse below is
 // the hand-written vector-Jacobian product of every LegKinematics field with
-// respect to those 9 inputs. It recomputes the forward (solve_strut, the
-// same function) and reverses the stages: the two auxiliary struts (end
-// point = ball centre) -> the ball centres' motion on the main strut -> the
-// main strut (end point = foot). Templated on the scalar, branch-free where
+// respect to those 9 inputs. It reads the forward's result (the node keeps
+// it) and reverses the stages: the two auxiliary struts (end point = ball
+// centre) -> the ball centres' motion on the main strut -> the main strut
+// (end point = foot). Templated on the scalar, branch-free where
 // solve_strut is (its gimbal-lock select is followed the same way),
 // allocation-free. Derivation: docs/kinematics.md, "The reverse of one
 // leg's inverse kinematics".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/kinematics/leg_kinematics.hpp"
 
 namespace landergait {
@@ -31,51 +32,71 @@ template <class St, class F> void for_each_strut_scalar(St& s, F&& f) {
   f(s.cos_b);
 }
 
-/// Calls f(x) for every LegKinematics scalar the node makes, in a fixed
-/// order (the node's output layout): per strut everything but the first
-/// Hooke axis (a constant of the model) and the end point's motion (the
-/// strut's input, copied), then the ball centres' motion.
-template <class K, class F> void for_each_output(K& k, F&& f) {
-  const auto vec = [&](auto& v) {
-    for (int i = 0; i < 3; ++i) f(v[i]);
-  };
-  const auto mat = [&](auto& m) {
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) f(m(r, c));
-  };
-  for (auto& s : k.struts) {
-    for_each_strut_scalar(s, f);
-    mat(s.rotation);
-    mat(s.cross_rotation);
-    vec(s.axis_b);
-    vec(s.omega);
-    vec(s.alpha);
+/// Calls f(x, y, ...) for every LegKinematics scalar the node makes, in a
+/// fixed order (the node's output layout), on the same entry of each of the
+/// LegKinematics k: per strut everything but the first Hooke axis (a
+/// constant of the model) and the end point's motion (the strut's input,
+/// copied), then the ball centres' motion.
+template <class F, class... K> void for_each_output_of(F&& f, K&... k) {
+  using node_layout::mat3;
+  using node_layout::vec3;
+  for (std::size_t j = 0; j < 3; ++j) {
+    f(k.struts[j].angle_a...);
+    f(k.struts[j].angle_b...);
+    f(k.struts[j].extension...);
+    f(k.struts[j].rate_a...);
+    f(k.struts[j].rate_b...);
+    f(k.struts[j].extension_rate...);
+    f(k.struts[j].acc_a...);
+    f(k.struts[j].acc_b...);
+    f(k.struts[j].extension_acc...);
+    f(k.struts[j].length...);
+    f(k.struts[j].cos_b...);
+    mat3(f, k.struts[j].rotation...);
+    mat3(f, k.struts[j].cross_rotation...);
+    vec3(f, k.struts[j].axis_b...);
+    vec3(f, k.struts[j].omega...);
+    vec3(f, k.struts[j].alpha...);
   }
-  for (auto& b : k.ball) vec(b);
-  for (auto& b : k.ball_velocity) vec(b);
-  for (auto& b : k.ball_acceleration) vec(b);
+  for (std::size_t b = 0; b < 2; ++b) vec3(f, k.ball[b]...);
+  for (std::size_t b = 0; b < 2; ++b) vec3(f, k.ball_velocity[b]...);
+  for (std::size_t b = 0; b < 2; ++b) vec3(f, k.ball_acceleration[b]...);
 }
+/// Calls f(x) for every LegKinematics scalar the node makes (for_each_output_of on one).
+template <class K, class F> void for_each_output(K& k, F&& f) { for_each_output_of(f, k); }
 inline constexpr int kOutputCount = 3 * 38 + 18;
 inline constexpr int kInputCount = 9;  ///< foot position, velocity, acceleration
 
 /// Calls f(x) for every scalar of a StrutState (the node's outputs and the copies).
 template <class St, class F> void for_each_strut_field(St& s, F&& f) {
-  const auto vec = [&](auto& v) {
-    for (int i = 0; i < 3; ++i) f(v[i]);
-  };
   for_each_strut_scalar(s, f);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) {
       f(s.rotation(r, c));
       f(s.cross_rotation(r, c));
     }
-  vec(s.axis_a);
-  vec(s.axis_b);
-  vec(s.omega);
-  vec(s.alpha);
-  vec(s.tip);
-  vec(s.tip_velocity);
-  vec(s.tip_acceleration);
+  node_layout::vec3(f, s.axis_a);
+  node_layout::vec3(f, s.axis_b);
+  node_layout::vec3(f, s.omega);
+  node_layout::vec3(f, s.alpha);
+  node_layout::vec3(f, s.tip);
+  node_layout::vec3(f, s.tip_velocity);
+  node_layout::vec3(f, s.tip_acceleration);
+}
+
+/// The LegKinematics fields the node does not make (for_each_output_of):
+/// each strut's first Hooke axis, the model's, and its end point's motion,
+/// the foot's (main strut) or a ball centre's (auxiliary struts).
+template <class S> void set_copies(const LegModel& leg, const FootSample<S>& foot, LegKinematics<S>& k) {
+  for (std::size_t j = 0; j < 3; ++j) k.struts[j].axis_a = leg.hooke[j].rotation.col(2).template cast<S>();
+  k.struts[kMain].tip = foot.position;
+  k.struts[kMain].tip_velocity = foot.velocity;
+  k.struts[kMain].tip_acceleration = foot.acceleration;
+  for (std::size_t b = 0; b < 2; ++b) {
+    k.struts[b + 1].tip = k.ball[b];
+    k.struts[b + 1].tip_velocity = k.ball_velocity[b];
+    k.struts[b + 1].tip_acceleration = k.ball_acceleration[b];
+  }
 }
 
 /// Zero every field of a LegKinematics used as an adjoint container (the
@@ -93,13 +114,13 @@ template <class S> void zero(LegKinematics<S>& k) {
 
 /// Reverse of solve_strut: adds to (p_bar, v_bar, a_bar) the adjoints of the
 /// end point's motion from the adjoints `bar` of every StrutState field
-/// (axis_a, a constant of the model, has none).
+/// (axis_a, a constant of the model, has none), at the end point's motion
+/// (p, v, a) whose forward solve_strut made `s`.
 template <class S>
-void strut_reverse(const Mat3& base, const Vec3& origin, double fixed_length, const Vec3T<S>& p, const Vec3T<S>& v,
-                   const Vec3T<S>& a, const StrutState<S>& bar, Vec3T<S>& p_bar, Vec3T<S>& v_bar, Vec3T<S>& a_bar) {
+void strut_reverse(const Mat3& base, const Vec3& origin, const Vec3T<S>& p, const Vec3T<S>& v, const Vec3T<S>& a,
+                   const StrutState<S>& s, const StrutState<S>& bar, Vec3T<S>& p_bar, Vec3T<S>& v_bar,
+                   Vec3T<S>& a_bar) {
   using std::sqrt;
-  StrutState<S> s;
-  solve_strut(base, origin, fixed_length, p, v, a, s);
   const Mat3T<S> Rb = base.template cast<S>();
   const Vec3T<S> d = p - origin.template cast<S>();
   const Vec3T<S> dl = Rb.transpose() * d;
@@ -221,12 +242,11 @@ void strut_reverse(const Mat3& base, const Vec3& origin, double fixed_length, co
 }
 
 /// The adjoints of the foot's motion (foot_bar, added to) from the adjoints
-/// `seed` of every LegKinematics field, at the primal `foot`.
+/// `seed` of every LegKinematics field, at the primal `foot` whose forward
+/// solve_leg_kinematics made `k`.
 template <class S>
-void leg_kinematics_reverse(const LegModel& leg, const FootSample<S>& foot, const LegKinematics<S>& seed,
-                            FootSample<S>& foot_bar) {
-  LegKinematics<S> k;
-  solve_leg_kinematics(leg, foot, k);
+void leg_kinematics_reverse(const LegModel& leg, const FootSample<S>& foot, const LegKinematics<S>& k,
+                            const LegKinematics<S>& seed, FootSample<S>& foot_bar) {
   const StrutState<S>& main = k.struts[kMain];
   StrutState<S> main_bar = seed.struts[kMain];
   for (int kk = 0; kk < 2; ++kk) {
@@ -237,8 +257,8 @@ void leg_kinematics_reverse(const LegModel& leg, const FootSample<S>& foot, cons
     Vec3T<S> s_bar = seed.ball[ks], vs_bar = seed.ball_velocity[ks];
     const Vec3T<S> as_bar = [&] {
       Vec3T<S> x = seed.ball_acceleration[ks];
-      strut_reverse(leg.hooke[j].rotation, leg.hooke[j].position, leg.struts[j].fixed_length, s, vs,
-                    k.ball_acceleration[ks], seed.struts[j], s_bar, vs_bar, x);
+      strut_reverse(leg.hooke[j].rotation, leg.hooke[j].position, s, vs, k.ball_acceleration[ks], k.struts[j],
+                    seed.struts[j], s_bar, vs_bar, x);
       return x;
     }();
     // as = alpha x s + omega x vs, vs = omega x s, s = R q
@@ -251,8 +271,8 @@ void leg_kinematics_reverse(const LegModel& leg, const FootSample<S>& foot, cons
     const Vec3 q = Vec3(leg.struts[kMain].fixed_length, 0.0, 0.0) + leg.ball_in_o3[ks];
     main_bar.rotation += s_bar * q.template cast<S>().transpose();
   }
-  strut_reverse(leg.hooke[kMain].rotation, leg.hooke[kMain].position, leg.struts[kMain].fixed_length, foot.position,
-                foot.velocity, foot.acceleration, main_bar, foot_bar.position, foot_bar.velocity, foot_bar.acceleration);
+  strut_reverse(leg.hooke[kMain].rotation, leg.hooke[kMain].position, foot.position, foot.velocity,
+                foot.acceleration, main, main_bar, foot_bar.position, foot_bar.velocity, foot_bar.acceleration);
 }
 
 }  // namespace landergait
