@@ -23,27 +23,17 @@ Primal& scratch(int which) {
   thread_local Primal p[2];
   return p[which];
 }
-void unpack(const double* values, Primal& p) {
-  int i = 0;
-  wrench_node_detail::for_each_input(p.base, p.d, [&](double& x) { x = values[i++]; });
-}
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
   Primal& p = scratch(0);
   Primal& bar = scratch(1);
-  unpack(values, p);
-  wrench_node_detail::for_each_input(bar.base, bar.d, [](double& x) { x = 0.0; });
+  wrench_node_detail::for_each_input_of(node_layout::PrimalReader{values}, p, bar);
   Wrench<double> seed;
-  int o = 0;
-  wrench_node_detail::for_each_output(seed, [&](double& x) { x = output_adjoint[o++]; });
+  wrench_node_detail::for_each_output(seed, [&](double& x) { x = *output_adjoint++; });
   leg_wrench_reverse(leg, p.base, p.d, seed, bar.base, bar.d);
-  int i = 0;
-  wrench_node_detail::for_each_input(bar.base, bar.d, [&](double& x) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += x;
-  });
+  wrench_node_detail::for_each_input(bar.base, bar.d, node_layout::AdjointAdder{inputs, adjoint});
 }
 
 }  // namespace
@@ -51,28 +41,17 @@ void reverse(const void* context, const double* values, const std::int32_t* inpu
 Wrench<Taped> leg_wrench_on_body(const LegModel& leg, const LegBase<Taped>& base, const LegDynamics<Taped>& d) {
   std::array<double, kInputCount> values;
   std::array<std::int32_t, kInputCount> inputs;
-  int i = 0;
-  bool on_tape = false;
-  wrench_node_detail::for_each_input(base, d, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
+  node_layout::InputRecorder record{values.data(), inputs.data()};
+  const wrench_node_detail::InputRefs<const LegBase<Taped>, const LegDynamics<Taped>> taped{base, d};
   Primal& p = scratch(0);
-  unpack(values.data(), p);
-  Wrench<double> w = landergait::leg_wrench_on_body(leg, p.base, p.d);
-  int first = -1;  // no input on the tape: a constant wrench
-  if (on_tape)
-    first = Tape::active()->node(&reverse, &leg, values.data(), values.size(), inputs.data(), inputs.size(), kOutputCount);
+  wrench_node_detail::for_each_input_of(record, taped, p);
+  const Wrench<double> w = landergait::leg_wrench_on_body(leg, p.base, p.d);
+  node_layout::OutputIndices index;
+  if (record.on_tape())
+    index.start(Tape::active()->node(&reverse, &leg, values.data(), values.size(), inputs.data(), inputs.size(),
+                                     kOutputCount));
   Wrench<Taped> out;
-  std::array<double, kOutputCount> from;
-  int n = 0;
-  wrench_node_detail::for_each_output(w, [&](double& x) { from[static_cast<std::size_t>(n++)] = x; });
-  int o = 0;
-  wrench_node_detail::for_each_output(out, [&](Taped& x) {
-    x = first < 0 ? Taped(from[static_cast<std::size_t>(o)]) : Taped(from[static_cast<std::size_t>(o)], first + o);
-    ++o;
-  });
+  wrench_node_detail::for_each_output_of([&](double x, Taped& to) { to = Taped(x, index.next()); }, w, out);
   return out;
 }
 

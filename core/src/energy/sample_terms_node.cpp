@@ -41,27 +41,17 @@ LegSample<double>& scratch(int which) {
   thread_local LegSample<double> s[2];
   return s[which];
 }
-void unpack(const double* values, LegSample<double>& ws) {
-  int i = 0;
-  terms_node_detail::for_each_input(ws, [&](double& x) { x = values[i++]; });
-}
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
   LegSample<double>& p = scratch(0);
   LegSample<double>& bar = scratch(1);
-  unpack(values, p);
-  terms_node_detail::for_each_input(bar, [](double& x) { x = 0.0; });
+  terms_node_detail::for_each_input_of(node_layout::PrimalReader{values}, p, bar);
   SampleTerms<double> seed;
-  int o = 0;
-  terms_node_detail::for_each_output(seed, [&](double& x) { x = output_adjoint[o++]; });
+  terms_node_detail::for_each_output(seed, [&](double& x) { x = *output_adjoint++; });
   sample_terms_reverse(leg, metric_of(values + kInputCount), smoothing_of(values + kInputCount), p, seed, bar);
-  int i = 0;
-  terms_node_detail::for_each_input(bar, [&](double& x) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += x;
-  });
+  terms_node_detail::for_each_input(bar, node_layout::AdjointAdder{inputs, adjoint});
 }
 
 }  // namespace
@@ -70,31 +60,17 @@ void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, cons
                   SampleTerms<Taped>& out) {
   std::array<double, kInputCount + kSettingCount> values;
   std::array<std::int32_t, kInputCount> inputs;
-  int i = 0;
-  bool on_tape = false;
-  terms_node_detail::for_each_input(ws, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
-  put_settings(metric, sm, values.data() + kInputCount);
+  node_layout::InputRecorder record{values.data(), inputs.data()};
   LegSample<double>& p = scratch(0);
-  unpack(values.data(), p);
+  terms_node_detail::for_each_input_of(record, ws, p);
+  put_settings(metric, sm, values.data() + kInputCount);
   SampleTerms<double> d;
   landergait::sample_terms(leg, metric, sm, p, d);
-  int first = -1;  // no input on the tape: constant outputs
-  if (on_tape)
-    first = Tape::active()->node(&reverse, &leg.model(), values.data(), values.size(), inputs.data(), inputs.size(),
-                                 kOutputCount);
-  std::array<const double*, kOutputCount> from;
-  int n = 0;
-  terms_node_detail::for_each_output(d, [&](const double& x) { from[static_cast<std::size_t>(n++)] = &x; });
-  int o = 0;
-  terms_node_detail::for_each_output(out, [&](Taped& x) {
-    const double v = *from[static_cast<std::size_t>(o)];
-    x = first < 0 ? Taped(v) : Taped(v, first + o);
-    ++o;
-  });
+  node_layout::OutputIndices index;
+  if (record.on_tape())
+    index.start(Tape::active()->node(&reverse, &leg.model(), values.data(), values.size(), inputs.data(),
+                                     inputs.size(), kOutputCount));
+  terms_node_detail::for_each_output_of([&](double x, Taped& to) { to = Taped(x, index.next()); }, d, out);
 }
 
 }  // namespace autodiff

@@ -7,30 +7,46 @@
 // origin) and the three base joints' forces and moments. Templated on the
 // scalar, branch-free, allocation-free. docs/dynamics.md, "The legs'
 // reactions on the body as a tape node".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/lander_dynamics.hpp"
 
 namespace landergait {
 namespace wrench_node_detail {
 
-/// Calls f(x) for every scalar leg_wrench_on_body reads, in a fixed order
-/// (the node's input layout); works on adjoints too.
-template <class B, class D, class F> void for_each_input(B& base, D& d, F&& f) {
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) f(base.rotation(r, c));
-  for (int i = 0; i < 3; ++i) f(base.origin[i]);
+/// References to leg_wrench_on_body's inputs (or to same-shaped structs:
+/// their values, their adjoints), as for_each_input_of walks them.
+template <class B, class D> struct InputRefs {
+  B& base;
+  D& d;
+};
+
+/// Calls f(x, y, ...) for every scalar leg_wrench_on_body reads, in a fixed
+/// order (the node's input layout), on the same entry of each of the
+/// same-shaped inputs p (members base, d: the Taped inputs, their values,
+/// their adjoints).
+template <class F, class... P> void for_each_input_of(F&& f, P&... p) {
+  node_layout::mat3(f, p.base.rotation...);
+  node_layout::vec3(f, p.base.origin...);
   for (std::size_t j = 0; j < 3; ++j)
     for (int i = 0; i < 3; ++i) {
-      f(d.base_force[j][i]);
-      f(d.base_moment[j][i]);
+      f(p.d.base_force[j][i]...);
+      f(p.d.base_moment[j][i]...);
     }
+}
+/// Calls f(x) for every scalar leg_wrench_on_body reads (for_each_input_of on one set).
+template <class B, class D, class F> void for_each_input(B& base, D& d, F&& f) {
+  InputRefs<B, D> p{base, d};
+  for_each_input_of(f, p);
 }
 inline constexpr int kInputCount = 9 + 3 + 18;
 
-/// Calls f(x) for the wrench's force, then its moment.
-template <class W, class F> void for_each_output(W& w, F&& f) {
-  for (int i = 0; i < 3; ++i) f(w.force[i]);
-  for (int i = 0; i < 3; ++i) f(w.moment[i]);
+/// Calls f(x, y, ...) for the wrenches' forces, then their moments.
+template <class F, class... W> void for_each_output_of(F&& f, W&... w) {
+  node_layout::vec3(f, w.force...);
+  node_layout::vec3(f, w.moment...);
 }
+/// Calls f(x) for the wrench's force, then its moment.
+template <class W, class F> void for_each_output(W& w, F&& f) { for_each_output_of(f, w); }
 inline constexpr int kOutputCount = 6;
 
 }  // namespace wrench_node_detail

@@ -12,41 +12,46 @@
 // itself reads no base motion, so the swing kernel's reverse holds for a
 // moving base as it is. Templated on the scalar, branch-free on values,
 // allocation-free. docs/energy.md, "The energy terms as a tape node".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/energy/sample_cost_adjoint.hpp"
 #include "landergait/energy/sample_terms.hpp"
 
 namespace landergait {
 namespace terms_node_detail {
 
-/// Calls f(x) for every scalar that sample_terms reads of a LegSample, in a
-/// fixed order (the node's input layout); works on adjoints too.
-template <class L, class F> void for_each_input(L& ws, F&& f) {
+/// Calls f(x, y, ...) for every scalar that sample_terms reads of a
+/// LegSample, in a fixed order (the node's input layout), on the same entry
+/// of each of the LegSamples ws (the Taped inputs, their values, their adjoints).
+template <class F, class... L> void for_each_input_of(F&& f, L&... ws) {
   for (std::size_t j = 0; j < 3; ++j) {
-    auto& s = ws.kinematics.struts[j];
-    f(ws.dynamics.drive_force[j]);
-    f(s.extension_rate);
-    f(s.extension);
-    f(s.angle_a);
-    f(s.angle_b);
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) f(s.rotation(r, c));
-    for (int i = 0; i < 3; ++i) f(ws.dynamics.prismatic_force[j][i]);
+    f(ws.dynamics.drive_force[j]...);
+    f(ws.kinematics.struts[j].extension_rate...);
+    f(ws.kinematics.struts[j].extension...);
+    f(ws.kinematics.struts[j].angle_a...);
+    f(ws.kinematics.struts[j].angle_b...);
+    node_layout::mat3(f, ws.kinematics.struts[j].rotation...);
+    node_layout::vec3(f, ws.dynamics.prismatic_force[j]...);
   }
 }
+/// Calls f(x) for every scalar that sample_terms reads of a LegSample (for_each_input_of on one).
+template <class L, class F> void for_each_input(L& ws, F&& f) { for_each_input_of(f, ws); }
 inline constexpr int kInputCount = 3 * 17;
 
-/// Calls f(x) for every output of sample_terms: each actuator's terms, then the margins.
-template <class T, class F> void for_each_output(T& terms, F&& f) {
-  for (auto& a : terms.actuators) {
-    f(a.friction);
-    f(a.force);
-    f(a.power);
-    f(a.current);
-    f(a.electrical);
-    f(a.integrand);
+/// Calls f(x, y, ...) for every output of sample_terms, on the same entry of
+/// each of the SampleTerms: each actuator's terms, then the margins.
+template <class F, class... T> void for_each_output_of(F&& f, T&... terms) {
+  for (std::size_t j = 0; j < 3; ++j) {
+    f(terms.actuators[j].friction...);
+    f(terms.actuators[j].force...);
+    f(terms.actuators[j].power...);
+    f(terms.actuators[j].current...);
+    f(terms.actuators[j].electrical...);
+    f(terms.actuators[j].integrand...);
   }
-  for (auto& m : terms.margins) f(m);
+  for (std::size_t m = 0; m < static_cast<std::size_t>(kMarginsPerSample); ++m) f(terms.margins[m]...);
 }
+/// Calls f(x) for every output of sample_terms (for_each_output_of on one).
+template <class T, class F> void for_each_output(T& terms, F&& f) { for_each_output_of(f, terms); }
 inline constexpr int kOutputCount = 3 * 6 + kMarginsPerSample;
 
 }  // namespace terms_node_detail
