@@ -18,6 +18,14 @@ struct Primal {
   Vec3 foot = Vec3::Zero();
 };
 
+/// A thread's structs for the reverse, made once instead of per call: each
+/// call sets what leg_dynamics_reverse reads (the inputs, the kept values,
+/// the outputs' adjoints) and zeroes the inputs' adjoints, all it adds to.
+struct ReverseScratch {
+  Primal p, bar;
+  LegDynamics<double> d, seed;
+};
+
 /// What leg_dynamics_reverse reads of the forward's result, after the inputs in the node's values.
 template <class F, class D> void for_each_kept(F&& f, D& d) {
   for (auto& w : d.inertial) {
@@ -32,12 +40,13 @@ constexpr int kKeptCount = kBodyCount * 6 + 6 + 9;
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
-  Primal p, bar;  // the inputs' values and adjoints, in one walk
+  thread_local ReverseScratch s;
+  Primal &p = s.p, &bar = s.bar;  // the inputs' values and adjoints, in one walk
   node_layout::PrimalReader read{values};
   node_detail::for_each_input_of(read, p, bar);
-  LegDynamics<double> d;
+  LegDynamics<double>& d = s.d;
   for_each_kept([&](double& x) { x = *read.value++; }, d);
-  LegDynamics<double> seed;
+  LegDynamics<double>& seed = s.seed;
   node_detail::for_each_output(seed, [&](double& x) { x = *output_adjoint++; });
   leg_dynamics_reverse(leg, p.k, p.base, p.foot, d, seed, bar.k, bar.base, bar.foot);
   node_detail::for_each_input(bar.k, bar.base, bar.foot, node_layout::AdjointAdder{inputs, adjoint});

@@ -18,14 +18,23 @@ template <class V, class... F> void for_each_input_of(V&& f, F&... foot) {
   node_layout::vec3(f, foot.acceleration...);
 }
 
+/// A thread's structs for the reverse, made once instead of per call: each
+/// call sets the inputs, the forward's result and the outputs' adjoints; the
+/// seed's other fields (the copies) stay zero.
+struct ReverseScratch {
+  FootSample<double> foot, bar;
+  LegKinematics<double> k, seed;
+  ReverseScratch() { kinematics_node::zero(seed); }
+};
+
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
-  FootSample<double> foot, bar;
+  thread_local ReverseScratch s;
+  FootSample<double> &foot = s.foot, &bar = s.bar;
   node_layout::PrimalReader read{values};
   for_each_input_of(read, foot, bar);
-  LegKinematics<double> k, seed;
-  kinematics_node::zero(seed);
+  LegKinematics<double> &k = s.k, &seed = s.seed;
   kinematics_node::for_each_output_of(
       [&](double& x, double& x_bar) {
         x = *read.value++;
