@@ -294,7 +294,7 @@ double phase_energy_reverse(const RowContext& c, const PhaseMotion<double>& m, c
   tape.reset_adjoints();
   const int N = c.gait.samples_per_phase;
   double sum = 0.0;  // sum_k w_k integrand_k
-  LanderSample<T> s;  // phase_motion resets it at every sample
+  LanderSample<T> s;  // not reset between samples: phase_motion and the solve write all of it
   std::array<SampleTerms<T>, kLegCount> terms;
   for (int k = 0; k <= N; ++k) {
     const T integrand = sample_integrand(c, p, path ? &*path : nullptr, k, s, terms);

@@ -5,8 +5,6 @@
 // axis (minimum jerk); swing foot: the quintic via-point spline
 // from lift-off to touch-down, via heights above the straight step line.
 #include <array>
-#include <new>
-#include <type_traits>
 #include <vector>
 
 #include "landergait/trajectory/foot_path.hpp"
@@ -45,15 +43,18 @@ template <class S> FootPath<S> swing_foot_path(const PhaseMotion<S>& p) {
   return FootPath<S>(p.duration, p.swing_step, via);
 }
 
-/// Pose and feet (forces zero) at time tau into the phase; s.time = start + tau.
+/// The sample's inputs at time tau into the phase: s.time = start + tau, all
+/// of s.pose (the body level, not turning) and all of s.feet (position,
+/// stance, velocity and acceleration of the swing foot, zero for a stance
+/// foot, every force zero). Everything else of `s` (bases, legs, leg_on_body,
+/// body_inertial, body_required) is left as it was: solve_lander_dynamics
+/// writes all of it, so a sample reused from an earlier one is not reset
+/// (for a taped scalar the reset was ~9 % of the cycle gradient; a field read
+/// before it is written here or by the solve would carry a stale tape index).
 /// `swing_path` is swing_foot_path(p), made once for all of a phase's samples
 /// (its spline factorisation costs more than a sample); nullptr in a shift.
 template <class S>
 void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, const FootPath<S>* swing_path, LanderSample<S>& s) {
-  // A fresh sample, made in place: `s = LanderSample<S>()` built a temporary
-  // and copied it (for a taped scalar ~3 % of the cycle gradient).
-  static_assert(std::is_trivially_destructible<LanderSample<S>>::value, "phase_motion remakes the sample in place");
-  new (&s) LanderSample<S>();
   s.time = start + tau;
   // Body: the rest-to-rest quintic s(u) = 10u^3 - 15u^4 + 6u^5 in closed form:
   // the same curve as a FootPath without via points, at a fraction of the cost.
@@ -65,9 +66,16 @@ void phase_motion(const PhaseMotion<S>& p, const S& start, const S& tau, const F
   s.pose.position = p.body_from + progress * shift;
   s.pose.velocity = rate * shift;
   s.pose.acceleration = curvature * shift;
+  s.pose.rotation.setIdentity();
+  s.pose.angular_velocity.setZero();
+  s.pose.angular_acceleration.setZero();
   for (std::size_t i = 0; i < s.feet.size(); ++i) {
-    s.feet[i].position = p.feet[i];
-    s.feet[i].stance = static_cast<int>(i) != p.swing_leg;
+    LanderFoot<S>& f = s.feet[i];
+    f.stance = static_cast<int>(i) != p.swing_leg;
+    f.position = p.feet[i];
+    f.velocity.setZero();
+    f.acceleration.setZero();
+    f.force.setZero();
   }
   if (p.swing_leg < 0) return;
   if (!swing_path) throw InputError("phase_motion: a swing phase without its foot path");
