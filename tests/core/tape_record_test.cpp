@@ -1,5 +1,7 @@
 // The tape's one-step record of a one/two-operand statement (tape_scalar.hpp)
-// against the general push/close form, and the factor-once elimination of
+// against the general push/close form, the adjoints' rule across rewinds
+// (sweep_and_clear leaves a swept sample's adjoints zero, rewind keeps the
+// buffer and zeroes only what a plain sweep left), and the factor-once elimination of
 // the distribution's KKT system (foot_force_distribution.hpp, DenseLu)
 // against the one-pass elimination it replaced, to the last bit.
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 
 using namespace landergait;
 using autodiff::Tape;
+using autodiff::Taped;
 
 namespace {
 
@@ -115,6 +118,84 @@ void check_dense_lu(const KktMatrix& A, const KktColumns& B) {
 }
 
 }  // namespace
+
+/// A sample of `length` statements on x, y (and a node of two outputs), its
+/// output's index: longer samples reach past the adjoints of shorter ones.
+int record_sample(const Taped& x, const Taped& y, int length) {
+  Taped z = x * y + Taped(0.5);
+  for (int k = 0; k < length; ++k) z = k % 2 == 0 ? z * x + y : sin(z) - y * Taped(0.25 * k);
+  const double v[2] = {z.a, x.a};
+  const std::int32_t in[2] = {z.index, x.index};
+  const auto reverse = [](const void*, const double* values, const std::int32_t* inputs, const double* bar, double* a) {
+    a[inputs[0]] += bar[0] * values[1] + bar[1];  // outputs z x, z + x
+    a[inputs[1]] += bar[0] * values[0] + bar[1];
+  };
+  const int first = autodiff::Tape::active()->node(reverse, nullptr, v, 2, in, 2, 2);
+  return (Taped(v[0] * v[1], first) * Taped(v[0] + v[1], first + 1)).index;
+}
+
+TEST(TapeAdjoints, SweepAndClearLeavesRewoundSamplesZero) {
+  // Samples of several lengths after a shared part, each swept back to it
+  // and rewound, the adjoints kept across them: the shared adjoints are
+  // those of fresh tapes' sums, bit for bit, and every adjoint past the
+  // shared part is zero after each sweep_and_clear.
+  const std::array<int, 5> lengths{{40, 7, 90, 3, 60}};
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  const Taped x = Taped::variable(0.7), y = Taped::variable(-0.4);
+  const Taped u = x * y, w = sin(x) + y;  // the shared part
+  const int shared = tape.size();
+  tape.reset_adjoints();
+  double ref_x = 0.0, ref_y = 0.0;
+  for (std::size_t s = 0; s < lengths.size(); ++s) {
+    const double weight = 0.5 + static_cast<double>(s);
+    const int out = record_sample(u, w, lengths[s]);
+    tape.extend_adjoints();
+    ASSERT_GE(tape.adjoint.size(), static_cast<std::size_t>(tape.size()));
+    for (std::size_t i = static_cast<std::size_t>(shared); i < tape.adjoint.size(); ++i) ASSERT_EQ(tape.adjoint[i], 0.0) << "sample " << s << ", " << i;
+    tape.adjoint[static_cast<std::size_t>(out)] = weight;
+    tape.sweep_and_clear(shared);
+    for (std::size_t i = static_cast<std::size_t>(shared); i < tape.adjoint.size(); ++i) EXPECT_EQ(tape.adjoint[i], 0.0) << "sample " << s << ", " << i;
+    tape.rewind(shared);
+    // The same sample alone on a fresh tape, swept to its inputs.
+    Tape fresh;
+    const autodiff::ActiveTape on_fresh(fresh);
+    const Taped fx = Taped::variable(0.7), fy = Taped::variable(-0.4);
+    const Taped fu = fx * fy, fw = sin(fx) + fy;
+    const int fout = record_sample(fu, fw, lengths[s]);
+    fresh.reset_adjoints();
+    fresh.adjoint[static_cast<std::size_t>(fout)] = weight;
+    fresh.sweep(0);
+    ref_x += fresh.adjoint[static_cast<std::size_t>(fx.index)];
+    ref_y += fresh.adjoint[static_cast<std::size_t>(fy.index)];
+  }
+  tape.sweep(0);
+  EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(x.index)], ref_x, 1e-13 * std::abs(ref_x));
+  EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(y.index)], ref_y, 1e-13 * std::abs(ref_y));
+  EXPECT_NE(ref_x, 0.0);
+}
+
+TEST(TapeAdjoints, RewindAfterAPlainSweepZeroesTheRewoundAdjoints) {
+  // A plain sweep leaves the sample's adjoints non-zero: rewind zeroes them,
+  // so the next, shorter sample starts from zeros too.
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  const Taped x = Taped::variable(0.7), y = Taped::variable(-0.4);
+  const int shared = tape.size();
+  tape.reset_adjoints();
+  const int out = record_sample(x, y, 30);
+  tape.extend_adjoints();
+  tape.adjoint[static_cast<std::size_t>(out)] = 1.0;
+  tape.sweep(shared);
+  bool dirty = false;
+  for (std::size_t i = static_cast<std::size_t>(shared); i < tape.adjoint.size(); ++i) dirty = dirty || tape.adjoint[i] != 0.0;
+  EXPECT_TRUE(dirty);
+  tape.rewind(shared);
+  for (std::size_t i = static_cast<std::size_t>(shared); i < tape.adjoint.size(); ++i) EXPECT_EQ(tape.adjoint[i], 0.0) << i;
+  record_sample(x, y, 5);
+  tape.extend_adjoints();
+  for (std::size_t i = static_cast<std::size_t>(shared); i < tape.adjoint.size(); ++i) EXPECT_EQ(tape.adjoint[i], 0.0) << i;
+}
 
 TEST(DenseLu, SolvesAsTheOnePassEliminationAndTransposed) {
   // DenseLu's solve (and solve_dense, and the constructor with b) must give

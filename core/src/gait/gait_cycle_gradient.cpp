@@ -301,7 +301,7 @@ double phase_energy_reverse(const RowContext& c, const PhaseMotion<double>& m, c
     sum += trapezoid_weight(k, N) * integrand.a;
     tape.extend_adjoints();
     if (!integrand.constant()) tape.adjoint[static_cast<std::size_t>(integrand.index)] = trapezoid_weight(k, N) * m.duration / N;
-    tape.sweep(shared);
+    tape.sweep_and_clear(shared);  // leaves the sample's adjoints zero: the next needs no zero-fill
     tape.rewind(shared);
   }
   // energy = duration / N * sum: the duration's explicit part, then the shared part's sweep.

@@ -19,6 +19,7 @@
 // sample's part is swept and dropped while the phase's shared part stays.
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -94,7 +95,10 @@ class Tape {
     statements_ = s + 1;
     return s;
   }
-  /// Drop every statement from `checkpoint` on (their adjoints too).
+  /// Drop every statement from `checkpoint` on. The adjoint buffer keeps its
+  /// size (no zero-fill per sample): entries from `checkpoint` on must be
+  /// zero for the next recording, and are once sweep_and_clear(to <= checkpoint)
+  /// swept them; otherwise (a plain sweep, a seed not swept) they are zeroed here.
   void rewind(int checkpoint) {
     while (!nodes_.empty() && nodes_.back().first_output >= checkpoint) {
       node_values_.resize(nodes_.back().values);
@@ -103,25 +107,34 @@ class Tape {
     }
     statements_ = checkpoint;
     operations_ = begin_[static_cast<std::size_t>(checkpoint)];
-    if (adjoint.size() > static_cast<std::size_t>(checkpoint)) adjoint.resize(static_cast<std::size_t>(checkpoint));
+    if (zero_from_ > checkpoint && adjoint.size() > static_cast<std::size_t>(checkpoint))
+      std::fill(adjoint.begin() + checkpoint, adjoint.end(), 0.0);
+    zero_from_ = std::min(zero_from_, checkpoint);
   }
   /// Zero adjoints for every statement now on the tape.
-  void reset_adjoints() { adjoint.assign(static_cast<std::size_t>(size()), 0.0); }
-  /// Grow the adjoints with zeros to the tape's size (after a rewind and re-record).
-  void extend_adjoints() { adjoint.resize(static_cast<std::size_t>(size()), 0.0); }
+  void reset_adjoints() {
+    adjoint.assign(static_cast<std::size_t>(size()), 0.0);
+    zero_from_ = 0;
+  }
+  /// Adjoints for every statement now on the tape: those past the buffer's
+  /// end are added as zeros (after a rewind and a longer re-record); the
+  /// rewound ones are zero already (rewind).
+  void extend_adjoints() {
+    if (adjoint.size() < static_cast<std::size_t>(size())) adjoint.resize(static_cast<std::size_t>(size()), 0.0);
+  }
   /// Propagate the adjoints of statements [to, end) onto their operands, last first.
   /// Nodes (below) run their reverse when the sweep reaches their outputs;
   /// `to` must not fall inside a node's outputs.
   void sweep(int to) {
-    int end = size();
-    for (std::size_t n = nodes_.size(); n > 0 && nodes_[n - 1].first_output >= to; --n) {
-      const Node& node = nodes_[n - 1];
-      sweep_statements(node.first_output + node.output_count, end);
-      node.reverse(node.context, node_values_.data() + node.values, node_inputs_.data() + node.inputs,
-                   adjoint.data() + node.first_output, adjoint.data());
-      end = node.first_output;
-    }
-    sweep_statements(to, end);
+    sweep_nodes<false>(to);
+    zero_from_ = std::max(zero_from_, size());
+  }
+  /// The same, zeroing each statement's adjoint once it is read (a node's
+  /// outputs' once its reverse has run): the adjoints of [to, end) are left
+  /// zero, so a rewind to `to` or later needs no zero-fill.
+  void sweep_and_clear(int to) {
+    sweep_nodes<true>(to);
+    if (zero_from_ <= size()) zero_from_ = to;
   }
 
   /// A node: `output_count` statements computed together from the values at
@@ -172,8 +185,20 @@ class Tape {
     if (operations_ + 2 > operation_capacity_) grow();
     if (static_cast<std::size_t>(statements_) + 2 > statement_capacity_) grow_statements();
   }
+  template <bool Clear> void sweep_nodes(int to) {
+    int end = size();
+    for (std::size_t n = nodes_.size(); n > 0 && nodes_[n - 1].first_output >= to; --n) {
+      const Node& node = nodes_[n - 1];
+      sweep_statements<Clear>(node.first_output + node.output_count, end);
+      double* out = adjoint.data() + node.first_output;
+      node.reverse(node.context, node_values_.data() + node.values, node_inputs_.data() + node.inputs, out, adjoint.data());
+      if (Clear) std::fill(out, out + node.output_count, 0.0);
+      end = node.first_output;
+    }
+    sweep_statements<Clear>(to, end);
+  }
   /// Propagate statements [from, end) onto their operands, last first.
-  void sweep_statements(int from, int end) {
+  template <bool Clear> void sweep_statements(int from, int end) {
     double* a = adjoint.data();
     const std::int32_t* index = index_.data();
     const double* partial = partial_.data();
@@ -182,6 +207,7 @@ class Tape {
     for (int i = end - 1; i >= from; --i) {
       const std::uint32_t first = begin[i];
       const double g = a[i];
+      if (Clear) a[i] = 0.0;  // its operands come before it: nothing adds to it again
       if (g != 0.0)
         for (std::uint32_t o = first; o < last; ++o) a[index[o]] += partial[o] * g;
       last = first;
@@ -203,6 +229,9 @@ class Tape {
   std::size_t statement_capacity_ = begin_.size();
   int statements_ = 0;
   std::size_t operations_ = 0;
+  /// Every adjoint from this index on is zero (as far as sweeps and rewinds
+  /// know: a seed written into `adjoint` counts until it is swept).
+  int zero_from_ = 0;
 };
 
 /// A value on the active tape. Comparisons compare values (as for a Jet).
