@@ -10,12 +10,37 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "landergait/common/lu_solve.hpp"
 #include "landergait/trajectory/quintic_segment.hpp"
 
 namespace landergait {
+
+/// The spline's system A a = b (below): factorised once per change of times,
+/// solved per change of values. A plain or Jet scalar runs Eigen's LU on it;
+/// on a recorded pass (autodiff::Taped) the overloads below make the solve
+/// one tape node instead of the recorded elimination, found by
+/// argument-dependent lookup.
+template <class Matrix> void factorise_spline_system(const Matrix& A, Eigen::PartialPivLU<Matrix>& lu) { lu.compute(A); }
+template <class Matrix, class Rhs>
+typename Rhs::PlainObject solve_spline_system(const Matrix& /*A*/, const Eigen::PartialPivLU<Matrix>& lu, const Rhs& b) {
+  return lu_solve(lu, b);  // not lu.solve: see lu_solve.hpp
+}
+
+namespace autodiff {
+struct Taped;
+using SplineMatrix = Eigen::Matrix<Taped, Eigen::Dynamic, Eigen::Dynamic>;
+using SplineVector = Eigen::Matrix<Taped, Eigen::Dynamic, 1>;
+/// Nothing: the solve's node factorises A's values (core/src/trajectory/spline_system_node.cpp).
+void factorise_spline_system(const SplineMatrix& A, Eigen::PartialPivLU<SplineMatrix>& lu);
+/// a = A^-1 b as one tape node (autodiff/dense_solve_node.hpp): the double
+/// path's LU on the values, the implicit-function theorem in reverse.
+SplineVector solve_spline_system(const SplineMatrix& A, const Eigen::PartialPivLU<SplineMatrix>& lu, const SplineVector& b);
+/// The same for each column of B.
+SplineMatrix solve_spline_system(const SplineMatrix& A, const Eigen::PartialPivLU<SplineMatrix>& lu, const SplineMatrix& B);
+}  // namespace autodiff
 
 /// Velocity and acceleration imposed at the two ends (zero: start and stop at rest).
 template <class Scalar>
@@ -351,7 +376,7 @@ class QuinticSpline {
       if (j >= 1) rhs(end_value_row(j - 1), knots + j) = Scalar(1.0);
       if (j <= n - 1) rhs(start_value_row(j), knots + j) = Scalar(1.0);
     }
-    return lu_solve(lu_, rhs);
+    return solve_spline_system(system_, lu_, rhs);
   }
 
  private:
@@ -409,7 +434,8 @@ class QuinticSpline {
         A(boundary_row(3), 6 * (n - 1) + j) = Scalar(trajectory_detail::falling_factorial(j, 2));
       }
     }
-    lu_.compute(A);
+    factorise_spline_system(A, lu_);
+    system_ = std::move(A);
   }
 
   Vector right_hand_side() const {
@@ -428,7 +454,7 @@ class QuinticSpline {
   }
 
   void solve() {
-    const Vector a = lu_solve(lu_, right_hand_side());  // not lu_.solve: see lu_solve.hpp
+    const Vector a = solve_spline_system(system_, lu_, right_hand_side());
     const int n = segment_count();
     coefficients_.resize(6, n);
     for (int k = 0; k < n; ++k) coefficients_.col(k) = a.segment(6 * k, 6);
@@ -597,6 +623,7 @@ class QuinticSpline {
   std::vector<Scalar> times_;
   std::vector<Scalar> values_;
   EndConditions end_conditions_;
+  Matrix system_;  ///< A, kept for a solve that needs it (a tape node)
   Eigen::PartialPivLU<Matrix> lu_;
   Eigen::Matrix<Scalar, 6, Eigen::Dynamic> coefficients_;
 };
