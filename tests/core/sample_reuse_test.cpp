@@ -43,12 +43,9 @@ template <class S, class F, class B> void for_each_field(LanderSample<S>& s, F&&
     vec(w.moment);
   };
   f(s.time);
-  vec(s.pose.position);
-  vec(s.pose.velocity);
-  vec(s.pose.acceleration);
-  mat(s.pose.rotation);
-  vec(s.pose.angular_velocity);
-  vec(s.pose.angular_acceleration);
+  BodyPose<S>& pose = s.pose;
+  for (Vec3T<S>* v : {&pose.position, &pose.velocity, &pose.acceleration, &pose.angular_velocity, &pose.angular_acceleration}) vec(*v);
+  mat(pose.rotation);
   for (auto& foot : s.feet) {
     b(foot.stance);
     vec(foot.position);
@@ -58,12 +55,8 @@ template <class S, class F, class B> void for_each_field(LanderSample<S>& s, F&&
   }
   for (auto& base : s.bases) {
     mat(base.rotation);
-    vec(base.origin);
-    vec(base.motion.angular_velocity);
-    vec(base.motion.angular_acceleration);
-    vec(base.motion.velocity);
-    vec(base.motion.acceleration);
-    vec(base.motion.gravity);
+    BaseMotion<S>& m = base.motion;
+    for (Vec3T<S>* v : {&base.origin, &m.angular_velocity, &m.angular_acceleration, &m.velocity, &m.acceleration, &m.gravity}) vec(*v);
   }
   for (auto& leg : s.legs) {
     f(leg.foot.time);
