@@ -322,7 +322,7 @@ TEST(LegDynamicsNode, MovingLanderOnTheTapeIsTheJet) {
     const autodiff::ActiveTape on(tape);
     const Taped x = Taped::variable(t);
     const Taped y = lander_output(m, x);
-    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(3 * kLegCount));  // per leg: its kinematics, its Newton-Euler, its wrench on the body
+    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(4 * kLegCount));  // per leg: its base and foot in O0, its kinematics, its Newton-Euler, its wrench on the body
     EXPECT_NEAR(y.a, j.a, 1e-12 * std::abs(j.a));
     tape.reset_adjoints();
     tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;

@@ -84,4 +84,25 @@ FootSample<S> foot_relative_to_base(const LegBase<S>& base, const S& time, const
   return f;
 }
 
+/// Leg `leg`'s base frame (leg_base) and the foot moving with (p, v, a) in W
+/// seen from it (foot_relative_to_base), what solve_lander_dynamics needs
+/// of each leg before its kinematics.
+template <class S>
+void leg_base_and_foot(const LegModel& leg, const BodyPose<S>& pose, const Vec3& gravity_world, const S& time,
+                       const Vec3T<S>& p, const Vec3T<S>& v, const Vec3T<S>& a, LegBase<S>& base, FootSample<S>& foot) {
+  base = leg_base(leg, pose, gravity_world);
+  foot = foot_relative_to_base(base, time, p, v, a);
+}
+
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), a leg's base frame and its foot seen
+/// from it are a single tape node with a hand-written reverse
+/// (core/src/dynamics/leg_base_node.cpp): found by argument-dependent lookup
+/// wherever leg_base_and_foot would run with Taped.
+void leg_base_and_foot(const LegModel& leg, const BodyPose<Taped>& pose, const Vec3& gravity_world, const Taped& time,
+                       const Vec3T<Taped>& p, const Vec3T<Taped>& v, const Vec3T<Taped>& a, LegBase<Taped>& base,
+                       FootSample<Taped>& foot);
+}  // namespace autodiff
+
 }  // namespace landergait

@@ -81,9 +81,8 @@ template <class S> void solve_lander_dynamics(const LanderModel& lander, LanderS
       foot.force.setZero();
     }
     LegBase<S>& base = out.bases[i];
-    base = leg_base(leg, out.pose, g);
     LegSample<S>& s = out.legs[i];
-    s.foot = foot_relative_to_base(base, out.time, foot.position, foot.velocity, foot.acceleration);
+    leg_base_and_foot(leg, out.pose, g, out.time, foot.position, foot.velocity, foot.acceleration, base, s.foot);
     solve_leg_kinematics(leg, s.foot, s.kinematics);
     solve_leg_dynamics(leg, s.kinematics, base.motion, Vec3T<S>(base.rotation.transpose() * foot.force), s.dynamics);
     out.leg_on_body[i] = leg_wrench_on_body(leg, base, s.dynamics);
