@@ -107,6 +107,7 @@ template <class S> Mat3T<S> foot_force_drive_jacobian(const LegModel& /*leg*/, c
 template <class S>
 DistributionProblemT<S> unloaded_distribution_problem(const LanderModel& lander, const DistributionOptions& options,
                                                       LanderSample<S>& s) {
+  using detail::foot_force_drive_jacobian;  // unqualified below: for Taped, ADL finds the node
   DistributionProblemT<S> p;
   for (auto& f : s.feet) f.force.setZero();
   solve_lander_dynamics(lander, s);
@@ -121,7 +122,7 @@ DistributionProblemT<S> unloaded_distribution_problem(const LanderModel& lander,
     const int k = p.stance_count++;
     p.stance_legs[static_cast<std::size_t>(k)] = i;
     const LegSample<S>& ls = s.legs[iu];
-    p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) = detail::foot_force_drive_jacobian(lander.legs[iu], ls.kinematics, s.bases[iu].rotation);
+    p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) = foot_force_drive_jacobian(lander.legs[iu], ls.kinematics, s.bases[iu].rotation);
     for (int j = 0; j < 3; ++j) {
       p.drive_at_zero(3 * k + j) = ls.dynamics.drive_force[static_cast<std::size_t>(j)];
       p.weights(3 * k + j) = options.weights[iu][static_cast<std::size_t>(j)];
@@ -365,6 +366,16 @@ struct DistributionSummary {
   int active_facets = 0;          ///< friction-pyramid facets held (friction-aware)
   int active_normals = 0;         ///< stance feet held at the minimum normal force (friction-aware)
 };
+
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), a stance leg's drive Jacobian is a
+/// single tape node with a hand-written reverse
+/// (core/src/dynamics/drive_jacobian_node.cpp): found by argument-dependent
+/// lookup in unloaded_distribution_problem, so every translation unit gets
+/// the same function.
+Mat3T<Taped> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<Taped>& k, const Mat3T<Taped>& rotation);
+}  // namespace autodiff
 
 /// Set the stance feet's forces of `sample` to the distribution and re-solve
 /// it. Throws InputError naming the time when the support cannot balance the
