@@ -143,6 +143,31 @@ DistributionProblemT<S> distribution_problem(const LanderModel& lander, const Di
   return unloaded_distribution_problem(lander, options, s);
 }
 
+/// One stance leg's part of add_foot_forces_to_drives: its drive forces
+/// f = f0 + J F and prismatic forces from the foot force F (W), `rotation`
+/// its base's (O0 to W); sets leg.dynamics' foot_force, drive_force and
+/// prismatic_force.
+template <class S>
+void add_foot_force_to_leg(const Vec3T<S>& f0, const Mat3T<S>& J, const Vec3T<S>& force, const Mat3T<S>& rotation,
+                           LegSample<S>& leg) {
+  LegDynamics<S>& d = leg.dynamics;
+  d.foot_force = rotation.transpose() * force;
+  const Vec3T<S> change = J * force;
+  for (std::size_t j = 0; j < 3; ++j) d.drive_force[j] = f0(static_cast<Eigen::Index>(j)) + change(static_cast<Eigen::Index>(j));
+  d.prismatic_force[0] -= d.foot_force;
+  for (std::size_t j = 1; j < 3; ++j) d.prismatic_force[j] += change(static_cast<Eigen::Index>(j)) * leg.kinematics.struts[j].rotation.col(0);
+}
+
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), one stance leg's load by its foot
+/// force is a single tape node with a hand-written reverse
+/// (core/src/dynamics/foot_load_node.cpp): found by argument-dependent lookup
+/// in add_foot_forces_to_drives.
+void add_foot_force_to_leg(const Vec3T<Taped>& f0, const Mat3T<Taped>& J, const Vec3T<Taped>& force,
+                           const Mat3T<Taped>& rotation, LegSample<Taped>& leg);
+}  // namespace autodiff
+
 /// Loads `s`, solved with no foot force (unloaded_distribution_problem, whose
 /// maps are `p`), with the stance feet's forces F (3 per stance block) by the
 /// legs' affine maps instead of a second solve, for what the energy terms read
@@ -162,13 +187,9 @@ void add_foot_forces_to_drives(const DistributionProblemT<S>& p, const Forces& F
     const auto i = static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)]);
     const Vec3T<S> force = F.template segment<3>(3 * k);
     s.feet[i].force = force;
-    LegSample<S>& leg = s.legs[i];
-    LegDynamics<S>& d = leg.dynamics;
-    d.foot_force = s.bases[i].rotation.transpose() * force;
-    const Vec3T<S> change = p.drive_jacobian.template block<3, 3>(3 * k, 3 * k) * force;
-    for (std::size_t j = 0; j < 3; ++j) d.drive_force[j] = p.drive_at_zero(3 * k + static_cast<Eigen::Index>(j)) + change(static_cast<Eigen::Index>(j));
-    d.prismatic_force[0] -= d.foot_force;
-    for (std::size_t j = 1; j < 3; ++j) d.prismatic_force[j] += change(static_cast<Eigen::Index>(j)) * leg.kinematics.struts[j].rotation.col(0);
+    const Vec3T<S> f0 = p.drive_at_zero.template segment<3>(3 * k);
+    const Mat3T<S> J = p.drive_jacobian.template block<3, 3>(3 * k, 3 * k);
+    add_foot_force_to_leg(f0, J, force, s.bases[i].rotation, s.legs[i]);  // for Taped, ADL finds the node
   }
 }
 

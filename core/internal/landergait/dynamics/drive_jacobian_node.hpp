@@ -7,7 +7,8 @@
 // reads: the main strut's Hooke axes, end point and axis, the auxiliary
 // struts' axes, the ball centres (O0) and the base rotation (entries
 // independent). Templated on the scalar, branch-free, allocation-free.
-// docs/dynamics.md, "The drive Jacobian as a tape node".
+// docs/dynamics.md, "The drive Jacobian and the foot forces' load as tape
+// nodes".
 #include "landergait/dynamics/foot_force_distribution.hpp"
 
 namespace landergait {
