@@ -11,6 +11,7 @@
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/drive_jacobian_node.hpp"
+#include "node_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -110,14 +111,7 @@ TEST(DriveJacobianNode, AdjointsAreCentralDifferences) {
     drive_jacobian_node_detail::for_each_output(J, [&](double& y) { sum += kWeights[o++] * y; });
     return sum;
   };
-  const double scale = g.cwiseAbs().maxCoeff();
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
-    std::vector<double> xp = x, xm = x;
-    xp[i] += h;
-    xm[i] -= h;
-    EXPECT_NEAR(g(static_cast<Eigen::Index>(i)), (weighted(xp) - weighted(xm)) / (2.0 * h), 1e-6 * scale) << "input " << i;
-  }
+  test::expect_central_differences(x, g, weighted);
 }
 
 TEST(DriveJacobianNode, ConstantInputsRecordNothing) {

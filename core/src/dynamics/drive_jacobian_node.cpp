@@ -4,7 +4,7 @@
 // hand-written vector-Jacobian product from the kept inputs.
 #include "landergait/dynamics/drive_jacobian_node.hpp"
 
-#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/autodiff/node_wiring.hpp"
 
 namespace landergait {
 namespace autodiff {
@@ -19,58 +19,31 @@ using drive_jacobian_node_detail::kOutputCount;
 struct Primal {
   LegKinematics<double> k;
   Mat3 rotation;
+  template <class F> void visit(F&& f) { drive_jacobian_node_detail::for_each_input(k, rotation, f); }
 };
-Primal& scratch(int which) {
-  thread_local Primal p[2];
-  return p[which];
-}
-void unpack(const double* values, Primal& p) {
-  int i = 0;
-  drive_jacobian_node_detail::for_each_input(p.k, p.rotation, [&](double& x) { x = values[i++]; });
-}
 
 void reverse(const void* /*context*/, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
-  Primal& p = scratch(0);
-  Primal& bar = scratch(1);
-  unpack(values, p);
-  drive_jacobian_node_detail::for_each_input(bar.k, bar.rotation, [](double& x) { x = 0.0; });
+  const NodeReverseScratch<Primal> scratch(values);
+  Primal& p = scratch.primal;
+  Primal& bar = scratch.bar;
   Mat3 J_bar;
-  int o = 0;
-  drive_jacobian_node_detail::for_each_output(J_bar, [&](double& x) { x = output_adjoint[o++]; });
+  unpack_node_values(output_adjoint, [&](auto&& f) { drive_jacobian_node_detail::for_each_output(J_bar, f); });
   foot_force_drive_jacobian_reverse(p.k, p.rotation, J_bar, bar.k, bar.rotation);
-  int i = 0;
-  drive_jacobian_node_detail::for_each_input(bar.k, bar.rotation, [&](double& x) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += x;
-  });
+  scatter_input_adjoints(inputs, adjoint, [&](auto&& f) { bar.visit(f); });
 }
 
 }  // namespace
 
 Mat3T<Taped> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<Taped>& k, const Mat3T<Taped>& rotation) {
-  std::array<double, kInputCount> values;
-  std::array<std::int32_t, kInputCount> inputs;
-  int i = 0;
-  bool on_tape = false;
-  drive_jacobian_node_detail::for_each_input(k, rotation, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
-  Primal& p = scratch(0);
-  unpack(values.data(), p);
-  const Mat3 J = landergait::detail::foot_force_drive_jacobian(leg, p.k, p.rotation);
-  int first = -1;  // no input on the tape: a constant J
-  if (on_tape)
-    first = Tape::active()->node(&reverse, nullptr, values.data(), values.size(), inputs.data(), inputs.size(), kOutputCount);
+  const NodeInputs<kInputCount> in([&](auto&& f) { drive_jacobian_node_detail::for_each_input(k, rotation, f); });
+  Primal& p = node_scratch<Primal>(0);
+  unpack_node_values(in.values.data(), [&](auto&& f) { p.visit(f); });
+  Mat3 J = landergait::detail::foot_force_drive_jacobian(leg, p.k, p.rotation);
   Mat3T<Taped> out;
-  int o = 0;
-  drive_jacobian_node_detail::for_each_output(out, [&](Taped& x) {
-    const double v = J(o % 3, o / 3);  // the output layout is column by column
-    x = first < 0 ? Taped(v) : Taped(v, first + o);
-    ++o;
-  });
+  set_node_outputs<kOutputCount>(in.record(&reverse, nullptr, kOutputCount),
+                                 [&](auto&& f) { drive_jacobian_node_detail::for_each_output(J, f); },
+                                 [&](auto&& f) { drive_jacobian_node_detail::for_each_output(out, f); });
   return out;
 }
 

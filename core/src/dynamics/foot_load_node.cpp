@@ -4,7 +4,7 @@
 // hand-written vector-Jacobian product from the kept inputs.
 #include "landergait/dynamics/foot_load_node.hpp"
 
-#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/autodiff/node_wiring.hpp"
 
 namespace landergait {
 namespace autodiff {
@@ -19,61 +19,31 @@ struct Primal {
   Vec3 f0, force;
   Mat3 J, rotation;
   LegSample<double> leg;
+  template <class F> void visit(F&& f) { foot_load_node_detail::for_each_input(f0, J, force, rotation, leg, f); }
 };
-Primal& scratch(int which) {
-  thread_local Primal p[2];
-  return p[which];
-}
-template <class F> void for_each_input(Primal& p, F&& f) { foot_load_node_detail::for_each_input(p.f0, p.J, p.force, p.rotation, p.leg, f); }
-void unpack(const double* values, Primal& p) {
-  int i = 0;
-  for_each_input(p, [&](double& x) { x = values[i++]; });
-}
 
 void reverse(const void* /*context*/, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
-  Primal& p = scratch(0);
-  Primal& bar = scratch(1);
-  unpack(values, p);
-  for_each_input(bar, [](double& x) { x = 0.0; });
+  const NodeReverseScratch<Primal> scratch(values);
+  Primal& p = scratch.primal;
+  Primal& bar = scratch.bar;
   thread_local LegDynamics<double> out_bar;
-  int o = 0;
-  foot_load_node_detail::for_each_output(out_bar, [&](double& x) { x = output_adjoint[o++]; });
+  unpack_node_values(output_adjoint, [&](auto&& f) { foot_load_node_detail::for_each_output(out_bar, f); });
   add_foot_force_to_leg_reverse(p.J, p.force, p.rotation, p.leg, out_bar, bar.f0, bar.J, bar.force, bar.rotation, bar.leg);
-  int i = 0;
-  for_each_input(bar, [&](double& x) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += x;
-  });
+  scatter_input_adjoints(inputs, adjoint, [&](auto&& f) { bar.visit(f); });
 }
 
 }  // namespace
 
 void add_foot_force_to_leg(const Vec3T<Taped>& f0, const Mat3T<Taped>& J, const Vec3T<Taped>& force, const Mat3T<Taped>& rotation,
                            LegSample<Taped>& leg) {
-  std::array<double, kInputCount> values;
-  std::array<std::int32_t, kInputCount> inputs;
-  int i = 0;
-  bool on_tape = false;
-  foot_load_node_detail::for_each_input(f0, J, force, rotation, leg, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
-  Primal& p = scratch(0);
-  unpack(values.data(), p);
+  const NodeInputs<kInputCount> in([&](auto&& f) { foot_load_node_detail::for_each_input(f0, J, force, rotation, leg, f); });
+  Primal& p = node_scratch<Primal>(0);
+  unpack_node_values(in.values.data(), [&](auto&& f) { p.visit(f); });
   landergait::add_foot_force_to_leg(p.f0, p.J, p.force, p.rotation, p.leg);
-  int first = -1;  // no input on the tape: constant outputs
-  if (on_tape)
-    first = Tape::active()->node(&reverse, nullptr, values.data(), values.size(), inputs.data(), inputs.size(), kOutputCount);
-  std::array<double, kOutputCount> from;
-  int n = 0;
-  foot_load_node_detail::for_each_output(p.leg.dynamics, [&](double& y) { from[static_cast<std::size_t>(n++)] = y; });
-  int o = 0;
-  foot_load_node_detail::for_each_output(leg.dynamics, [&](Taped& y) {
-    y = first < 0 ? Taped(from[static_cast<std::size_t>(o)]) : Taped(from[static_cast<std::size_t>(o)], first + o);
-    ++o;
-  });
+  set_node_outputs<kOutputCount>(in.record(&reverse, nullptr, kOutputCount),
+                                 [&](auto&& f) { foot_load_node_detail::for_each_output(p.leg.dynamics, f); },
+                                 [&](auto&& f) { foot_load_node_detail::for_each_output(leg.dynamics, f); });
 }
 
 }  // namespace autodiff

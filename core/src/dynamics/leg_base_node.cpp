@@ -4,7 +4,7 @@
 // their hand-written vector-Jacobian product from the kept inputs.
 #include "landergait/dynamics/leg_base_node.hpp"
 
-#include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/autodiff/node_wiring.hpp"
 
 namespace landergait {
 namespace autodiff {
@@ -17,35 +17,21 @@ using base_node_detail::kOutputCount;
 struct Primal {
   BodyPose<double> pose;
   Vec3 gravity, p, v, a;
+  template <class F> void visit(F&& f) { base_node_detail::for_each_input(pose, gravity, p, v, a, f); }
 };
-Primal& scratch(int which) {
-  thread_local Primal p[2];
-  return p[which];
-}
-template <class F> void for_each_input(Primal& x, F&& f) { base_node_detail::for_each_input(x.pose, x.gravity, x.p, x.v, x.a, f); }
-void unpack(const double* values, Primal& x) {
-  int i = 0;
-  for_each_input(x, [&](double& y) { y = values[i++]; });
-}
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
   const LegModel& leg = *static_cast<const LegModel*>(context);
-  Primal& x = scratch(0);
-  Primal& bar = scratch(1);
-  unpack(values, x);
-  for_each_input(bar, [](double& y) { y = 0.0; });
+  const NodeReverseScratch<Primal> scratch(values);
+  Primal& x = scratch.primal;
+  Primal& bar = scratch.bar;
   LegBase<double> base_bar;
   FootSample<double> foot_bar;
-  int o = 0;
-  base_node_detail::for_each_output(base_bar, foot_bar, [&](double& y) { y = output_adjoint[o++]; });
+  unpack_node_values(output_adjoint, [&](auto&& f) { base_node_detail::for_each_output(base_bar, foot_bar, f); });
   leg_base_and_foot_reverse(leg, x.pose, x.gravity, x.p, x.v, x.a, base_bar, foot_bar, bar.pose, bar.gravity, bar.p, bar.v,
                             bar.a);
-  int i = 0;
-  for_each_input(bar, [&](double& y) {
-    const std::int32_t at = inputs[i++];
-    if (at >= 0) adjoint[at] += y;
-  });
+  scatter_input_adjoints(inputs, adjoint, [&](auto&& f) { bar.visit(f); });
 }
 
 }  // namespace
@@ -53,31 +39,15 @@ void reverse(const void* context, const double* values, const std::int32_t* inpu
 void leg_base_and_foot(const LegModel& leg, const BodyPose<Taped>& pose, const Vec3& gravity_world, const Taped& time,
                        const Vec3T<Taped>& p, const Vec3T<Taped>& v, const Vec3T<Taped>& a, LegBase<Taped>& base,
                        FootSample<Taped>& foot) {
-  std::array<double, kInputCount> values;
-  std::array<std::int32_t, kInputCount> inputs;
   const Vec3T<Taped> gravity = gravity_world.cast<Taped>();  // constants: index -1, no adjoint
-  int i = 0;
-  bool on_tape = false;
-  base_node_detail::for_each_input(pose, gravity, p, v, a, [&](const Taped& x) {
-    values[static_cast<std::size_t>(i)] = x.a;
-    inputs[static_cast<std::size_t>(i++)] = x.index;
-    on_tape = on_tape || !x.constant();
-  });
-  Primal& x = scratch(0);
-  unpack(values.data(), x);
-  const LegBase<double> b = landergait::leg_base(leg, x.pose, gravity_world);
-  const FootSample<double> f = landergait::foot_relative_to_base(b, time.a, x.p, x.v, x.a);
-  int first = -1;  // no input on the tape: constant outputs
-  if (on_tape)
-    first = Tape::active()->node(&reverse, &leg, values.data(), values.size(), inputs.data(), inputs.size(), kOutputCount);
-  std::array<double, kOutputCount> from;
-  int n = 0;
-  base_node_detail::for_each_output(b, f, [&](const double& y) { from[static_cast<std::size_t>(n++)] = y; });
-  int o = 0;
-  base_node_detail::for_each_output(base, foot, [&](Taped& y) {
-    y = first < 0 ? Taped(from[static_cast<std::size_t>(o)]) : Taped(from[static_cast<std::size_t>(o)], first + o);
-    ++o;
-  });
+  const NodeInputs<kInputCount> in([&](auto&& f) { base_node_detail::for_each_input(pose, gravity, p, v, a, f); });
+  Primal& x = node_scratch<Primal>(0);
+  unpack_node_values(in.values.data(), [&](auto&& f) { x.visit(f); });
+  LegBase<double> b = landergait::leg_base(leg, x.pose, gravity_world);
+  FootSample<double> fo = landergait::foot_relative_to_base(b, time.a, x.p, x.v, x.a);
+  set_node_outputs<kOutputCount>(in.record(&reverse, &leg, kOutputCount),
+                                 [&](auto&& f) { base_node_detail::for_each_output(b, fo, f); },
+                                 [&](auto&& f) { base_node_detail::for_each_output(base, foot, f); });
   foot.time = time;
 }
 
