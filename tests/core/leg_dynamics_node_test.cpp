@@ -316,19 +316,7 @@ template <class S> S lander_output(const LanderModel& m, const S& t) {
 
 TEST(LegDynamicsNode, MovingLanderOnTheTapeIsTheJet) {
   const LanderModel m = test::test_lander();
-  for (double t : {0.2, 0.65}) {
-    const test::J1 j = lander_output(m, test::J1(t, 0));
-    Tape tape;
-    const autodiff::ActiveTape on(tape);
-    const Taped x = Taped::variable(t);
-    const Taped y = lander_output(m, x);
-    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(3 * kLegCount));  // per leg: its kinematics, its Newton-Euler, its wrench on the body
-    EXPECT_NEAR(y.a, j.a, 1e-12 * std::abs(j.a));
-    tape.reset_adjoints();
-    tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;
-    tape.sweep(0);
-    EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(x.index)], j.v(0), 1e-11 * std::abs(j.v(0))) << "t = " << t;
-  }
+  test::expect_moving_lander_tape_is_the_jet([&](const auto& t) { return lander_output(m, t); });
 }
 
 TEST(LegDynamicsNode, CycleReverseGradientIsTheJetWithFiveSamples) {

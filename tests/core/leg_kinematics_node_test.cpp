@@ -178,6 +178,81 @@ TEST(LegKinematicsNode, AllConstantInputsMakeNoNode) {
   });
 }
 
+/// The foot on the main strut's first Hooke axis (rho = 0 exactly: U1's base
+/// frame is O0), at the moving stance foot's distance, with its rates.
+FootSample<double> foot_on_the_main_hooke_axis(const LegModel& leg, const FootSample<double>& moving, double off_axis = 0.0) {
+  FootSample<double> f = moving;
+  const HookeJointModel& u1 = leg.hooke[kMain];
+  f.position = u1.position + u1.rotation * Vec3(off_axis, 0.0, -moving.position.norm());
+  return f;
+}
+
+TEST(LegKinematicsNode, GimbalLockOfTheMainStrutIsSolveStrutsContract) {
+  // solve_strut's contract is the branch cos(theta_b) > 0; at the gimbal
+  // lock (the end point on the first Hooke axis, rho = 0, cos(theta_b) = 0)
+  // its `off_axis` select takes theta_a = 0, so the positions stay defined:
+  // the angles, b, L, the frames (those of theta_a = 0, the limit from the
+  // base's +x side), the ball centres and the auxiliary struts' positions.
+  // What divides by L cos(theta_b) is outside the branch and not finite
+  // there: theta_a's rate, the accelerations, omega, alpha and all that
+  // follows from them (the ball centres' motion, the auxiliary struts'
+  // rates). So no derivative of the node is checked here: the recorded
+  // template's tape differentiates some of the defined outputs (L, b: d/L),
+  // and is NaN on theta_a (atan2 at the origin) and on every rate; the
+  // node's reverse, which multiplies every seed through the recomputed
+  // (non-finite) forward, is NaN there for every seed. What is checked: the
+  // node's forward is the template's field by field, non-finite exactly
+  // where the template is, and the positions are finite and the lock's.
+  const LegModel& leg = lander().legs[1];
+  const FootSample<double> f = foot_on_the_main_hooke_axis(leg, moving_foot(1, 0.23));
+  const Vec3 dl = leg.hooke[kMain].rotation.transpose() * (f.position - leg.hooke[kMain].position);
+  ASSERT_EQ(dl.x(), 0.0);
+  ASSERT_EQ(dl.y(), 0.0);
+  const TapeResult ref = kinematics_gradient(1, f, {}, false, field_weights());
+  const TapeResult got = kinematics_gradient(1, f, {}, true, field_weights());
+  ASSERT_EQ(got.values.size(), ref.values.size());
+  int non_finite = 0;
+  for (std::size_t o = 0; o < ref.values.size(); ++o) {
+    if (std::isfinite(ref.values[o]))
+      EXPECT_NEAR(got.values[o], ref.values[o], 1e-15 * (1.0 + std::abs(ref.values[o]))) << "field " << o;
+    else
+      EXPECT_FALSE(std::isfinite(got.values[o])) << "field " << o;
+    non_finite += !std::isfinite(ref.values[o]);
+  }
+  EXPECT_GT(non_finite, 0);  // the rates: outside the branch
+
+  LegKinematics<double> k;
+  solve_leg_kinematics(leg, f, k);
+  const StrutState<double>& m = k.struts[kMain];
+  EXPECT_EQ(m.angle_a, 0.0);
+  EXPECT_EQ(m.angle_b, M_PI / 2);
+  EXPECT_EQ(m.cos_b, 0.0);
+  EXPECT_NEAR(m.length, f.position.norm(), 1e-15);
+  EXPECT_NEAR(m.extension, m.length - leg.struts[kMain].fixed_length, 1e-15);
+  // The frames are those of theta_a = 0: the limit of the off-axis frames
+  // from the base's +x side (1e-9 m off the axis).
+  StrutState<double> near;
+  solve_strut(leg.hooke[kMain].rotation, leg.hooke[kMain].position, leg.struts[kMain].fixed_length,
+              foot_on_the_main_hooke_axis(leg, moving_foot(1, 0.23), 1e-9).position, f.velocity, f.acceleration, near);
+  EXPECT_GT(near.cos_b, 0.0);
+  EXPECT_NEAR((m.rotation - near.rotation).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((m.cross_rotation - near.cross_rotation).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((m.axis_b - near.axis_b).norm(), 0.0, 1e-8);
+  EXPECT_NEAR((m.rotation.col(0) - f.position / m.length).norm(), 0.0, 1e-15);  // the strut's direction
+  EXPECT_TRUE(std::isfinite(m.rate_b) && std::isfinite(m.extension_rate));     // no division by cos(theta_b)
+  EXPECT_FALSE(std::isfinite(m.rate_a));                                       // divides by L cos(theta_b) = 0
+  const auto positions_finite = [](const StrutState<double>& s) {
+    return std::isfinite(s.angle_a) && std::isfinite(s.angle_b) && std::isfinite(s.extension) && std::isfinite(s.length) &&
+           std::isfinite(s.cos_b) && s.rotation.allFinite() && s.cross_rotation.allFinite() && s.axis_a.allFinite() &&
+           s.axis_b.allFinite() && s.tip.allFinite();
+  };
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_TRUE(positions_finite(k.struts[j])) << "strut " << j;
+  for (std::size_t b = 0; b < 2; ++b) {
+    EXPECT_TRUE(k.ball[b].allFinite()) << b;
+    EXPECT_NEAR((k.ball[b] - ball_position<double>(leg, static_cast<int>(b), near.rotation)).norm(), 0.0, 1e-8) << b;
+  }
+}
+
 TEST(LegKinematicsNode, AdjointIsTheCentralDifferences) {
   const std::vector<double> w = field_weights();
   for (std::size_t leg_index : {std::size_t{0}, std::size_t{1}}) {
@@ -221,19 +296,8 @@ template <class S> S lander_kinematics(const LanderModel& m, const S& t, const s
 TEST(LegKinematicsNode, MovingLanderOnTheTapeIsTheJet) {
   const LanderModel m = test::test_lander();
   const std::vector<double> w = field_weights();
-  for (double t : {0.2, 0.65}) {
-    const test::J1 j = lander_kinematics(m, test::J1(t, 0), w);
-    Tape tape;
-    const autodiff::ActiveTape on(tape);
-    const Taped x = Taped::variable(t);
-    const Taped y = lander_kinematics(m, x, w);
-    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(3 * kLegCount));  // per leg: its kinematics, its Newton-Euler, its wrench on the body
-    EXPECT_NEAR(y.a, j.a, 1e-12 * std::abs(j.a));
-    tape.reset_adjoints();
-    tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;
-    tape.sweep(0);
-    EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(x.index)], j.v(0), 1e-11 * std::abs(j.v(0))) << "t = " << t;
-  }
+  test::expect_moving_lander_tape_is_the_jet([&](const auto& t) { return lander_kinematics(m, t, w); });
 }
 
 }  // namespace
+

@@ -2,11 +2,15 @@
 // A moving-lander fixture for the whole-lander tests: the body sways and
 // turns on all six coordinates while one leg swings, and the 37 bodies'
 // momentum, angular momentum and energy computed from positions and
-// velocities only (independent of the accelerations the model uses).
+// velocities only (independent of the accelerations the model uses); the
+// moving lander on the tape against forward-mode Jets.
+#include <gtest/gtest.h>
+
 #include <ceres/jet.h>
 
 #include <cmath>
 
+#include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/lander_dynamics.hpp"
 #include "test_support.hpp"
 
@@ -142,5 +146,26 @@ inline double external_and_actuator_power(const LanderSample<double>& s) {
   return p + s.body_required.force.dot(v_origin) + s.body_required.moment.dot(q.angular_velocity);
 }
 
+
+/// A scalar `f(t)` of the moving lander (f generic in the scalar) on the tape,
+/// with every tape node wired in by argument-dependent lookup (per leg: its
+/// kinematics, its Newton-Euler, its wrench on the body), against a
+/// forward-mode Jet at t = 0.2 and 0.65: the value to 1e-12 and df/dt by one
+/// reverse sweep to 1e-11.
+template <class F> void expect_moving_lander_tape_is_the_jet(F&& f) {
+  for (double t : {0.2, 0.65}) {
+    const J1 j = f(J1(t, 0));
+    autodiff::Tape tape;
+    const autodiff::ActiveTape on(tape);
+    const autodiff::Taped x = autodiff::Taped::variable(t);
+    const autodiff::Taped y = f(x);
+    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(3 * kLegCount));
+    EXPECT_NEAR(y.a, j.a, 1e-12 * std::abs(j.a));
+    tape.reset_adjoints();
+    tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;
+    tape.sweep(0);
+    EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(x.index)], j.v(0), 1e-11 * std::abs(j.v(0))) << "t = " << t;
+  }
+}
 
 }  // namespace landergait::test

@@ -15,6 +15,8 @@
 
 #include <ceres/jet.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -22,6 +24,7 @@
 #include "landergait/common/lu_solve.hpp"
 #include "landergait/dynamics/taped_distribution.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
+#include "landergait/energy/energy_model.hpp"
 #include "landergait/gait/gait_cycle.hpp"
 #include "cycle_gradient_check.hpp"
 #include "gait_fixtures.hpp"
@@ -170,12 +173,86 @@ TEST(ReverseGradient, MovingLanderDynamicsAreTheJet) {
 // Stage 4: the cycle.
 /// Reverse (energy_gradient) against Jet (evaluate_rows) on every gait
 /// parameter, to 1e-10 of the gradient's largest entry, for every metric.
-void expect_reverse_is_the_jet(const GaitSpec& g) { test::expect_cycle_reverse_is_the_jet(reference_lander(), g); }
+void expect_reverse_is_the_jet(const GaitSpec& g, const Smoothing& sm = Smoothing()) {
+  test::expect_cycle_reverse_is_the_jet(reference_lander(), g, sm);
+}
 
 TEST(ReverseGradient, CycleGradientIsTheJetOnLevelGroundLeastSquares) {
   GaitSpec g = default_gait();
   g.samples_per_phase = 6;
   expect_reverse_is_the_jet(g);
+}
+
+/// How close the cycle's actuators come to a kink of the exact mode's
+/// integrands at a sample (relative to each quantity's largest value over
+/// the cycle), over the actuators that move there; `at_rest` counts those
+/// inside the sign's dead band (a rate zero up to round-off).
+struct KinkDistances {
+  double rate = HUGE_VAL;        ///< |v|: sgn(v), the friction's sign
+  double brake_edge = HUGE_VAL;  ///< ||v| - v_b|: the holding brake's dead band
+  double force = HUGE_VAL;       ///< |F|: the power's sign (motoring, max(P, 0), |P|)
+  double electrical = HUGE_VAL;  ///< |V I|: the battery's max(VI, 0)
+  double transverse = HUGE_VAL;  ///< |F_perp|: the friction load's |.|
+  int at_rest = 0, moving = 0;
+};
+KinkDistances kink_distances(const GaitSpec& g, const Smoothing& sm) {
+  const LanderModel& m = reference_lander();
+  struct Values { double v, F, P, VI, Fp; const DriveModel* drive; };
+  std::vector<Values> all;
+  double v_max = 0, F_max = 0, VI_max = 0, Fp_max = 0;
+  for (const CycleSample& c : GaitCycleEvaluator(m, g).evaluate().samples)
+    for (std::size_t i = 0; i < kLegCount; ++i)
+      for (std::size_t j = 0; j < 3; ++j) {
+        const LegSample<double>& leg = c.lander.legs[i];
+        const StrutState<double>& st = leg.kinematics.struts[j];
+        const Vec3 F = st.rotation.transpose() * leg.dynamics.prismatic_force[j];
+        const ActuatorModel& act = m.legs[i].struts[j].actuator;
+        const ActuatorSample<double> a =
+            actuator_sample(act, EnergyMetric::Electrical, sm, leg.dynamics.drive_force[j], st.extension_rate, F.y(), F.z());
+        all.push_back({st.extension_rate, a.force, a.power, a.electrical, std::hypot(F.y(), F.z()), &act.drive});
+        v_max = std::max(v_max, std::abs(st.extension_rate));
+        F_max = std::max(F_max, std::abs(a.force));
+        VI_max = std::max(VI_max, std::abs(a.electrical));
+        Fp_max = std::max(Fp_max, all.back().Fp);
+      }
+  KinkDistances d;
+  for (const Values& x : all) {
+    d.transverse = std::min(d.transverse, x.Fp / Fp_max);
+    if (std::abs(x.v) <= 1e-8 * sm.velocity) {  // smooth::sign's dead band
+      ++d.at_rest;
+      continue;
+    }
+    ++d.moving;
+    d.rate = std::min(d.rate, std::abs(x.v) / v_max);
+    if (x.drive->holding_brake) d.brake_edge = std::min(d.brake_edge, std::abs(std::abs(x.v) - x.drive->brake_speed) / v_max);
+    d.force = std::min(d.force, std::abs(x.F) / F_max);
+    d.electrical = std::min(d.electrical, std::abs(x.VI) / VI_max);
+  }
+  return d;
+}
+
+TEST(ReverseGradient, CycleGradientIsTheJetWithSmoothingOff) {
+  // The exact mode (Smoothing::enabled = false: exact sign, max, |.|, the
+  // brake's dead band) end to end: sample_cost_adjoint's derivative of the
+  // branch taken against the Jet's. The default gait at 6 samples a phase:
+  // no moving actuator sits at a kink at a sample (each quantity at least
+  // 1e-6 of its largest value away from it; measured: |v| 3.3e-3, |F|
+  // 5.6e-3, |VI| 3.4e-4, |F_perp| 2.4e-2; the reference drives have no
+  // holding brake).
+  // The actuators at rest at a sample (the phases' ends, where the paths
+  // start and stop with zero rate, and the stance legs while the body
+  // stands during a swing) are at rest for every gait parameter: their rate
+  // has no derivative, so the kinks at v = 0 are not crossed there and both
+  // gradients take the same branch.
+  GaitSpec g = default_gait();
+  g.samples_per_phase = 6;
+  Smoothing exact;
+  exact.enabled = false;
+  const KinkDistances d = kink_distances(g, exact);
+  EXPECT_GT(d.moving, 0);
+  EXPECT_GT(d.at_rest, 0);
+  for (double x : {d.rate, d.brake_edge, d.force, d.electrical, d.transverse}) EXPECT_GT(x, 1e-6);
+  expect_reverse_is_the_jet(g, exact);
 }
 
 TEST(ReverseGradient, CycleGradientIsTheJetFrictionAwareOnASlope) {
