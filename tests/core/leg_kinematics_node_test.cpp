@@ -6,6 +6,9 @@
 //     solve_leg_kinematics<Taped>, seeded on every field, on a stance leg
 //     under a body moving in all six coordinates, a swing leg, and with some
 //     inputs constant;
+//   - at the main strut's gimbal lock (rho = 0), solve_strut's contract:
+//     the node's forward is the template's, the positions finite and the
+//     lock's (theta_a = 0);
 //   - central differences of the double forward;
 //   - end to end: every LegKinematics field of the moving lander on the
 //     tape (the node wired in by argument-dependent lookup) against
