@@ -151,7 +151,13 @@ class Tape {
     nodes_.push_back({reverse, context, node_values_.size(), node_inputs_.size(), statements_, output_count});
     node_values_.insert(node_values_.end(), values, values + value_count);
     node_inputs_.insert(node_inputs_.end(), inputs, inputs + input_count);
-    for (int k = 0; k < output_count; ++k) close();
+    // The outputs have no operands: their statements all end where the
+    // operations end now, set in one pass (close() per output reloaded the
+    // counters each time: a third of a 255-output node's wrapper).
+    while (static_cast<std::size_t>(statements_) + static_cast<std::size_t>(output_count) + 1 > statement_capacity_) grow_statements();
+    const auto end = static_cast<std::uint32_t>(operations_);
+    std::fill_n(begin_.data() + statements_ + 1, output_count, end);
+    statements_ += output_count;
     return nodes_.back().first_output;
   }
   std::size_t node_count() const { return nodes_.size(); }
