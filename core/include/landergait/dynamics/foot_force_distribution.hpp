@@ -16,6 +16,7 @@
 // KKT solve with that active set fixed, in any scalar, so its derivative is
 // exact wherever the active set does not change (docs/dynamics.md, section 6).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -214,7 +215,15 @@ template <class S, int Max> class DenseLu {
     factor(&b);
     back_substitute(b, 0);
   }
+  /// The factors and pivots of an earlier elimination (factors(), pivots()),
+  /// kept elsewhere: a tape node keeps them in its values and solves with
+  /// them in its reverse.
+  DenseLu(Matrix factors, const int* pivots) : lu_(std::move(factors)) {
+    std::copy(pivots, pivots + lu_.rows(), pivot_.begin());
+  }
   Eigen::Index rows() const { return lu_.rows(); }
+  const Matrix& factors() const { return lu_; }
+  const int* pivots() const { return pivot_.data(); }
   /// X with A X = B, column by column.
   template <class B> B solve(B b) const {
     const Eigen::Index n = lu_.rows();

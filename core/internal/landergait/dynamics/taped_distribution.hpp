@@ -4,12 +4,13 @@
 // entries (f0, J, A, b) from the implicit-function theorem,
 // the reverse-mode twin of foot_force_derivative.hpp's Jet version. With the
 // active set held and the KKT system K x = rhs, K dx = dR (that file's
-// formula), so dF_i = lambda_i^T dR with K^T lambda_i = e_i: one transposed
-// solve per component with K factorised once, instead of taping the
-// elimination. The values are the double solve's (the same functions and
-// the same elimination, detail::DenseLu). As one node rather than one
-// statement of ~230 operands per component, recording keeps ~400 values and
-// the sweep makes one pass over the inputs.
+// formula), so dF_i = lambda_i^T dR with K^T lambda_i = e_i, and for the
+// forces' adjoints Fbar together sum_i Fbar_i lambda_i = K^-T [Fbar; 0]: one
+// transposed solve in the reverse, with the forward's elimination of K
+// (kept in the node), instead of taping the elimination. The values are the
+// double solve's (the same functions and the same elimination,
+// detail::DenseLu). As one node rather than one statement of ~230 operands
+// per component, the sweep makes one pass over the inputs.
 #include <array>
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -19,31 +20,41 @@ namespace landergait {
 namespace autodiff {
 
 namespace distribution_node {
-/// Layout of the node's kept values: n, c, F (n), w f (n), W J (n x n,
-/// column-major), y (6), Lambda = K^-T [I; 0] restricted to its first n + 6
-/// rows ((n + 6) x n, column-major).
-constexpr int kMaxValues = 2 + 2 * 12 + 12 * 12 + 6 + 18 * 12;
+/// Layout of the node's kept values: n, m, c, F (n), w f (n), W J (n x n,
+/// column-major), y (6), then K's elimination (detail::DenseLu: its m x m
+/// factors, column-major, and its m pivots). The reverse solves with K^T
+/// once, for the forces' adjoints together; keeping Lambda = K^-T [I; 0]
+/// instead cost n transposed solves in every forward (a tenth of the
+/// gradient).
+constexpr int kMaxKkt = 30;
+constexpr int kMaxValues = 3 + 2 * 12 + 12 * 12 + 6 + kMaxKkt * kMaxKkt + kMaxKkt;
 constexpr int kMaxInputs = 12 * 12 + 12 + 6 * 12 + 6;
 
-/// dF^T Fbar for every input at once: with l = Lambda Fbar (l1: its first n,
-/// l2: its next 6) the per-component formula below, summed over the
-/// components, is linear in l, so one pass over the inputs instead of one per
-/// component. Inputs in the order of the formula: for each drive row b the
-/// row's J(b, .) then f0(b); then for each balance row r, A(r, .) then b(r).
+/// dF^T Fbar for every input at once: with l the first n + 6 entries of
+/// K^-T [Fbar; 0] (l1: its first n, l2: its next 6) the per-component formula
+/// below, summed over the components, is linear in l, so one pass over the
+/// inputs instead of one per component. Inputs in the order of the formula:
+/// for each drive row b the row's J(b, .) then f0(b); then for each balance
+/// row r, A(r, .) then b(r).
 inline void reverse(const void* /*context*/, const double* v, const std::int32_t* inputs, const double* F_bar, double* adjoint) {
-  const int n = static_cast<int>(v[0]), m = n + 6;
-  const double c = v[1];
-  const double* F = v + 2;
+  using Lu = detail::DenseLu<double, kMaxKkt>;
+  const int n = static_cast<int>(v[0]), m = static_cast<int>(v[1]);
+  const double c = v[2];
+  const double* F = v + 3;
   const double* wf = F + n;
   const double* WJ = wf + n;
   const double* y = WJ + n * n;
-  const double* Lambda = y + 6;
-  std::array<double, 18> l{};
-  for (int i = 0; i < n; ++i)
-    for (int r = 0; r < m; ++r) l[static_cast<std::size_t>(r)] += Lambda[r + m * i] * F_bar[i];
+  const double* factors = y + 6;
+  const double* pivot_values = factors + m * m;
+  std::array<int, kMaxKkt> pivots{};
+  for (int r = 0; r < m; ++r) pivots[static_cast<std::size_t>(r)] = static_cast<int>(pivot_values[r]);
+  const Lu lu(Eigen::Map<const Eigen::MatrixXd>(factors, m, m), pivots.data());
+  Lu::Vector e = Lu::Vector::Zero(m);
+  for (int i = 0; i < n; ++i) e(i) = F_bar[i];
+  const Lu::Vector l = lu.solve_transposed(e);
   std::array<double, 12> wJl{};
   for (int a = 0; a < n; ++a)
-    for (int b = 0; b < n; ++b) wJl[static_cast<std::size_t>(b)] += WJ[b + n * a] * l[static_cast<std::size_t>(a)];
+    for (int b = 0; b < n; ++b) wJl[static_cast<std::size_t>(b)] += WJ[b + n * a] * l(a);
   int k = 0;
   const auto add = [&](double partial) {
     const std::int32_t at = inputs[k++];
@@ -51,12 +62,12 @@ inline void reverse(const void* /*context*/, const double* v, const std::int32_t
   };
   for (int b = 0; b < n; ++b) {
     const double wjl = wJl[static_cast<std::size_t>(b)];
-    for (int a = 0; a < n; ++a) add(c * (l[static_cast<std::size_t>(a)] * wf[b] + wjl * F[a]));
+    for (int a = 0; a < n; ++a) add(c * (l(a) * wf[b] + wjl * F[a]));
     add(c * wjl);
   }
   for (int r = 0; r < 6; ++r) {
-    const double l2 = l[static_cast<std::size_t>(n + r)];
-    for (int a = 0; a < n; ++a) add(-y[r] * l[static_cast<std::size_t>(a)] - l2 * F[a]);
+    const double l2 = l(n + r);
+    for (int a = 0; a < n; ++a) add(-y[r] * l(a) - l2 * F[a]);
     add(l2);
   }
 }
@@ -66,7 +77,8 @@ inline void reverse(const void* /*context*/, const double* v, const std::int32_t
 /// foot forces are one node (Tape::node): per component i,
 ///   dF_i = c (l1^T dJ^T w f + (W J l1)^T (dJ F + df0)) - y^T dA l1 + l2^T (db - dA F)
 /// with (l1, l2) the first n + 6 entries of K^-T e_i, c = -2 / scale; its
-/// reverse (above) sums these over the components with the forces' adjoints.
+/// reverse (above) sums these over the components with the forces' adjoints
+/// by one solve with K^T, from the elimination the forward made.
 inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(const DistributionProblemT<Taped>& problem,
                                                                           const DistributionOptions& options) {
   const DistributionAtValues d = distribution_at_values(problem, options, [](const Taped& x) { return x.a; });
@@ -91,12 +103,10 @@ inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(cons
     for (int i = 0; i < n; ++i) out(i) = Taped(d.forces(i));
     return out;
   }
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> E = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12>::Zero(m, n);
-  E.topRows(n).setIdentity();
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 30, 12> lambda = d.lu.solve_transposed(E);
   std::array<double, distribution_node::kMaxValues> v;
   std::size_t at = 0;
   v[at++] = n;
+  v[at++] = m;
   v[at++] = -2.0 / d.scale;
   for (int i = 0; i < n; ++i) v[at++] = d.forces(i);
   for (int i = 0; i < n; ++i) v[at++] = d.weights(i) * d.drive(i);
@@ -104,8 +114,10 @@ inline Eigen::Matrix<Taped, Eigen::Dynamic, 1, 0, 12, 1> distributed_forces(cons
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b) v[at++] = d.weights(b) * J(b, a);
   for (int r = 0; r < 6; ++r) v[at++] = d.balance_scaled(r);
-  for (int i = 0; i < n; ++i)
-    for (int r = 0; r < n + 6; ++r) v[at++] = lambda(r, i);
+  const auto& factors = d.lu.factors();
+  for (int col = 0; col < m; ++col)
+    for (int r = 0; r < m; ++r) v[at++] = factors(r, col);
+  for (int r = 0; r < m; ++r) v[at++] = d.lu.pivots()[r];
   const int first = Tape::active()->node(&distribution_node::reverse, nullptr, v.data(), at, inputs.data(),
                                          static_cast<std::size_t>(k), n);
   for (int i = 0; i < n; ++i) out(i) = Taped(d.forces(i), first + i);
