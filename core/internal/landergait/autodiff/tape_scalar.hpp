@@ -98,7 +98,8 @@ class Tape {
   /// Drop every statement from `checkpoint` on. The adjoint buffer keeps its
   /// size (no zero-fill per sample): entries from `checkpoint` on must be
   /// zero for the next recording, and are once sweep_and_clear(to <= checkpoint)
-  /// swept them; otherwise (a plain sweep, a seed not swept) they are zeroed here.
+  /// swept them; what a plain sweep left is zeroed here. A seed written into
+  /// `adjoint` and never swept is not tracked: clear it, or reset_adjoints().
   void rewind(int checkpoint) {
     while (!nodes_.empty() && nodes_.back().first_output >= checkpoint) {
       node_values_.resize(nodes_.back().values);
