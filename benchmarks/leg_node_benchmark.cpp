@@ -1,7 +1,7 @@
 // One leg's Newton-Euler on a recorded pass (docs/gait.md, "Exact gradient
 // of the cycle energy"): the tape node with its hand-written reverse
 // (dynamics/leg_dynamics_node.hpp) against recording solve_leg_dynamics<Taped>
-// operation by operation and sweeping it back, both seeded on every output,
+// operation by operation and sweeping it back, both seeded on every output the node makes,
 // on a stance leg under a moving, turning body; and the double forward alone.
 // The same three for the leg's inverse kinematics (kinematics/leg_kinematics_node.hpp).
 #include <benchmark/benchmark.h>

@@ -3,9 +3,10 @@
 //   - the tape's node mechanism on a small hand-made node (sweep, rewind);
 //   - the node's adjoint of every input (each matrix entry independent)
 //     against the recorded tape of the template solve_leg_dynamics<Taped>,
-//     seeded on every output, on a stance leg under a body moving in all six
-//     coordinates, a swing leg under a moving body, foot force nonzero and
-//     zero, a base at rest;
+//     seeded on every output the node makes, on a stance leg under a body
+//     moving in all six coordinates, a swing leg under a moving body, foot
+//     force nonzero and zero, a base at rest;
+//   - every field the node does not make is a NaN with no tape index;
 //   - central differences of the double forward on inputs of every kind;
 //   - at rest, the swing kernel's reverse (leg_dynamics_adjoint.hpp);
 //   - end to end: the moving lander on the tape (the node wired into
@@ -15,6 +16,7 @@
 
 #include <ceres/jet.h>
 
+#include <cmath>
 #include <random>
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -186,7 +188,8 @@ std::pair<double, Eigen::VectorXd> leg_gradient(const LegCase& c, bool node, con
   return {y.a, g};
 }
 
-void expect_node_is_the_tape(const LegCase& c) {
+/// `reached`: how many inputs at least the seeded outputs depend on.
+void expect_node_is_the_tape(const LegCase& c, int reached = node_detail::kInputCount / 2) {
   const std::vector<double> w = output_weights();
   const auto [ref_value, ref] = leg_gradient(c, false, w);
   const auto [value, g] = leg_gradient(c, true, w);
@@ -198,7 +201,7 @@ void expect_node_is_the_tape(const LegCase& c) {
     EXPECT_NEAR(g(i), ref(i), 1e-12 * scale) << "input " << i;
     nonzero += ref(i) != 0.0;
   }
-  EXPECT_GT(nonzero, g.size() / 2);  // most inputs reach the seeded outputs
+  EXPECT_GT(nonzero, reached);
 }
 
 TEST(LegDynamicsNode, StanceLegUnderABodyMovingInSixCoordinatesIsTheTape) {
@@ -212,7 +215,39 @@ TEST(LegDynamicsNode, ZeroFootForceOnTheTapeIsTheTape) {
 }
 TEST(LegDynamicsNode, BaseAtRestIsTheTape) {
   expect_node_is_the_tape(leg_case(false, true, false));
-  expect_node_is_the_tape(leg_case(false, false, true));
+  // A stance leg at rest with its foot at rest: no rates, so the joint forces
+  // (the node's outputs) depend on neither the rates nor, through them, most
+  // of the frames' entries (66 of the 132 inputs on the tape).
+  expect_node_is_the_tape(leg_case(false, false, true), node_detail::kInputCount / 3);
+}
+
+TEST(LegDynamicsNode, NodeMakesOnlyWhatARecordedPassReads) {
+  const LegModel& leg = test::reference_lander().legs[1];
+  for (const LegCase& c : {leg_case(true, false, true), leg_case(true, true, false), leg_case(false, true, false)}) {
+    Tape tape;
+    const autodiff::ActiveTape on(tape);
+    TapedInputs in = taped_inputs(c);
+    LegDynamics<Taped> d;
+    autodiff::solve_leg_dynamics(leg, in.k, in.base, in.foot, d);
+    LegDynamics<double> ref;
+    landergait::solve_leg_dynamics(leg, c.k, c.base, c.foot, ref);
+    std::vector<double> expected;
+    node_detail::for_each_output(ref, [&](double& x) { expected.push_back(x); });
+    std::size_t o = 0;
+    node_detail::for_each_output(d, [&](Taped& x) {
+      EXPECT_EQ(x.a, expected[o]) << "output " << o;
+      EXPECT_FALSE(x.constant()) << "output " << o;
+      ++o;
+    });
+    int unmade = 0;
+    node_detail::for_each_unmade(d, [&](Taped& x) {
+      EXPECT_TRUE(std::isnan(x.a)) << "field " << unmade;
+      EXPECT_TRUE(x.constant()) << "field " << unmade;
+      ++unmade;
+    });
+    EXPECT_EQ(unmade, kBodyCount * (9 + 15) + kBodyCount * 6 + 9 + 6 + 9 + 9);  // frames and motions, inertial wrenches, joints
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(d.foot_force[i].index, in.foot[i].index);  // the input itself
+  }
 }
 
 // ---- Central differences of the double forward ----
@@ -298,7 +333,8 @@ TEST(LegDynamicsNode, AtRestIsTheSwingKernelsReverse) {
 
 // ---- End to end: the node wired into the whole lander and the cycle ----
 
-/// A scalar of the moving lander's sample that reads every leg output kind.
+/// A scalar of the moving lander's sample that reads every output kind the
+/// node makes (the others are NaN on the tape: NodeMakesOnlyWhatARecordedPassReads).
 template <class S> S lander_output(const LanderModel& m, const S& t) {
   LanderSample<S> s;
   test::moving_sample(m, t, s);
@@ -306,11 +342,11 @@ template <class S> S lander_output(const LanderModel& m, const S& t) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(kLegCount); ++i) {
     const LegDynamics<S>& d = s.legs[i].dynamics;
     for (std::size_t j = 0; j < 3; ++j)
-      out += S(1.0 + 0.1 * static_cast<double>(3 * i + j)) * d.drive_force[j] + d.base_moment[j].sum() + d.prismatic_moment[j].sum() +
-             S(0.5) * d.hooke_moment[j].sum() + d.ball_force[j % 2].sum();
+      out += S(1.0 + 0.1 * static_cast<double>(3 * i + j)) * d.drive_force[j] + d.base_moment[j].sum() + S(0.5) * d.base_force[j].sum() +
+             S(0.3) * d.prismatic_force[j].sum();
     out += s.leg_on_body[i].moment.sum();
   }
-  out += S(100) * lander_mass_centre(m, s).sum() + s.body_required.force.sum();
+  out += s.body_required.force.sum() + s.body_required.moment.sum();
   return out;
 }
 

@@ -144,7 +144,8 @@ TEST(ReverseGradient, DistributionNodeIsTheImplicitFunctionJet) {
 }
 
 // Stage 3: the whole lander on a body that sways and turns, one leg swinging;
-// the derivative with respect to time of a mix of every result.
+// the derivative with respect to time of a mix of every result a recorded
+// pass reads (the Newton-Euler node makes no other: leg_dynamics_node.hpp).
 template <class S> S stage_three(const LanderModel& m, const S& t) {
   LanderSample<S> s;
   test::moving_sample(m, t, s);
@@ -152,7 +153,7 @@ template <class S> S stage_three(const LanderModel& m, const S& t) {
   for (std::size_t i = 0; i < kLegCount; ++i)
     for (std::size_t j = 0; j < 3; ++j)
       out += S(1.0 + 0.1 * static_cast<double>(3 * i + j)) * s.legs[i].dynamics.drive_force[j] +
-             s.legs[i].dynamics.hooke_force[j].sum() + S(10) * s.legs[i].kinematics.struts[j].extension_rate;
+             s.legs[i].dynamics.prismatic_force[j].sum() + S(10) * s.legs[i].kinematics.struts[j].extension_rate;
   return out;
 }
 

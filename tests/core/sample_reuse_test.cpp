@@ -9,6 +9,7 @@
 // or a stale tape index (a wrong gradient, silently).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -68,7 +69,7 @@ template <class S, class F, class B> void for_each_field(LanderSample<S>& s, F&&
     for (auto& v : leg.kinematics.ball_velocity) vec(v);
     for (auto& v : leg.kinematics.ball_acceleration) vec(v);
     node_detail::for_each_output(leg.dynamics, f);
-    for (auto& body : leg.dynamics.bodies) mat(body.rotation);
+    node_detail::for_each_unmade(leg.dynamics, f);
     vec(leg.dynamics.foot_force);
     f(leg.dynamics.solve_conditioning);
     b(leg.dynamics.base_at_rest);
@@ -137,6 +138,10 @@ std::array<Leg, kLegCount> legs_of(const LanderModel& m) {
 }
 
 bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+/// The same bits, or both NaN: on the tape the fields the Newton-Euler node
+/// does not make are NaN (the taped run compares their tape indices too,
+/// so a stale NaN field still shows).
+bool same_value(double x, double y) { return same_bits(x, y) || (std::isnan(x) && std::isnan(y)); }
 
 /// (earlier phase, its sample's time fraction, later phase): a swing after a
 /// shift (the swing leg stood), a shift after a swing, a swing of another leg.
@@ -257,7 +262,7 @@ TEST(SampleReuse, TapedSampleAfterAnotherPhaseIsFreshToTheLastBit) {
     EXPECT_TRUE(same_bits(fresh.integrand, reused.integrand)) << order[0] << " -> " << order[1];
     ASSERT_EQ(fresh.values.size(), reused.values.size());
     for (std::size_t i = 0; i < fresh.values.size(); ++i) {
-      EXPECT_TRUE(same_bits(fresh.values[i], reused.values[i])) << "scalar " << i;
+      EXPECT_TRUE(same_value(fresh.values[i], reused.values[i])) << "scalar " << i;
       EXPECT_EQ(fresh.indices[i], reused.indices[i]) << "scalar " << i;
     }
     ASSERT_EQ(fresh.gradient.size(), reused.gradient.size());

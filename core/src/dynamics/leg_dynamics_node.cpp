@@ -3,8 +3,12 @@
 // on the inputs' values, the reverse its hand-written vector-Jacobian
 // product. The node keeps the inputs' values and recomputes the forward's
 // intermediates in its reverse, except the few the reverse reads from the
-// forward's result (the inertial wrenches, ball and Hooke forces), which it keeps.
+// forward's result (the inertial wrenches and ball forces), which it keeps. It
+// makes only the outputs a recorded pass reads (node_detail::for_each_output);
+// the rest of LegDynamics<Taped> is NaN, no tape index.
 #include "landergait/dynamics/leg_dynamics_node.hpp"
+
+#include <limits>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 
@@ -20,7 +24,7 @@ struct Primal {
 
 /// A thread's structs for the reverse, made once instead of per call: each
 /// call sets what leg_dynamics_reverse reads (the inputs, the kept values,
-/// the outputs' adjoints) and zeroes the inputs' adjoints, all it adds to.
+/// the node's outputs' adjoints) and zeroes the inputs' adjoints, all it adds to.
 struct ReverseScratch {
   Primal p, bar;
   LegDynamics<double> d, seed;
@@ -33,9 +37,8 @@ template <class F, class D> void for_each_kept(F&& f, D& d) {
     node_layout::vec3(f, w.moment);
   }
   for (auto& v : d.ball_force) node_layout::vec3(f, v);
-  for (auto& v : d.hooke_force) node_layout::vec3(f, v);
 }
-constexpr int kKeptCount = kBodyCount * 6 + 6 + 9;
+constexpr int kKeptCount = kBodyCount * 6 + 6;
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
@@ -73,11 +76,7 @@ void solve_leg_dynamics(const LegModel& leg, const LegKinematics<Taped>& k, cons
                                      node_detail::kOutputCount));
   }
   node_detail::for_each_output_of([&](double x, Taped& to) { to = Taped(x, index.next()); }, d, out);
-  for (std::size_t j = 0; j < 3; ++j) {
-    out.bodies[cross_body(j)].rotation = k.struts[j].cross_rotation;
-    out.bodies[fixed_body(j)].rotation = k.struts[j].rotation;
-    out.bodies[sliding_body(j)].rotation = k.struts[j].rotation;
-  }
+  node_detail::for_each_unmade(out, [](Taped& x) { x = Taped(std::numeric_limits<double>::quiet_NaN()); });
   out.foot_force = foot_force;
   out.solve_conditioning = Taped(d.solve_conditioning);  // a diagnostic: its value, no derivative
   out.base_at_rest = base_at_rest(base);

@@ -2,20 +2,27 @@
 // One leg's Newton-Euler (solve_leg_dynamics, leg_dynamics.hpp) as a single
 // node of a recorded pass (autodiff/tape_scalar.hpp, Tape::node): the
 // forward runs solve_leg_dynamics<double> on the inputs' values, and the
-// reverse below is the hand-written vector-Jacobian product of every output
-// (joint forces, inertial wrenches, body motions) with respect to every
-// input solve_leg_dynamics reads: each strut's state (frames, axes, rates,
-// end-point motion), the ball centres, the base motion (angular velocity and
-// acceleration, origin velocity and acceleration, gravity in O0) and the
-// foot force. Unlike leg_dynamics_adjoint.hpp (the swing kernel's reverse,
-// base at rest, rotation adjoints as rotation vectors), it takes every
-// matrix entry as an independent input, so its result is the tape's own
-// adjoint of solve_leg_dynamics<Taped>, entry by entry, for a moving base.
+// reverse below is the hand-written vector-Jacobian product of the outputs
+// a recorded pass reads later (the drive and prismatic forces: the energy
+// terms, the foot load; the base joints' forces and moments: the leg's
+// wrench on the body) with respect to every input solve_leg_dynamics reads:
+// each strut's state (frames, axes, rates, end-point motion), the ball
+// centres, the base motion (angular velocity and acceleration, origin
+// velocity and acceleration, gravity in O0) and the foot force. The node
+// makes only those outputs (for_each_output_of): every other LegDynamics
+// field (body motions and frames, inertial wrenches, prismatic moments,
+// ball and Hooke joints' forces) is a quiet NaN with no tape index
+// (for_each_unmade_of), so that a reader added later makes the energy NaN
+// instead of getting a value without its derivative. Unlike
+// leg_dynamics_adjoint.hpp (the swing kernel's reverse, base at rest,
+// rotation adjoints as rotation vectors), it takes every matrix entry as an
+// independent input, so its result is the tape's own adjoint of
+// solve_leg_dynamics<Taped>, entry by entry, for a moving base.
 // It recomputes the forward's intermediates with the same helpers
 // (auxiliary_ball_solve, main_ball_solve; body_motion's arithmetic) and
 // reverses the stages: joint-force recursion -> main 2x2 solve -> auxiliary
-// 2x2 solves -> inertial wrenches and body motions, where a strut's fixed and
-// sliding parts share their frame's rates (one reverse of them for both).
+// 2x2 solves -> inertial wrenches, where a strut's fixed and sliding parts
+// share their frame's rates (one reverse of them for both).
 // Templated on the scalar,
 // branch-free on values, allocation-free. Derivation: docs/dynamics.md,
 // "The reverse of one leg's Newton-Euler".
@@ -71,12 +78,31 @@ template <class K, class B, class V, class F> void for_each_input(K& k, B& base,
 inline constexpr int kInputCount = 3 * 41 + 6 + 15 + 3;
 
 /// Calls f(x, y, ...) for every output the node makes, on the same entry of
-/// each of the LegDynamics d (LegDynamics less the body frames, which are
-/// the struts' frames, the foot force, a copy of the input, and the
-/// diagnostics).
+/// each of the LegDynamics d: what a recorded pass reads of a leg's
+/// Newton-Euler (the drive and prismatic forces: sample_terms,
+/// add_foot_force_to_leg; the base joints' forces and moments:
+/// leg_wrench_on_body). The foot force is a copy of the input.
 template <class F, class... D> void for_each_output_of(F&& f, D&... d) {
   using node_layout::vec3;
+  for (std::size_t j = 0; j < 3; ++j) f(d.drive_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.prismatic_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_moment[j]...);
+}
+/// Calls f(x) for every output the node makes (for_each_output_of on one LegDynamics).
+template <class D, class F> void for_each_output(D& d, F&& f) { for_each_output_of(f, d); }
+inline constexpr int kOutputCount = 3 + 3 * 9;
+
+/// Calls f(x, y, ...) for every LegDynamics scalar the node does not make
+/// (a quiet NaN with no tape index on a recorded pass): the bodies' frames
+/// and motions, the inertial wrenches, the prismatic moments, the ball and
+/// Hooke joints' forces and moments. With for_each_output_of, the foot force
+/// and the conditioning, every scalar of a LegDynamics.
+template <class F, class... D> void for_each_unmade_of(F&& f, D&... d) {
+  using node_layout::mat3;
+  using node_layout::vec3;
   for (std::size_t b = 0; b < kBodyCount; ++b) {
+    mat3(f, d.bodies[b].rotation...);
     vec3(f, d.bodies[b].com...);
     vec3(f, d.bodies[b].com_velocity...);
     vec3(f, d.bodies[b].com_acceleration...);
@@ -87,26 +113,21 @@ template <class F, class... D> void for_each_output_of(F&& f, D&... d) {
     vec3(f, d.inertial[b].force...);
     vec3(f, d.inertial[b].moment...);
   }
-  for (std::size_t j = 0; j < 3; ++j) f(d.drive_force[j]...);
-  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.prismatic_force[j]...);
   for (std::size_t j = 0; j < 3; ++j) vec3(f, d.prismatic_moment[j]...);
   for (std::size_t b = 0; b < 2; ++b) vec3(f, d.ball_force[b]...);
   for (std::size_t j = 0; j < 3; ++j) vec3(f, d.hooke_force[j]...);
   for (std::size_t j = 0; j < 3; ++j) vec3(f, d.hooke_moment[j]...);
-  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_force[j]...);
-  for (std::size_t j = 0; j < 3; ++j) vec3(f, d.base_moment[j]...);
 }
-/// Calls f(x) for every output the node makes (for_each_output_of on one LegDynamics).
-template <class D, class F> void for_each_output(D& d, F&& f) { for_each_output_of(f, d); }
-inline constexpr int kOutputCount = kBodyCount * 15 + kBodyCount * 6 + 3 + 7 * 9;
+/// Calls f(x) for every LegDynamics scalar the node does not make (for_each_unmade_of on one).
+template <class D, class F> void for_each_unmade(D& d, F&& f) { for_each_unmade_of(f, d); }
 
 /// A frame's absolute rates, shared by the bodies on it (a strut's fixed and
 /// sliding parts): W = w0 + w, AL = al0 + al + w0 x w in O0 and (wl, all) in
 /// the frame, as body_motion and inertial_wrench compute them; and the
-/// adjoints the bodies' reverses add to them.
+/// adjoints the bodies' reverses add to (wl, all) (W and AL are read only
+/// through them: the bodies' rates are not outputs of the node).
 template <class S> struct FrameRates {
   Vec3T<S> W, AL, wl, all;
-  Vec3T<S> W_bar = Vec3T<S>::Zero(), AL_bar = Vec3T<S>::Zero();
   Vec3T<S> wl_bar = Vec3T<S>::Zero(), all_bar = Vec3T<S>::Zero();
 };
 template <class S>
@@ -125,8 +146,8 @@ template <class S>
 void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& w, const FrameRates<S>& fr,
                          Mat3T<S>& R_bar, Vec3T<S>& w_bar, Vec3T<S>& al_bar, BaseMotion<S>& base_bar) {
   // wl = R^T W, all = R^T AL
-  const Vec3T<S> W_bar = fr.W_bar + R * fr.wl_bar;
-  const Vec3T<S> AL_bar = fr.AL_bar + R * fr.all_bar;
+  const Vec3T<S> W_bar = R * fr.wl_bar;
+  const Vec3T<S> AL_bar = R * fr.all_bar;
   R_bar += fr.W * fr.wl_bar.transpose() + fr.AL * fr.all_bar.transpose();
   // AL = al0 + al + w0 x w, W = w0 + w
   base_bar.angular_acceleration += AL_bar;
@@ -139,7 +160,7 @@ void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec
 /// base, whose at-rest values are the same) for one body on a frame R with
 /// rates fr (frame_rates), less the frame rates' own reverse
 /// (frame_rates_reverse). Seeds: the adjoints of its inertial wrench (F_bar,
-/// M_bar) and of its motion outputs (bar); adds to the adjoints of the
+/// M_bar; its motion is not an output of the node); adds to the adjoints of the
 /// frame (R_bar), of its relative rates (w_bar, al_bar, through the centre
 /// of mass), to fr's, the base's and, for a body whose origin moves
 /// (MovingOrigin: the sliding parts), to its origin's (o_bar, vo_bar,
@@ -147,7 +168,7 @@ void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec
 template <bool MovingOrigin, class S>
 void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& o,
                   const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w, const Vec3T<S>& al, FrameRates<S>& fr,
-                  const Vec3T<S>& F_bar_in, const Vec3T<S>& M_bar, const BodyMotion<S>& bar, Mat3T<S>& R_bar,
+                  const Vec3T<S>& F_bar_in, const Vec3T<S>& M_bar, Mat3T<S>& R_bar,
                   Vec3T<S>& w_bar, Vec3T<S>& al_bar, Vec3T<S>& o_bar, Vec3T<S>& vo_bar, Vec3T<S>& ao_bar,
                   BaseMotion<S>& base_bar) {
   const Vec3T<S>& w0 = base.angular_velocity;
@@ -173,26 +194,22 @@ void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Ma
   const Vec3T<S> F = S(m.mass) * (a_abs - base.gravity);
   // M = R h + com x F
   const Vec3T<S> F_bar = F_bar_in + M_bar.cross(com);
-  Vec3T<S> com_bar = bar.com + F.cross(M_bar);
+  Vec3T<S> com_bar = F.cross(M_bar);
   R_bar += M_bar * h.transpose();
   const Vec3T<S> h_bar = R.transpose() * M_bar;
   // F = m (a_abs - g)
-  const Vec3T<S> a_abs_bar = bar.com_acceleration + S(m.mass) * F_bar;
+  const Vec3T<S> a_abs_bar = S(m.mass) * F_bar;
   base_bar.gravity -= S(m.mass) * F_bar;
-  // h = I all + wl x I wl; the body's angular velocity and acceleration outputs are W, AL
+  // h = I all + wl x I wl
   fr.all_bar += I.transpose() * h_bar;
   fr.wl_bar += Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(fr.wl));
-  fr.W_bar += bar.angular_velocity;
-  fr.AL_bar += bar.angular_acceleration;
-  // a_abs = a0 + al0 x com + w0 x (w0 x com) + 2 w0 x v_rel + a_rel, v_abs = v0 + w0 x com + v_rel
+  // a_abs = a0 + al0 x com + w0 x t + 2 w0 x v_rel + a_rel, t = w0 x com
   const Vec3T<S> t_bar = a_abs_bar.cross(w0);
-  const Vec3T<S> com_t_bar = t_bar + bar.com_velocity;  // what w0 x com feeds
   base_bar.acceleration += a_abs_bar;
-  base_bar.velocity += bar.com_velocity;
   base_bar.angular_acceleration += com.cross(a_abs_bar);
-  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(com_t_bar) + S(2) * v_rel.cross(a_abs_bar);
-  com_bar += a_abs_bar.cross(al0) + com_t_bar.cross(w0);
-  const Vec3T<S> v_rel_bar = S(2) * t_bar + bar.com_velocity;
+  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(t_bar) + S(2) * v_rel.cross(a_abs_bar);
+  com_bar += a_abs_bar.cross(al0) + t_bar.cross(w0);
+  const Vec3T<S> v_rel_bar = S(2) * t_bar;
   // a_rel = ao + al x c + w x wc, v_rel = vo + wc, wc = w x c
   const Vec3T<S>& a_rel_bar = a_abs_bar;
   if constexpr (MovingOrigin) {
@@ -212,9 +229,9 @@ void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Ma
 
 /// The adjoints of solve_leg_dynamics' inputs (k_bar, base_bar, foot_bar,
 /// added to) from its outputs' adjoints `seed` (LegDynamics as adjoint
-/// container: the node's outputs, for_each_output), at the primal (k, base,
-/// foot_force) with its forward's result d, of which it reads only the
-/// inertial wrenches, the ball forces and the Hooke forces.
+/// container, of which it reads only the node's outputs, for_each_output),
+/// at the primal (k, base, foot_force) with its forward's result d, of which
+/// it reads only the inertial wrenches and the ball forces.
 template <class S>
 void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const BaseMotion<S>& base,
                           const Vec3T<S>& foot_force, const LegDynamics<S>& d, const LegDynamics<S>& seed,
@@ -222,10 +239,10 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
   const auto& D = d.inertial;
   std::array<Vec3T<S>, kBodyCount> DF_bar, DM_bar;  // adjoints of the inertial wrenches
   for (std::size_t b = 0; b < kBodyCount; ++b) {
-    DF_bar[b] = seed.inertial[b].force;
-    DM_bar[b] = seed.inertial[b].moment;
+    DF_bar[b].setZero();
+    DM_bar[b].setZero();
   }
-  std::array<Vec3T<S>, 2> ball_bar{{seed.ball_force[0], seed.ball_force[1]}};
+  std::array<Vec3T<S>, 2> ball_bar{{Vec3T<S>::Zero(), Vec3T<S>::Zero()}};
 
   // Joint-force recursion, strut by strut (sliding part -> fixed part -> cross).
   for (std::size_t j = 0; j < 3; ++j) {
@@ -241,12 +258,9 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     const Vec3T<S>& WbM_bar = seed.base_moment[j];
     DF_bar[cross_body(j)] += WbF_bar;
     DM_bar[cross_body(j)] += WbM_bar;
-    // hooke_moment = Wh.M - q x Wh.F, q = U + offset zb
-    const Vec3T<S> q = U + S(h.force_offset) * s.axis_b;
-    const Vec3T<S> WhF = d.hooke_force[j];
-    const Vec3T<S> WhF_bar = seed.hooke_force[j] + WbF_bar + q.cross(seed.hooke_moment[j]);
-    const Vec3T<S> WhM_bar = seed.hooke_moment[j] + WbM_bar;
-    sb.axis_b -= S(h.force_offset) * WhF.cross(seed.hooke_moment[j]);
+    // Wh = Wb (hooke_force, hooke_moment are not outputs)
+    const Vec3T<S>& WhF_bar = WbF_bar;
+    const Vec3T<S>& WhM_bar = WbM_bar;
     if (j == 0) {  // + the ball reactions on link 1
       for (std::size_t b = 0; b < 2; ++b) {
         ball_bar[b] += WhF_bar + WhM_bar.cross(k.ball[b]);
@@ -256,11 +270,10 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     // Wh = D_fixed + Ws
     DF_bar[fixed_body(j)] += WhF_bar;
     DM_bar[fixed_body(j)] += WhM_bar;
-    // drive = u . Ws.F, prismatic_moment = Ws.M - e x Ws.F with e = U + B u, prismatic_force = Ws.F
-    const Vec3T<S> e = U + S(leg.struts[j].fixed_length) * u;
-    const Vec3T<S> WsF_bar = WhF_bar + seed.drive_force[j] * u + e.cross(seed.prismatic_moment[j]) + seed.prismatic_force[j];
-    const Vec3T<S> WsM_bar = WhM_bar + seed.prismatic_moment[j];
-    Vec3T<S> u_bar = seed.drive_force[j] * WsF - S(leg.struts[j].fixed_length) * WsF.cross(seed.prismatic_moment[j]);
+    // drive = u . Ws.F, prismatic_force = Ws.F (prismatic_moment is not an output)
+    const Vec3T<S> WsF_bar = WhF_bar + seed.drive_force[j] * u + seed.prismatic_force[j];
+    const Vec3T<S>& WsM_bar = WhM_bar;
+    const Vec3T<S> u_bar = seed.drive_force[j] * WsF;
     // Ws = D_sliding - (load, tip x load)
     DF_bar[sliding_body(j)] += WsF_bar;
     DM_bar[sliding_body(j)] += WsM_bar;
@@ -355,7 +368,7 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     DF_bar[cross_body(j)] += aux.U.cross(mc_bar);
   }
 
-  // Inertial wrenches and body motions.
+  // Inertial wrenches.
   Vec3T<S> unused = Vec3T<S>::Zero();  // the origin adjoints of the bodies whose origin is U
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = k.struts[j];
@@ -367,7 +380,7 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
       node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.cross_rotation, w, al);
       Vec3T<S> w_bar = Vec3T<S>::Zero(), al_bar = Vec3T<S>::Zero();
       node_detail::body_reverse<false>(leg.hooke[j].cross, base, s.cross_rotation, U, unused, unused, w, al, fr,
-                                       DF_bar[cross], DM_bar[cross], seed.bodies[cross], sb.cross_rotation, w_bar,
+                                       DF_bar[cross], DM_bar[cross], sb.cross_rotation, w_bar,
                                        al_bar, unused, unused, unused, base_bar);
       node_detail::frame_rates_reverse(base, s.cross_rotation, w, fr, sb.cross_rotation, w_bar, al_bar, base_bar);
       sb.rate_a += s.axis_a.dot(w_bar);
@@ -378,11 +391,11 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     // with (v, a)) are both on the strut's frame R with (omega, alpha).
     node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.rotation, s.omega, s.alpha);
     node_detail::body_reverse<false>(leg.struts[j].fixed_part, base, s.rotation, U, unused, unused, s.omega, s.alpha,
-                                     fr, DF_bar[fixed], DM_bar[fixed], seed.bodies[fixed], sb.rotation, sb.omega,
+                                     fr, DF_bar[fixed], DM_bar[fixed], sb.rotation, sb.omega,
                                      sb.alpha, unused, unused, unused, base_bar);
     node_detail::body_reverse<true>(leg.struts[j].sliding_part, base, s.rotation, s.tip, s.tip_velocity,
                                     s.tip_acceleration, s.omega, s.alpha, fr, DF_bar[sliding], DM_bar[sliding],
-                                    seed.bodies[sliding], sb.rotation, sb.omega, sb.alpha, sb.tip, sb.tip_velocity,
+                                    sb.rotation, sb.omega, sb.alpha, sb.tip, sb.tip_velocity,
                                     sb.tip_acceleration, base_bar);
     node_detail::frame_rates_reverse(base, s.rotation, s.omega, fr, sb.rotation, sb.omega, sb.alpha, base_bar);
   }
