@@ -9,9 +9,10 @@
 //   - every field the node does not make is a NaN with no tape index;
 //   - central differences of the double forward on inputs of every kind;
 //   - at rest, the swing kernel's reverse (leg_dynamics_adjoint.hpp);
-//   - end to end: the moving lander on the tape (the node wired into
-//     solve_lander_dynamics) against forward-mode Jets, and the whole cycle's
-//     reverse gradient against evaluate_rows' Jet gradient.
+//   - end to end: the moving lander on the tape (solve_lander_dynamics runs
+//     this reverse inside the leg's node, dynamics/leg_solve_node.hpp)
+//     against forward-mode Jets, and the whole cycle's reverse gradient
+//     against evaluate_rows' Jet gradient.
 #include <gtest/gtest.h>
 
 #include <ceres/jet.h>
@@ -24,6 +25,7 @@
 #include "landergait/dynamics/leg_dynamics_node.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
 #include "landergait/gait/gait_cycle.hpp"
+#include "leg_motion_case.hpp"
 #include "moving_lander.hpp"
 #include "test_support.hpp"
 
@@ -91,28 +93,13 @@ struct LegCase {
 };
 
 LegCase leg_case(bool moving, bool swing, bool force) {
-  const LegModel& leg = test::reference_lander().legs[1];
+  const test::LegMotionCase m = test::leg_motion_case(moving, swing, force);
   LegCase c;
-  FootSample<double> f;
-  f.position = leg.home_foot + Vec3(0.03, -0.02, 0.04);
-  if (swing) {
-    f.velocity = Vec3(0.3, -0.1, 0.2);
-    f.acceleration = Vec3(-1.1, 0.7, 2.3);
-  } else if (moving) {  // a stance foot fixed in W moves in O0 when the base moves
-    f.velocity = Vec3(-0.05, 0.02, 0.03);
-    f.acceleration = Vec3(0.2, -0.15, 0.1);
-  }
-  solve_leg_kinematics(leg, f, c.k);
-  c.moving = moving;
-  if (moving) {
-    c.base.angular_velocity = Vec3(0.11, -0.07, 0.19);
-    c.base.angular_acceleration = Vec3(-0.4, 0.3, 0.25);
-    c.base.velocity = Vec3(0.05, 0.02, -0.03);
-    c.base.acceleration = Vec3(0.3, -0.2, 0.45);
-  }
-  c.base.gravity = Vec3(0.1, -0.2, -1.62);
-  c.has_force = force;
-  if (force) c.foot = Vec3(12.0, -7.0, 95.0);
+  solve_leg_kinematics(test::reference_lander().legs[1], m.foot, c.k);
+  c.base = m.base;
+  c.foot = m.force;
+  c.moving = m.moving;
+  c.has_force = m.has_force;
   return c;
 }
 
@@ -240,11 +227,7 @@ TEST(LegDynamicsNode, NodeMakesOnlyWhatARecordedPassReads) {
       ++o;
     });
     int unmade = 0;
-    node_detail::for_each_unmade(d, [&](Taped& x) {
-      EXPECT_TRUE(std::isnan(x.a)) << "field " << unmade;
-      EXPECT_TRUE(x.constant()) << "field " << unmade;
-      ++unmade;
-    });
+    node_detail::for_each_unmade(d, [&](Taped& x) { test::expect_unmade(x, unmade++); });
     EXPECT_EQ(unmade, kBodyCount * (9 + 15) + kBodyCount * 6 + 9 + 6 + 9 + 9);  // frames and motions, inertial wrenches, joints
     for (int i = 0; i < 3; ++i) EXPECT_EQ(d.foot_force[i].index, in.foot[i].index);  // the input itself
   }

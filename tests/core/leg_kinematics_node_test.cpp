@@ -9,11 +9,13 @@
 //   - at the main strut's gimbal lock (rho = 0), solve_strut's contract:
 //     the node's forward is the template's, the positions finite and the
 //     lock's (theta_a = 0);
-//   - central differences of the double forward;
-//   - end to end: every LegKinematics field of the moving lander on the
-//     tape (the node wired in by argument-dependent lookup) against
-//     forward-mode Jets. (The whole cycle's reverse gradient against
-//     evaluate_rows' Jet gradient is LegDynamicsNode.CycleReverseGradientIsTheJetWithFiveSamples.)
+//   - central differences of the double forward.
+// The lander's recorded pass runs the leg's kinematics inside one node with
+// its Newton-Euler (dynamics/leg_solve_node.hpp), whose reverse is
+// leg_kinematics_reverse: end to end, the moving lander against Jets is
+// LegSolveNode.MovingLanderOnTheTapeIsTheJet, the whole cycle's reverse
+// gradient against evaluate_rows' Jet gradient
+// LegDynamicsNode.CycleReverseGradientIsTheJetWithFiveSamples.
 #include <gtest/gtest.h>
 
 #include <ceres/jet.h>
@@ -282,24 +284,6 @@ TEST(LegKinematicsNode, AdjointIsTheCentralDifferences) {
       EXPECT_NEAR(r.gradient(input), fd, 1e-6 * std::max(1.0, r.gradient.cwiseAbs().maxCoeff())) << "input " << input;
     }
   }
-}
-
-/// Every LegKinematics field of every leg of the moving lander, weighted.
-template <class S> S lander_kinematics(const LanderModel& m, const S& t, const std::vector<double>& w) {
-  LanderSample<S> s;
-  test::moving_sample(m, t, s);
-  S out(0);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(kLegCount); ++i) {
-    std::size_t o = 0;
-    for_each_field(s.legs[i].kinematics, [&](S& x) { out += S(w[o++] * (1.0 + 0.1 * static_cast<double>(i))) * x; });
-  }
-  return out;
-}
-
-TEST(LegKinematicsNode, MovingLanderOnTheTapeIsTheJet) {
-  const LanderModel m = test::test_lander();
-  const std::vector<double> w = field_weights();
-  test::expect_moving_lander_tape_is_the_jet([&](const auto& t) { return lander_kinematics(m, t, w); });
 }
 
 }  // namespace

@@ -83,8 +83,7 @@ template <class S> void solve_lander_dynamics(const LanderModel& lander, LanderS
     LegBase<S>& base = out.bases[i];
     LegSample<S>& s = out.legs[i];
     leg_base_and_foot(leg, out.pose, g, out.time, foot.position, foot.velocity, foot.acceleration, base, s.foot);
-    solve_leg_kinematics(leg, s.foot, s.kinematics);
-    solve_leg_dynamics(leg, s.kinematics, base.motion, Vec3T<S>(base.rotation.transpose() * foot.force), s.dynamics);
+    solve_leg(leg, s.foot, base.motion, Vec3T<S>(base.rotation.transpose() * foot.force), s);  // for Taped, ADL finds the node
     out.leg_on_body[i] = leg_wrench_on_body(leg, base, s.dynamics);
     out.body_required.force -= out.leg_on_body[i].force;
     out.body_required.moment -= out.leg_on_body[i].moment;

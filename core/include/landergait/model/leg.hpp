@@ -16,6 +16,28 @@ template <class S> struct LegSample {
   LegDynamics<S> dynamics;
 };
 
+/// One leg at one sample: its inverse kinematics from the foot's motion
+/// (O0), then its Newton-Euler on the moving base with the ground's force on
+/// the foot (O0), into out.kinematics and out.dynamics (out.foot is the
+/// caller's: `foot` may be it).
+template <class S>
+void solve_leg(const LegModel& leg, const FootSample<S>& foot, const BaseMotion<S>& base, const Vec3T<S>& foot_force,
+               LegSample<S>& out) {
+  solve_leg_kinematics(leg, foot, out.kinematics);
+  solve_leg_dynamics(leg, out.kinematics, base, foot_force, out.dynamics);
+}
+
+namespace autodiff {
+struct Taped;
+/// On a recorded pass (autodiff::Taped), one leg's kinematics and
+/// Newton-Euler are a single tape node with a hand-written reverse
+/// (core/src/dynamics/leg_solve_node.cpp) that makes only what a recorded
+/// pass reads of them (the rest is NaN): found by argument-dependent lookup
+/// wherever the template above would run with Taped.
+void solve_leg(const LegModel& leg, const FootSample<Taped>& foot, const BaseMotion<Taped>& base,
+               const Vec3T<Taped>& foot_force, LegSample<Taped>& out);
+}  // namespace autodiff
+
 class Leg {
  public:
   /// Leg `number` (1..4) of a lander, with gravity in its base frame O0
