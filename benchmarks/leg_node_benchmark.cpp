@@ -3,11 +3,13 @@
 // (dynamics/leg_dynamics_node.hpp) against recording solve_leg_dynamics<Taped>
 // operation by operation and sweeping it back, both seeded on every output the node makes,
 // on a stance leg under a moving, turning body; and the double forward alone.
-// The same three for the leg's inverse kinematics (kinematics/leg_kinematics_node.hpp).
+// The same three for the leg's inverse kinematics (kinematics/leg_kinematics_node.hpp),
+// and the node for both (dynamics/leg_solve_node.hpp) against the two templates recorded.
 #include <benchmark/benchmark.h>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/leg_dynamics_node.hpp"
+#include "landergait/dynamics/leg_solve_node.hpp"
 #include "landergait/kinematics/leg_kinematics_node.hpp"
 #include "landergait/model/lander_io.hpp"
 
@@ -133,6 +135,54 @@ void BM_LegKinematicsDouble(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LegKinematicsDouble)->Unit(benchmark::kMicrosecond);
+
+/// One leg's kinematics and Newton-Euler (the fused node, dynamics/leg_solve_node.hpp,
+/// or the two templates recorded): record from the 27 inputs, seed every output the node makes, sweep.
+template <bool Node> void taped_leg_solve(benchmark::State& state) {
+  const Case& c = leg_case();
+  const LegModel& leg = c.lander.legs[1];
+  autodiff::Tape tape;
+  const autodiff::ActiveTape on(tape);
+  struct Inputs {
+    FootSample<double> foot;
+    BaseMotion<double> base;
+    Vec3 force;
+  } in{c.f, c.base, c.foot};
+  std::vector<double> values;
+  leg_node_detail::for_each_input_of([&](double& x) { values.push_back(x); }, in);
+  struct TapedInputs {
+    FootSample<Taped> foot;
+    BaseMotion<Taped> base;
+    Vec3T<Taped> force;
+  } t;
+  LegSample<Taped> s;
+  std::size_t statements = 0;
+  for (auto _ : state) {
+    tape.clear();
+    std::size_t i = 0;
+    leg_node_detail::for_each_input_of([&](Taped& x) { x = Taped::variable(values[i++]); }, t);
+    if constexpr (Node) {
+      autodiff::solve_leg(leg, t.foot, t.base, t.force, s);
+    } else {
+      landergait::solve_leg_kinematics<Taped>(leg, t.foot, s.kinematics);
+      landergait::solve_leg_dynamics<Taped>(leg, s.kinematics, t.base, t.force, s.dynamics);
+    }
+    tape.reset_adjoints();
+    const auto seed = [&](Taped& x) {
+      if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
+    };
+    leg_node_detail::for_each_kinematics_output_of(seed, s.kinematics);
+    node_detail::for_each_output(s.dynamics, seed);
+    tape.sweep(0);
+    benchmark::DoNotOptimize(tape.adjoint.data());
+    statements = static_cast<std::size_t>(tape.size());
+  }
+  state.counters["statements"] = static_cast<double>(statements);
+}
+void BM_LegSolveRecordedTape(benchmark::State& state) { taped_leg_solve<false>(state); }
+BENCHMARK(BM_LegSolveRecordedTape)->Unit(benchmark::kMicrosecond);
+void BM_LegSolveNode(benchmark::State& state) { taped_leg_solve<true>(state); }
+BENCHMARK(BM_LegSolveNode)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
