@@ -76,7 +76,7 @@ void solve_leg(const LegModel& leg, const FootSample<Taped>& foot, const BaseMot
   Primal p;
   leg_node_detail::for_each_input_of(record, taped, p);
   p.foot.time = foot.time.a;
-  LegSample<double> solved;
+  thread_local LegSample<double> solved;  // made once: the solve writes every field it reads back
   landergait::solve_leg(leg, p.foot, p.base, p.force, solved);
   const LegKinematics<double>& k = solved.kinematics;
   const LegDynamics<double>& d = solved.dynamics;
