@@ -45,6 +45,15 @@ Scalar polynomial_derivative(const Coefficients& c, const Scalar& x, int d) {
   return value;
 }
 
+/// The d-th physical derivative of a segment of duration h at its normalised
+/// time u from its normalised coefficients c: q^(d)(u) / h^d, divided by h d times.
+template <class Scalar, class Coefficients>
+Scalar physical_derivative(const Coefficients& c, const Scalar& u, const Scalar& h, int d) {
+  Scalar value = polynomial_derivative(c, u, d);
+  for (int j = 0; j < d; ++j) value /= h;
+  return value;
+}
+
 /// Round-off slack allowed when checking that a time lies in [begin, end].
 inline double time_slack(double begin, double end) {
   const double scale = std::fmax(std::fmax(std::fabs(begin), std::fabs(end)), end - begin);

@@ -29,8 +29,37 @@ typename Rhs::PlainObject solve_spline_system(const Matrix& /*A*/, const Eigen::
   return lu_solve(lu, b);  // not lu.solve: see lu_solve.hpp
 }
 
+/// Position, velocity, acceleration and jerk at t of one quintic segment on
+/// [t_begin, t_end] with normalised coefficients a (q(u) = sum_j a_j u^j,
+/// u = (t - t_begin) / h, h = t_end - t_begin): the d-th physical derivative
+/// is q^(d)(u) / h^d, divided by h d times (as segment_derivative does).
+template <class S, class Column>
+QuinticState<S> quintic_column_state(const Column& coefficients, const S& t_begin, const S& t_end, const S& t) {
+  const S h = t_end - t_begin;
+  const S u = (t - t_begin) / h;
+  QuinticState<S> state;
+  state.position = trajectory_detail::physical_derivative(coefficients, u, h, 0);
+  state.velocity = trajectory_detail::physical_derivative(coefficients, u, h, 1);
+  state.acceleration = trajectory_detail::physical_derivative(coefficients, u, h, 2);
+  state.jerk = trajectory_detail::physical_derivative(coefficients, u, h, 3);
+  return state;
+}
+/// The same for column k of a spline's coefficients. A plain or Jet scalar
+/// evaluates it so; on a recorded pass (autodiff::Taped) the overload below
+/// makes it one tape node, found by argument-dependent lookup.
+template <class S>
+QuinticState<S> quintic_segment_state(const Eigen::Matrix<S, 6, Eigen::Dynamic>& coefficients, int k, const S& t_begin,
+                                      const S& t_end, const S& t) {
+  return quintic_column_state(coefficients.col(k), t_begin, t_end, t);
+}
+
 namespace autodiff {
 struct Taped;
+/// One segment's state at t as a tape node (core/src/trajectory/spline_sample_node.cpp):
+/// the template above on the values, its hand-written reverse. A swing
+/// sample's foot is three of these instead of ~170 recorded statements.
+QuinticState<Taped> quintic_segment_state(const Eigen::Matrix<Taped, 6, Eigen::Dynamic>& coefficients, int k,
+                                          const Taped& t_begin, const Taped& t_end, const Taped& t);
 using SplineMatrix = Eigen::Matrix<Taped, Eigen::Dynamic, Eigen::Dynamic>;
 using SplineVector = Eigen::Matrix<Taped, Eigen::Dynamic, 1>;
 /// Nothing: the solve's node factorises A's values (core/src/trajectory/spline_system_node.cpp).
@@ -183,12 +212,8 @@ class QuinticSpline {
 
   QuinticState<Scalar> evaluate(const Scalar& t) const {
     const int k = segment_index(t);
-    QuinticState<Scalar> state;
-    state.position = segment_derivative(k, t, 0);
-    state.velocity = segment_derivative(k, t, 1);
-    state.acceleration = segment_derivative(k, t, 2);
-    state.jerk = segment_derivative(k, t, 3);
-    return state;
+    const auto ku = static_cast<std::size_t>(k);
+    return quintic_segment_state(coefficients_, k, times_[ku], times_[ku + 1], t);  // for Taped, ADL finds the node
   }
 
   /// Segment k as a QuinticSegment in local time t - t_k (monomial coefficients
@@ -515,9 +540,7 @@ class QuinticSpline {
   Scalar segment_derivative(int k, const Scalar& t, int order) const {
     const Scalar h = duration(k);
     const Scalar u = (t - times_[static_cast<std::size_t>(k)]) / h;
-    Scalar value = trajectory_detail::polynomial_derivative(coefficients_.col(k), u, order);
-    for (int d = 0; d < order; ++d) value /= h;
-    return value;
+    return trajectory_detail::physical_derivative(coefficients_.col(k), u, h, order);
   }
 
   static double sample_fraction(int i, int count) {
