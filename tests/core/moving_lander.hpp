@@ -150,7 +150,7 @@ inline double external_and_actuator_power(const LanderSample<double>& s) {
 /// A scalar `f(t)` of the moving lander (f generic in the scalar) on the tape,
 /// with every tape node wired in by argument-dependent lookup (per leg: its
 /// base and foot in O0, its kinematics, its Newton-Euler, its wrench on the
-/// body), against a
+/// body; and the body's inertial wrench), against a
 /// forward-mode Jet at t = 0.2 and 0.65: the value to 1e-12 and df/dt by one
 /// reverse sweep to 1e-11.
 template <class F> void expect_moving_lander_tape_is_the_jet(F&& f) {
@@ -160,7 +160,8 @@ template <class F> void expect_moving_lander_tape_is_the_jet(F&& f) {
     const autodiff::ActiveTape on(tape);
     const autodiff::Taped x = autodiff::Taped::variable(t);
     const autodiff::Taped y = f(x);
-    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(4 * kLegCount));  // per leg: its base and foot in O0, its kinematics, its Newton-Euler, its wrench on the body
+    // Per leg: its base and foot in O0, its kinematics, its Newton-Euler, its wrench on the body; and the body's inertial wrench.
+    EXPECT_EQ(tape.node_count(), static_cast<std::size_t>(4 * kLegCount + 1));
     EXPECT_NEAR(y.a, j.a, 1e-12 * std::abs(j.a));
     tape.reset_adjoints();
     tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;

@@ -113,6 +113,10 @@ struct Taped;
 /// found by argument-dependent lookup wherever leg_wrench_on_body would run
 /// with Taped, so every translation unit gets the same function.
 Wrench<Taped> leg_wrench_on_body(const LegModel& leg, const LegBase<Taped>& base, const LegDynamics<Taped>& d);
+/// The body's inertial-minus-gravity wrench on a recorded pass: one tape node
+/// (core/src/dynamics/body_wrench_node.cpp), found by argument-dependent
+/// lookup from solve_lander_dynamics<Taped>. `m` must outlive the tape's use.
+Wrench<Taped> body_inertial_wrench(const RigidBodyInertia& m, const BodyPose<Taped>& pose, const Vec3& gravity_world);
 }  // namespace autodiff
 
 }  // namespace landergait
