@@ -3,7 +3,8 @@
 //   1. the tape scalar on Eigen code (an LU solve, the math functions);
 //   2. the foot-force distribution's tape node against the implicit-function
 //      Jet lanes (least squares with three and four feet, friction-aware with
-//      facets held);
+//      facets held), in both input forms (the general problem, the cycle's
+//      compact one);
 //   3. the whole lander's dynamics on a moving, turning body (each leg's
 //      moving-base Newton-Euler, stance inverse kinematics, the body balance);
 //   4. the whole cycle: GaitCycleEvaluator::energy_gradient (reverse) against
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/common/input_error.hpp"
@@ -141,6 +143,266 @@ TEST(ReverseGradient, DistributionNodeIsTheImplicitFunctionJet) {
   const DistributionOptions o = test::tilted_friction_aware();
   ASSERT_GT(test::held_cone_rows(r, o, at_rest(r)), 0);  // facets held
   expect_node_is_the_jet(distribution_problem(r, o, at_rest(r)), o, 23);
+}
+
+// Stage 2b: the same node on the cycle's compact problem
+// (compact_distribution_problem.hpp): its inputs J's stance blocks, f0, the
+// feet's positions, the moment point and b. Every output seeded, against the
+// implicit-function Jet lanes with A made of the moving feet and moment point
+// (1e-12) and central differences of the double solve (1e-6); built from a
+// recorded lander, against the general problem and node (values exactly,
+// derivatives to 1e-12). Three and four feet, least squares and
+// friction-aware with cone rows held.
+
+/// `s` with its body moved `shift` of the way to its stance feet's centroid
+/// (horizontally): on three feet the mass centre then lies inside their
+/// triangle, so the friction-aware distribution is feasible.
+LanderSample<double> towards_the_stance_feet(LanderSample<double> s, double shift) {
+  Vec3 c = Vec3::Zero();
+  double count = 0;
+  for (const auto& f : s.feet)
+    if (f.stance) {
+      c += f.position;
+      ++count;
+    }
+  s.pose.position.head<2>() += shift * c.head<2>() / count;
+  return s;
+}
+
+/// The compact problem's data of a double problem `p` and its sample `s`
+/// (the stance feet's positions, the body's origin), every entry moving
+/// along four random directions by about its size; J's off-diagonal blocks
+/// and A's constants are not data.
+struct MovingData {
+  int stance_count = 0;
+  std::array<int, kLegCount> stance_legs{};
+  Eigen::Matrix<double, 12, 1> weights;
+  std::vector<double> values;      ///< per block J_k (row by row, each row then f0_k's entry), then p_k; m; b
+  std::vector<Eigen::Vector4d> lanes;
+};
+MovingData moving_data(const DistributionProblem& p, const LanderSample<double>& s, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  MovingData d;
+  d.stance_count = p.stance_count;
+  d.stance_legs = p.stance_legs;
+  d.weights = p.weights;
+  const auto put = [&](double v) {
+    d.values.push_back(v);
+    Eigen::Vector4d l;
+    for (int k = 0; k < 4; ++k) l(k) = z(rng) * (0.1 + std::abs(v));
+    d.lanes.push_back(l);
+  };
+  for (int k = 0; k < p.stance_count; ++k)
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) put(p.drive_jacobian(3 * k + b, 3 * k + a));
+      put(p.drive_at_zero(3 * k + b));
+    }
+  for (int k = 0; k < p.stance_count; ++k)
+    for (int j = 0; j < 3; ++j) put(s.feet[static_cast<std::size_t>(p.stance_legs[static_cast<std::size_t>(k)])].position(j));
+  for (int j = 0; j < 3; ++j) put(s.pose.position(j));
+  for (int r = 0; r < 6; ++r) put(p.required(r));
+  return d;
+}
+
+/// The compact problem of `d`'s entries made scalars by `make(index)`.
+template <class Make> autodiff::CompactDistributionProblem compact_problem(const MovingData& d, const Make& make) {
+  autodiff::CompactDistributionProblem q;
+  q.stance_count = d.stance_count;
+  q.stance_legs = d.stance_legs;
+  q.weights = d.weights;
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(d.stance_count); ++k)
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) q.drive_jacobian[k](b, a) = make(i++);
+      q.drive_at_zero[k](b) = make(i++);
+    }
+  for (std::size_t k = 0; k < static_cast<std::size_t>(d.stance_count); ++k)
+    for (int j = 0; j < 3; ++j) q.foot_positions[k](j) = make(i++);
+  for (int j = 0; j < 3; ++j) q.moment_point(j) = make(i++);
+  for (int r = 0; r < 6; ++r) q.required(r) = make(i++);
+  return q;
+}
+
+/// The same problem in Jets, as DistributionProblemT: A made of the feet and
+/// the moment point by unloaded_distribution_problem's own [r]x.
+DistributionProblemT<Jet4> jet_problem(const MovingData& d) {
+  std::size_t i = 0;
+  const auto next = [&] {
+    Jet4 j(d.values[i]);
+    j.v = d.lanes[i++];
+    return j;
+  };
+  DistributionProblemT<Jet4> q;
+  q.stance_count = d.stance_count;
+  q.stance_legs = d.stance_legs;
+  q.weights = d.weights;
+  for (int k = 0; k < d.stance_count; ++k)
+    for (int b = 0; b < 3; ++b) {
+      for (int a = 0; a < 3; ++a) q.drive_jacobian(3 * k + b, 3 * k + a) = next();
+      q.drive_at_zero(3 * k + b) = next();
+    }
+  std::array<Vec3T<Jet4>, kLegCount> feet;
+  for (int k = 0; k < d.stance_count; ++k)
+    for (int j = 0; j < 3; ++j) feet[static_cast<std::size_t>(k)](j) = next();
+  for (int j = 0; j < 3; ++j) q.moment_point(j) = next();
+  for (int r = 0; r < 6; ++r) q.required(r) = next();
+  for (int k = 0; k < d.stance_count; ++k) {
+    const Vec3T<Jet4> r = feet[static_cast<std::size_t>(k)] - q.moment_point;
+    q.balance.block<3, 3>(0, 3 * k).setIdentity();
+    Mat3T<Jet4> rx;
+    rx << Jet4(0), -r.z(), r.y(), r.z(), Jet4(0), -r.x(), -r.y(), r.x(), Jet4(0);
+    q.balance.block<3, 3>(3, 3 * k) = rx;
+  }
+  return q;
+}
+
+void expect_compact_node_is_the_jet(const DistributionProblem& p, const LanderSample<double>& s, const DistributionOptions& o,
+                                    unsigned seed) {
+  const MovingData d = moving_data(p, s, seed);
+  const auto jet = distributed_forces(jet_problem(d), o);
+  Tape tape;
+  const autodiff::ActiveTape on(tape);
+  std::vector<Taped> inputs;
+  const autodiff::CompactDistributionProblem q = compact_problem(d, [&](std::size_t i) {
+    inputs.push_back(Taped::variable(d.values[i]));
+    return inputs.back();
+  });
+  // Its values are the double problem's entry for entry: the forces are the evaluation's.
+  const DistributionProblem v = q.values();
+  EXPECT_EQ(v.drive_jacobian, p.drive_jacobian);
+  EXPECT_EQ(v.drive_at_zero, p.drive_at_zero);
+  EXPECT_EQ(v.balance, p.balance);
+  EXPECT_EQ(v.required, p.required);
+  const auto values = distributed_forces(p, o);
+  const auto F = distributed_forces(q, o);
+  ASSERT_EQ(F.size(), jet.size());
+  Eigen::Vector4d lane_scale = Eigen::Vector4d::Zero();
+  for (Eigen::Index i = 0; i < jet.size(); ++i) lane_scale = lane_scale.cwiseMax(jet(i).v.cwiseAbs());
+  // Central differences of the double solve along each lane.
+  const double h = 1e-6;
+  std::array<Eigen::VectorXd, 4> central;
+  for (int l = 0; l < 4; ++l) {
+    const auto at = [&](double step) {
+      return distributed_forces(compact_problem(d, [&](std::size_t i) { return Taped(d.values[i] + step * d.lanes[i](l)); }).values(), o);
+    };
+    central[static_cast<std::size_t>(l)] = (at(h) - at(-h)) / (2 * h);
+  }
+  for (Eigen::Index i = 0; i < F.size(); ++i) {
+    EXPECT_EQ(F(i).a, values(i)) << "force " << i;
+    EXPECT_EQ(F(i).a, jet(i).a) << "force " << i;
+    const Eigen::VectorXd g = reverse_gradient(tape, F(i), inputs);
+    Eigen::Vector4d dF = Eigen::Vector4d::Zero();
+    for (std::size_t k = 0; k < inputs.size(); ++k) dF += g(static_cast<Eigen::Index>(k)) * d.lanes[k];
+    for (int l = 0; l < 4; ++l) {
+      EXPECT_NEAR(dF(l), jet(i).v(l), 1e-12 * lane_scale(l)) << "force " << i << " lane " << l;
+      EXPECT_NEAR(dF(l), central[static_cast<std::size_t>(l)](i), 1e-6 * lane_scale(l)) << "force " << i << " lane " << l;
+    }
+  }
+}
+
+TEST(ReverseGradient, CompactDistributionNodeIsTheImplicitFunctionJetAndTheCentralDifferences) {
+  // Least squares: three feet on a moving body, four at rest.
+  const LanderModel m = test::test_lander();
+  DistributionOptions weighted;
+  weighted.weights[3] = {{0.5, 1.0, 2.0}};
+  std::vector<LanderSample<double>> samples(2);
+  test::moving_sample(m, 0.2, samples[0]);
+  samples.push_back(at_rest(m));
+  test::moving_sample(m, 0.7, samples[1]);
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    expect_compact_node_is_the_jet(distribution_problem(m, weighted, samples[k]), samples[k], weighted, 31 + static_cast<unsigned>(k));
+  // Friction-aware with facets held: four feet, and three with the body moved towards them.
+  const LanderModel& r = reference_lander();
+  const DistributionOptions o = test::tilted_friction_aware();
+  for (int swing : {-1, 0, 2}) {
+    const LanderSample<double> s = towards_the_stance_feet(at_rest(r, swing), swing < 0 ? 0.0 : 0.5);
+    ASSERT_GT(test::held_cone_rows(r, o, s), 0) << "swing " << swing;
+    expect_compact_node_is_the_jet(distribution_problem(r, o, s), s, o, 40 + static_cast<unsigned>(swing));
+  }
+}
+
+/// On a recorded lander `s` (its one input `x`): the compact problem against
+/// the general one, both unloaded from `s`; the values entry for entry, the
+/// forces and the loaded drive forces exactly, each one's derivative w.r.t.
+/// x to 1e-12.
+void expect_compact_is_the_general(const LanderModel& m, const DistributionOptions& o, Tape& tape, const Taped& x,
+                                   const LanderSample<Taped>& s) {
+  const double t = x.a;
+  LanderSample<Taped> general_sample = s, compact_sample = s;
+  const DistributionProblemT<Taped> general = unloaded_distribution_problem<Taped>(m, o, general_sample);
+  const autodiff::CompactDistributionProblem compact = autodiff::unloaded_compact_problem(m, o, compact_sample);
+  const DistributionProblem v = compact.values();
+  const auto value = [](const Taped& y) { return y.a; };
+  EXPECT_EQ(v.stance_count, general.stance_count);
+  EXPECT_EQ(v.stance_legs, general.stance_legs);
+  EXPECT_EQ(v.weights, general.weights);
+  EXPECT_EQ(v.moment_point, general.moment_point.unaryExpr(value));
+  EXPECT_EQ(v.drive_at_zero, general.drive_at_zero.unaryExpr(value));
+  EXPECT_EQ(v.drive_jacobian, general.drive_jacobian.unaryExpr(value));
+  EXPECT_EQ(v.balance, general.balance.unaryExpr(value));
+  EXPECT_EQ(v.required, general.required.unaryExpr(value));
+  if (o.method == DistributionMethod::FrictionAware) {
+    ConeRows cones;
+    ActiveSet active;
+    distribution_active_set(v, o, cones, active);
+    ASSERT_GT(active.count, 0) << "t = " << t;  // cone rows held
+  }
+  const auto Fg = distributed_forces(general, o);
+  const auto Fc = distributed_forces(compact, o);
+  ASSERT_EQ(Fc.size(), Fg.size());
+  add_foot_forces_to_drives(general, Fg, general_sample);
+  add_foot_forces_to_drives(compact, Fc, compact_sample);  // the compact problem's (ADL)
+  std::vector<std::pair<Taped, Taped>> outputs;
+  for (Eigen::Index i = 0; i < Fc.size(); ++i) outputs.emplace_back(Fc(i), Fg(i));
+  for (std::size_t i = 0; i < kLegCount; ++i)
+    for (std::size_t j = 0; j < 3; ++j)
+      outputs.emplace_back(compact_sample.legs[i].dynamics.drive_force[j], general_sample.legs[i].dynamics.drive_force[j]);
+  double scale = 0.0;
+  std::vector<double> dg;
+  for (const auto& out : outputs) {
+    dg.push_back(reverse_gradient(tape, out.second, {x})(0));
+    scale = std::max(scale, std::abs(dg.back()));
+  }
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    EXPECT_EQ(outputs[i].first.a, outputs[i].second.a) << "output " << i << " t = " << t;
+    EXPECT_NEAR(reverse_gradient(tape, outputs[i].first, {x})(0), dg[i], 1e-12 * scale) << "output " << i << " t = " << t;
+  }
+}
+
+TEST(ReverseGradient, CompactDistributionProblemIsTheGeneralOneOnARecordedLander) {
+  // Least squares on a moving body (the time the input), three and four feet down.
+  const LanderModel m = test::test_lander();
+  DistributionOptions options;
+  options.weights[2] = {{0.5, 2.0, 1.0}};
+  for (double t : {0.15, 0.55})
+    for (bool four : {false, true}) {
+      Tape tape;
+      const autodiff::ActiveTape on(tape);
+      const Taped x = Taped::variable(t);
+      LanderSample<Taped> s;
+      test::moving_sample(m, x, s);
+      s.feet[0].stance = s.feet[0].stance || four;
+      expect_compact_is_the_general(m, options, tape, x, s);
+    }
+  // Friction-aware with cone rows held, the lander at rest on tilted ground
+  // with its body moved towards the stance feet (the body's x the input).
+  const LanderModel& r = reference_lander();
+  const DistributionOptions friction = test::tilted_friction_aware();
+  for (int swing : {-1, 0, 2}) {
+    const LanderSample<double> rest = towards_the_stance_feet(at_rest(r, swing), swing < 0 ? 0.0 : 0.5);
+    Tape tape;
+    const autodiff::ActiveTape on(tape);
+    const Taped x = Taped::variable(rest.pose.position.x());
+    LanderSample<Taped> s;
+    for (std::size_t i = 0; i < kLegCount; ++i) {
+      s.feet[i].position = rest.feet[i].position.cast<Taped>();
+      s.feet[i].stance = rest.feet[i].stance;
+    }
+    s.pose.position = Vec3T<Taped>(x, Taped(rest.pose.position.y()), Taped(rest.pose.position.z()));
+    expect_compact_is_the_general(r, friction, tape, x, s);
+  }
 }
 
 // Stage 3: the whole lander on a body that sways and turns, one leg swinging;

@@ -148,6 +148,18 @@ struct RowContext {
 
 double trapezoid_weight(int k, int N) { return k == 0 || k == N ? 0.5 : 1.0; }
 
+/// The sample's unloaded distribution problem; on a recorded pass its compact
+/// form (compact_distribution_problem.hpp), whose node takes J's stance
+/// blocks and the feet's positions (no 12x12 fill, no [r]x recorded).
+template <class S>
+DistributionProblemT<S> sample_distribution_problem(const LanderModel& lander, const DistributionOptions& options, LanderSample<S>& s) {
+  return unloaded_distribution_problem<S>(lander, options, s);
+}
+autodiff::CompactDistributionProblem sample_distribution_problem(const LanderModel& lander, const DistributionOptions& options,
+                                                                 LanderSample<autodiff::Taped>& s) {
+  return autodiff::unloaded_compact_problem(lander, options, s);
+}
+
 /// Sample k of N + 1 in a phase: the motion, the distribution's foot forces,
 /// the lander's dynamics into `s`, and the sum of the twelve actuators'
 /// energy integrands (their terms into `terms`). One whole-lander solve: the
@@ -162,7 +174,7 @@ S sample_integrand(const RowContext& c, const PhaseMotion<S>& p, const FootPath<
   const int N = c.gait.samples_per_phase;
   const S tau = k == N ? p.duration : p.duration * S(static_cast<double>(k) / N);
   phase_motion(p, S(0), tau, path, s);
-  const DistributionProblemT<S> problem = unloaded_distribution_problem<S>(c.lander, c.gait.distribution, s);
+  const auto problem = sample_distribution_problem(c.lander, c.gait.distribution, s);
   const auto F = [&] {
     try {
       return distributed_forces(problem, c.gait.distribution);

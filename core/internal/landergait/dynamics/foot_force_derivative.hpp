@@ -60,29 +60,35 @@ struct DistributionAtValues {
   auto jacobian() const { return values.drive_jacobian.topLeftCorner(n, n); }
   int kkt_size() const { return static_cast<int>(lu.rows()); }
 };
-template <class S, class Value>
-DistributionAtValues distribution_at_values(const DistributionProblemT<S>& problem, const DistributionOptions& options, const Value& value) {
+/// The distribution of the problem `values` (a derivative scalar's problem at its values).
+inline DistributionAtValues distribution_at_values(const DistributionProblem& values, const DistributionOptions& options) {
   DistributionAtValues d;
-  d.values.stance_count = problem.stance_count;
-  d.values.stance_legs = problem.stance_legs;
-  d.values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
-  d.values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
-  d.values.weights = problem.weights;
-  d.values.moment_point = problem.moment_point.unaryExpr(value);
-  d.values.balance = problem.balance.unaryExpr(value);
-  d.values.required = problem.required.unaryExpr(value);
+  d.values = values;
   distribution_active_set(d.values, options, d.cones, d.active);
   detail::KktMatrix<double> K;
   detail::KktVector<double> rhs;
   d.scale = detail::distribution_kkt(d.values, d.cones, d.active, K, rhs);
   detail::KktVector<double> x = rhs;
   d.lu = detail::DenseLu<double, 30>(K, x);
-  d.n = 3 * problem.stance_count;
+  d.n = 3 * values.stance_count;
   d.forces = x.head(d.n);
   d.weights = d.values.weights.head(d.n);
   d.drive = d.jacobian() * d.forces + d.values.drive_at_zero.head(d.n);
   d.balance_scaled = x.segment(d.n, 6);
   return d;
+}
+template <class S, class Value>
+DistributionAtValues distribution_at_values(const DistributionProblemT<S>& problem, const DistributionOptions& options, const Value& value) {
+  DistributionProblem values;
+  values.stance_count = problem.stance_count;
+  values.stance_legs = problem.stance_legs;
+  values.drive_at_zero = problem.drive_at_zero.unaryExpr(value);
+  values.drive_jacobian = problem.drive_jacobian.unaryExpr(value);
+  values.weights = problem.weights;
+  values.moment_point = problem.moment_point.unaryExpr(value);
+  values.balance = problem.balance.unaryExpr(value);
+  values.required = problem.required.unaryExpr(value);
+  return distribution_at_values(values, options);
 }
 
 /// The same foot forces with their derivatives, by the implicit-function
