@@ -46,9 +46,9 @@ inline std::size_t keep_solution(const DistributionAtValues& d, double* v) {
   for (int i = 0; i < n; ++i) v[at++] = d.forces(i);
   for (int i = 0; i < n; ++i) v[at++] = d.weights(i) * d.drive(i);
   for (int r = 0; r < 6; ++r) v[at++] = d.balance_scaled(r);
-  const auto& factors = d.lu.factors();
-  for (int col = 0; col < m; ++col)
-    for (int r = 0; r < m; ++r) v[at++] = factors(r, col);
+  const double* factors = d.lu.factors().data();  // m x m, column-major, contiguous
+  std::copy(factors, factors + m * m, v + at);
+  at += static_cast<std::size_t>(m * m);
   for (int r = 0; r < m; ++r) v[at++] = d.lu.pivots()[r];
   return at;
 }
