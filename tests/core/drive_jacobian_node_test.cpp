@@ -52,7 +52,7 @@ JacobianCase with_inputs(JacobianCase c, const std::vector<double>& v) {
 const std::array<double, 9> kWeights{{0.7, -1.3, 0.4, 2.1, -0.6, 0.9, -0.35, 1.15, 0.55}};
 
 /// J and the adjoints of every input, by the node or the template's operations.
-std::pair<std::array<double, 9>, Eigen::VectorXd> record(const JacobianCase& c, bool node) {
+test::SeededSweep record(const JacobianCase& c, bool node) {
   const LegModel& leg = test::reference_lander().legs[1];
   Tape tape;
   const autodiff::ActiveTape on(tape);
@@ -71,18 +71,9 @@ std::pair<std::array<double, 9>, Eigen::VectorXd> record(const JacobianCase& c, 
   else
     J = landergait::detail::foot_force_drive_jacobian<Taped>(leg, k, rotation);
   EXPECT_EQ(tape.node_count(), node ? 1u : 0u);
-  tape.reset_adjoints();
-  std::array<double, 9> out;
-  std::size_t o = 0;
-  drive_jacobian_node_detail::for_each_output(J, [&](Taped& x) {
-    out[o] = x.a;
-    tape.adjoint[static_cast<std::size_t>(x.index)] += kWeights[o];
-    ++o;
-  });
-  tape.sweep(0);
-  Eigen::VectorXd g(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t n = 0; n < index.size(); ++n) g(static_cast<Eigen::Index>(n)) = tape.adjoint[static_cast<std::size_t>(index[n])];
-  return {out, g};
+  return test::sweep_seeded_outputs(
+      tape, [&](auto&& f) { drive_jacobian_node_detail::for_each_output(J, f); }, [](std::size_t o) { return kWeights[o]; },
+      index);
 }
 
 TEST(DriveJacobianNode, AdjointsAreTheRecordedTemplate) {
@@ -103,6 +94,7 @@ TEST(DriveJacobianNode, AdjointsAreCentralDifferences) {
   const JacobianCase c = jacobian_case();
   const auto [out, g] = record(c, true);
   const std::vector<double> x = inputs_of(c);
+  ASSERT_EQ(x.size(), static_cast<std::size_t>(drive_jacobian_node_detail::kInputCount));  // the node keeps every input it lists, no more
   const auto weighted = [&](const std::vector<double>& v) {
     const JacobianCase p = with_inputs(c, v);
     Mat3 J = detail::foot_force_drive_jacobian(leg, p.k, p.rotation);

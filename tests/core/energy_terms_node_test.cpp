@@ -18,6 +18,7 @@
 
 #include <random>
 #include <string>
+#include <utility>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/energy/energy_evaluator.hpp"
@@ -25,6 +26,7 @@
 #include "landergait/gait/gait_cycle.hpp"
 #include "cycle_gradient_check.hpp"
 #include "gait_fixtures.hpp"
+#include "node_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -164,16 +166,10 @@ Recorded record(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const 
   Recorded r;
   r.nodes = tape.node_count();
   r.statements = tape.size() - inputs;
-  tape.reset_adjoints();
-  std::size_t o = 0;
-  terms_node_detail::for_each_output(t, [&](Taped& x) {
-    r.outputs.push_back(x.a);
-    if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += w[o];
-    ++o;
-  });
-  tape.sweep(0);
-  r.gradient.resize(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t k = 0; k < index.size(); ++k) r.gradient(static_cast<Eigen::Index>(k)) = tape.adjoint[static_cast<std::size_t>(index[k])];
+  test::SeededSweep swept = test::sweep_seeded_outputs(
+      tape, [&](auto&& f) { terms_node_detail::for_each_output(t, f); }, [&](std::size_t o) { return w[o]; }, index);
+  r.outputs = std::move(swept.outputs);
+  r.gradient = std::move(swept.gradient);
   return r;
 }
 

@@ -57,7 +57,7 @@ LoadCase with_inputs(LoadCase c, const std::vector<double>& v) {
 double weight(std::size_t o) { return 0.4 + 0.23 * static_cast<double>(o) * (o % 2 ? -1.0 : 1.0); }
 
 /// The outputs and the adjoints of every input, by the node or the template's operations.
-std::pair<std::vector<double>, Eigen::VectorXd> record(const LoadCase& c, bool node) {
+test::SeededSweep record(const LoadCase& c, bool node) {
   Tape tape;
   const autodiff::ActiveTape on(tape);
   const std::vector<double> v = inputs_of(c);
@@ -75,17 +75,7 @@ std::pair<std::vector<double>, Eigen::VectorXd> record(const LoadCase& c, bool n
   else
     landergait::add_foot_force_to_leg<Taped>(f0, J, force, rotation, leg);
   EXPECT_EQ(tape.node_count(), node ? 1u : 0u);
-  tape.reset_adjoints();
-  std::vector<double> out;
-  std::size_t o = 0;
-  foot_load_node_detail::for_each_output(leg.dynamics, [&](Taped& x) {
-    out.push_back(x.a);
-    tape.adjoint[static_cast<std::size_t>(x.index)] += weight(o++);
-  });
-  tape.sweep(0);
-  Eigen::VectorXd g(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t n = 0; n < index.size(); ++n) g(static_cast<Eigen::Index>(n)) = tape.adjoint[static_cast<std::size_t>(index[n])];
-  return {out, g};
+  return test::sweep_seeded_outputs(tape, [&](auto&& f) { foot_load_node_detail::for_each_output(leg.dynamics, f); }, weight, index);
 }
 
 TEST(FootLoadNode, AdjointsAreTheRecordedTemplate) {
@@ -106,6 +96,7 @@ TEST(FootLoadNode, AdjointsAreCentralDifferences) {
   const LoadCase c = load_case();
   const auto [out, g] = record(c, true);
   const std::vector<double> x = inputs_of(c);
+  ASSERT_EQ(x.size(), static_cast<std::size_t>(foot_load_node_detail::kInputCount));  // the node keeps every input it lists, no more
   const auto weighted = [&](const std::vector<double>& v) {
     LoadCase p = with_inputs(c, v);
     add_foot_force_to_leg(p.f0, p.J, p.force, p.rotation, p.leg);

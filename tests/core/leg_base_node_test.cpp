@@ -12,6 +12,7 @@
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/dynamics/leg_base_node.hpp"
+#include "node_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace landergait;
@@ -65,13 +66,9 @@ std::vector<double> output_weights() {
 constexpr std::size_t kGravityFirst = 24;  ///< gravity's place in the input layout
 bool is_gravity(std::size_t input) { return input >= kGravityFirst && input < kGravityFirst + 3; }
 
-struct Recorded {
-  std::vector<double> outputs;
-  Eigen::VectorXd gradient;  ///< of the weighted outputs w.r.t. every input but gravity (a constant)
-};
-
-/// The weighted outputs and their adjoints of every input, by the node or the template's operations.
-Recorded record(const BaseCase& c, bool node) {
+/// The outputs and the adjoints of the weighted outputs w.r.t. every input
+/// but gravity (a constant), by the node or the template's operations.
+test::SeededSweep record(const BaseCase& c, bool node) {
   const LanderModel& lander = test::reference_lander();
   Tape tape;
   const autodiff::ActiveTape on(tape);
@@ -97,25 +94,15 @@ Recorded record(const BaseCase& c, bool node) {
     landergait::leg_base_and_foot<Taped>(lander.legs[1], pose, lander.gravity_world, time, p, vel, acc, base, foot);
   EXPECT_EQ(tape.node_count(), node ? 1u : 0u);
   EXPECT_EQ(foot.time.index, time.index);
-  tape.reset_adjoints();
   const std::vector<double> w = output_weights();
-  Recorded r;
-  std::size_t o = 0;
-  base_node_detail::for_each_output(base, foot, [&](Taped& x) {
-    r.outputs.push_back(x.a);
-    if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += w[o];
-    ++o;
-  });
-  tape.sweep(0);
-  r.gradient.resize(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t k = 0; k < index.size(); ++k) r.gradient(static_cast<Eigen::Index>(k)) = tape.adjoint[static_cast<std::size_t>(index[k])];
-  return r;
+  return test::sweep_seeded_outputs(
+      tape, [&](auto&& f) { base_node_detail::for_each_output(base, foot, f); }, [&](std::size_t o) { return w[o]; }, index);
 }
 
 TEST(LegBaseNode, AdjointsAreTheRecordedTemplate) {
   const BaseCase c = base_case();
-  const Recorded ref = record(c, false);
-  const Recorded got = record(c, true);
+  const test::SeededSweep ref = record(c, false);
+  const test::SeededSweep got = record(c, true);
   ASSERT_EQ(got.outputs.size(), static_cast<std::size_t>(base_node_detail::kOutputCount));
   for (std::size_t o = 0; o < ref.outputs.size(); ++o)
     EXPECT_NEAR(got.outputs[o], ref.outputs[o], 1e-13 * std::max(1.0, std::abs(ref.outputs[o]))) << o;
@@ -130,8 +117,9 @@ TEST(LegBaseNode, AdjointsAreTheRecordedTemplate) {
 TEST(LegBaseNode, AdjointsAreCentralDifferences) {
   const LanderModel& lander = test::reference_lander();
   const BaseCase c = base_case();
-  const Recorded got = record(c, true);
+  const test::SeededSweep got = record(c, true);
   const std::vector<double> x = inputs_of(c);
+  ASSERT_EQ(x.size(), static_cast<std::size_t>(base_node_detail::kInputCount));  // the node keeps every input it lists, no more
   const std::vector<double> w = output_weights();
   const auto weighted = [&](const std::vector<double>& v) {
     BaseCase q = with_inputs(c, v);

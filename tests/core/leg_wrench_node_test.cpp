@@ -61,7 +61,7 @@ WrenchCase with_inputs(WrenchCase c, const std::vector<double>& v) {
 const std::array<double, 6> kWeights{{0.7, -1.3, 0.4, 2.1, -0.6, 0.9}};
 
 /// The weighted wrench and its adjoints of every input, by the node or the template's operations.
-std::pair<std::array<double, 6>, Eigen::VectorXd> record(const WrenchCase& c, bool node) {
+test::SeededSweep record(const WrenchCase& c, bool node) {
   const LegModel& leg = test::reference_lander().legs[1];
   Tape tape;
   const autodiff::ActiveTape on(tape);
@@ -76,18 +76,8 @@ std::pair<std::array<double, 6>, Eigen::VectorXd> record(const WrenchCase& c, bo
   });
   Wrench<Taped> w = node ? leg_wrench_on_body(leg, base, d) : landergait::leg_wrench_on_body<Taped>(leg, base, d);
   EXPECT_EQ(tape.node_count(), node ? 1u : 0u);
-  tape.reset_adjoints();
-  std::array<double, 6> out;
-  std::size_t o = 0;
-  wrench_node_detail::for_each_output(w, [&](Taped& x) {
-    out[o] = x.a;
-    tape.adjoint[static_cast<std::size_t>(x.index)] += kWeights[o];
-    ++o;
-  });
-  tape.sweep(0);
-  Eigen::VectorXd g(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t k = 0; k < index.size(); ++k) g(static_cast<Eigen::Index>(k)) = tape.adjoint[static_cast<std::size_t>(index[k])];
-  return {out, g};
+  return test::sweep_seeded_outputs(
+      tape, [&](auto&& f) { wrench_node_detail::for_each_output(w, f); }, [](std::size_t o) { return kWeights[o]; }, index);
 }
 
 TEST(LegWrenchNode, AdjointsAreTheRecordedTemplate) {

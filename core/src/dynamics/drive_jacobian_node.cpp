@@ -4,8 +4,6 @@
 // hand-written vector-Jacobian product from the kept inputs.
 #include "landergait/dynamics/drive_jacobian_node.hpp"
 
-#include "landergait/autodiff/node_wiring.hpp"
-
 namespace landergait {
 namespace autodiff {
 namespace {
@@ -14,36 +12,35 @@ using drive_jacobian_node_detail::kInputCount;
 using drive_jacobian_node_detail::kOutputCount;
 
 /// A thread's kinematics and base rotation for the double forward and the
-/// reverse: only the entries foot_force_drive_jacobian reads are set, and
-/// only those read.
+/// reverse (the members for_each_input_of walks): only the entries
+/// foot_force_drive_jacobian reads are set, and only those read.
 struct Primal {
   LegKinematics<double> k;
   Mat3 rotation;
-  template <class F> void visit(F&& f) { drive_jacobian_node_detail::for_each_input(k, rotation, f); }
 };
 
 void reverse(const void* /*context*/, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
-  const NodeReverseScratch<Primal> scratch(values);
-  Primal& p = scratch.primal;
-  Primal& bar = scratch.bar;
+  Primal& p = node_layout::thread_scratch<Primal>(0);
+  Primal& bar = node_layout::thread_scratch<Primal>(1);
+  drive_jacobian_node_detail::for_each_input_of(node_layout::PrimalReader{values}, p, bar);
   Mat3 J_bar;
-  unpack_node_values(output_adjoint, [&](auto&& f) { drive_jacobian_node_detail::for_each_output(J_bar, f); });
+  drive_jacobian_node_detail::for_each_output(J_bar, node_layout::ValueReader{output_adjoint});
   foot_force_drive_jacobian_reverse(p.k, p.rotation, J_bar, bar.k, bar.rotation);
-  scatter_input_adjoints(inputs, adjoint, [&](auto&& f) { bar.visit(f); });
+  drive_jacobian_node_detail::for_each_input_of(node_layout::AdjointAdder{inputs, adjoint}, bar);
 }
 
 }  // namespace
 
 Mat3T<Taped> foot_force_drive_jacobian(const LegModel& leg, const LegKinematics<Taped>& k, const Mat3T<Taped>& rotation) {
-  const NodeInputs<kInputCount> in([&](auto&& f) { drive_jacobian_node_detail::for_each_input(k, rotation, f); });
-  Primal& p = node_scratch<Primal>(0);
-  unpack_node_values(in.values.data(), [&](auto&& f) { p.visit(f); });
-  Mat3 J = landergait::detail::foot_force_drive_jacobian(leg, p.k, p.rotation);
+  const drive_jacobian_node_detail::InputRefs<const LegKinematics<Taped>, const Mat3T<Taped>> taped{k, rotation};
+  node_layout::NodeInputs<kInputCount> in;
+  Primal& p = node_layout::thread_scratch<Primal>(0);
+  drive_jacobian_node_detail::for_each_input_of(in.recorder(), taped, p);
+  const Mat3 J = landergait::detail::foot_force_drive_jacobian(leg, p.k, p.rotation);
   Mat3T<Taped> out;
-  set_node_outputs<kOutputCount>(in.record(&reverse, nullptr, kOutputCount),
-                                 [&](auto&& f) { drive_jacobian_node_detail::for_each_output(J, f); },
-                                 [&](auto&& f) { drive_jacobian_node_detail::for_each_output(out, f); });
+  drive_jacobian_node_detail::for_each_output_of(node_layout::OutputWriter{in.make(&reverse, nullptr, kOutputCount)}, J,
+                                                 out);
   return out;
 }
 

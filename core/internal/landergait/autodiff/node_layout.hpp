@@ -6,8 +6,13 @@
 // values, the double primal, ...), so a node's wrapper copies field to
 // field in one walk instead of through a flat array and a pointer table;
 // and the few steps every node's wrapper and reverse take on such a walk.
+// Every hand-written node's wiring is here (one header for all of them).
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
+
+#include "landergait/autodiff/tape_scalar.hpp"
 
 namespace landergait {
 namespace node_layout {
@@ -74,6 +79,60 @@ struct OutputIndices {
     return i;
   }
 };
+
+/// A node wrapper's arrays for Tape::node: its N inputs' values and tape
+/// indices (a node that keeps only its inputs), filled by an input walk
+/// with recorder(), and the node's making once they are filled. The
+/// recorder is a temporary of the walk, not a member (as a member, pointing
+/// into the arrays beside it, GCC 12 copied the arrays into the tape by a
+/// memmove call each); make() reads the indices instead of the recorder's
+/// last_index (on_tape(): one vectorised pass, not a compare per input).
+template <std::size_t N> struct NodeInputs {
+  std::array<double, N> values;
+  std::array<std::int32_t, N> inputs;
+  InputRecorder recorder() { return InputRecorder{values.data(), inputs.data()}; }
+  /// Whether any input is on the tape (an index >= 0), after the walk: the
+  /// indices ANDed keep the sign bit only if every one is negative (a
+  /// constant); one instruction a step in SSE2, which has no 32-bit max.
+  bool on_tape() const {
+    std::int32_t all = -1;
+    for (const std::int32_t i : inputs) all &= i;
+    return all >= 0;
+  }
+  /// The node's output indices: the node made on the active tape when any
+  /// input is on it, else none (constant outputs).
+  OutputIndices make(autodiff::Tape::NodeReverse reverse, const void* context, int output_count) const {
+    OutputIndices index;
+    if (on_tape())
+      index.start(autodiff::Tape::active()->node(reverse, context, values.data(), values.size(), inputs.data(),
+                                                 inputs.size(), output_count));
+    return index;
+  }
+};
+
+/// A node wrapper's walk of the double forward's result and its Taped
+/// outputs together: each output its value at the next output index.
+struct OutputWriter {
+  OutputIndices index;
+  template <class T> void operator()(double x, T& to) { to = T(x, index.next()); }
+};
+
+/// A node reverse's walk of its outputs' adjoints: each scalar the next of
+/// the tape's `output_adjoint` (in the output walk's order).
+struct ValueReader {
+  const double* value;
+  void operator()(double& x) { x = *value++; }
+};
+
+/// A thread's scratch T number `which` (0, 1: a node's double primal and its
+/// inputs' adjoints), made once per thread instead of per call: the nodes'
+/// double structs (a LegKinematics, a LegSample) are large and set their
+/// members' defaults when made. A walk sets what a call reads; nothing is
+/// kept from one call to the next (a node's forward and reverse share 0).
+template <class T> T& thread_scratch(int which) {
+  thread_local T s[2];
+  return s[which];
+}
 
 }  // namespace node_layout
 }  // namespace landergait

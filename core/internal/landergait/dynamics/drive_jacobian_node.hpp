@@ -9,35 +9,45 @@
 // independent). Templated on the scalar, branch-free, allocation-free.
 // docs/dynamics.md, "The drive Jacobian and the foot forces' load as tape
 // nodes".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/foot_force_distribution.hpp"
 
 namespace landergait {
 namespace drive_jacobian_node_detail {
 
-/// Calls f(x) for every scalar foot_force_drive_jacobian reads, in a fixed
-/// order (the node's input layout); works on adjoints too. A strut's axis is
-/// its rotation's first column.
+/// References to foot_force_drive_jacobian's inputs (or to same-shaped
+/// structs: their values, their adjoints), as for_each_input_of walks them.
+template <class K, class R> struct InputRefs {
+  K& k;
+  R& rotation;
+};
+
+/// Calls f(x, y, ...) for every scalar foot_force_drive_jacobian reads, in a
+/// fixed order (the node's input layout), on the same entry of each of the
+/// same-shaped inputs in (members k, rotation). A strut's axis is its
+/// rotation's first column.
+template <class F, class... I> void for_each_input_of(F&& f, I&... in) {
+  node_layout::vec3(f, in.k.struts[kMain].axis_b...);
+  node_layout::vec3(f, in.k.struts[kMain].axis_a...);
+  node_layout::vec3(f, in.k.struts[kMain].tip...);
+  for (std::size_t j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) f(in.k.struts[j].rotation(i, 0)...);
+  node_layout::vec3(f, in.k.ball[0]...);
+  node_layout::vec3(f, in.k.ball[1]...);
+  node_layout::mat3(f, in.rotation...);
+}
+/// Calls f(x) for every scalar foot_force_drive_jacobian reads (for_each_input_of on one set).
 template <class K, class R, class F> void for_each_input(K& k, R& rotation, F&& f) {
-  const auto vec = [&](auto& x) {
-    for (int i = 0; i < 3; ++i) f(x[i]);
-  };
-  vec(k.struts[kMain].axis_b);
-  vec(k.struts[kMain].axis_a);
-  vec(k.struts[kMain].tip);
-  for (auto& s : k.struts)
-    for (int i = 0; i < 3; ++i) f(s.rotation(i, 0));
-  vec(k.ball[0]);
-  vec(k.ball[1]);
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) f(rotation(r, c));
+  InputRefs<K, R> in{k, rotation};
+  for_each_input_of(f, in);
 }
 inline constexpr int kInputCount = 9 + 9 + 6 + 9;
 
-/// Calls f(x) for J's entries, column by column: the node's output layout.
-template <class M, class F> void for_each_output(M& J, F&& f) {
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) f(J(r, c));
-}
+/// Calls f(x, y, ...) for J's entries, column by column, on the same entry of
+/// each of the matrices J: the node's output layout.
+template <class F, class... M> void for_each_output_of(F&& f, M&... J) { node_layout::mat3(f, J...); }
+/// Calls f(x) for J's entries (for_each_output_of on one).
+template <class M, class F> void for_each_output(M& J, F&& f) { for_each_output_of(f, J); }
 inline constexpr int kOutputCount = 9;
 
 }  // namespace drive_jacobian_node_detail

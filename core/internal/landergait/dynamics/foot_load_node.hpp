@@ -9,40 +9,52 @@
 // and the unloaded prismatic forces. Templated on the scalar, branch-free,
 // allocation-free. docs/dynamics.md, "The drive Jacobian and the foot
 // forces' load as tape nodes".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/foot_force_distribution.hpp"
 
 namespace landergait {
 namespace foot_load_node_detail {
 
-/// Calls f(x) for every scalar add_foot_force_to_leg reads, in a fixed order
-/// (the node's input layout); works on adjoints too. A strut's axis is its
-/// rotation's first column.
-template <class V, class M, class L, class F> void for_each_input(V& f0, M& J, V& force, M& rotation, L& leg, F&& f) {
-  const auto vec = [&](auto& x) {
-    for (int i = 0; i < 3; ++i) f(x[i]);
-  };
-  const auto mat = [&](auto& m) {
-    for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) f(m(r, c));
-  };
-  vec(f0);
-  mat(J);
-  vec(force);
-  mat(rotation);
+/// References to add_foot_force_to_leg's inputs (or to same-shaped structs:
+/// their values, their adjoints), as for_each_input_of walks them.
+template <class V, class M, class L> struct InputRefs {
+  V& f0;
+  M& J;
+  V& force;
+  M& rotation;
+  L& leg;
+};
+
+/// Calls f(x, y, ...) for every scalar add_foot_force_to_leg reads, in a
+/// fixed order (the node's input layout), on the same entry of each of the
+/// same-shaped inputs in (members f0, J, force, rotation, leg). A strut's
+/// axis is its rotation's first column.
+template <class F, class... I> void for_each_input_of(F&& f, I&... in) {
+  node_layout::vec3(f, in.f0...);
+  node_layout::mat3(f, in.J...);
+  node_layout::vec3(f, in.force...);
+  node_layout::mat3(f, in.rotation...);
   for (std::size_t j = 1; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) f(leg.kinematics.struts[j].rotation(i, 0));
-  for (auto& p : leg.dynamics.prismatic_force) vec(p);
+    for (int i = 0; i < 3; ++i) f(in.leg.kinematics.struts[j].rotation(i, 0)...);
+  for (std::size_t j = 0; j < 3; ++j) node_layout::vec3(f, in.leg.dynamics.prismatic_force[j]...);
+}
+/// Calls f(x) for every scalar add_foot_force_to_leg reads (for_each_input_of on one set).
+template <class V, class M, class L, class F> void for_each_input(V& f0, M& J, V& force, M& rotation, L& leg, F&& f) {
+  InputRefs<V, M, L> in{f0, J, force, rotation, leg};
+  for_each_input_of(f, in);
 }
 inline constexpr int kInputCount = 3 + 9 + 3 + 9 + 6 + 9;
 
-/// Calls f(x) for the foot force in O0, the drive forces and the prismatic
-/// forces: the node's output layout.
-template <class D, class F> void for_each_output(D& d, F&& f) {
-  for (int i = 0; i < 3; ++i) f(d.foot_force[i]);
-  for (auto& x : d.drive_force) f(x);
-  for (auto& p : d.prismatic_force)
-    for (int i = 0; i < 3; ++i) f(p[i]);
+/// Calls f(x, y, ...) for the foot force in O0, the drive forces and the
+/// prismatic forces, on the same entry of each of the LegDynamics d: the
+/// node's output layout.
+template <class F, class... D> void for_each_output_of(F&& f, D&... d) {
+  node_layout::vec3(f, d.foot_force...);
+  for (std::size_t j = 0; j < 3; ++j) f(d.drive_force[j]...);
+  for (std::size_t j = 0; j < 3; ++j) node_layout::vec3(f, d.prismatic_force[j]...);
 }
+/// Calls f(x) for every output (for_each_output_of on one LegDynamics).
+template <class D, class F> void for_each_output(D& d, F&& f) { for_each_output_of(f, d); }
 inline constexpr int kOutputCount = 3 + 3 + 9;
 
 }  // namespace foot_load_node_detail

@@ -8,50 +8,70 @@
 // gravity, and the foot's motion in W. Right for any moving, rotating body.
 // Templated on the scalar, branch-free, allocation-free. docs/dynamics.md,
 // "A leg's base frame and its foot as a tape node".
+#include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/body_motion.hpp"
 
 namespace landergait {
 namespace base_node_detail {
 
-/// Calls f(x) for every scalar leg_base_and_foot reads, in a fixed order (the
-/// node's input layout): the pose, gravity (a constant of the model, kept
-/// for the reverse), then the foot's position, velocity and acceleration in
-/// W; works on adjoints too.
-template <class P, class V, class F> void for_each_input(P& pose, V& gravity, V& p, V& v, V& a, F&& f) {
-  const auto vec = [&](auto& x) {
-    for (int i = 0; i < 3; ++i) f(x[i]);
-  };
-  vec(pose.position);
-  vec(pose.velocity);
-  vec(pose.acceleration);
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) f(pose.rotation(r, c));
-  vec(pose.angular_velocity);
-  vec(pose.angular_acceleration);
-  vec(gravity);
-  vec(p);
-  vec(v);
-  vec(a);
-}
-inline constexpr int kInputCount = 27 + 3 + 9;
+/// References to leg_base_and_foot's inputs (or to same-shaped structs:
+/// their values, their adjoints), as for_each_input_of walks them.
+template <class P, class V> struct InputRefs {
+  P& pose;
+  V& gravity;
+  V& p;
+  V& v;
+  V& a;
+};
 
-/// Calls f(x) for every LegBase scalar, then the foot's motion in O0 (its
-/// time is the sample's, copied): the node's output layout.
-template <class B, class Fo, class F> void for_each_output(B& base, Fo& foot, F&& f) {
-  const auto vec = [&](auto& x) {
-    for (int i = 0; i < 3; ++i) f(x[i]);
-  };
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r) f(base.rotation(r, c));
-  vec(base.origin);
-  vec(base.motion.angular_velocity);
-  vec(base.motion.angular_acceleration);
-  vec(base.motion.velocity);
-  vec(base.motion.acceleration);
-  vec(base.motion.gravity);
-  vec(foot.position);
-  vec(foot.velocity);
-  vec(foot.acceleration);
+/// Calls f(x, y, ...) for every scalar leg_base_and_foot reads, in a fixed
+/// order (the node's input layout), on the same entry of each of the
+/// same-shaped inputs in (members pose, gravity, p, v, a): the pose, gravity
+/// (a constant of the model, kept for the reverse), then the foot's
+/// position, velocity and acceleration in W.
+template <class F, class... I> void for_each_input_of(F&& f, I&... in) {
+  node_layout::vec3(f, in.pose.position...);
+  node_layout::vec3(f, in.pose.velocity...);
+  node_layout::vec3(f, in.pose.acceleration...);
+  node_layout::mat3(f, in.pose.rotation...);
+  node_layout::vec3(f, in.pose.angular_velocity...);
+  node_layout::vec3(f, in.pose.angular_acceleration...);
+  node_layout::vec3(f, in.gravity...);
+  node_layout::vec3(f, in.p...);
+  node_layout::vec3(f, in.v...);
+  node_layout::vec3(f, in.a...);
+}
+/// Calls f(x) for every scalar leg_base_and_foot reads (for_each_input_of on one set).
+template <class P, class V, class F> void for_each_input(P& pose, V& gravity, V& p, V& v, V& a, F&& f) {
+  InputRefs<P, V> in{pose, gravity, p, v, a};
+  for_each_input_of(f, in);
+}
+inline constexpr int kInputCount = 24 + 3 + 9;  ///< the pose, gravity, the foot
+
+/// Calls f(x, y, ...) for every scalar of the LegBases `base`, on the same
+/// entry of each: the first part of the node's output layout. Always
+/// inlined: GCC 12 made it a call, ~120 instructions a node more.
+template <class F, class... B> LANDERGAIT_ALWAYS_INLINE void for_each_base_output_of(F&& f, B&... base) {
+  node_layout::mat3(f, base.rotation...);
+  node_layout::vec3(f, base.origin...);
+  node_layout::vec3(f, base.motion.angular_velocity...);
+  node_layout::vec3(f, base.motion.angular_acceleration...);
+  node_layout::vec3(f, base.motion.velocity...);
+  node_layout::vec3(f, base.motion.acceleration...);
+  node_layout::vec3(f, base.motion.gravity...);
+}
+/// Calls f(x, y, ...) for the foot's motion in O0 of the FootSamples `foot`
+/// (its time is the sample's, copied): the output layout's second part.
+template <class F, class... Fo> void for_each_foot_output_of(F&& f, Fo&... foot) {
+  node_layout::vec3(f, foot.position...);
+  node_layout::vec3(f, foot.velocity...);
+  node_layout::vec3(f, foot.acceleration...);
+}
+/// Calls f(x) for every LegBase scalar, then the foot's motion in O0: the
+/// node's output layout (always inlined, as for_each_base_output_of).
+template <class B, class Fo, class F> LANDERGAIT_ALWAYS_INLINE void for_each_output(B& base, Fo& foot, F&& f) {
+  for_each_base_output_of(f, base);
+  for_each_foot_output_of(f, foot);
 }
 inline constexpr int kOutputCount = 9 + 18 + 9;
 
