@@ -121,7 +121,11 @@ TapeResult leg_gradient(const LegCase& c, bool node, const std::vector<double>& 
   }
   TapeResult r;
   r.nodes = tape.node_count();
-  r.weighted = test::sweep_weighted_outputs(tape, [&](auto&& f) { for_each_output(s, f); }, w, in.index, r.values, r.gradient);
+  const test::SeededSweep swept =
+      test::sweep_seeded_outputs(tape, [&](auto&& f) { for_each_output(s, f); }, [&](std::size_t o) { return w[o]; }, in.index);
+  r.values = swept.outputs;
+  r.gradient = swept.gradient;
+  for (std::size_t o = 0; o < r.values.size(); ++o) r.weighted += w[o] * r.values[o];
   return r;
 }
 

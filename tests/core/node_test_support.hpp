@@ -1,7 +1,8 @@
 #pragma once
-// Checks shared by the tape nodes' tests: a node's adjoints of its inputs
-// against central differences of the weighted double function; the
-// weighted outputs on a tape swept back.
+// Checks shared by the tape nodes' tests: a tape swept with every output
+// of a node (or of the template it replaces) seeded by a weight, and a
+// node's adjoints of its inputs against central differences of the weighted
+// double function.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -14,6 +15,35 @@
 
 namespace landergait::test {
 
+/// What a tape gives with every output seeded: the outputs' values (in
+/// their walk's order) and the adjoints at the inputs' tape indices.
+struct SeededSweep {
+  std::vector<double> outputs;
+  Eigen::VectorXd gradient;
+};
+
+/// Seeds each Taped output that for_each_output(f) walks (f(Taped&)) with
+/// weight(o), o its place in the walk (a constant output takes none), sweeps
+/// the whole tape and gathers the adjoints at the tape indices `inputs`
+/// (-1, a constant input: 0).
+template <class ForEachOutput, class Weight>
+SeededSweep sweep_seeded_outputs(autodiff::Tape& tape, ForEachOutput&& for_each_output, Weight&& weight,
+                                 const std::vector<std::int32_t>& inputs) {
+  tape.reset_adjoints();
+  SeededSweep r;
+  std::size_t o = 0;
+  for_each_output([&](autodiff::Taped& x) {
+    r.outputs.push_back(x.a);
+    if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += weight(o);
+    ++o;
+  });
+  tape.sweep(0);
+  r.gradient.resize(static_cast<Eigen::Index>(inputs.size()));
+  for (std::size_t k = 0; k < inputs.size(); ++k)
+    r.gradient(static_cast<Eigen::Index>(k)) = inputs[k] < 0 ? 0.0 : tape.adjoint[static_cast<std::size_t>(inputs[k])];
+  return r;
+}
+
 /// Expects g(i) = d weighted / d x_i by central differences (step 1e-6
 /// relative, within 1e-6 of g's largest entry).
 template <class Weighted> void expect_central_differences(const std::vector<double>& x, const Eigen::VectorXd& g, Weighted&& weighted) {
@@ -25,28 +55,6 @@ template <class Weighted> void expect_central_differences(const std::vector<doub
     xm[i] -= h;
     EXPECT_NEAR(g(static_cast<Eigen::Index>(i)), (weighted(xp) - weighted(xm)) / (2.0 * h), 1e-6 * scale) << "input " << i;
   }
-}
-
-/// On `tape` (active): y = sum_o w_o y_o over the outputs (visit(f) calls
-/// f(Taped&) on each), swept back. Returns y's value; each output's value
-/// goes to `values`, the adjoints of the inputs at tape indices `index`
-/// (-1: a constant, adjoint 0) to `gradient`.
-template <class Visit>
-double sweep_weighted_outputs(autodiff::Tape& tape, Visit&& visit, const std::vector<double>& w,
-                              const std::vector<std::int32_t>& index, std::vector<double>& values, Eigen::VectorXd& gradient) {
-  autodiff::Taped sum(0.0);
-  std::size_t o = 0;
-  visit([&](autodiff::Taped& x) {
-    values.push_back(x.a);
-    sum += autodiff::Taped(w[o++]) * x;
-  });
-  tape.reset_adjoints();
-  tape.adjoint[static_cast<std::size_t>(sum.index)] = 1.0;
-  tape.sweep(0);
-  gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(index.size()));
-  for (std::size_t i = 0; i < index.size(); ++i)
-    if (index[i] >= 0) gradient(static_cast<Eigen::Index>(i)) = tape.adjoint[static_cast<std::size_t>(index[i])];
-  return sum.a;
 }
 
 }  // namespace landergait::test
