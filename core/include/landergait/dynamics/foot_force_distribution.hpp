@@ -304,6 +304,16 @@ struct ConeRows {
 };
 ConeRows cone_rows(int stance_count, const DistributionOptions& options);
 
+/// No cone rows (least squares). Not `ConeRows()`: value-initialisation
+/// zeroes the whole fixed capacity (13.7 KB) first, twice per sample of the
+/// evaluation; this leaves it untouched (every size is zero).
+inline ConeRows no_cone_rows() {
+  ConeRows r;
+  r.C.resize(0, 0);
+  r.d.resize(0);
+  return r;
+}
+
 /// Rows of ConeRows held as equalities, at most 12.
 struct ActiveSet {
   int count = 0;
@@ -371,7 +381,7 @@ DistributionSolutionT<S> solve_distribution(const DistributionProblemT<S>& p, co
 
 /// The least-squares distribution's F (3 per stance foot): no cone rows.
 template <class S> Eigen::Matrix<S, Eigen::Dynamic, 1, 0, 12, 1> solve_distribution(const DistributionProblemT<S>& p) {
-  return solve_distribution(p, ConeRows(), ActiveSet()).forces;
+  return solve_distribution(p, no_cone_rows(), ActiveSet()).forces;
 }
 
 /// Outcome of the active-set search (double).

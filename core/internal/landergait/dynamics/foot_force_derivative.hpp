@@ -20,7 +20,7 @@ namespace landergait {
 inline void distribution_active_set(const DistributionProblem& problem, const DistributionOptions& options, ConeRows& cones,
                                     ActiveSet& active) {
   active = ActiveSet();
-  cones = ConeRows();
+  cones = no_cone_rows();
   if (options.method != DistributionMethod::FrictionAware) return;
   cones = cone_rows(problem.stance_count, options);
   const ActiveSetSearch search = find_active_set(problem, cones, options);
