@@ -2,8 +2,9 @@
 // (body_inertial_wrench on autodiff::Taped, core/src/dynamics/body_wrench_node.cpp):
 // against the template recorded operation by operation with every output
 // seeded (1e-12), by central differences on every input (1e-6), and with
-// constant inputs. A turning, tilted body whose centre of mass is off its
-// origin and whose inertia has products, so every term of the reverse counts.
+// constant inputs; its layout's walks against its declared counts. A
+// turning, tilted body whose centre of mass is off its origin and whose
+// inertia has products, so every term of the reverse counts.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "landergait/autodiff/tape_scalar.hpp"
+#include "landergait/dynamics/body_wrench_node.hpp"
 #include "landergait/dynamics/lander_dynamics.hpp"
 #include "node_test_support.hpp"
 
@@ -118,6 +120,22 @@ TEST(BodyWrenchNode, AdjointsAreCentralDifferences) {
     const Wrench<double> w = body_inertial_wrench(body(), pose_of(x), kGravity);
     return c[0] * w.force(0) + c[1] * w.force(1) + c[2] * w.force(2) + c[3] * w.moment(0) + c[4] * w.moment(1) + c[5] * w.moment(2);
   });
+}
+
+TEST(BodyWrenchNode, WalksItsDeclaredInputsAndOutputs) {
+  // The node keeps every input its walk lists, no more: the pose's 21 in
+  // this test's order, then gravity (a constant on the tape).
+  const BodyPose<double> pose = pose_of(pose_values());
+  std::vector<double> walked;
+  body_wrench_node_detail::for_each_input(pose, kGravity, [&](double x) { walked.push_back(x); });
+  ASSERT_EQ(walked.size(), static_cast<std::size_t>(body_wrench_node_detail::kInputCount));
+  std::vector<double> expected = pose_values();
+  expected.insert(expected.end(), kGravity.data(), kGravity.data() + 3);
+  EXPECT_EQ(walked, expected);
+  Wrench<double> w;
+  int outputs = 0;
+  body_wrench_node_detail::for_each_output(w, [&](double& /*y*/) { ++outputs; });
+  EXPECT_EQ(outputs, body_wrench_node_detail::kOutputCount);
 }
 
 TEST(BodyWrenchNode, ConstantPoseRecordsNothing) {

@@ -3,7 +3,8 @@
 // against the same template recorded operation by operation
 // (quintic_column_state on Taped) with every output seeded, by central
 // differences on every input, with constant inputs, and QuinticSpline<Taped>
-// against the double spline (the same bits, at knots too).
+// against the double spline (the same bits, at knots too); its layout's
+// walks against its declared counts.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,6 +13,7 @@
 
 #include "landergait/autodiff/tape_scalar.hpp"
 #include "landergait/trajectory/quintic_spline.hpp"
+#include "landergait/trajectory/spline_sample_node.hpp"
 
 using namespace landergait;
 using autodiff::Tape;
@@ -91,6 +93,19 @@ TEST(SplineSampleNode, AdjointsAreCentralDifferences) {
       EXPECT_NEAR(got.adjoint[d][i], fd, 1e-6 * std::max(1.0, std::abs(fd))) << "order " << d << ", input " << i;
     }
   }
+}
+
+TEST(SplineSampleNode, WalksItsDeclaredInputsAndOutputs) {
+  // The node keeps every input its walk lists, no more, in this test's order.
+  const Eigen::Matrix<double, 6, 1> a = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(kAt.data());
+  std::vector<double> walked;
+  spline_sample_node_detail::for_each_input(a, kAt[6], kAt[7], kAt[8], [&](double x) { walked.push_back(x); });
+  ASSERT_EQ(walked.size(), static_cast<std::size_t>(spline_sample_node_detail::kInputCount));
+  EXPECT_EQ(walked, std::vector<double>(kAt.begin(), kAt.end()));
+  QuinticState<double> s;
+  int outputs = 0;
+  spline_sample_node_detail::for_each_output(s, [&](double& /*y*/) { ++outputs; });
+  EXPECT_EQ(outputs, spline_sample_node_detail::kOutputCount);
 }
 
 TEST(SplineSampleNode, ConstantInputsRecordNothing) {
