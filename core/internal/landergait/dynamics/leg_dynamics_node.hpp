@@ -22,7 +22,10 @@
 // (auxiliary_ball_solve, main_ball_solve; body_motion's arithmetic) and
 // reverses the stages: joint-force recursion -> main 2x2 solve -> auxiliary
 // 2x2 solves -> inertial wrenches, where a strut's fixed and sliding parts
-// share their frame's rates (one reverse of them for both).
+// share their frame's rates (one reverse of them for both) and a Hooke
+// joint's cross and its strut's fixed part share their origin's
+// acceleration (one reverse of it for both). The wrenches' reverse reads the
+// kept inertial forces and recomputes no acceleration.
 // Templated on the scalar,
 // branch-free on values, allocation-free. Derivation: docs/dynamics.md,
 // "The reverse of one leg's Newton-Euler".
@@ -121,13 +124,14 @@ template <class F, class... D> void for_each_unmade_of(F&& f, D&... d) {
 /// Calls f(x) for every LegDynamics scalar the node does not make (for_each_unmade_of on one).
 template <class D, class F> void for_each_unmade(D& d, F&& f) { for_each_unmade_of(f, d); }
 
-/// A frame's absolute rates, shared by the bodies on it (a strut's fixed and
-/// sliding parts): W = w0 + w, AL = al0 + al + w0 x w in O0 and (wl, all) in
-/// the frame, as body_motion and inertial_wrench compute them; and the
-/// adjoints the bodies' reverses add to (wl, all) (W and AL are read only
-/// through them: the bodies' rates are not outputs of the node).
+/// A frame's absolute rates, shared by the bodies on it (a Hooke joint's
+/// cross; a strut's fixed and sliding parts): W = w0 + w, AL = al0 + al +
+/// w0 x w in O0 and (wl, all) = R^T (W, AL) in the frame, as body_motion and
+/// inertial_wrench compute them; and the adjoints the bodies' reverses add
+/// to both (the bodies' rates are not outputs of the node).
 template <class S> struct FrameRates {
   Vec3T<S> W, AL, wl, all;
+  Vec3T<S> W_bar = Vec3T<S>::Zero(), AL_bar = Vec3T<S>::Zero();
   Vec3T<S> wl_bar = Vec3T<S>::Zero(), all_bar = Vec3T<S>::Zero();
 };
 template <class S>
@@ -146,8 +150,8 @@ template <class S>
 void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& w, const FrameRates<S>& fr,
                          Mat3T<S>& R_bar, Vec3T<S>& w_bar, Vec3T<S>& al_bar, BaseMotion<S>& base_bar) {
   // wl = R^T W, all = R^T AL
-  const Vec3T<S> W_bar = R * fr.wl_bar;
-  const Vec3T<S> AL_bar = R * fr.all_bar;
+  const Vec3T<S> W_bar = fr.W_bar + R * fr.wl_bar;
+  const Vec3T<S> AL_bar = fr.AL_bar + R * fr.all_bar;
   R_bar += fr.W * fr.wl_bar.transpose() + fr.AL * fr.all_bar.transpose();
   // AL = al0 + al + w0 x w, W = w0 + w
   base_bar.angular_acceleration += AL_bar;
@@ -156,73 +160,71 @@ void frame_rates_reverse(const BaseMotion<S>& base, const Mat3T<S>& R, const Vec
   w_bar += AL_bar.cross(base.angular_velocity) + W_bar;
 }
 
-/// Reverse of detail::inertial_wrench after detail::body_motion (moving
-/// base, whose at-rest values are the same) for one body on a frame R with
-/// rates fr (frame_rates), less the frame rates' own reverse
-/// (frame_rates_reverse). Seeds: the adjoints of its inertial wrench (F_bar,
-/// M_bar; its motion is not an output of the node); adds to the adjoints of the
-/// frame (R_bar), of its relative rates (w_bar, al_bar, through the centre
-/// of mass), to fr's, the base's and, for a body whose origin moves
-/// (MovingOrigin: the sliding parts), to its origin's (o_bar, vo_bar,
-/// ao_bar; else they stay untouched and vo, ao are not read: zero).
+/// Reverse of detail::inertial_wrench after detail::body_motion for one body
+/// on a frame R with absolute rates fr (frame_rates) and origin o, written
+/// with its centre of mass's absolute acceleration as the origin's plus the
+/// frame's rigid part: a = A_o + AL x c + W x (W x c), c = R c_local (the
+/// same as body_motion's sum, by the Jacobi identity; docs/dynamics.md, "The
+/// reverse of one leg's Newton-Euler"). So a body's reverse recomputes no
+/// acceleration: F = m (a - g) is the forward's (kept) inertial force.
+/// Seeds: its inertial wrench's adjoints (F_bar, M_bar). Adds to the
+/// adjoints of the frame (R_bar), of fr (W, AL, wl, all), of its origin's
+/// absolute acceleration less gravity (A_bar: point_acceleration_reverse
+/// takes it on, once for every body with that origin) and, for a body whose
+/// origin moves (MovingOrigin: the sliding parts), of its origin (o_bar;
+/// else untouched).
 template <bool MovingOrigin, class S>
-void body_reverse(const RigidBodyInertia& m, const BaseMotion<S>& base, const Mat3T<S>& R, const Vec3T<S>& o,
-                  const Vec3T<S>& vo, const Vec3T<S>& ao, const Vec3T<S>& w, const Vec3T<S>& al, FrameRates<S>& fr,
-                  const Vec3T<S>& F_bar_in, const Vec3T<S>& M_bar, Mat3T<S>& R_bar,
-                  Vec3T<S>& w_bar, Vec3T<S>& al_bar, Vec3T<S>& o_bar, Vec3T<S>& vo_bar, Vec3T<S>& ao_bar,
-                  BaseMotion<S>& base_bar) {
-  const Vec3T<S>& w0 = base.angular_velocity;
-  const Vec3T<S>& al0 = base.angular_acceleration;
+void body_reverse(const RigidBodyInertia& m, const Mat3T<S>& R, const Vec3T<S>& o, const Vec3T<S>& F, FrameRates<S>& fr,
+                  const Vec3T<S>& F_bar_in, const Vec3T<S>& M_bar, Mat3T<S>& R_bar, Vec3T<S>& A_bar, Vec3T<S>& o_bar) {
   const Vec3T<S> cl = m.com.template cast<S>();
   const Mat3T<S> I = m.inertia.template cast<S>();
-  // Forward, as body_motion and inertial_wrench compute it.
   const Vec3T<S> c = R * cl;
-  const Vec3T<S> wc = w.cross(c);
   const Vec3T<S> com = o + c;
-  Vec3T<S> v_rel, a_rel;
-  if constexpr (MovingOrigin) {
-    v_rel = vo + wc;
-    a_rel = ao + al.cross(c) + w.cross(wc);
-  } else {
-    v_rel = wc;
-    a_rel = al.cross(c) + w.cross(wc);
-  }
-  const Vec3T<S> t = w0.cross(com);
-  const Vec3T<S> a_abs = base.acceleration + al0.cross(com) + w0.cross(t) + S(2) * w0.cross(v_rel) + a_rel;
+  const Vec3T<S> Wc = fr.W.cross(c);
   const Vec3T<S> Iwl = I * fr.wl;
   const Vec3T<S> h = I * fr.all + fr.wl.cross(Iwl);
-  const Vec3T<S> F = S(m.mass) * (a_abs - base.gravity);
   // M = R h + com x F
   const Vec3T<S> F_bar = F_bar_in + M_bar.cross(com);
-  Vec3T<S> com_bar = F.cross(M_bar);
+  const Vec3T<S> com_bar = F.cross(M_bar);
   R_bar += M_bar * h.transpose();
   const Vec3T<S> h_bar = R.transpose() * M_bar;
-  // F = m (a_abs - g)
-  const Vec3T<S> a_abs_bar = S(m.mass) * F_bar;
-  base_bar.gravity -= S(m.mass) * F_bar;
   // h = I all + wl x I wl
   fr.all_bar += I.transpose() * h_bar;
   fr.wl_bar += Iwl.cross(h_bar) + I.transpose() * Vec3T<S>(h_bar.cross(fr.wl));
-  // a_abs = a0 + al0 x com + w0 x t + 2 w0 x v_rel + a_rel, t = w0 x com
-  const Vec3T<S> t_bar = a_abs_bar.cross(w0);
-  base_bar.acceleration += a_abs_bar;
-  base_bar.angular_acceleration += com.cross(a_abs_bar);
-  base_bar.angular_velocity += t.cross(a_abs_bar) + com.cross(t_bar) + S(2) * v_rel.cross(a_abs_bar);
-  com_bar += a_abs_bar.cross(al0) + t_bar.cross(w0);
-  const Vec3T<S> v_rel_bar = S(2) * t_bar;
-  // a_rel = ao + al x c + w x wc, v_rel = vo + wc, wc = w x c
-  const Vec3T<S>& a_rel_bar = a_abs_bar;
-  if constexpr (MovingOrigin) {
-    ao_bar += a_rel_bar;
-    vo_bar += v_rel_bar;
-  }
-  al_bar += c.cross(a_rel_bar);
-  const Vec3T<S> wc_bar = a_rel_bar.cross(w) + v_rel_bar;
-  w_bar += wc.cross(a_rel_bar) + c.cross(wc_bar);
+  // F = m (a - g), a - g = (A_o - g) + AL x c + W x Wc, Wc = W x c
+  const Vec3T<S> a_bar = S(m.mass) * F_bar;
+  A_bar += a_bar;
+  fr.AL_bar += c.cross(a_bar);
+  const Vec3T<S> Wc_bar = a_bar.cross(fr.W);
+  fr.W_bar += Wc.cross(a_bar) + c.cross(Wc_bar);
   // com = o + c, c = R c_local
   if constexpr (MovingOrigin) o_bar += com_bar;
-  const Vec3T<S> c_bar = a_rel_bar.cross(al) + wc_bar.cross(w) + com_bar;
+  const Vec3T<S> c_bar = a_bar.cross(fr.AL) + Wc_bar.cross(fr.W) + com_bar;
   R_bar += c_bar * cl.transpose();
+}
+
+/// Reverse of a frame origin p's absolute acceleration less gravity, A - g
+/// with A = a0 + al0 x p + w0 x (w0 x p) + 2 w0 x vp + ap (p, vp, ap relative
+/// to O0, as absolute_point computes it), from its adjoint A_bar (what every
+/// body on that origin added). A Hooke centre is at rest in O0 (Moving false:
+/// vp = ap = 0 and p is a constant: p_bar, vp_bar, ap_bar stay untouched).
+template <bool Moving, class S>
+void point_acceleration_reverse(const BaseMotion<S>& base, const Vec3T<S>& p, const Vec3T<S>& vp, const Vec3T<S>& A_bar,
+                                BaseMotion<S>& base_bar, Vec3T<S>& p_bar, Vec3T<S>& vp_bar, Vec3T<S>& ap_bar) {
+  const Vec3T<S>& w0 = base.angular_velocity;
+  base_bar.acceleration += A_bar;
+  base_bar.gravity -= A_bar;
+  base_bar.angular_acceleration += p.cross(A_bar);
+  // w0 x t, t = w0 x p
+  const Vec3T<S> t = w0.cross(p);
+  const Vec3T<S> t_bar = A_bar.cross(w0);
+  base_bar.angular_velocity += t.cross(A_bar) + p.cross(t_bar);
+  if constexpr (Moving) {
+    base_bar.angular_velocity += S(2) * vp.cross(A_bar);
+    p_bar += A_bar.cross(base.angular_acceleration) + t_bar.cross(w0);
+    vp_bar += S(2) * t_bar;
+    ap_bar += A_bar;
+  }
 }
 
 }  // namespace node_detail
@@ -368,20 +370,22 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     DF_bar[cross_body(j)] += aux.U.cross(mc_bar);
   }
 
-  // Inertial wrenches.
-  Vec3T<S> unused = Vec3T<S>::Zero();  // the origin adjoints of the bodies whose origin is U
+  // Inertial wrenches: each body's reverse (body_reverse), then its frame's
+  // rates' (frame_rates_reverse) and its origin's acceleration's
+  // (point_acceleration_reverse), each once for all the bodies that share it.
+  Vec3T<S> unused = Vec3T<S>::Zero();  // the origin adjoints of the Hooke centres (constants)
   for (std::size_t j = 0; j < 3; ++j) {
     const StrutState<S>& s = k.struts[j];
     StrutState<S>& sb = k_bar.struts[j];
     const Vec3T<S> U = leg.hooke[j].position.template cast<S>();
     const std::size_t cross = cross_body(j), fixed = fixed_body(j), sliding = sliding_body(j);
+    Vec3T<S> AU_bar = Vec3T<S>::Zero();  // the cross's and the fixed part's origin U
     {  // cross: frame C, origin U at rest, w = rate_a za, al = acc_a za
       const Vec3T<S> w = s.rate_a * s.axis_a, al = s.acc_a * s.axis_a;
       node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.cross_rotation, w, al);
       Vec3T<S> w_bar = Vec3T<S>::Zero(), al_bar = Vec3T<S>::Zero();
-      node_detail::body_reverse<false>(leg.hooke[j].cross, base, s.cross_rotation, U, unused, unused, w, al, fr,
-                                       DF_bar[cross], DM_bar[cross], sb.cross_rotation, w_bar,
-                                       al_bar, unused, unused, unused, base_bar);
+      node_detail::body_reverse<false>(leg.hooke[j].cross, s.cross_rotation, U, D[cross].force, fr, DF_bar[cross],
+                                       DM_bar[cross], sb.cross_rotation, AU_bar, unused);
       node_detail::frame_rates_reverse(base, s.cross_rotation, w, fr, sb.cross_rotation, w_bar, al_bar, base_bar);
       sb.rate_a += s.axis_a.dot(w_bar);
       sb.acc_a += s.axis_a.dot(al_bar);
@@ -390,14 +394,15 @@ void leg_dynamics_reverse(const LegModel& leg, const LegKinematics<S>& k, const 
     // The fixed part (origin U at rest) and the sliding part (origin the tip
     // with (v, a)) are both on the strut's frame R with (omega, alpha).
     node_detail::FrameRates<S> fr = node_detail::frame_rates(base, s.rotation, s.omega, s.alpha);
-    node_detail::body_reverse<false>(leg.struts[j].fixed_part, base, s.rotation, U, unused, unused, s.omega, s.alpha,
-                                     fr, DF_bar[fixed], DM_bar[fixed], sb.rotation, sb.omega,
-                                     sb.alpha, unused, unused, unused, base_bar);
-    node_detail::body_reverse<true>(leg.struts[j].sliding_part, base, s.rotation, s.tip, s.tip_velocity,
-                                    s.tip_acceleration, s.omega, s.alpha, fr, DF_bar[sliding], DM_bar[sliding],
-                                    sb.rotation, sb.omega, sb.alpha, sb.tip, sb.tip_velocity,
-                                    sb.tip_acceleration, base_bar);
+    Vec3T<S> Atip_bar = Vec3T<S>::Zero();
+    node_detail::body_reverse<false>(leg.struts[j].fixed_part, s.rotation, U, D[fixed].force, fr, DF_bar[fixed],
+                                     DM_bar[fixed], sb.rotation, AU_bar, unused);
+    node_detail::body_reverse<true>(leg.struts[j].sliding_part, s.rotation, s.tip, D[sliding].force, fr,
+                                    DF_bar[sliding], DM_bar[sliding], sb.rotation, Atip_bar, sb.tip);
     node_detail::frame_rates_reverse(base, s.rotation, s.omega, fr, sb.rotation, sb.omega, sb.alpha, base_bar);
+    node_detail::point_acceleration_reverse<false>(base, U, unused, AU_bar, base_bar, unused, unused, unused);
+    node_detail::point_acceleration_reverse<true>(base, s.tip, s.tip_velocity, Atip_bar, base_bar, sb.tip,
+                                                  sb.tip_velocity, sb.tip_acceleration);
   }
 }
 
