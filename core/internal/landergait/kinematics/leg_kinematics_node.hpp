@@ -134,6 +134,8 @@ void strut_reverse(const Mat3& base, const Vec3& origin, const Vec3T<S>& p, cons
   const Vec3T<S>& zb = s.axis_b;
   const Vec3T<S>& w = s.omega;
   const S Lcb = L * cb;
+  // Reciprocals once: the reverse divides by L, L cos_b and rho many times.
+  const S inv_L = S(1) / L, inv_Lcb = S(1) / Lcb;
   const Vec3T<S> za_x_zb = za.cross(zb);
   const Vec3T<S> wu = w.cross(u);
   const Vec3T<S> wwu = w.cross(wu);
@@ -159,7 +161,7 @@ void strut_reverse(const Mat3& base, const Vec3& origin, const Vec3T<S>& p, cons
   Vec3T<S> zz_bar = rab * al_bar;
   // acc_a = zb . r / Lcb, acc_b = y . r / L, extension_acc = u . r
   const Vec3T<S> r = a - (S(2) * s.extension_rate * wu + L * wwu + L * rab * zu);
-  const S aa_q = aa_bar / Lcb, ab_q = ab_bar / L;
+  const S aa_q = aa_bar * inv_Lcb, ab_q = ab_bar * inv_L;
   const Vec3T<S> r_bar = aa_q * zb + ab_q * y + ea_bar * u;
   zb_bar += aa_q * r;
   Lcb_bar -= aa_q * s.acc_a;
@@ -191,7 +193,7 @@ void strut_reverse(const Mat3& base, const Vec3& origin, const Vec3T<S>& p, cons
   rb_bar += zb.dot(w_bar);
   zb_bar += s.rate_b * w_bar;
   // rate_a = zb . v / Lcb, rate_b = y . v / L, extension_rate = u . v
-  const S ra_q = ra_bar / Lcb, rb_q = rb_bar / L;
+  const S ra_q = ra_bar * inv_Lcb, rb_q = rb_bar * inv_L;
   v_bar += ra_q * zb + rb_q * y + er_bar * u;
   zb_bar += ra_q * v;
   Lcb_bar -= ra_q * s.rate_a;
@@ -215,30 +217,30 @@ void strut_reverse(const Mat3& base, const Vec3& origin, const Vec3T<S>& p, cons
   const S sb_bar = -ca * l(0, 1) - sa * l(1, 1) - l(2, 0);
   // sb = -dl_z / L
   Vec3T<S> dl_bar = Vec3T<S>::Zero();
-  dl_bar.z() -= sb_bar / L;
-  L_bar -= sb_bar * sb / L;
+  dl_bar.z() -= sb_bar * inv_L;
+  L_bar -= sb_bar * sb * inv_L;
   // ca = dl_x / rho, sa = dl_y / rho off the axis (else constants)
-  const S rho_safe = select(off_axis, rho, S(1));
-  const S ca_q = select(off_axis, ca_bar / rho_safe, S(0)), sa_q = select(off_axis, sa_bar / rho_safe, S(0));
+  const S inv_rho_safe = S(1) / select(off_axis, rho, S(1));
+  const S ca_q = select(off_axis, ca_bar * inv_rho_safe, S(0)), sa_q = select(off_axis, sa_bar * inv_rho_safe, S(0));
   dl_bar.x() += ca_q;
   dl_bar.y() += sa_q;
   S rho_bar = -(ca_q * ca + sa_q * sa);
   // cos_b = rho / L
-  rho_bar += cb_bar / L;
-  L_bar -= cb_bar * cb / L;
+  rho_bar += cb_bar * inv_L;
+  L_bar -= cb_bar * cb * inv_L;
   // angle_b = atan2(-dl_z, rho), rho^2 + dl_z^2 = L^2
-  const S L2 = L * L;
-  dl_bar.z() -= bar.angle_b * rho / L2;
-  rho_bar += bar.angle_b * dl.z() / L2;
+  const S inv_L2 = inv_L * inv_L;
+  dl_bar.z() -= bar.angle_b * rho * inv_L2;
+  rho_bar += bar.angle_b * dl.z() * inv_L2;
   // angle_a = atan2(dl_y, dl_x)
-  const S rho2 = rho * rho;
-  dl_bar.x() -= bar.angle_a * dl.y() / rho2;
-  dl_bar.y() += bar.angle_a * dl.x() / rho2;
+  const S inv_rho = S(1) / rho, inv_rho2 = inv_rho * inv_rho;
+  dl_bar.x() -= bar.angle_a * dl.y() * inv_rho2;
+  dl_bar.y() += bar.angle_a * dl.x() * inv_rho2;
   // rho = |(dl_x, dl_y)|
-  dl_bar.x() += rho_bar * dl.x() / rho;
-  dl_bar.y() += rho_bar * dl.y() / rho;
+  dl_bar.x() += rho_bar * dl.x() * inv_rho;
+  dl_bar.y() += rho_bar * dl.y() * inv_rho;
   // L = |d|, dl = Rb^T d, d = p - origin
-  p_bar += (L_bar / L) * d + Rb * dl_bar;
+  p_bar += (L_bar * inv_L) * d + Rb * dl_bar;
 }
 
 /// The adjoints of the foot's motion (foot_bar, added to) from the adjoints
