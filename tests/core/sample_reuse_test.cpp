@@ -139,8 +139,8 @@ std::array<Leg, kLegCount> legs_of(const LanderModel& m) {
 
 bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 /// The same bits, or both NaN: on the tape the fields the Newton-Euler node
-/// does not make are NaN (the taped run compares their tape indices too,
-/// so a stale NaN field still shows).
+/// and the energy terms' node do not make are NaN (the taped run compares
+/// their tape indices too, so a stale NaN field still shows).
 bool same_value(double x, double y) { return same_bits(x, y) || (std::isnan(x) && std::isnan(y)); }
 
 /// (earlier phase, its sample's time fraction, later phase): a swing after a
@@ -197,9 +197,10 @@ PhaseMotion<Taped> taped_motion(const PhaseMotion<double>& m, std::vector<Taped>
 
 /// One run on a fresh tape: both phases' motions (and swing paths) shared;
 /// a sample of `before` recorded, swept and rewound; then the sample of
-/// `after` into `s` (reused: the same LanderSample, poisoned), swept.
+/// `after` into `s` and its terms (reused: the same LanderSample and
+/// SampleTerms, poisoned), swept.
 struct TapedRun {
-  std::vector<double> values;          ///< every scalar of the sample after the later one
+  std::vector<double> values;          ///< every scalar of the sample and its terms after the later one
   std::vector<std::int32_t> indices;   ///< their tape statements
   std::vector<double> gradient;        ///< d integrand / d every input of both motions
   double integrand = 0.0;
@@ -217,9 +218,9 @@ TapedRun taped_run(const GaitCycleEvaluator& cycle, const PhaseMotion<double>& b
   if (after.swing_leg >= 0) after_path.emplace(swing_foot_path(after));
   const int shared = tape.size();
   tape.reset_adjoints();
-  std::array<SampleTerms<Taped>, kLegCount> terms;
+  std::array<SampleTerms<Taped>, kLegCount> first_terms, second_terms;
   LanderSample<Taped> first, second;
-  const Taped e0 = sample(cycle, legs, before, before_path ? &*before_path : nullptr, before.duration * Taped(0.6), first, terms);
+  const Taped e0 = sample(cycle, legs, before, before_path ? &*before_path : nullptr, before.duration * Taped(0.6), first, first_terms);
   tape.extend_adjoints();
   tape.adjoint[static_cast<std::size_t>(e0.index)] = 1.0;
   tape.sweep(shared);
@@ -227,12 +228,17 @@ TapedRun taped_run(const GaitCycleEvaluator& cycle, const PhaseMotion<double>& b
   tape.rewind(shared);
   tape.reset_adjoints();
   LanderSample<Taped>& s = reuse ? first : second;
+  std::array<SampleTerms<Taped>, kLegCount>& terms = reuse ? first_terms : second_terms;
   if (reuse) {
     // NaN values, and indices into the rewound statements (re-used by the next sample).
     int k = 0;
-    for_each_field(
-        s, [&](Taped& x) { x = Taped(std::numeric_limits<double>::quiet_NaN(), shared + (k++ * 7919) % rewound); },
-        [](bool& x) { x = !x; });
+    const auto poison = [&](Taped& x) { x = Taped(std::numeric_limits<double>::quiet_NaN(), shared + (k++ * 7919) % rewound); };
+    for_each_field(s, poison, [](bool& x) { x = !x; });
+    for (SampleTerms<Taped>& t : terms) {
+      for (ActuatorSample<Taped>& a : t.actuators)
+        for (Taped* x : {&a.friction, &a.force, &a.power, &a.current, &a.electrical, &a.integrand}) poison(*x);
+      for (Taped& x : t.margins) poison(x);
+    }
   }
   const Taped e = sample(cycle, legs, after, after_path ? &*after_path : nullptr, after.duration * Taped(0.37), s, terms);
   tape.extend_adjoints();
@@ -240,13 +246,16 @@ TapedRun taped_run(const GaitCycleEvaluator& cycle, const PhaseMotion<double>& b
   tape.sweep(0);
   TapedRun r;
   r.integrand = e.a;
-  for_each_field(
-      s,
-      [&](Taped& x) {
-        r.values.push_back(x.a);
-        r.indices.push_back(x.index);
-      },
-      [](bool&) {});
+  const auto keep = [&](const Taped& x) {
+    r.values.push_back(x.a);
+    r.indices.push_back(x.index);
+  };
+  for_each_field(s, keep, [](bool&) {});
+  for (const SampleTerms<Taped>& t : terms) {
+    for (const ActuatorSample<Taped>& a : t.actuators)
+      for (const Taped* x : {&a.friction, &a.force, &a.power, &a.current, &a.electrical, &a.integrand}) keep(*x);
+    for (const Taped& x : t.margins) keep(x);
+  }
   for (const Taped& x : inputs) r.gradient.push_back(tape.adjoint[static_cast<std::size_t>(x.index)]);
   return r;
 }

@@ -1,10 +1,13 @@
 // One leg's energy terms on a recorded pass as a single tape node
-// (energy/sample_terms_node.hpp): the forward is sample_terms<double> on the
-// inputs' values, the reverse its hand-written vector-Jacobian product. The
-// node keeps the inputs' values, the metric and the smoothing (so the
-// reverse needs nothing but the leg's model, which outlives the tape's use)
-// and recomputes the forward's intermediates in its reverse.
+// (energy/sample_terms_node.hpp): the forward is actuator_sample<double> on
+// the inputs' values, making the three integrands only; the reverse their
+// hand-written vector-Jacobian product. The node keeps the inputs' values,
+// the metric and the smoothing (so the reverse needs nothing but the leg's
+// model, which outlives the tape's use) and recomputes the forward's
+// intermediates in its reverse.
 #include "landergait/energy/sample_terms_node.hpp"
+
+#include <limits>
 
 #include "landergait/autodiff/tape_scalar.hpp"
 
@@ -35,12 +38,9 @@ Smoothing smoothing_of(const double* v) {
   return sm;
 }
 
-/// A thread's LegSample for the double forward and the reverse: only the
-/// entries sample_terms reads are set (for_each_input), and only those read.
-LegSample<double>& scratch(int which) {
-  thread_local LegSample<double> s[2];
-  return s[which];
-}
+/// A thread's LegSamples for the double forward and the reverse: only the
+/// entries the integrands read are set (for_each_input), and only those read.
+LegSample<double>& scratch(int which) { return node_layout::thread_scratch<LegSample<double>>(which); }
 
 void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
@@ -48,8 +48,7 @@ void reverse(const void* context, const double* values, const std::int32_t* inpu
   LegSample<double>& p = scratch(0);
   LegSample<double>& bar = scratch(1);
   terms_node_detail::for_each_input_of(node_layout::PrimalReader{values}, p, bar);
-  SampleTerms<double> seed;
-  terms_node_detail::for_each_output(seed, [&](double& x) { x = *output_adjoint++; });
+  const std::array<double, 3> seed{{output_adjoint[0], output_adjoint[1], output_adjoint[2]}};
   sample_terms_reverse(leg, metric_of(values + kInputCount), smoothing_of(values + kInputCount), p, seed, bar);
   terms_node_detail::for_each_input(bar, node_layout::AdjointAdder{inputs, adjoint});
 }
@@ -58,19 +57,25 @@ void reverse(const void* context, const double* values, const std::int32_t* inpu
 
 void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<Taped>& ws,
                   SampleTerms<Taped>& out) {
+  static_assert(kOutputCount == 3, "the node makes the three integrands");
   std::array<double, kInputCount + kSettingCount> values;
   std::array<std::int32_t, kInputCount> inputs;
   node_layout::InputRecorder record{values.data(), inputs.data()};
   LegSample<double>& p = scratch(0);
   terms_node_detail::for_each_input_of(record, ws, p);
   put_settings(metric, sm, values.data() + kInputCount);
-  SampleTerms<double> d;
-  landergait::sample_terms(leg, metric, sm, p, d);
+  const LegModel& m = leg.model();
+  std::array<double, 3> integrand;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const adjoint_detail::ActuatorInputs<double> in = adjoint_detail::actuator_inputs(p, j);
+    integrand[j] = actuator_sample(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz).integrand;
+  }
   node_layout::OutputIndices index;
   if (record.on_tape())
-    index.start(Tape::active()->node(&reverse, &leg.model(), values.data(), values.size(), inputs.data(),
-                                     inputs.size(), kOutputCount));
-  terms_node_detail::for_each_output_of([&](double x, Taped& to) { to = Taped(x, index.next()); }, d, out);
+    index.start(Tape::active()->node(&reverse, &m, values.data(), values.size(), inputs.data(), inputs.size(),
+                                     kOutputCount));
+  for (std::size_t j = 0; j < 3; ++j) out.actuators[j].integrand = Taped(integrand[j], index.next());
+  terms_node_detail::for_each_unmade(out, [](Taped& x) { x = Taped(std::numeric_limits<double>::quiet_NaN()); });
 }
 
 }  // namespace autodiff
