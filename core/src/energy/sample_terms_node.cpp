@@ -1,12 +1,13 @@
 // One leg's energy terms on a recorded pass as a single tape node
-// (energy/sample_terms_node.hpp): the forward is actuator_sample<double> on
-// the inputs' values, making the three integrands only; the reverse their
-// hand-written vector-Jacobian product. The node keeps the inputs' values,
-// the metric and the smoothing (so the reverse needs nothing but the leg's
-// model, which outlives the tape's use) and recomputes the forward's
-// intermediates in its reverse.
+// (energy/sample_terms_node.hpp), making the three integrands only. The
+// forward takes each integrand with its partial derivatives w.r.t. its
+// strut's inputs (integrand_and_partials) and the node keeps those
+// partials; the reverse adds their product with the integrands' seeds to the
+// inputs' adjoints (no model, no recomputation). With no input on the tape
+// the forward is actuator_sample<double> alone and records nothing.
 #include "landergait/energy/sample_terms_node.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -16,41 +17,17 @@ namespace autodiff {
 namespace {
 
 using terms_node_detail::kInputCount;
+using terms_node_detail::kInputsPerStrut;
 using terms_node_detail::kOutputCount;
-constexpr int kSettingCount = 6;  // metric, smoothing (enabled, velocity, power, force, brake)
 
-void put_settings(EnergyMetric metric, const Smoothing& sm, double* v) {
-  v[0] = static_cast<double>(static_cast<int>(metric));
-  v[1] = sm.enabled ? 1.0 : 0.0;
-  v[2] = sm.velocity;
-  v[3] = sm.power;
-  v[4] = sm.force;
-  v[5] = sm.brake;
-}
-EnergyMetric metric_of(const double* v) { return static_cast<EnergyMetric>(static_cast<int>(v[0])); }
-Smoothing smoothing_of(const double* v) {
-  Smoothing sm;
-  sm.enabled = v[1] != 0.0;
-  sm.velocity = v[2];
-  sm.power = v[3];
-  sm.force = v[4];
-  sm.brake = v[5];
-  return sm;
-}
-
-/// A thread's LegSamples for the double forward and the reverse: only the
-/// entries the integrands read are set (for_each_input), and only those read.
-LegSample<double>& scratch(int which) { return node_layout::thread_scratch<LegSample<double>>(which); }
-
-void reverse(const void* context, const double* values, const std::int32_t* inputs, const double* output_adjoint,
+/// values: integrand j's partials w.r.t. inputs kInputsPerStrut j, ... (the strut's own).
+void reverse(const void*, const double* values, const std::int32_t* inputs, const double* output_adjoint,
              double* adjoint) {
-  const LegModel& leg = *static_cast<const LegModel*>(context);
-  LegSample<double>& p = scratch(0);
-  LegSample<double>& bar = scratch(1);
-  terms_node_detail::for_each_input_of(node_layout::PrimalReader{values}, p, bar);
-  const std::array<double, 3> seed{{output_adjoint[0], output_adjoint[1], output_adjoint[2]}};
-  sample_terms_reverse(leg, metric_of(values + kInputCount), smoothing_of(values + kInputCount), p, seed, bar);
-  terms_node_detail::for_each_input(bar, node_layout::AdjointAdder{inputs, adjoint});
+  for (std::size_t j = 0; j < 3; ++j) {
+    const double seed = output_adjoint[j];
+    for (std::size_t k = j * kInputsPerStrut; k < (j + 1) * kInputsPerStrut; ++k)
+      if (inputs[k] >= 0) adjoint[inputs[k]] += seed * values[k];
+  }
 }
 
 }  // namespace
@@ -58,22 +35,23 @@ void reverse(const void* context, const double* values, const std::int32_t* inpu
 void sample_terms(const Leg& leg, EnergyMetric metric, const Smoothing& sm, const LegSample<Taped>& ws,
                   SampleTerms<Taped>& out) {
   static_assert(kOutputCount == 3, "the node makes the three integrands");
-  std::array<double, kInputCount + kSettingCount> values;
-  std::array<std::int32_t, kInputCount> inputs;
-  node_layout::InputRecorder record{values.data(), inputs.data()};
-  LegSample<double>& p = scratch(0);
-  terms_node_detail::for_each_input_of(record, ws, p);
-  put_settings(metric, sm, values.data() + kInputCount);
+  node_layout::NodeInputs<static_cast<std::size_t>(kInputCount)> node;
+  LegSample<double>& p = node_layout::thread_scratch<LegSample<double>>(0);  // only the inputs set and read
+  terms_node_detail::for_each_input_of(node.recorder(), ws, p);
   const LegModel& m = leg.model();
+  const bool on_tape = node.on_tape();
   std::array<double, 3> integrand;
   for (std::size_t j = 0; j < 3; ++j) {
-    const adjoint_detail::ActuatorInputs<double> in = adjoint_detail::actuator_inputs(p, j);
-    integrand[j] = actuator_sample(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz).integrand;
+    if (on_tape) {
+      std::array<double, kInputsPerStrut> partial;
+      integrand[j] = integrand_and_partials(m, metric, sm, p, j, partial);
+      std::copy(partial.begin(), partial.end(), node.values.begin() + static_cast<std::ptrdiff_t>(j * kInputsPerStrut));
+    } else {
+      const adjoint_detail::ActuatorInputs<double> in = adjoint_detail::actuator_inputs(p, j);
+      integrand[j] = actuator_sample(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz).integrand;
+    }
   }
-  node_layout::OutputIndices index;
-  if (record.on_tape())
-    index.start(Tape::active()->node(&reverse, &m, values.data(), values.size(), inputs.data(), inputs.size(),
-                                     kOutputCount));
+  node_layout::OutputIndices index = node.make(&reverse, nullptr, kOutputCount);
   for (std::size_t j = 0; j < 3; ++j) out.actuators[j].integrand = Taped(integrand[j], index.next());
   terms_node_detail::for_each_unmade(out, [](Taped& x) { x = Taped(std::numeric_limits<double>::quiet_NaN()); });
 }

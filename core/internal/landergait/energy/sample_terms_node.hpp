@@ -11,14 +11,17 @@
 // integrands read: each strut's drive force, rate, the frame's y and z
 // columns (each entry independent) and the prismatic force; not the
 // extension, the Hooke angles or the frame's x column (only the margins read
-// those). The forward runs actuator_sample<double> (energy_model.hpp, the
-// double path's own function) on the inputs' values; the reverse below is
-// the hand-written vector-Jacobian product of the integrands:
-// actuator_sample_adjoint (sample_cost_adjoint.hpp, the swing kernel's own
-// reverse of actuator_sample) seeded on the integrand alone, which reverses
-// the drive only for the Electrical metric. sample_terms itself reads no
-// base motion, so the swing kernel's reverse holds for a moving base as it
-// is. Templated on the scalar, branch-free on values, allocation-free.
+// those). Each integrand reads only its own strut's 11 inputs, so the node's
+// forward takes their partial derivatives at once (integrand_and_partials
+// below: actuator_adjoint, sample_cost_adjoint.hpp, the swing kernel's own
+// reverse of actuator_sample seeded on the integrand alone, which reverses
+// the drive only for the Electrical metric, and whose forward part repeats
+// actuator_sample's expressions, the same values) and keeps them; its
+// reverse is their product with the integrands' seeds. With no input on the
+// tape the forward is actuator_sample<double> (energy_model.hpp, the double
+// path's own function) alone. sample_terms itself reads no base motion, so
+// the swing kernel's reverse holds for a moving base as it is. Templated on
+// the scalar, branch-free on values, allocation-free.
 // docs/energy.md, "The energy terms as a tape node".
 #include "landergait/autodiff/node_layout.hpp"
 #include "landergait/energy/sample_cost_adjoint.hpp"
@@ -41,7 +44,8 @@ template <class F, class... L> void for_each_input_of(F&& f, L&... ws) {
 }
 /// Calls f(x) for every scalar that the integrands read of a LegSample (for_each_input_of on one).
 template <class L, class F> void for_each_input(L& ws, F&& f) { for_each_input_of(f, ws); }
-inline constexpr int kInputCount = 3 * 11;
+inline constexpr std::size_t kInputsPerStrut = 11;  ///< f, v, R e_y, R e_z, P
+inline constexpr int kInputCount = 3 * static_cast<int>(kInputsPerStrut);
 
 /// Calls f(x, y, ...) for every output the node makes, on the same entry of
 /// each of the SampleTerms: each actuator's integrand.
@@ -72,29 +76,32 @@ inline constexpr int kUnmadeCount = 3 * 5 + kMarginsPerSample;
 
 }  // namespace terms_node_detail
 
-/// The adjoints of the integrands' inputs (`bar`, added to, at the entries
-/// terms_node_detail::for_each_input lists) from the integrands' adjoints
-/// `integrand_seed` (actuator j's in entry j), at the primal `ws`. Exact
+/// Actuator j's integrand, and through `partial` its derivatives w.r.t. the
+/// strut's inputs in the node's layout (for_each_input's kInputsPerStrut
+/// entries of strut j: f, v, R e_y, R e_z, P), at the primal `ws`:
+/// actuator_adjoint (actuator_sample_adjoint seeded on the integrand; the
+/// drive reversed for the Electrical metric only), then F_y = R e_y . P,
+/// F_z = R e_z . P to the frame's columns and the prismatic force. Exact
 /// mode (sm.enabled false): the derivative of the branch taken, as the
 /// recorded template gives.
 template <class S>
-void sample_terms_reverse(const LegModel& m, EnergyMetric metric, const Smoothing& sm, const LegSample<S>& ws,
-                          const std::array<S, 3>& integrand_seed, LegSample<S>& bar) {
-  for (std::size_t j = 0; j < 3; ++j) {
-    const StrutState<S>& s = ws.kinematics.struts[j];
-    StrutState<S>& sb = bar.kinematics.struts[j];
-    const Vec3T<S>& P = ws.dynamics.prismatic_force[j];
-    const adjoint_detail::ActuatorInputs<S> in = adjoint_detail::actuator_inputs(ws, j);
-    ActuatorSample<S> seed;
-    seed.integrand = integrand_seed[j];
-    S fy_bar{0}, fz_bar{0};
-    adjoint_detail::actuator_sample_adjoint(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz, seed, false,
-                                            bar.dynamics.drive_force[j], sb.extension_rate, fy_bar, fz_bar);
-    // F_y = R e_y . P, F_z = R e_z . P.
-    sb.rotation.col(1) += fy_bar * P;
-    sb.rotation.col(2) += fz_bar * P;
-    bar.dynamics.prismatic_force[j] += fy_bar * s.rotation.col(1) + fz_bar * s.rotation.col(2);
+S integrand_and_partials(const LegModel& m, EnergyMetric metric, const Smoothing& sm, const LegSample<S>& ws,
+                         std::size_t j, std::array<S, terms_node_detail::kInputsPerStrut>& partial) {
+  const StrutState<S>& s = ws.kinematics.struts[j];
+  const Vec3T<S>& P = ws.dynamics.prismatic_force[j];
+  const adjoint_detail::ActuatorInputs<S> in = adjoint_detail::actuator_inputs(ws, j);
+  S f_bar{0}, v_bar{0}, fy_bar{0}, fz_bar{0};
+  const S integrand = adjoint_detail::actuator_adjoint(m.struts[j].actuator, metric, sm, in.f, in.v, in.fy, in.fz,
+                                                       f_bar, v_bar, fy_bar, fz_bar);
+  partial[0] = f_bar;
+  partial[1] = v_bar;
+  for (int r = 0; r < 3; ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    partial[2 + i] = fy_bar * P[r];
+    partial[5 + i] = fz_bar * P[r];
+    partial[8 + i] = fy_bar * s.rotation(r, 1) + fz_bar * s.rotation(r, 2);
   }
+  return integrand;
 }
 
 }  // namespace landergait
