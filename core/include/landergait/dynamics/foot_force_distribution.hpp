@@ -215,12 +215,6 @@ template <class S, int Max> class DenseLu {
     factor(&b);
     back_substitute(b, 0);
   }
-  /// The factors and pivots of an earlier elimination (factors(), pivots()),
-  /// kept elsewhere: a tape node keeps them in its values and solves with
-  /// them in its reverse.
-  DenseLu(Matrix factors, const int* pivots) : lu_(std::move(factors)) {
-    std::copy(pivots, pivots + lu_.rows(), pivot_.begin());
-  }
   Eigen::Index rows() const { return lu_.rows(); }
   const Matrix& factors() const { return lu_; }
   const int* pivots() const { return pivot_.data(); }
@@ -237,17 +231,21 @@ template <class S, int Max> class DenseLu {
     return b;
   }
   /// Y with A^T Y = B: U^T Z = B, then the steps' transposes, last first.
-  template <class B> B solve_transposed(B b) const {
-    const Eigen::Index n = lu_.rows();
+  template <class B> B solve_transposed(B b) const { return solve_transposed(lu_.data(), pivot_.data(), lu_.rows(), std::move(b)); }
+  /// The same with the n x n factors (column-major, contiguous) and pivots
+  /// of an earlier elimination kept elsewhere, read in place: a tape node's
+  /// reverse solves with the values it kept, without copying them.
+  template <class B> static B solve_transposed(const S* factors, const int* pivots, Eigen::Index n, B b) {
+    const auto lu = [&](Eigen::Index r, Eigen::Index c) -> const S& { return factors[r + n * c]; };
     for (Eigen::Index j = 0; j < b.cols(); ++j) {
       for (Eigen::Index c = 0; c < n; ++c) {
         S sum = b(c, j);
-        for (Eigen::Index k = 0; k < c; ++k) sum -= lu_(k, c) * b(k, j);
-        b(c, j) = sum / lu_(c, c);
+        for (Eigen::Index k = 0; k < c; ++k) sum -= lu(k, c) * b(k, j);
+        b(c, j) = sum / lu(c, c);
       }
       for (Eigen::Index c = n - 1; c >= 0; --c) {
-        for (Eigen::Index r = c + 1; r < n; ++r) b(c, j) -= lu_(r, c) * b(r, j);
-        std::swap(b(c, j), b(pivot_[static_cast<std::size_t>(c)], j));
+        for (Eigen::Index r = c + 1; r < n; ++r) b(c, j) -= lu(r, c) * b(r, j);
+        std::swap(b(c, j), b(pivots[static_cast<std::size_t>(c)], j));
       }
     }
     return b;

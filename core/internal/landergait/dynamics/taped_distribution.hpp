@@ -69,10 +69,9 @@ struct KeptSolution {
     WJ = pivot_values + m;
     std::array<int, kMaxKkt> pivots{};
     for (int r = 0; r < m; ++r) pivots[static_cast<std::size_t>(r)] = static_cast<int>(pivot_values[r]);
-    const Lu lu(Eigen::Map<const Eigen::MatrixXd>(factors, m, m), pivots.data());
     Lu::Vector e = Lu::Vector::Zero(m);
     for (int i = 0; i < n; ++i) e(i) = F_bar[i];
-    l = lu.solve_transposed(e);
+    l = Lu::solve_transposed(factors, pivots.data(), m, e);  // the kept factors in place
   }
 };
 
