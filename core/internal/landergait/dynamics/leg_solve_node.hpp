@@ -51,23 +51,22 @@ inline constexpr int kInputCount = 9 + 15 + 3;
 
 /// Calls f(x, y, ...) for every LegKinematics scalar the node makes, on the
 /// same entry of each of the LegKinematics k: what a recorded pass reads of
-/// a leg's kinematics (sample_terms: each strut's extension, rate, Hooke
-/// angles, frame; foot_force_drive_jacobian: the main strut's second Hooke
-/// axis, the ball centres; the struts' axes, the frames' first columns).
+/// a leg's kinematics (sample_terms: each strut's extension rate and its
+/// frame's second and third columns; foot_force_drive_jacobian: the main
+/// strut's second Hooke axis, the ball centres, the frames' first columns).
+/// The extensions and Hooke angles are read only by the margins, which the
+/// recorded pass does not make (energy/sample_terms_node.hpp).
 template <class F, class... K> void for_each_kinematics_output_of(F&& f, K&... k) {
   using node_layout::mat3;
   using node_layout::vec3;
   for (std::size_t j = 0; j < 3; ++j) {
-    f(k.struts[j].extension...);
     f(k.struts[j].extension_rate...);
-    f(k.struts[j].angle_a...);
-    f(k.struts[j].angle_b...);
     mat3(f, k.struts[j].rotation...);
   }
   vec3(f, k.struts[kMain].axis_b...);
   for (std::size_t b = 0; b < 2; ++b) vec3(f, k.ball[b]...);
 }
-inline constexpr int kKinematicsOutputCount = 3 * 13 + 3 + 6;
+inline constexpr int kKinematicsOutputCount = 3 * 10 + 3 + 6;
 inline constexpr int kOutputCount = kKinematicsOutputCount + node_detail::kOutputCount;
 
 /// Calls f(x) for every LegKinematics scalar the node neither makes nor
@@ -79,6 +78,9 @@ template <class K, class F> void for_each_kinematics_unmade(K& k, F&& f) {
   using node_layout::vec3;
   for (std::size_t j = 0; j < 3; ++j) {
     auto& s = k.struts[j];
+    f(s.extension);
+    f(s.angle_a);
+    f(s.angle_b);
     f(s.rate_a);
     f(s.rate_b);
     f(s.acc_a);
