@@ -1,10 +1,10 @@
 // One leg's energy terms on a recorded pass (docs/energy.md, "The energy
 // terms as a tape node"): the tape node with its hand-written reverse
 // (energy/sample_terms_node.hpp) against recording sample_terms<Taped>
-// operation by operation and sweeping it back, both seeded on every output
-// (only the integrands: the cycle gradient's use), for the Electrical
-// metric (the longest) and PositiveWork, smoothing on; and the double
-// forward alone. The counters give the statements and operands recorded.
+// operation by operation and sweeping it back, both seeded on the three
+// integrands (all the node makes: the cycle gradient's use), for the
+// Electrical metric (the longest) and PositiveWork, smoothing on; and the
+// double forward alone. The counters give the statements and operands recorded.
 // Likewise what one leg puts on the body (leg_wrench_on_body,
 // dynamics/leg_wrench_node.hpp), the next recorded stage of a sample.
 #include <benchmark/benchmark.h>
@@ -60,8 +60,8 @@ void seed(autodiff::Tape& tape, const Taped& x) {
   if (!x.constant()) tape.adjoint[static_cast<std::size_t>(x.index)] += 1.0;
 }
 
-/// One leg's terms (by the node or the template), every output or only the integrands seeded.
-template <bool Node, bool IntegrandsOnly> void taped_terms(benchmark::State& state, EnergyMetric metric) {
+/// One leg's terms (by the node or the template), the integrands seeded.
+template <bool Node> void taped_terms(benchmark::State& state, EnergyMetric metric) {
   const Case& c = terms_case();
   const Smoothing sm;
   LegSample<double> s = c.s;
@@ -79,19 +79,12 @@ template <bool Node, bool IntegrandsOnly> void taped_terms(benchmark::State& sta
       landergait::sample_terms<Taped>(c.leg, metric, sm, ws, t);
     const int statements = tape.size() - inputs;
     tape.reset_adjoints();
-    if constexpr (IntegrandsOnly)
-      for (const auto& a : t.actuators) seed(tape, a.integrand);
-    else
-      terms_node_detail::for_each_output(t, [&](Taped& x) { seed(tape, x); });
+    for (const auto& a : t.actuators) seed(tape, a.integrand);
     return statements;
   });
 }
-void BM_EnergyTermsRecordedTape(benchmark::State& state, EnergyMetric metric) { taped_terms<false, false>(state, metric); }
-void BM_EnergyTermsNode(benchmark::State& state, EnergyMetric metric) { taped_terms<true, false>(state, metric); }
-void BM_EnergyTermsRecordedTapeIntegrands(benchmark::State& state, EnergyMetric metric) { taped_terms<false, true>(state, metric); }
-void BM_EnergyTermsNodeIntegrands(benchmark::State& state, EnergyMetric metric) { taped_terms<true, true>(state, metric); }
-BENCHMARK_CAPTURE(BM_EnergyTermsRecordedTape, Electrical, EnergyMetric::Electrical)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_EnergyTermsNode, Electrical, EnergyMetric::Electrical)->Unit(benchmark::kMicrosecond);
+void BM_EnergyTermsRecordedTapeIntegrands(benchmark::State& state, EnergyMetric metric) { taped_terms<false>(state, metric); }
+void BM_EnergyTermsNodeIntegrands(benchmark::State& state, EnergyMetric metric) { taped_terms<true>(state, metric); }
 BENCHMARK_CAPTURE(BM_EnergyTermsRecordedTapeIntegrands, Electrical, EnergyMetric::Electrical)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_EnergyTermsNodeIntegrands, Electrical, EnergyMetric::Electrical)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_EnergyTermsRecordedTapeIntegrands, PositiveWork, EnergyMetric::PositiveWork)->Unit(benchmark::kMicrosecond);
