@@ -220,10 +220,9 @@ void expect_node_is_the_tape(const Leg& leg, bool featured_leg) {
     for (const Regime regime : kRegimes) {
       const LegSample<double> s = leg_sample(leg, regime, sm);
       for (const EnergyMetric metric : kMetrics) {
-        // Exact |P| at P = -0 (a rate of exactly zero, F < 0): the node takes
-        // ceres::abs's slope, copysign(1, P) = -1 (as evaluate_rows' Jet, the
-        // end-to-end reference), the recorded Taped abs +1: no one branch to compare.
-        if (!smooth && regime == Regime::AtRest && metric == EnergyMetric::AbsoluteWork) continue;
+        // Exact |P| at P = -0 (a rate of exactly zero, F < 0) included: the
+        // node, the recorded Taped abs and evaluate_rows' Jet all take
+        // ceres::abs's slope there, copysign(1, P) = -1.
         const std::string what = label(metric, sm, regime, featured_leg);
         const Recorded ref = record(leg, metric, sm, s, false, w);
         const Recorded got = record(leg, metric, sm, s, true, w);

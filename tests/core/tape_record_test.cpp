@@ -3,9 +3,12 @@
 // (sweep_and_clear leaves a swept sample's adjoints zero, rewind keeps the
 // buffer and zeroes only what a plain sweep left), and the factor-once elimination of
 // the distribution's KKT system (foot_force_distribution.hpp, DenseLu)
-// against the one-pass elimination it replaced, to the last bit.
+// against the one-pass elimination it replaced, to the last bit; and |x|'s
+// slope on the tape against ceres::abs's at both zeros.
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "landergait/autodiff/tape_scalar.hpp"
@@ -173,6 +176,25 @@ TEST(TapeAdjoints, SweepAndClearLeavesRewoundSamplesZero) {
   EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(x.index)], ref_x, 1e-13 * std::abs(ref_x));
   EXPECT_NEAR(tape.adjoint[static_cast<std::size_t>(y.index)], ref_y, 1e-13 * std::abs(ref_y));
   EXPECT_NE(ref_x, 0.0);
+}
+
+TEST(TapeAbs, TakesCeresSlopeOnBothSidesOfZero) {
+  // |x|'s slope on the tape is ceres::abs's, copysign(1, x): at -0 it is -1
+  // (a rate of exactly zero under a negative force), so recorded templates
+  // and evaluate_rows' Jets take the same branch at the kink.
+  for (const double v : {-2.5, -0.0, 0.0, 1.5}) {
+    Tape tape;
+    const autodiff::ActiveTape on(tape);
+    const Taped x = Taped::variable(v);
+    const Taped y = abs(x);
+    tape.reset_adjoints();
+    tape.adjoint[static_cast<std::size_t>(y.index)] = 1.0;
+    tape.sweep(0);
+    const ceres::Jet<double, 1> j = abs(ceres::Jet<double, 1>(v, 0));
+    EXPECT_EQ(y.a, j.a) << v;
+    EXPECT_EQ(tape.adjoint[static_cast<std::size_t>(x.index)], j.v(0)) << v;
+    EXPECT_EQ(tape.adjoint[static_cast<std::size_t>(x.index)], std::copysign(1.0, v)) << v;
+  }
 }
 
 TEST(TapeAdjoints, RewindAfterAPlainSweepZeroesTheRewoundAdjoints) {

@@ -310,7 +310,9 @@ LANDERGAIT_ALWAYS_INLINE Taped atan2(const Taped& y, const Taped& x) {
   const double r2 = x.a * x.a + y.a * y.a;
   return Taped::binary(std::atan2(y.a, x.a), y, x.a / r2, x, -y.a / r2);
 }
-LANDERGAIT_ALWAYS_INLINE Taped abs(const Taped& x) { return x.a < 0.0 ? -x : x; }  // as ceres::abs: the sign's side at 0
+// As ceres::abs: the slope is copysign(1, x), so -0 takes -1 (x.a < 0 would
+// take +1 there and disagree with the Jets at a rate of exactly zero).
+LANDERGAIT_ALWAYS_INLINE Taped abs(const Taped& x) { return std::signbit(x.a) ? -x : x; }
 LANDERGAIT_ALWAYS_INLINE Taped fabs(const Taped& x) { return abs(x); }
 LANDERGAIT_ALWAYS_INLINE Taped pow(const Taped& x, double p) { return Taped::unary(std::pow(x.a, p), x, p * std::pow(x.a, p - 1.0)); }
 LANDERGAIT_ALWAYS_INLINE Taped pow(const Taped& x, const Taped& p) {
