@@ -7,6 +7,7 @@
 // tape node".
 #include "landergait/autodiff/node_layout.hpp"
 #include "landergait/dynamics/lander_dynamics.hpp"
+#include "landergait/dynamics/leg_wrench_node.hpp"
 
 namespace landergait {
 namespace body_wrench_node_detail {
@@ -38,15 +39,11 @@ template <class P, class V, class F> void for_each_input(P& pose, V& gravity, F&
 }
 inline constexpr int kInputCount = 21 + 3;  ///< the pose, gravity
 
-/// Calls f(x, y, ...) for the wrenches' forces, then their moments: the
-/// node's output layout.
-template <class F, class... W> void for_each_output_of(F&& f, W&... w) {
-  node_layout::vec3(f, w.force...);
-  node_layout::vec3(f, w.moment...);
-}
-/// Calls f(x) for the wrench's force, then its moment.
-template <class W, class F> void for_each_output(W& w, F&& f) { for_each_output_of(f, w); }
-inline constexpr int kOutputCount = 6;
+/// The output layout is a wrench's, as the legs' wrench node has it: the
+/// force, then the moment.
+using wrench_node_detail::for_each_output;
+using wrench_node_detail::for_each_output_of;
+using wrench_node_detail::kOutputCount;
 
 }  // namespace body_wrench_node_detail
 }  // namespace landergait
