@@ -18,8 +18,8 @@
 // rotation adjoints as rotation vectors), it takes every matrix entry as an
 // independent input, so its result is the tape's own adjoint of
 // solve_leg_dynamics<Taped>, entry by entry, for a moving base.
-// It recomputes the forward's intermediates with the same helpers
-// (auxiliary_ball_solve, main_ball_solve; body_motion's arithmetic) and
+// It recomputes the forward's ball solves with the same helpers
+// (auxiliary_ball_solve, main_ball_solve) and
 // reverses the stages: joint-force recursion -> main 2x2 solve -> auxiliary
 // 2x2 solves -> inertial wrenches, where a strut's fixed and sliding parts
 // share their frame's rates (one reverse of them for both) and a Hooke
